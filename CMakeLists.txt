@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(inkflow VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(INKFLOW_WERROR "Treat warnings as errors (CI)" OFF)
+option(INKFLOW_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(INKFLOW_BUILD_BENCH "Build the Google Benchmark suites" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+
+include(cmake/inkflow.cmake)
+
+add_subdirectory(core)
+add_subdirectory(stroke_extraction)
+add_subdirectory(walkthrough)
+add_subdirectory(app)
+
+if(INKFLOW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(INKFLOW_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,15 @@
+// The inkflow subcommands. Each registers its options on the CLI11 app and
+// returns the function that runs it (exit status 0 on success).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace inkflow::app {
+
+using Command = std::function<int()>;
+
+Command add_synth_command(CLI::App& app);
+Command add_extract_command(CLI::App& app);
+
+}  // namespace inkflow::app

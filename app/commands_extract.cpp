@@ -1,0 +1,105 @@
+// inkflow extract: the strokes that draw the water, as two-level skeletal strokes.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "app/commands.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/json_io.h"
+#include "core/progress.h"
+#include "core/stroke_io.h"
+#include "stroke_extraction/extract_strokes.h"
+#include "stroke_extraction/stroke_overlay.h"
+
+namespace inkflow::app {
+
+namespace {
+std::vector<Polyline> read_polygons(const std::string& path) {
+  const auto doc = read_json_file(path);
+  // Accept one polygon [[x,y],...], a list of them, or {"polygons": [...]}.
+  const nlohmann::json* list = &doc;
+  if (doc.is_object()) {
+    if (!doc.contains("polygons")) throw InputError(path, "expected a \"polygons\" key");
+    list = &doc["polygons"];
+  }
+  if (!list->is_array() || list->empty()) throw InputError(path, "expected a non-empty array of polygons");
+  std::vector<Polyline> out;
+  if ((*list)[0].is_array() && !(*list)[0].empty() && (*list)[0][0].is_number()) {
+    out.push_back(json_points(*list, path));
+  } else {
+    for (std::size_t i = 0; i < list->size(); ++i)
+      out.push_back(json_points((*list)[i], path + ": polygon " + std::to_string(i)));
+  }
+  return out;
+}
+}  // namespace
+
+Command add_extract_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("extract", "Extract the water strokes of a painting as skeletal strokes");
+  struct Args {
+    std::string painting, out, overlay, svg, polygon;
+    std::vector<std::string> regions;
+    ExtractOptions o;
+    double overlay_scale = 1.0;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("painting", a->painting, "scanned painting (PNG, JPEG, TIFF, ...)")->required();
+  cmd->add_option("-o,--output", a->out, "strokes.json to write")->required();
+  cmd->add_option("--region", a->regions, "flow region x,y,w,h in pixels (repeatable; default: whole image)");
+  cmd->add_option("--polygon", a->polygon, "JSON file of flow-region polygons [[x,y],...]");
+  cmd->add_option("--t-stroke", a->o.fit.t_stroke, "T_stroke: strokes shorter than this get a straight flow path (px, default 60)");
+  cmd->add_option("--max-stroke-width", a->o.masses.max_stroke_width, "ink thicker than this is a mass/obstacle (px, default 20)");
+  cmd->add_option("--min-length", a->o.min_stroke_length, "drop strokes shorter than this (px, default 8)");
+  cmd->add_option("--low", a->o.segmentation.low, "ink grow threshold (0 = automatic)");
+  cmd->add_option("--high", a->o.segmentation.high, "ink seed threshold (0 = automatic)");
+  cmd->add_option("--overlay", a->overlay, "overlay PNG of skeletons, flow paths and obstacles");
+  cmd->add_option("--overlay-scale", a->overlay_scale, "size of the overlay relative to the painting (default 1)");
+  cmd->add_option("--svg", a->svg, "SVG of skeletons, flow paths and obstacles");
+  return [a]() {
+    auto positive = [](double v, const char* name) {
+      if (!(v > 0) || !std::isfinite(v)) throw InputError(name, "must be a positive number");
+    };
+    positive(a->o.fit.t_stroke, "--t-stroke");
+    positive(a->o.masses.max_stroke_width, "--max-stroke-width");
+    positive(a->overlay_scale, "--overlay-scale");
+    if (a->overlay_scale > 8) throw InputError("--overlay-scale", "must be at most 8");
+    if (!(a->o.min_stroke_length >= 0)) throw InputError("--min-length", "must be >= 0");
+    if (!(a->o.segmentation.low >= 0 && a->o.segmentation.low < 1)) throw InputError("--low", "must lie in [0, 1)");
+    if (!(a->o.segmentation.high >= 0 && a->o.segmentation.high < 1)) throw InputError("--high", "must lie in [0, 1)");
+    FlowRegions regions;
+    for (const auto& r : a->regions) {
+      const auto rect = parse_rect(r);
+      if (!rect) throw InputError("--region " + r, "expected x,y,w,h as four integers");
+      regions.rects.push_back(*rect);
+    }
+    if (!a->polygon.empty()) regions.polygons = read_polygons(a->polygon);
+    for (const auto& p : {a->out, a->overlay, a->svg})
+      if (!p.empty()) check_output_path(p);
+    const cv::Mat painting = read_image_bgr(a->painting);
+    validate_regions(regions, painting.cols, painting.rows, "--region", a->polygon.empty() ? "--polygon" : a->polygon);
+    StderrProgress progress;
+    StrokeSet set = extract_strokes(painting, regions, a->o, &progress);
+    set.painting = a->painting;
+    write_strokes_file(a->out, set);
+    if (!a->overlay.empty()) {
+      OverlayOptions oo;
+      oo.scale = a->overlay_scale;
+      write_image(a->overlay, render_stroke_overlay(painting, set, oo));
+    }
+    if (!a->svg.empty()) {
+      const std::string svg = render_stroke_svg(set);
+      write_atomically(a->svg, [&](const std::string& tmp) {
+        std::ofstream f(tmp);
+        f << svg;
+        if (!f) throw InputError(a->svg, "could not be written");
+      });
+    }
+    std::cout << "extracted " << set.strokes.size() << " strokes and " << set.obstacles.size()
+              << " obstacle candidates from " << a->painting << " -> " << a->out << "\n";
+    return 0;
+  };
+}
+
+}  // namespace inkflow::app

@@ -1,0 +1,55 @@
+// inkflow: brings scanned Chinese ink paintings of water to life.
+// The only place that parses argv, prints results and chooses exit codes:
+// 0 success, 1 processing failure, 2 bad usage or bad input.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/core/utils/logger.hpp>
+
+#include "app/commands.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+  CLI::App app{"inkflow: finds the strokes that draw the water in a scanned ink painting,\n"
+               "builds a flow field from them and animates them."};
+  app.set_version_flag("--version", std::string("inkflow ") + INKFLOW_VERSION);
+  app.require_subcommand(1);
+  std::map<CLI::App*, inkflow::app::Command> commands;
+  auto add = [&](auto fn) {
+    const std::size_t before = app.get_subcommands({}).size();
+    auto cmd = fn(app);
+    commands[app.get_subcommands({})[before]] = cmd;
+  };
+  add(inkflow::app::add_synth_command);
+  add(inkflow::app::add_extract_command);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "inkflow: " << e.what() << "\n(run 'inkflow --help' or 'inkflow <command> --help')\n";
+    return 2;
+  }
+  try {
+    for (auto* sub : app.get_subcommands()) return commands.at(sub)();
+  } catch (const inkflow::InputError& e) {
+    std::cerr << "inkflow: error: " << e.what() << "\n";
+    return 2;
+  } catch (const nlohmann::json::exception& e) {
+    std::cerr << "inkflow: error: bad JSON value: " << e.what() << "\n";
+    return 2;
+  } catch (const inkflow::ProcessingError& e) {
+    std::cerr << "inkflow: failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "inkflow: failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}

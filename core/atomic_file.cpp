@@ -1,0 +1,50 @@
+#include "core/atomic_file.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <system_error>
+
+#include "core/error.h"
+
+namespace fs = std::filesystem;
+
+namespace inkflow {
+
+void check_output_path(const std::string& path) {
+  if (path.empty()) throw InputError("output path", "is empty");
+  const fs::path p(path);
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) throw InputError(path, "is a folder, expected a file path");
+  fs::path dir = p.parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir, ec)) throw InputError(path, "folder " + dir.string() + " does not exist");
+  if (access(dir.c_str(), W_OK) != 0) throw InputError(path, "folder " + dir.string() + " is not writable");
+}
+
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write) {
+  check_output_path(path);
+  static std::atomic<int> counter{0};
+  const fs::path p(path);
+  fs::path dir = p.parent_path();
+  if (dir.empty()) dir = ".";
+  const fs::path tmp = dir / ("." + p.stem().string() + ".tmp" + std::to_string(getpid()) + "_" +
+                              std::to_string(counter++) + p.extension().string());
+  std::error_code ec;
+  try {
+    write(tmp.string());
+  } catch (...) {
+    fs::remove(tmp, ec);
+    throw;
+  }
+  if (!fs::exists(tmp, ec)) throw InputError(path, "could not be written");
+  fs::rename(tmp, p, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError(path, "could not be written (" + ec.message() + ")");
+  }
+}
+
+}  // namespace inkflow

@@ -1,0 +1,131 @@
+#include "stroke_extraction/extract_strokes.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+
+namespace inkflow {
+
+nlohmann::json ExtractOptions::to_json() const {
+  return {
+      {"density", {{"block", density.block}, {"paper_percentile", density.paper_percentile},
+                   {"paper_tolerance", density.paper_tolerance}, {"denoise_sigma", density.denoise_sigma}}},
+      {"segmentation", {{"low", segmentation.low}, {"high", segmentation.high},
+                        {"smooth_sigma", segmentation.smooth_sigma}, {"min_area", segmentation.min_area},
+                        {"max_hole_area", segmentation.max_hole_area}}},
+      {"masses", {{"max_stroke_width", masses.max_stroke_width}, {"min_mass_area", masses.min_mass_area},
+                  {"margin", masses.margin}}},
+      {"graph", {{"spur_factor", graph.spur_factor}, {"spur_min", graph.spur_min},
+                 {"merge_factor", graph.merge_factor}}},
+      {"tracing", {{"max_turn_deg", tracing.max_turn_deg}, {"gap_factor", tracing.gap_factor},
+                   {"gap_min", tracing.gap_min}, {"gap_max_angle_deg", tracing.gap_max_angle_deg},
+                   {"direction_length", tracing.direction_length}}},
+      {"profile", {{"smoothing", profile.smoothing}, {"max_shift", profile.max_shift},
+                   {"dip_tolerance", profile.dip_tolerance}, {"width_median", profile.width_median},
+                   {"extend_ends", profile.extend_ends}, {"spacing", profile.spacing}}},
+      {"fit", {{"t_stroke", fit.t_stroke}, {"rdp_epsilon", fit.rdp_epsilon},
+               {"flow_control_points", fit.flow_control_points},
+               {"oscillation_deadband", fit.oscillation_deadband}}},
+      {"min_stroke_length", min_stroke_length},
+      {"min_aspect", min_aspect}};
+}
+
+void validate_regions(const FlowRegions& regions, int W, int H, const std::string& name_rect,
+                      const std::string& name_polygon) {
+  for (const auto& r : regions.rects) {
+    const std::string txt = name_rect + " " + std::to_string(r.x) + "," + std::to_string(r.y) + "," +
+                            std::to_string(r.width) + "," + std::to_string(r.height);
+    if (r.empty()) throw InputError(txt, "region is empty (width and height must be positive)");
+    if (!r.inside_image(W, H))
+      throw InputError(txt, "region lies outside the " + std::to_string(W) + "x" + std::to_string(H) + " image");
+  }
+  for (std::size_t i = 0; i < regions.polygons.size(); ++i) {
+    const auto& p = regions.polygons[i];
+    const std::string name = name_polygon + " polygon " + std::to_string(i);
+    if (p.size() < 3) throw InputError(name, "needs at least 3 points, got " + std::to_string(p.size()));
+    for (const auto& v : p)
+      if (v.x < 0 || v.y < 0 || v.x > W || v.y > H)
+        throw InputError(name, "point (" + std::to_string(v.x) + ", " + std::to_string(v.y) + ") lies outside the " +
+                                   std::to_string(W) + "x" + std::to_string(H) + " image");
+    if (std::abs(polygon_area(p)) < 1.0) throw InputError(name, "has no area");
+    if (polygon_self_intersects(p)) throw InputError(name, "crosses itself");
+  }
+}
+
+cv::Mat region_mask(const FlowRegions& regions, int W, int H) {
+  if (regions.rects.empty() && regions.polygons.empty()) return cv::Mat(H, W, CV_8U, cv::Scalar(255));
+  cv::Mat m = cv::Mat::zeros(H, W, CV_8U);
+  for (const auto& r : regions.rects) m(cv::Rect(r.x, r.y, r.width, r.height)).setTo(255);
+  for (const auto& p : regions.polygons) {
+    std::vector<std::vector<cv::Point>> pts(1);
+    for (const auto& v : p) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
+    cv::fillPoly(m, pts, cv::Scalar(255));
+  }
+  return m;
+}
+
+StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions, const ExtractOptions& o,
+                          ProgressSink* progress) {
+  INKFLOW_CHECK(!painting.empty());
+  NullProgress null_progress;
+  ProgressSink& prog = progress ? *progress : null_progress;
+  const int W = painting.cols, H = painting.rows;
+  validate_regions(regions, W, H);
+  StrokeSet set;
+  set.image_width = W;
+  set.image_height = H;
+  set.regions = regions.rects;
+  set.polygons = regions.polygons;
+  set.params = o.to_json();
+  prog.report("extract", 0.0);
+  const cv::Mat full_region = region_mask(regions, W, H);
+  cv::Rect roi = cv::boundingRect(full_region);
+  if (roi.empty()) return set;
+  // Work in a crop around the regions (with context for the background).
+  const int pad = o.density.block;
+  cv::Rect work(roi.x - pad, roi.y - pad, roi.width + 2 * pad, roi.height + 2 * pad);
+  work &= cv::Rect(0, 0, W, H);
+  const cv::Mat crop = painting(work);
+  const cv::Mat region = full_region(work);
+  const InkDensity ink = compute_ink_density(crop, o.density);
+  prog.report("extract", 0.15);
+  InkSegmentation seg = segment_ink(ink.density, ink.noise, o.segmentation);
+  seg.mask &= region;
+  set.params["segmentation"]["low_used"] = seg.low;
+  set.params["segmentation"]["high_used"] = seg.high;
+  const InkMasses masses = find_ink_masses(seg.mask, o.masses);
+  for (auto m : masses.masses) {
+    for (auto& p : m.outline) p += Vec2(work.x, work.y);
+    m.bounds.x += work.x;
+    m.bounds.y += work.y;
+    set.obstacles.push_back(std::move(m));
+  }
+  prog.report("extract", 0.3);
+  cv::Mat dist;
+  cv::distanceTransform(masses.stroke_mask, dist, cv::DIST_L2, cv::DIST_MASK_5);
+  const SkeletonGraph graph = build_skeleton_graph(masses.stroke_mask, dist, o.graph);
+  prog.report("extract", 0.55);
+  const auto chains = trace_strokes(graph, dist, o.tracing);
+  prog.report("extract", 0.65);
+  int id = 0;
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    if ((c & 63) == 0) prog.report("extract", 0.65 + 0.35 * c / std::max<std::size_t>(1, chains.size()));
+    const auto& chain = chains[c];
+    if (polyline_length(chain) < 0.5 * o.min_stroke_length) continue;
+    StrokeProfile prof = refine_stroke_profile(chain, ink.density, dist, o.profile);
+    if (prof.centre.size() < 2) continue;
+    const double len = polyline_length(prof.centre);
+    double wmean = 0;
+    for (double w : prof.width) wmean += w;
+    wmean /= prof.width.size();
+    if (len < o.min_stroke_length || len < o.min_aspect * wmean) continue;
+    for (auto& p : prof.centre) p += Vec2(work.x, work.y);
+    SkeletalStroke s = fit_skeletal_stroke(prof.centre, prof.width, prof.ink, prof.dry_brush_ratio, W, H, o.fit);
+    s.id = id++;
+    set.strokes.push_back(std::move(s));
+  }
+  prog.report("extract", 1.0);
+  return set;
+}
+
+}  // namespace inkflow

@@ -1,0 +1,58 @@
+// Stroke extraction: from a scanned painting and its flow regions to two-level
+// skeletal strokes and ink-mass obstacle candidates (TVCG 2016 Sec. 4.2).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/progress.h"
+#include "core/stroke.h"
+#include "stroke_extraction/ink_density.h"
+#include "stroke_extraction/ink_masses.h"
+#include "stroke_extraction/ink_segmentation.h"
+#include "stroke_extraction/skeletal_stroke_fit.h"
+#include "stroke_extraction/skeleton_graph.h"
+#include "stroke_extraction/stroke_profile.h"
+#include "stroke_extraction/stroke_tracing.h"
+
+namespace inkflow {
+
+/// Every parameter of extraction, with its default. Written into strokes.json.
+struct ExtractOptions {
+  InkDensityOptions density;
+  InkSegmentationOptions segmentation;
+  InkMassOptions masses;
+  SkeletonGraphOptions graph;
+  StrokeTracingOptions tracing;
+  StrokeProfileOptions profile;
+  SkeletalStrokeOptions fit;
+  double min_stroke_length = 8.0;  ///< shorter traces are dropped, pixels
+  double min_aspect = 1.5;         ///< traces shorter than min_aspect * mean width are specks
+
+  nlohmann::json to_json() const;
+};
+
+/// The flow regions to extract from: rectangles and polygons (painting pixels).
+/// An empty region list means the whole image.
+struct FlowRegions {
+  std::vector<Rect> rects;
+  std::vector<Polyline> polygons;
+};
+
+/// Throws InputError when a region is empty, leaves the W x H image, or a
+/// polygon has < 3 points, no area or crosses itself. name_rect/name_polygon
+/// name the input in messages (e.g. "--region", "poly.json").
+void validate_regions(const FlowRegions& regions, int width, int height, const std::string& name_rect = "--region",
+                      const std::string& name_polygon = "--polygon");
+
+/// CV_8UC1 W x H mask, 255 inside any region (all 255 when there is none).
+cv::Mat region_mask(const FlowRegions& regions, int width, int height);
+
+/// Extracts the strokes of the water in a CV_8UC3 BGR painting.
+/// Result coordinates are painting pixels (origin top-left, y down).
+StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions, const ExtractOptions& options = {},
+                          ProgressSink* progress = nullptr);
+
+}  // namespace inkflow

@@ -1,0 +1,103 @@
+#include "stroke_extraction/ink_density.h"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "core/error.h"
+
+namespace inkflow {
+
+cv::Mat ink_grey(const cv::Mat& image) {
+  cv::Mat grey;
+  if (image.channels() == 3) {
+    cv::transform(image, grey, cv::Matx13f(0.25f, 0.35f, 0.40f));
+    grey.convertTo(grey, CV_32F);
+  } else {
+    INKFLOW_CHECK_EQ(image.channels(), 1);
+    image.convertTo(grey, CV_32F);
+  }
+  return grey;
+}
+
+InkDensity compute_ink_density(const cv::Mat& image, const InkDensityOptions& o) {
+  INKFLOW_CHECK(!image.empty());
+  INKFLOW_CHECK_GE(o.block, 4);
+  cv::Mat grey = ink_grey(image);
+  if (o.denoise_sigma > 0) cv::GaussianBlur(grey, grey, cv::Size(0, 0), o.denoise_sigma);
+  const int W = grey.cols, H = grey.rows;
+  const int bx = std::max(1, (W + o.block - 1) / o.block), by = std::max(1, (H + o.block - 1) / o.block);
+  cv::Mat grid(by, bx, CV_32F);
+  std::vector<float> vals;
+  for (int j = 0; j < by; ++j) {
+    for (int i = 0; i < bx; ++i) {
+      const cv::Rect r(i * o.block, j * o.block, std::min(o.block, W - i * o.block), std::min(o.block, H - j * o.block));
+      vals.clear();
+      for (int y = r.y; y < r.y + r.height; ++y) {
+        const float* row = grey.ptr<float>(y);
+        vals.insert(vals.end(), row + r.x, row + r.x + r.width);
+      }
+      const std::size_t k = std::min(vals.size() - 1, static_cast<std::size_t>(o.paper_percentile * vals.size()));
+      std::nth_element(vals.begin(), vals.begin() + k, vals.end());
+      grid.at<float>(j, i) = vals[k];
+    }
+  }
+  // Paper blocks: close to the brightest block nearby.
+  cv::Mat local_max;
+  cv::dilate(grid, local_max, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+  cv::Mat valid = cv::Mat::zeros(by, bx, CV_32F);
+  for (int j = 0; j < by; ++j)
+    for (int i = 0; i < bx; ++i)
+      if (grid.at<float>(j, i) >= o.paper_tolerance * local_max.at<float>(j, i)) valid.at<float>(j, i) = 1.f;
+  // Fill ink-covered blocks from the paper around them (normalised convolution, growing outward).
+  cv::Mat filled = grid.mul(valid), known = valid.clone();
+  for (int iter = 0; iter < bx + by; ++iter) {
+    if (cv::countNonZero(known < 0.5f) == 0) break;
+    cv::Mat num, den;
+    cv::blur(filled, num, cv::Size(3, 3), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+    cv::blur(known, den, cv::Size(3, 3), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+    for (int j = 0; j < by; ++j)
+      for (int i = 0; i < bx; ++i)
+        if (known.at<float>(j, i) < 0.5f && den.at<float>(j, i) > 0.f) {
+          filled.at<float>(j, i) = num.at<float>(j, i) / den.at<float>(j, i);
+          known.at<float>(j, i) = 1.f;
+        }
+  }
+  if (bx >= 3 && by >= 3) cv::GaussianBlur(filled, filled, cv::Size(3, 3), 0.8, 0.8, cv::BORDER_REPLICATE);
+  // Enlarge so block centres map to block centres.
+  cv::Mat padded;
+  cv::copyMakeBorder(filled, padded, 1, 1, 1, 1, cv::BORDER_REPLICATE);
+  cv::Mat bg(H, W, CV_32F);
+  {
+    cv::Mat mapx(H, W, CV_32F), mapy(H, W, CV_32F);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        mapx.at<float>(y, x) = (x + 0.5f) / o.block - 0.5f + 1.f;
+        mapy.at<float>(y, x) = (y + 0.5f) / o.block - 0.5f + 1.f;
+      }
+    cv::remap(padded, bg, mapx, mapy, cv::INTER_CUBIC, cv::BORDER_REPLICATE);
+  }
+  InkDensity out;
+  out.background = bg;
+  out.density.create(H, W, CV_32F);
+  for (int y = 0; y < H; ++y) {
+    const float* g = grey.ptr<float>(y);
+    const float* b = bg.ptr<float>(y);
+    float* d = out.density.ptr<float>(y);
+    for (int x = 0; x < W; ++x) d[x] = std::clamp(1.f - g[x] / std::max(1.f, b[x]), 0.f, 1.f);
+  }
+  // Robust noise level: MAD of the density (most pixels are paper).
+  cv::Mat small;
+  const int step = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(W) * H / 200000.0)));
+  std::vector<float> s;
+  for (int y = 0; y < H; y += step)
+    for (int x = 0; x < W; x += step) s.push_back(out.density.at<float>(y, x));
+  std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+  const float med = s[s.size() / 2];
+  for (auto& v : s) v = std::abs(v - med);
+  std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+  out.noise = 1.4826 * s[s.size() / 2];
+  return out;
+}
+
+}  // namespace inkflow

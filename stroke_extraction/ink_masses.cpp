@@ -1,0 +1,59 @@
+#include "stroke_extraction/ink_masses.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+
+namespace inkflow {
+
+InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o) {
+  INKFLOW_CHECK_EQ(ink_mask.type(), CV_8U);
+  InkMasses out;
+  cv::Mat dist;
+  cv::distanceTransform(ink_mask, dist, cv::DIST_L2, cv::DIST_MASK_5);
+  const double r = o.max_stroke_width / 2.0;
+  const cv::Mat core = dist > r;
+  // Opening = dilate the core by r (only inside the ink).
+  cv::Mat not_core, to_core;
+  cv::bitwise_not(core, not_core);
+  cv::distanceTransform(not_core, to_core, cv::DIST_L2, cv::DIST_MASK_5);
+  cv::Mat opened = (to_core <= r + 0.5) & ink_mask;
+  cv::Mat labels, stats, cents;
+  const int n = cv::connectedComponentsWithStats(opened, labels, stats, cents, 8, CV_32S);
+  out.mass_mask = cv::Mat::zeros(ink_mask.size(), CV_8U);
+  int next_id = 0;
+  for (int i = 1; i < n; ++i) {
+    if (stats.at<int>(i, cv::CC_STAT_AREA) < o.min_mass_area) continue;
+    const cv::Mat comp = labels == i;
+    out.mass_mask |= comp;
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(comp, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    if (contours.empty()) continue;
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < contours.size(); ++k)
+      if (contours[k].size() > contours[best].size()) best = k;
+    std::vector<cv::Point> approx;
+    cv::approxPolyDP(contours[best], approx, 1.0, true);
+    InkMass m;
+    m.id = next_id++;
+    for (const auto& p : approx) m.outline.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
+    m.area = stats.at<int>(i, cv::CC_STAT_AREA);
+    double maxd = 0;
+    cv::minMaxLoc(dist, nullptr, &maxd, nullptr, nullptr, comp);
+    m.max_width = 2.0 * maxd;
+    m.bounds = {stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)};
+    out.masses.push_back(std::move(m));
+  }
+  cv::Mat grown;
+  if (o.margin > 0) {
+    cv::dilate(out.mass_mask, grown,
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.margin + 1, 2 * o.margin + 1)));
+  } else {
+    grown = out.mass_mask;
+  }
+  out.stroke_mask = ink_mask & ~grown;
+  return out;
+}
+
+}  // namespace inkflow

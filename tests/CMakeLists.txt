@@ -1,0 +1,33 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+inkflow_add_test(core_tests
+  SOURCES core/geometry_test.cpp core/bspline_test.cpp core/stroke_io_test.cpp core/synthetic_painting_test.cpp
+          core/atomic_file_test.cpp
+  DEPS inkflow::core opencv_imgproc)
+
+inkflow_add_test(stroke_extraction_tests
+  SOURCES stroke_extraction/extraction_scoring.cpp stroke_extraction/extract_strokes_test.cpp
+          stroke_extraction/skeleton_graph_test.cpp stroke_extraction/skeletal_stroke_fit_test.cpp
+          stroke_extraction/ink_density_test.cpp
+  DEPS inkflow::stroke_extraction opencv_imgproc)
+
+inkflow_add_test(walkthrough_tests
+  SOURCES walkthrough/headless_gl_test.cpp
+  DEPS inkflow::walkthrough)
+
+# The command line, run as a user would: exit codes, messages, no partial output.
+add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:inkflow>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 300)
+
+# Formatting: every C++ file matches the committed .clang-format.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME style.clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${CLANG_FORMAT}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+
+# Development tool (not a test): score a strokes.json against a synth truth.
+add_executable(extraction_score stroke_extraction/score_tool.cpp stroke_extraction/extraction_scoring.cpp)
+target_link_libraries(extraction_score PRIVATE inkflow::core)
