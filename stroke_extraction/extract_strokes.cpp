@@ -19,7 +19,8 @@ nlohmann::json ExtractOptions::to_json() const {
                  {"merge_factor", graph.merge_factor}}},
       {"tracing", {{"max_turn_deg", tracing.max_turn_deg}, {"gap_factor", tracing.gap_factor},
                    {"gap_min", tracing.gap_min}, {"gap_max_angle_deg", tracing.gap_max_angle_deg},
-                   {"direction_length", tracing.direction_length}}},
+                   {"direction_length", tracing.direction_length}, {"max_ink_ratio", tracing.max_ink_ratio},
+                   {"ink_weight", tracing.ink_weight}}},
       {"profile", {{"smoothing", profile.smoothing}, {"max_shift", profile.max_shift},
                    {"dip_tolerance", profile.dip_tolerance}, {"width_median", profile.width_median},
                    {"extend_ends", profile.extend_ends}, {"spacing", profile.spacing}}},
@@ -105,7 +106,7 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions, c
   cv::distanceTransform(masses.stroke_mask, dist, cv::DIST_L2, cv::DIST_MASK_5);
   const SkeletonGraph graph = build_skeleton_graph(masses.stroke_mask, dist, o.graph);
   prog.report("extract", 0.55);
-  const auto chains = trace_strokes(graph, dist, o.tracing);
+  const auto chains = trace_strokes(graph, ink.density, dist, o.tracing);
   prog.report("extract", 0.65);
   int id = 0;
   for (std::size_t c = 0; c < chains.size(); ++c) {

@@ -175,6 +175,21 @@ SkeletonGraph build_skeleton_graph(const cv::Mat& mask, const cv::Mat& dist, con
     const double w = 2.0 * dist_at(jp);
     if (branch_length(b.px) < o.spur_factor * w + o.spur_min) dead[i] = 1;
   }
+  // A junction left with a single arm after pruning is an end (a blunt stroke
+  // tip thins into a fork): free that end so gaps there can be bridged.
+  {
+    std::vector<int> arms(std::max(nj, 1), 0);
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      if (dead[i]) continue;
+      for (int e = 0; e < 2; ++e)
+        if (raw[i].j[e] > 0) ++arms[uf.find(raw[i].j[e])];
+    }
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      if (dead[i]) continue;
+      for (int e = 0; e < 2; ++e)
+        if (raw[i].j[e] > 0 && arms[uf.find(raw[i].j[e])] == 1) raw[i].j[e] = -1;
+    }
+  }
   // Renumber merged junctions.
   std::vector<int> jid(std::max(nj, 1), -1);
   for (int l = 1; l < nj; ++l) {

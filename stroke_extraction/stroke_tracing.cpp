@@ -19,9 +19,11 @@ struct End {
   Vec2 pos;
   Vec2 dir;      // unit, pointing out of the branch at this end
   double width = 0;
+  double ink = 0;  // mean density along the arm near this end
 };
 
-End make_end(const SkeletonBranch& b, int bi, int side, const cv::Mat& dist, double len) {
+End make_end(const SkeletonBranch& b, int bi, int side, const cv::Mat& density, const cv::Mat& dist, double len,
+             double skip) {
   End e;
   e.branch = bi;
   e.side = side;
@@ -30,15 +32,20 @@ End make_end(const SkeletonBranch& b, int bi, int side, const cv::Mat& dist, dou
   const int i0 = side == 0 ? 0 : n - 1;
   const int step = side == 0 ? 1 : -1;
   e.pos = to_vec(px[i0]);
-  double acc = 0;
-  int i = i0;
-  while (i + step >= 0 && i + step < n && acc < len) {
+  // Walk inward: skip the part bent by the junction, then measure over len.
+  double acc = 0, ink = 0;
+  int i = i0, cnt = 0, i_near = i0;
+  while (i + step >= 0 && i + step < n && acc < skip + len) {
     acc += distance(to_vec(px[i]), to_vec(px[i + step]));
     i += step;
+    if (acc <= skip) i_near = i;
+    ink += density.at<float>(px[i]);
+    ++cnt;
   }
-  // Direction from a point inside the branch toward the end.
+  e.ink = cnt > 0 ? ink / cnt : density.at<float>(px[i0]);
   const Vec2 inner = to_vec(px[i]);
-  e.dir = normalized(e.pos - inner);
+  e.dir = normalized(to_vec(px[i_near]) - inner);
+  if (norm(e.dir) == 0) e.dir = normalized(e.pos - inner);
   const cv::Point c = px[i0];
   e.width = 2.0 * dist.at<float>(std::clamp(c.y, 0, dist.rows - 1), std::clamp(c.x, 0, dist.cols - 1));
   return e;
@@ -50,7 +57,8 @@ double angle_between(const Vec2& a, const Vec2& b) {
 
 }  // namespace
 
-std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& dist, const StrokeTracingOptions& o) {
+std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& density, const cv::Mat& dist,
+                                    const StrokeTracingOptions& o) {
   const int nb = static_cast<int>(g.branches.size());
   // link[b][side] = (other branch, other side), or -1; bridge[b][side] = point to insert between.
   std::vector<std::array<int, 2>> link_b(nb, {-1, -1}), link_s(nb, {-1, -1});
@@ -60,10 +68,12 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& dist,
   for (int b = 0; b < nb; ++b) {
     if (g.branches[b].pixels.empty()) continue;
     for (int s = 0; s < 2; ++s) {
-      End e = make_end(g.branches[b], b, s, dist, std::max(o.direction_length, 0.0));
+      End e = make_end(g.branches[b], b, s, density, dist, o.direction_length, 0.0);
       // Longer arms estimate direction better, but not beyond the junction's own width.
       const int j = g.branches[b].junction[s];
-      if (j >= 0) e = make_end(g.branches[b], b, s, dist, std::max(o.direction_length, 3.0 * g.junctions[j].radius));
+      if (j >= 0)
+        e = make_end(g.branches[b], b, s, density, dist, std::max(o.direction_length, 2.0 * g.junctions[j].radius),
+                     g.junctions[j].radius);
       ends.push_back(e);
       end_pos[b][s] = e.pos;
     }
@@ -99,7 +109,8 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& dist,
         const double turn = angle_between(a.dir, -b.dir);
         if (turn > max_turn) continue;
         const double wdiff = std::abs(a.width - b.width) / std::max(1.0, std::max(a.width, b.width));
-        pairs.push_back({turn + 0.3 * wdiff, arms[j][x], arms[j][y], j});
+        const double idiff = std::abs(a.ink - b.ink) / std::max(0.05, std::max(a.ink, b.ink));
+        pairs.push_back({turn + 0.3 * wdiff + o.ink_weight * idiff, arms[j][x], arms[j][y], j});
       }
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) { return p.cost < q.cost; });
@@ -119,11 +130,13 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& dist,
       if (a.branch == b.branch) continue;
       const double d = distance(a.pos, b.pos);
       const double w = std::max(a.width, b.width);
-      if (d > o.gap_factor * w + o.gap_min || d < 1e-9) continue;
+      const double tip_gap = d - 0.5 * (a.width + b.width);
+      if (tip_gap > o.gap_factor * w + o.gap_min || d < 1e-9) continue;
       const Vec2 ab = b.pos - a.pos;
       const double aa = angle_between(a.dir, ab), ba = angle_between(b.dir, -ab);
       if (d > 2.0 && (aa > gap_angle || ba > gap_angle)) continue;
       if (angle_between(a.dir, -b.dir) > 1.5 * gap_angle) continue;
+      if (std::abs(a.ink - b.ink) > o.max_ink_ratio * std::max(a.ink, b.ink)) continue;
       pairs.push_back({d * (1.0 + aa + ba), free_ends[x], free_ends[y], -1});
     }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) { return p.cost < q.cost; });
