@@ -24,7 +24,8 @@ std::vector<Polyline> read_polygons(const std::string& path) {
     if (!doc.contains("polygons")) throw InputError(path, "expected a \"polygons\" key");
     list = &doc["polygons"];
   }
-  if (!list->is_array() || list->empty()) throw InputError(path, "expected a non-empty array of polygons");
+  if (!list->is_array() || list->empty())
+    throw InputError(path, "expected a non-empty array of polygons");
   std::vector<Polyline> out;
   if ((*list)[0].is_array() && !(*list)[0].empty() && (*list)[0][0].is_number()) {
     out.push_back(json_points(*list, path));
@@ -37,7 +38,8 @@ std::vector<Polyline> read_polygons(const std::string& path) {
 }  // namespace
 
 Command add_extract_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("extract", "Extract the water strokes of a painting as skeletal strokes");
+  auto* cmd =
+      app.add_subcommand("extract", "Extract the water strokes of a painting as skeletal strokes");
   struct Args {
     std::string painting, out, overlay, svg, polygon;
     std::vector<std::string> regions;
@@ -47,15 +49,20 @@ Command add_extract_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   cmd->add_option("painting", a->painting, "scanned painting (PNG, JPEG, TIFF, ...)")->required();
   cmd->add_option("-o,--output", a->out, "strokes.json to write")->required();
-  cmd->add_option("--region", a->regions, "flow region x,y,w,h in pixels (repeatable; default: whole image)");
+  cmd->add_option("--region", a->regions,
+                  "flow region x,y,w,h in pixels (repeatable; default: whole image)");
   cmd->add_option("--polygon", a->polygon, "JSON file of flow-region polygons [[x,y],...]");
-  cmd->add_option("--t-stroke", a->o.fit.t_stroke, "T_stroke: strokes shorter than this get a straight flow path (px, default 60)");
-  cmd->add_option("--max-stroke-width", a->o.masses.max_stroke_width, "ink thicker than this is a mass/obstacle (px, default 20)");
-  cmd->add_option("--min-length", a->o.min_stroke_length, "drop strokes shorter than this (px, default 8)");
+  cmd->add_option("--t-stroke", a->o.fit.t_stroke,
+                  "T_stroke: strokes shorter than this get a straight flow path (px, default 60)");
+  cmd->add_option("--max-stroke-width", a->o.masses.max_stroke_width,
+                  "ink thicker than this is a mass/obstacle (px, default 20)");
+  cmd->add_option("--min-length", a->o.min_stroke_length,
+                  "drop strokes shorter than this (px, default 8)");
   cmd->add_option("--low", a->o.segmentation.low, "ink grow threshold (0 = automatic)");
   cmd->add_option("--high", a->o.segmentation.high, "ink seed threshold (0 = automatic)");
   cmd->add_option("--overlay", a->overlay, "overlay PNG of skeletons, flow paths and obstacles");
-  cmd->add_option("--overlay-scale", a->overlay_scale, "size of the overlay relative to the painting (default 1)");
+  cmd->add_option("--overlay-scale", a->overlay_scale,
+                  "size of the overlay relative to the painting (default 1)");
   cmd->add_option("--svg", a->svg, "SVG of skeletons, flow paths and obstacles");
   return [a]() {
     auto positive = [](double v, const char* name) {
@@ -66,8 +73,10 @@ Command add_extract_command(CLI::App& app) {
     positive(a->overlay_scale, "--overlay-scale");
     if (a->overlay_scale > 8) throw InputError("--overlay-scale", "must be at most 8");
     if (!(a->o.min_stroke_length >= 0)) throw InputError("--min-length", "must be >= 0");
-    if (!(a->o.segmentation.low >= 0 && a->o.segmentation.low < 1)) throw InputError("--low", "must lie in [0, 1)");
-    if (!(a->o.segmentation.high >= 0 && a->o.segmentation.high < 1)) throw InputError("--high", "must lie in [0, 1)");
+    if (!(a->o.segmentation.low >= 0 && a->o.segmentation.low < 1))
+      throw InputError("--low", "must lie in [0, 1)");
+    if (!(a->o.segmentation.high >= 0 && a->o.segmentation.high < 1))
+      throw InputError("--high", "must lie in [0, 1)");
     FlowRegions regions;
     for (const auto& r : a->regions) {
       const auto rect = parse_rect(r);
@@ -78,7 +87,8 @@ Command add_extract_command(CLI::App& app) {
     for (const auto& p : {a->out, a->overlay, a->svg})
       if (!p.empty()) check_output_path(p);
     const cv::Mat painting = read_image_bgr(a->painting);
-    validate_regions(regions, painting.cols, painting.rows, "--region", a->polygon.empty() ? "--polygon" : a->polygon);
+    validate_regions(regions, painting.cols, painting.rows, "--region",
+                     a->polygon.empty() ? "--polygon" : a->polygon);
     StderrProgress progress;
     StrokeSet set = extract_strokes(painting, regions, a->o, &progress);
     set.painting = a->painting;

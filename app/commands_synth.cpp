@@ -14,7 +14,8 @@
 namespace inkflow::app {
 
 Command add_synth_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("synth", "Paint a synthetic ink painting of water with ground truth");
+  auto* cmd =
+      app.add_subcommand("synth", "Paint a synthetic ink painting of water with ground truth");
   struct Args {
     SynthOptions o;
     std::string preset = "clean";
@@ -24,7 +25,8 @@ Command add_synth_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   cmd->add_option("-o,--output", a->out, "painting PNG to write")->required();
   cmd->add_option("--truth", a->truth, "truth JSON to write (default: <output>.truth.json)");
-  cmd->add_option("--mask", a->mask, "obstacle mask PNG to write (default: <output>.obstacles.png)");
+  cmd->add_option("--mask", a->mask,
+                  "obstacle mask PNG to write (default: <output>.obstacles.png)");
   cmd->add_option("--preset", a->preset, "clean | dense-aged (sets the knobs below first)")
       ->check(CLI::IsMember({"clean", "dense-aged"}));
   cmd->add_option("--size", a->size, "WxH in pixels (default 640x480)");
@@ -60,7 +62,8 @@ Command add_synth_command(CLI::App& app) {
     int w = 0, h = 0;
     char x = 0;
     std::istringstream in(a->size);
-    if (!(in >> w >> x >> h) || x != 'x' || !in.eof()) throw InputError("--size", "expected WxH, got '" + a->size + "'");
+    if (!(in >> w >> x >> h) || x != 'x' || !in.eof())
+      throw InputError("--size", "expected WxH, got '" + a->size + "'");
     o.width = w;
     o.height = h;
     const std::string truth = a->truth.empty() ? a->out + ".truth.json" : a->truth;

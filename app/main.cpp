@@ -12,8 +12,9 @@
 
 int main(int argc, char** argv) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-  CLI::App app{"inkflow: finds the strokes that draw the water in a scanned ink painting,\n"
-               "builds a flow field from them and animates them."};
+  CLI::App app{
+      "inkflow: finds the strokes that draw the water in a scanned ink painting,\n"
+      "builds a flow field from them and animates them."};
   app.set_version_flag("--version", std::string("inkflow ") + INKFLOW_VERSION);
   app.require_subcommand(1);
   std::map<CLI::App*, inkflow::app::Command> commands;
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "inkflow: " << e.what() << "\n(run 'inkflow --help' or 'inkflow <command> --help')\n";
+    std::cerr << "inkflow: " << e.what()
+              << "\n(run 'inkflow --help' or 'inkflow <command> --help')\n";
     return 2;
   }
   try {

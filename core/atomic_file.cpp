@@ -19,8 +19,10 @@ void check_output_path(const std::string& path) {
   if (fs::is_directory(p, ec)) throw InputError(path, "is a folder, expected a file path");
   fs::path dir = p.parent_path();
   if (dir.empty()) dir = ".";
-  if (!fs::is_directory(dir, ec)) throw InputError(path, "folder " + dir.string() + " does not exist");
-  if (access(dir.c_str(), W_OK) != 0) throw InputError(path, "folder " + dir.string() + " is not writable");
+  if (!fs::is_directory(dir, ec))
+    throw InputError(path, "folder " + dir.string() + " does not exist");
+  if (access(dir.c_str(), W_OK) != 0)
+    throw InputError(path, "folder " + dir.string() + " is not writable");
 }
 
 void write_atomically(const std::string& path,

@@ -14,6 +14,7 @@ void check_output_path(const std::string& path);
 /// path's extension (so format-by-extension writers work), then renames it onto
 /// path. If write throws or leaves no file, the temporary file is removed and
 /// an InputError naming path is thrown (the original exception passes through).
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write);
 
 }  // namespace inkflow

@@ -26,8 +26,8 @@ struct BSpline {
 };
 
 /// Basis function values N_{i,p}(t) for all i (size n), by Cox–de Boor.
-std::vector<double> bspline_basis(const std::vector<double>& knots, int degree,
-                                  int n_control, double t);
+std::vector<double> bspline_basis(const std::vector<double>& knots, int degree, int n_control,
+                                  double t);
 
 /// Least-squares fit of a clamped B-spline of the given degree to points with
 /// parameters params (same size, increasing, first = knots front, last = knots back).

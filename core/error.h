@@ -41,20 +41,20 @@ namespace detail {
 }  // namespace inkflow
 
 /// Programmer-error checks: print the failed condition (and operands) and abort.
-#define INKFLOW_CHECK(cond)                                                   \
-  do {                                                                        \
+#define INKFLOW_CHECK(cond)                                                  \
+  do {                                                                       \
     if (!(cond)) ::inkflow::detail::check_failed(__FILE__, __LINE__, #cond); \
   } while (0)
 
-#define INKFLOW_CHECK_OP(a, op, b)                                                  \
-  do {                                                                              \
-    const auto& inkflow_a_ = (a);                                                   \
-    const auto& inkflow_b_ = (b);                                                   \
-    if (!(inkflow_a_ op inkflow_b_)) {                                              \
-      std::ostringstream inkflow_os_;                                               \
+#define INKFLOW_CHECK_OP(a, op, b)                                                        \
+  do {                                                                                    \
+    const auto& inkflow_a_ = (a);                                                         \
+    const auto& inkflow_b_ = (b);                                                         \
+    if (!(inkflow_a_ op inkflow_b_)) {                                                    \
+      std::ostringstream inkflow_os_;                                                     \
       inkflow_os_ << #a " " #op " " #b " (" << inkflow_a_ << " vs " << inkflow_b_ << ")"; \
-      ::inkflow::detail::check_failed(__FILE__, __LINE__, inkflow_os_.str());       \
-    }                                                                               \
+      ::inkflow::detail::check_failed(__FILE__, __LINE__, inkflow_os_.str());             \
+    }                                                                                     \
   } while (0)
 
 #define INKFLOW_CHECK_EQ(a, b) INKFLOW_CHECK_OP(a, ==, b)

@@ -57,7 +57,8 @@ double polyline_length(const Polyline& line) {
 
 std::vector<double> cumulative_arc_length(const Polyline& line) {
   std::vector<double> arc(line.size(), 0.0);
-  for (std::size_t i = 1; i < line.size(); ++i) arc[i] = arc[i - 1] + distance(line[i - 1], line[i]);
+  for (std::size_t i = 1; i < line.size(); ++i)
+    arc[i] = arc[i - 1] + distance(line[i - 1], line[i]);
   return arc;
 }
 

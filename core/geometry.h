@@ -23,26 +23,50 @@ struct Vec2 {
   Vec2 operator*(double s) const { return {x * s, y * s}; }
   Vec2 operator/(double s) const { return {x / s, y / s}; }
   Vec2 operator-() const { return {-x, -y}; }
-  Vec2& operator+=(const Vec2& o) { x += o.x; y += o.y; return *this; }
-  Vec2& operator-=(const Vec2& o) { x -= o.x; y -= o.y; return *this; }
-  Vec2& operator*=(double s) { x *= s; y *= s; return *this; }
+  Vec2& operator+=(const Vec2& o) {
+    x += o.x;
+    y += o.y;
+    return *this;
+  }
+  Vec2& operator-=(const Vec2& o) {
+    x -= o.x;
+    y -= o.y;
+    return *this;
+  }
+  Vec2& operator*=(double s) {
+    x *= s;
+    y *= s;
+    return *this;
+  }
   bool operator==(const Vec2& o) const { return x == o.x && y == o.y; }
 };
 
-inline Vec2 operator*(double s, const Vec2& v) { return v * s; }
-inline double dot(const Vec2& a, const Vec2& b) { return a.x * b.x + a.y * b.y; }
+inline Vec2 operator*(double s, const Vec2& v) {
+  return v * s;
+}
+inline double dot(const Vec2& a, const Vec2& b) {
+  return a.x * b.x + a.y * b.y;
+}
 /// z component of the 3D cross product; positive when b is clockwise of a on
 /// screen (y down).
-inline double cross(const Vec2& a, const Vec2& b) { return a.x * b.y - a.y * b.x; }
-inline double norm(const Vec2& v) { return std::hypot(v.x, v.y); }
-inline double distance(const Vec2& a, const Vec2& b) { return norm(a - b); }
+inline double cross(const Vec2& a, const Vec2& b) {
+  return a.x * b.y - a.y * b.x;
+}
+inline double norm(const Vec2& v) {
+  return std::hypot(v.x, v.y);
+}
+inline double distance(const Vec2& a, const Vec2& b) {
+  return norm(a - b);
+}
 /// Unit vector along v, or (0, 0) when v is zero.
 inline Vec2 normalized(const Vec2& v) {
   const double n = norm(v);
   return n > 0.0 ? v / n : Vec2{0.0, 0.0};
 }
 /// v turned by +90 degrees in the (x right, y down) frame: (x, y) -> (-y, x).
-inline Vec2 perp(const Vec2& v) { return {-v.y, v.x}; }
+inline Vec2 perp(const Vec2& v) {
+  return {-v.y, v.x};
+}
 
 /// An axis-aligned integer rectangle in pixels: columns [x, x + w), rows [y, y + h).
 struct Rect {

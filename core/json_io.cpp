@@ -50,7 +50,9 @@ void write_json_file(const std::string& path, const nlohmann::json& value, int i
 }
 
 namespace {
-std::string type_name(const nlohmann::json& v) { return v.type_name(); }
+std::string type_name(const nlohmann::json& v) {
+  return v.type_name();
+}
 const nlohmann::json& member(const nlohmann::json& obj, const std::string& key,
                              const std::string& source) {
   if (!obj.is_object()) throw InputError(source, "expected an object, found " + type_name(obj));
@@ -62,7 +64,8 @@ const nlohmann::json& member(const nlohmann::json& obj, const std::string& key,
 
 double json_number(const nlohmann::json& obj, const std::string& key, const std::string& source) {
   const auto& v = member(obj, key, source);
-  if (!v.is_number()) throw InputError(source + ": " + key, "expected a number, found " + type_name(v));
+  if (!v.is_number())
+    throw InputError(source + ": " + key, "expected a number, found " + type_name(v));
   const double d = v.get<double>();
   if (!std::isfinite(d)) throw InputError(source + ": " + key, "is not finite");
   return d;
@@ -78,12 +81,14 @@ int json_int(const nlohmann::json& obj, const std::string& key, const std::strin
 const nlohmann::json& json_array(const nlohmann::json& obj, const std::string& key,
                                  const std::string& source) {
   const auto& v = member(obj, key, source);
-  if (!v.is_array()) throw InputError(source + ": " + key, "expected an array, found " + type_name(v));
+  if (!v.is_array())
+    throw InputError(source + ": " + key, "expected an array, found " + type_name(v));
   return v;
 }
 
 Polyline json_points(const nlohmann::json& value, const std::string& source) {
-  if (!value.is_array()) throw InputError(source, "expected an array of [x, y] points, found " + type_name(value));
+  if (!value.is_array())
+    throw InputError(source, "expected an array of [x, y] points, found " + type_name(value));
   Polyline pts;
   pts.reserve(value.size());
   for (std::size_t i = 0; i < value.size(); ++i) {

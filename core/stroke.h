@@ -44,7 +44,8 @@ struct SkeletalStroke {
   std::vector<double> width;
   /// Ink density at each skeleton point, 0 = paper, 1 = black; same size as skeleton.
   std::vector<double> ink;
-  /// Indices into skeleton of the connection points (Ramer–Douglas–Peucker), first and last included.
+  /// Indices into skeleton of the connection points (Ramer–Douglas–Peucker), first and last
+  /// included.
   std::vector<int> connection_points;
   /// Lower level: a cubic B-spline through the skeleton with knots at the connection points.
   BSpline skeleton_path;
@@ -63,9 +64,9 @@ struct SkeletalStroke {
 /// stroke, but a candidate obstacle for the flow field.
 struct InkMass {
   int id = 0;
-  Polyline outline;         ///< closed outline, painting pixels
-  double area = 0.0;        ///< pixels^2
-  double max_width = 0.0;   ///< largest inscribed-circle diameter, pixels
+  Polyline outline;        ///< closed outline, painting pixels
+  double area = 0.0;       ///< pixels^2
+  double max_width = 0.0;  ///< largest inscribed-circle diameter, pixels
   Rect bounds;
 };
 
@@ -73,9 +74,9 @@ struct InkMass {
 struct StrokeSet {
   int image_width = 0;
   int image_height = 0;
-  std::string painting;                 ///< path of the painting, as given
-  std::vector<Rect> regions;            ///< flow-region rectangles
-  std::vector<Polyline> polygons;       ///< flow-region polygons
+  std::string painting;            ///< path of the painting, as given
+  std::vector<Rect> regions;       ///< flow-region rectangles
+  std::vector<Polyline> polygons;  ///< flow-region polygons
   std::vector<SkeletalStroke> strokes;
   std::vector<InkMass> obstacles;
   nlohmann::json params = nlohmann::json::object();  ///< options that produced it

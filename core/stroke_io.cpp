@@ -7,7 +7,9 @@
 
 namespace inkflow {
 namespace {
-double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
+double round3(double v) {
+  return std::round(v * 1000.0) / 1000.0;
+}
 
 nlohmann::json numbers(const std::vector<double>& v) {
   nlohmann::json a = nlohmann::json::array();
@@ -20,13 +22,16 @@ std::vector<double> numbers_from(const nlohmann::json& v, const std::string& sou
   std::vector<double> out;
   out.reserve(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
-    if (!v[i].is_number()) throw InputError(source + "[" + std::to_string(i) + "]", "expected a number");
+    if (!v[i].is_number())
+      throw InputError(source + "[" + std::to_string(i) + "]", "expected a number");
     out.push_back(v[i].get<double>());
   }
   return out;
 }
 
-nlohmann::json rect_to_json(const Rect& r) { return {r.x, r.y, r.width, r.height}; }
+nlohmann::json rect_to_json(const Rect& r) {
+  return {r.x, r.y, r.width, r.height};
+}
 }  // namespace
 
 nlohmann::json bspline_to_json(const BSpline& s) {
@@ -38,14 +43,16 @@ nlohmann::json bspline_to_json(const BSpline& s) {
 BSpline bspline_from_json(const nlohmann::json& v, const std::string& source) {
   BSpline s;
   s.degree = json_int(v, "degree", source);
-  s.control_points = json_points(json_array(v, "control_points", source), source + ": control_points");
+  s.control_points =
+      json_points(json_array(v, "control_points", source), source + ": control_points");
   if (s.degree < 1 || s.degree > 5) throw InputError(source + ": degree", "must be 1..5");
   if (v.contains("knots")) {
     s.knots = numbers_from(v["knots"], source + ": knots");
   } else {  // clamped uniform
     const int n = static_cast<int>(s.control_points.size());
     for (int i = 0; i <= s.degree; ++i) s.knots.push_back(0.0);
-    for (int i = 1; i < n - s.degree; ++i) s.knots.push_back(static_cast<double>(i) / (n - s.degree));
+    for (int i = 1; i < n - s.degree; ++i)
+      s.knots.push_back(static_cast<double>(i) / (n - s.degree));
     for (int i = 0; i <= s.degree; ++i) s.knots.push_back(1.0);
   }
   if (s.control_points.size() < static_cast<std::size_t>(s.degree + 1) ||
@@ -80,7 +87,8 @@ nlohmann::json strokes_to_json(const StrokeSet& set) {
     nlohmann::json tris = nlohmann::json::array();
     for (const auto& t : s.flesh.triangles) tris.push_back({t[0], t[1], t[2]});
     nlohmann::json uv = nlohmann::json::array();
-    for (const auto& p : s.flesh.uv) uv.push_back({std::round(p.x * 1e6) / 1e6, std::round(p.y * 1e6) / 1e6});
+    for (const auto& p : s.flesh.uv)
+      uv.push_back({std::round(p.x * 1e6) / 1e6, std::round(p.y * 1e6) / 1e6});
     j["flesh"] = {{"vertices", points_to_json(s.flesh.vertices)},
                   {"uv", uv},
                   {"skeletal", points_to_json(s.flesh.skeletal)},
@@ -109,7 +117,8 @@ nlohmann::json strokes_to_json(const StrokeSet& set) {
 StrokeSet strokes_from_json(const nlohmann::json& doc, const std::string& source) {
   StrokeSet set;
   if (!doc.is_object()) throw InputError(source, "expected a JSON object at the top level");
-  const auto& image = doc.contains("image") ? doc["image"] : throw InputError(source + ": image", "missing");
+  const auto& image =
+      doc.contains("image") ? doc["image"] : throw InputError(source + ": image", "missing");
   set.image_width = json_int(image, "width", source + ": image");
   set.image_height = json_int(image, "height", source + ": image");
   if (set.image_width <= 0 || set.image_height <= 0)
@@ -125,7 +134,8 @@ StrokeSet strokes_from_json(const nlohmann::json& doc, const std::string& source
   if (doc.contains("polygons")) {
     const auto& polys = json_array(doc, "polygons", source);
     for (std::size_t i = 0; i < polys.size(); ++i)
-      set.polygons.push_back(json_points(polys[i], source + ": polygons[" + std::to_string(i) + "]"));
+      set.polygons.push_back(
+          json_points(polys[i], source + ": polygons[" + std::to_string(i) + "]"));
   }
   const auto& strokes = json_array(doc, "strokes", source);
   for (std::size_t i = 0; i < strokes.size(); ++i) {
@@ -144,28 +154,34 @@ StrokeSet strokes_from_json(const nlohmann::json& doc, const std::string& source
     if (s.ink.size() != s.skeleton.size()) s.ink.assign(s.skeleton.size(), 0.0);
     if (j.contains("connection_points")) {
       for (const auto& c : j["connection_points"]) {
-        if (!c.is_number_integer() || c.get<int>() < 0 ||
-            c.get<std::size_t>() >= s.skeleton.size())
+        if (!c.is_number_integer() || c.get<int>() < 0 || c.get<std::size_t>() >= s.skeleton.size())
           throw InputError(src + ": connection_points", "indices must lie in the skeleton");
         s.connection_points.push_back(c.get<int>());
       }
     }
-    s.flow_path = bspline_from_json(j.contains("flow_path") ? j["flow_path"] : throw InputError(src + ": flow_path", "missing"),
-                                    src + ": flow_path");
-    if (j.contains("skeleton_path")) s.skeleton_path = bspline_from_json(j["skeleton_path"], src + ": skeleton_path");
+    s.flow_path = bspline_from_json(
+        j.contains("flow_path") ? j["flow_path"] : throw InputError(src + ": flow_path", "missing"),
+        src + ": flow_path");
+    if (j.contains("skeleton_path"))
+      s.skeleton_path = bspline_from_json(j["skeleton_path"], src + ": skeleton_path");
     if (j.contains("flesh")) {
       const auto& f = j["flesh"];
-      s.flesh.vertices = json_points(json_array(f, "vertices", src + ": flesh"), src + ": flesh: vertices");
+      s.flesh.vertices =
+          json_points(json_array(f, "vertices", src + ": flesh"), src + ": flesh: vertices");
       s.flesh.uv = json_points(json_array(f, "uv", src + ": flesh"), src + ": flesh: uv");
-      s.flesh.skeletal = json_points(json_array(f, "skeletal", src + ": flesh"), src + ": flesh: skeletal");
+      s.flesh.skeletal =
+          json_points(json_array(f, "skeletal", src + ": flesh"), src + ": flesh: skeletal");
       const auto n = static_cast<int>(s.flesh.vertices.size());
-      if (s.flesh.uv.size() != s.flesh.vertices.size() || s.flesh.skeletal.size() != s.flesh.vertices.size())
+      if (s.flesh.uv.size() != s.flesh.vertices.size() ||
+          s.flesh.skeletal.size() != s.flesh.vertices.size())
         throw InputError(src + ": flesh", "uv and skeletal need one entry per vertex");
       for (const auto& t : json_array(f, "triangles", src + ": flesh")) {
-        if (!t.is_array() || t.size() != 3) throw InputError(src + ": flesh: triangles", "expected [a, b, c]");
+        if (!t.is_array() || t.size() != 3)
+          throw InputError(src + ": flesh: triangles", "expected [a, b, c]");
         std::array<int, 3> tri{t[0].get<int>(), t[1].get<int>(), t[2].get<int>()};
         for (int k : tri)
-          if (k < 0 || k >= n) throw InputError(src + ": flesh: triangles", "vertex index out of range");
+          if (k < 0 || k >= n)
+            throw InputError(src + ": flesh: triangles", "vertex index out of range");
         s.flesh.triangles.push_back(tri);
       }
     }
@@ -176,12 +192,14 @@ StrokeSet strokes_from_json(const nlohmann::json& doc, const std::string& source
     if (j.contains("oscillation")) {
       s.oscillation.frequency = json_number(j["oscillation"], "frequency", src + ": oscillation");
       s.oscillation.magnitude = json_number(j["oscillation"], "magnitude", src + ": oscillation");
-      if (j["oscillation"].contains("waves")) s.oscillation.waves = json_number(j["oscillation"], "waves", src + ": oscillation");
+      if (j["oscillation"].contains("waves"))
+        s.oscillation.waves = json_number(j["oscillation"], "waves", src + ": oscillation");
     }
     for (const auto& p : s.skeleton) {
       if (p.x < -0.5 || p.y < -0.5 || p.x > set.image_width - 0.5 || p.y > set.image_height - 0.5)
-        throw InputError(src + ": skeleton", "point lies outside the " + std::to_string(set.image_width) +
-                                                 "x" + std::to_string(set.image_height) + " image");
+        throw InputError(src + ": skeleton", "point lies outside the " +
+                                                 std::to_string(set.image_width) + "x" +
+                                                 std::to_string(set.image_height) + " image");
     }
     set.strokes.push_back(std::move(s));
   }
@@ -201,7 +219,9 @@ StrokeSet strokes_from_json(const nlohmann::json& doc, const std::string& source
   return set;
 }
 
-StrokeSet read_strokes_file(const std::string& path) { return strokes_from_json(read_json_file(path), path); }
+StrokeSet read_strokes_file(const std::string& path) {
+  return strokes_from_json(read_json_file(path), path);
+}
 
 void write_strokes_file(const std::string& path, const StrokeSet& set) {
   write_json_file(path, strokes_to_json(set), -1);

@@ -7,54 +7,77 @@
 namespace inkflow {
 
 nlohmann::json ExtractOptions::to_json() const {
-  return {
-      {"density", {{"block", density.block}, {"paper_percentile", density.paper_percentile},
-                   {"paper_tolerance", density.paper_tolerance}, {"denoise_sigma", density.denoise_sigma}}},
-      {"segmentation", {{"low", segmentation.low}, {"high", segmentation.high},
-                        {"smooth_sigma", segmentation.smooth_sigma}, {"min_area", segmentation.min_area},
-                        {"max_hole_area", segmentation.max_hole_area}}},
-      {"masses", {{"max_stroke_width", masses.max_stroke_width}, {"min_mass_area", masses.min_mass_area},
-                  {"margin", masses.margin}}},
-      {"graph", {{"spur_factor", graph.spur_factor}, {"spur_min", graph.spur_min},
-                 {"merge_factor", graph.merge_factor}}},
-      {"tracing", {{"max_turn_deg", tracing.max_turn_deg}, {"gap_factor", tracing.gap_factor},
-                   {"gap_min", tracing.gap_min}, {"gap_max_angle_deg", tracing.gap_max_angle_deg},
-                   {"direction_length", tracing.direction_length}, {"max_ink_ratio", tracing.max_ink_ratio},
-                   {"ink_weight", tracing.ink_weight}}},
-      {"profile", {{"smoothing", profile.smoothing}, {"max_shift", profile.max_shift},
-                   {"dip_tolerance", profile.dip_tolerance}, {"width_median", profile.width_median},
-                   {"extend_ends", profile.extend_ends}, {"spacing", profile.spacing}}},
-      {"fit", {{"t_stroke", fit.t_stroke}, {"rdp_epsilon", fit.rdp_epsilon},
-               {"flow_control_points", fit.flow_control_points},
-               {"oscillation_deadband", fit.oscillation_deadband}}},
-      {"min_stroke_length", min_stroke_length},
-      {"min_aspect", min_aspect}};
+  return {{"density",
+           {{"block", density.block},
+            {"paper_percentile", density.paper_percentile},
+            {"paper_tolerance", density.paper_tolerance},
+            {"denoise_sigma", density.denoise_sigma}}},
+          {"segmentation",
+           {{"low", segmentation.low},
+            {"high", segmentation.high},
+            {"smooth_sigma", segmentation.smooth_sigma},
+            {"min_area", segmentation.min_area},
+            {"max_hole_area", segmentation.max_hole_area}}},
+          {"masses",
+           {{"max_stroke_width", masses.max_stroke_width},
+            {"min_mass_area", masses.min_mass_area},
+            {"margin", masses.margin}}},
+          {"graph",
+           {{"spur_factor", graph.spur_factor},
+            {"spur_min", graph.spur_min},
+            {"merge_factor", graph.merge_factor}}},
+          {"tracing",
+           {{"max_turn_deg", tracing.max_turn_deg},
+            {"gap_factor", tracing.gap_factor},
+            {"gap_min", tracing.gap_min},
+            {"gap_max_angle_deg", tracing.gap_max_angle_deg},
+            {"direction_length", tracing.direction_length},
+            {"max_ink_ratio", tracing.max_ink_ratio},
+            {"ink_weight", tracing.ink_weight}}},
+          {"profile",
+           {{"smoothing", profile.smoothing},
+            {"max_shift", profile.max_shift},
+            {"dip_tolerance", profile.dip_tolerance},
+            {"width_median", profile.width_median},
+            {"extend_ends", profile.extend_ends},
+            {"spacing", profile.spacing}}},
+          {"fit",
+           {{"t_stroke", fit.t_stroke},
+            {"rdp_epsilon", fit.rdp_epsilon},
+            {"flow_control_points", fit.flow_control_points},
+            {"oscillation_deadband", fit.oscillation_deadband}}},
+          {"min_stroke_length", min_stroke_length},
+          {"min_aspect", min_aspect}};
 }
 
 void validate_regions(const FlowRegions& regions, int W, int H, const std::string& name_rect,
                       const std::string& name_polygon) {
   for (const auto& r : regions.rects) {
-    const std::string txt = name_rect + " " + std::to_string(r.x) + "," + std::to_string(r.y) + "," +
-                            std::to_string(r.width) + "," + std::to_string(r.height);
+    const std::string txt = name_rect + " " + std::to_string(r.x) + "," + std::to_string(r.y) +
+                            "," + std::to_string(r.width) + "," + std::to_string(r.height);
     if (r.empty()) throw InputError(txt, "region is empty (width and height must be positive)");
     if (!r.inside_image(W, H))
-      throw InputError(txt, "region lies outside the " + std::to_string(W) + "x" + std::to_string(H) + " image");
+      throw InputError(
+          txt, "region lies outside the " + std::to_string(W) + "x" + std::to_string(H) + " image");
   }
   for (std::size_t i = 0; i < regions.polygons.size(); ++i) {
     const auto& p = regions.polygons[i];
     const std::string name = name_polygon + " polygon " + std::to_string(i);
-    if (p.size() < 3) throw InputError(name, "needs at least 3 points, got " + std::to_string(p.size()));
+    if (p.size() < 3)
+      throw InputError(name, "needs at least 3 points, got " + std::to_string(p.size()));
     for (const auto& v : p)
       if (v.x < 0 || v.y < 0 || v.x > W || v.y > H)
-        throw InputError(name, "point (" + std::to_string(v.x) + ", " + std::to_string(v.y) + ") lies outside the " +
-                                   std::to_string(W) + "x" + std::to_string(H) + " image");
-    if (std::abs(polygon_area(p)) < 1.0) throw InputError(name, "has no area");
+        throw InputError(name, "point (" + std::to_string(v.x) + ", " + std::to_string(v.y) +
+                                   ") lies outside the " + std::to_string(W) + "x" +
+                                   std::to_string(H) + " image");
     if (polygon_self_intersects(p)) throw InputError(name, "crosses itself");
+    if (std::abs(polygon_area(p)) < 1.0) throw InputError(name, "has no area");
   }
 }
 
 cv::Mat region_mask(const FlowRegions& regions, int W, int H) {
-  if (regions.rects.empty() && regions.polygons.empty()) return cv::Mat(H, W, CV_8U, cv::Scalar(255));
+  if (regions.rects.empty() && regions.polygons.empty())
+    return cv::Mat(H, W, CV_8U, cv::Scalar(255));
   cv::Mat m = cv::Mat::zeros(H, W, CV_8U);
   for (const auto& r : regions.rects) m(cv::Rect(r.x, r.y, r.width, r.height)).setTo(255);
   for (const auto& p : regions.polygons) {
@@ -65,8 +88,8 @@ cv::Mat region_mask(const FlowRegions& regions, int W, int H) {
   return m;
 }
 
-StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions, const ExtractOptions& o,
-                          ProgressSink* progress) {
+StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
+                          const ExtractOptions& o, ProgressSink* progress) {
   INKFLOW_CHECK(!painting.empty());
   NullProgress null_progress;
   ProgressSink& prog = progress ? *progress : null_progress;
@@ -88,7 +111,8 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions, c
   work &= cv::Rect(0, 0, W, H);
   const cv::Mat crop = painting(work);
   const cv::Mat region = full_region(work);
-  const InkDensity ink = compute_ink_density(crop, o.density);
+  InkDensity ink = compute_ink_density(crop, o.density);
+  ink.density.setTo(0.f, region == 0);  // nothing outside the flow regions is profiled
   prog.report("extract", 0.15);
   InkSegmentation seg = segment_ink(ink.density, ink.noise, o.segmentation);
   seg.mask &= region;
@@ -110,7 +134,8 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions, c
   prog.report("extract", 0.65);
   int id = 0;
   for (std::size_t c = 0; c < chains.size(); ++c) {
-    if ((c & 63) == 0) prog.report("extract", 0.65 + 0.35 * c / std::max<std::size_t>(1, chains.size()));
+    if ((c & 63) == 0)
+      prog.report("extract", 0.65 + 0.35 * c / std::max<std::size_t>(1, chains.size()));
     const auto& chain = chains[c];
     if (polyline_length(chain) < 0.5 * o.min_stroke_length) continue;
     StrokeProfile prof = refine_stroke_profile(chain, ink.density, dist, o.profile);
@@ -121,7 +146,8 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions, c
     wmean /= prof.width.size();
     if (len < o.min_stroke_length || len < o.min_aspect * wmean) continue;
     for (auto& p : prof.centre) p += Vec2(work.x, work.y);
-    SkeletalStroke s = fit_skeletal_stroke(prof.centre, prof.width, prof.ink, prof.dry_brush_ratio, W, H, o.fit);
+    SkeletalStroke s =
+        fit_skeletal_stroke(prof.centre, prof.width, prof.ink, prof.dry_brush_ratio, W, H, o.fit);
     s.id = id++;
     set.strokes.push_back(std::move(s));
   }

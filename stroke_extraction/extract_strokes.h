@@ -44,7 +44,8 @@ struct FlowRegions {
 /// Throws InputError when a region is empty, leaves the W x H image, or a
 /// polygon has < 3 points, no area or crosses itself. name_rect/name_polygon
 /// name the input in messages (e.g. "--region", "poly.json").
-void validate_regions(const FlowRegions& regions, int width, int height, const std::string& name_rect = "--region",
+void validate_regions(const FlowRegions& regions, int width, int height,
+                      const std::string& name_rect = "--region",
                       const std::string& name_polygon = "--polygon");
 
 /// CV_8UC1 W x H mask, 255 inside any region (all 255 when there is none).
@@ -52,7 +53,7 @@ cv::Mat region_mask(const FlowRegions& regions, int width, int height);
 
 /// Extracts the strokes of the water in a CV_8UC3 BGR painting.
 /// Result coordinates are painting pixels (origin top-left, y down).
-StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions, const ExtractOptions& options = {},
-                          ProgressSink* progress = nullptr);
+StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
+                          const ExtractOptions& options = {}, ProgressSink* progress = nullptr);
 
 }  // namespace inkflow

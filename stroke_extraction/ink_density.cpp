@@ -20,35 +20,89 @@ cv::Mat ink_grey(const cv::Mat& image) {
   return grey;
 }
 
+namespace {
+
+/// Robust fit of a quadratic surface to the block brightness grid: blocks much
+/// darker than the current fit (ink) are dropped and the fit repeated.
+cv::Mat quadratic_paper_model(const cv::Mat& grid) {
+  const int by = grid.rows, bx = grid.cols;
+  std::vector<char> use(static_cast<std::size_t>(bx) * by, 1);
+  cv::Mat model(by, bx, CV_32F, cv::Scalar(0));
+  auto basis = [&](int i, int j, double* b) {
+    const double x = bx > 1 ? 2.0 * i / (bx - 1) - 1.0 : 0.0,
+                 y = by > 1 ? 2.0 * j / (by - 1) - 1.0 : 0.0;
+    b[0] = 1;
+    b[1] = x;
+    b[2] = y;
+    b[3] = x * x;
+    b[4] = x * y;
+    b[5] = y * y;
+  };
+  const int terms = (bx >= 3 && by >= 3) ? 6 : 1;
+  for (int iter = 0; iter < 4; ++iter) {
+    cv::Mat A = cv::Mat::zeros(terms, terms, CV_64F), rhs = cv::Mat::zeros(terms, 1, CV_64F);
+    for (int j = 0; j < by; ++j)
+      for (int i = 0; i < bx; ++i) {
+        if (!use[static_cast<std::size_t>(j) * bx + i]) continue;
+        double b[6];
+        basis(i, j, b);
+        for (int r = 0; r < terms; ++r) {
+          for (int c = 0; c < terms; ++c) A.at<double>(r, c) += b[r] * b[c];
+          rhs.at<double>(r) += b[r] * grid.at<float>(j, i);
+        }
+      }
+    cv::Mat coef;
+    if (!cv::solve(A, rhs, coef, cv::DECOMP_SVD)) break;
+    for (int j = 0; j < by; ++j)
+      for (int i = 0; i < bx; ++i) {
+        double b[6], v = 0;
+        basis(i, j, b);
+        for (int r = 0; r < terms; ++r) v += coef.at<double>(r) * b[r];
+        model.at<float>(j, i) = static_cast<float>(v);
+      }
+    for (int j = 0; j < by; ++j)
+      for (int i = 0; i < bx; ++i)
+        use[static_cast<std::size_t>(j) * bx + i] =
+            grid.at<float>(j, i) >= 0.93f * model.at<float>(j, i);
+  }
+  return model;
+}
+
+}  // namespace
+
 InkDensity compute_ink_density(const cv::Mat& image, const InkDensityOptions& o) {
   INKFLOW_CHECK(!image.empty());
   INKFLOW_CHECK_GE(o.block, 4);
   cv::Mat grey = ink_grey(image);
   if (o.denoise_sigma > 0) cv::GaussianBlur(grey, grey, cv::Size(0, 0), o.denoise_sigma);
   const int W = grey.cols, H = grey.rows;
-  const int bx = std::max(1, (W + o.block - 1) / o.block), by = std::max(1, (H + o.block - 1) / o.block);
+  const int bx = std::max(1, (W + o.block - 1) / o.block),
+            by = std::max(1, (H + o.block - 1) / o.block);
   cv::Mat grid(by, bx, CV_32F);
   std::vector<float> vals;
   for (int j = 0; j < by; ++j) {
     for (int i = 0; i < bx; ++i) {
-      const cv::Rect r(i * o.block, j * o.block, std::min(o.block, W - i * o.block), std::min(o.block, H - j * o.block));
+      const cv::Rect r(i * o.block, j * o.block, std::min(o.block, W - i * o.block),
+                       std::min(o.block, H - j * o.block));
       vals.clear();
       for (int y = r.y; y < r.y + r.height; ++y) {
         const float* row = grey.ptr<float>(y);
         vals.insert(vals.end(), row + r.x, row + r.x + r.width);
       }
-      const std::size_t k = std::min(vals.size() - 1, static_cast<std::size_t>(o.paper_percentile * vals.size()));
+      const std::size_t k =
+          std::min(vals.size() - 1, static_cast<std::size_t>(o.paper_percentile * vals.size()));
       std::nth_element(vals.begin(), vals.begin() + k, vals.end());
       grid.at<float>(j, i) = vals[k];
     }
   }
-  // Paper blocks: close to the brightest block nearby.
-  cv::Mat local_max;
-  cv::dilate(grid, local_max, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+  // Paper blocks: near a smooth lighting model (a quadratic surface fitted to
+  // the blocks, refitted without blocks far darker than it: those hold ink).
+  cv::Mat model = quadratic_paper_model(grid);
   cv::Mat valid = cv::Mat::zeros(by, bx, CV_32F);
   for (int j = 0; j < by; ++j)
     for (int i = 0; i < bx; ++i)
-      if (grid.at<float>(j, i) >= o.paper_tolerance * local_max.at<float>(j, i)) valid.at<float>(j, i) = 1.f;
+      if (grid.at<float>(j, i) >= o.paper_tolerance * model.at<float>(j, i))
+        valid.at<float>(j, i) = 1.f;
   // Fill ink-covered blocks from the paper around them (normalised convolution, growing outward).
   cv::Mat filled = grid.mul(valid), known = valid.clone();
   for (int iter = 0; iter < bx + by; ++iter) {
@@ -63,7 +117,8 @@ InkDensity compute_ink_density(const cv::Mat& image, const InkDensityOptions& o)
           known.at<float>(j, i) = 1.f;
         }
   }
-  if (bx >= 3 && by >= 3) cv::GaussianBlur(filled, filled, cv::Size(3, 3), 0.8, 0.8, cv::BORDER_REPLICATE);
+  if (bx >= 3 && by >= 3)
+    cv::GaussianBlur(filled, filled, cv::Size(3, 3), 0.8, 0.8, cv::BORDER_REPLICATE);
   // Enlarge so block centres map to block centres.
   cv::Mat padded;
   cv::copyMakeBorder(filled, padded, 1, 1, 1, 1, cv::BORDER_REPLICATE);

@@ -10,8 +10,10 @@ namespace inkflow {
 struct InkDensityOptions {
   int block = 32;                 ///< background block size, pixels
   double paper_percentile = 0.9;  ///< brightness percentile taken as a block's paper tone
-  double paper_tolerance = 0.9;   ///< a block is paper when >= this fraction of its brightest neighbour
-  double denoise_sigma = 0.0;     ///< Gaussian pre-filter of the density map, pixels (segmentation smooths on its own)
+  double paper_tolerance =
+      0.9;  ///< a block is paper when >= this fraction of its brightest neighbour
+  double denoise_sigma =
+      0.0;  ///< Gaussian pre-filter of the density map, pixels (segmentation smooths on its own)
 };
 
 struct InkDensity {

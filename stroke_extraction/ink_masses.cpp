@@ -36,7 +36,8 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o) {
     cv::approxPolyDP(contours[best], approx, 1.0, true);
     InkMass m;
     m.id = next_id++;
-    for (const auto& p : approx) m.outline.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
+    for (const auto& p : approx)
+      m.outline.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
     m.area = stats.at<int>(i, cv::CC_STAT_AREA);
     double maxd = 0;
     cv::minMaxLoc(dist, nullptr, &maxd, nullptr, nullptr, comp);
@@ -47,8 +48,9 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o) {
   }
   cv::Mat grown;
   if (o.margin > 0) {
-    cv::dilate(out.mass_mask, grown,
-               cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.margin + 1, 2 * o.margin + 1)));
+    cv::dilate(
+        out.mass_mask, grown,
+        cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.margin + 1, 2 * o.margin + 1)));
   } else {
     grown = out.mass_mask;
   }

@@ -10,8 +10,9 @@ namespace inkflow {
 
 struct InkMassOptions {
   double max_stroke_width = 20.0;  ///< ink thicker than this (pixels) belongs to a mass
-  double min_mass_area = 300.0;    ///< smaller thick blobs stay strokes (a pressed brush tip), pixels^2
-  int margin = 2;                  ///< pixels around a mass removed from the stroke mask
+  double min_mass_area =
+      300.0;       ///< smaller thick blobs stay strokes (a pressed brush tip), pixels^2
+  int margin = 2;  ///< pixels around a mass removed from the stroke mask
 };
 
 struct InkMasses {

@@ -6,11 +6,12 @@
 namespace inkflow {
 
 struct InkSegmentationOptions {
-  double low = 0.0;         ///< grow threshold on density; 0 = automatic: max(0.08, 6 noise)
-  double high = 0.0;        ///< seed threshold on density; 0 = automatic: max(0.17, 12 noise)
-  double smooth_sigma = 0.9;  ///< extra smoothing before thresholding, bridges dry-brush streaks, pixels
-  int min_area = 10;        ///< smaller components are dropped, pixels
-  int max_hole_area = 24;   ///< enclosed paper holes up to this size are filled, pixels
+  double low = 0.0;   ///< grow threshold on density; 0 = automatic: max(0.08, 6 noise)
+  double high = 0.0;  ///< seed threshold on density; 0 = automatic: max(0.17, 12 noise)
+  double smooth_sigma =
+      0.9;            ///< extra smoothing before thresholding, bridges dry-brush streaks, pixels
+  int min_area = 10;  ///< smaller components are dropped, pixels
+  int max_hole_area = 24;  ///< enclosed paper holes up to this size are filled, pixels
 };
 
 struct InkSegmentation {
@@ -22,6 +23,7 @@ struct InkSegmentation {
 /// Segments ink: pixels above `low` connected to a pixel above `high`, small
 /// holes (dry-brush streaks) filled, specks removed. density is CV_32F in [0, 1];
 /// noise is its robust paper noise level (from compute_ink_density).
-InkSegmentation segment_ink(const cv::Mat& density, double noise, const InkSegmentationOptions& options = {});
+InkSegmentation segment_ink(const cv::Mat& density, double noise,
+                            const InkSegmentationOptions& options = {});
 
 }  // namespace inkflow

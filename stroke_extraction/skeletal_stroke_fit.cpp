@@ -24,7 +24,8 @@ std::vector<int> connection_points(const Polyline& skel, double eps) {
     }
   }
   if (idx.empty() || idx.front() != 0) idx.insert(idx.begin(), 0);
-  if (idx.back() != static_cast<int>(skel.size()) - 1) idx.push_back(static_cast<int>(skel.size()) - 1);
+  if (idx.back() != static_cast<int>(skel.size()) - 1)
+    idx.push_back(static_cast<int>(skel.size()) - 1);
   return idx;
 }
 
@@ -44,7 +45,8 @@ std::vector<double> signed_offsets(const Polyline& points, const Polyline& curve
   return out;
 }
 
-StrokeOscillation measure_oscillation(const Polyline& points, const Polyline& curve, double deadband) {
+StrokeOscillation measure_oscillation(const Polyline& points, const Polyline& curve,
+                                      double deadband) {
   StrokeOscillation osc;
   const auto off = signed_offsets(points, curve);
   const double len = polyline_length(curve);
@@ -110,7 +112,8 @@ SkeletalStroke fit_skeletal_stroke(const Polyline& skel, const std::vector<doubl
   // Connection points (RDP) and the skeleton path: a cubic B-spline with knots at them.
   s.connection_points = connection_points(skel, o.rdp_epsilon);
   std::vector<double> interior;
-  for (std::size_t k = 1; k + 1 < s.connection_points.size(); ++k) interior.push_back(arc[s.connection_points[k]]);
+  for (std::size_t k = 1; k + 1 < s.connection_points.size(); ++k)
+    interior.push_back(arc[s.connection_points[k]]);
   // Keep at least ~2 samples per span so the fit stays determined.
   while (!interior.empty() && interior.size() + 4 > skel.size() / 2) {
     std::vector<double> fewer;

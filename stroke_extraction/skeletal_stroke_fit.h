@@ -10,24 +10,27 @@
 namespace inkflow {
 
 struct SkeletalStrokeOptions {
-  double t_stroke = 60.0;       ///< T_stroke: shorter strokes get a straight flow path, pixels
-  double rdp_epsilon = 1.0;     ///< Ramer–Douglas–Peucker tolerance for connection points, pixels
+  double t_stroke = 60.0;    ///< T_stroke: shorter strokes get a straight flow path, pixels
+  double rdp_epsilon = 1.0;  ///< Ramer–Douglas–Peucker tolerance for connection points, pixels
   int flow_control_points = 5;  ///< control points of a long stroke's cubic flow path
-  double oscillation_deadband = 0.3;  ///< offsets smaller than this do not count as crossings, pixels
+  double oscillation_deadband =
+      0.3;  ///< offsets smaller than this do not count as crossings, pixels
 };
 
 /// Builds a skeletal stroke. skeleton: >= 2 points ordered end to end (painting
 /// pixels); width and ink: one value per point. image_width/height give the uv
 /// frame: uv = ((x + 0.5) / W, (y + 0.5) / H). dry_brush_ratio is copied in.
 SkeletalStroke fit_skeletal_stroke(const Polyline& skeleton, const std::vector<double>& width,
-                                   const std::vector<double>& ink, double dry_brush_ratio, int image_width,
-                                   int image_height, const SkeletalStrokeOptions& options = {});
+                                   const std::vector<double>& ink, double dry_brush_ratio,
+                                   int image_width, int image_height,
+                                   const SkeletalStrokeOptions& options = {});
 
 /// Signed offsets of points from a curve (positive along perp(tangent)), pixels.
 std::vector<double> signed_offsets(const Polyline& points, const Polyline& curve);
 
 /// Oscillation of points about a curve: zero crossings (with a dead band) and peaks.
-StrokeOscillation measure_oscillation(const Polyline& points, const Polyline& curve, double deadband);
+StrokeOscillation measure_oscillation(const Polyline& points, const Polyline& curve,
+                                      double deadband);
 
 /// Re-deforms a flesh mesh along a (moved) skeleton: each vertex goes to
 /// skeleton(s) + t * normal(s) from its skeletal coordinates (s, t) (Hsu et al.).

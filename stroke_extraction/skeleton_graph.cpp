@@ -34,15 +34,17 @@ struct UnionFind {
 
 double branch_length(const std::vector<cv::Point>& px) {
   double l = 0;
-  for (std::size_t i = 1; i < px.size(); ++i) l += std::hypot(px[i].x - px[i - 1].x, px[i].y - px[i - 1].y);
+  for (std::size_t i = 1; i < px.size(); ++i)
+    l += std::hypot(px[i].x - px[i - 1].x, px[i].y - px[i - 1].y);
   return l;
 }
 
 /// Orders the pixels of one branch component into a path (greedy walk, 4-neighbours first).
-std::vector<cv::Point> order_branch(const std::vector<cv::Point>& comp, const cv::Mat& label_img, int label,
-                                    bool* closed) {
+std::vector<cv::Point> order_branch(const std::vector<cv::Point>& comp, const cv::Mat& label_img,
+                                    int label, bool* closed) {
   auto is_member = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < label_img.cols && y < label_img.rows && label_img.at<int>(y, x) == label;
+    return x >= 0 && y >= 0 && x < label_img.cols && y < label_img.rows &&
+           label_img.at<int>(y, x) == label;
   };
   auto degree = [&](const cv::Point& p) {
     int d = 0;
@@ -86,7 +88,8 @@ std::vector<cv::Point> order_branch(const std::vector<cv::Point>& comp, const cv
 
 }  // namespace
 
-SkeletonGraph build_skeleton_graph(const cv::Mat& mask, const cv::Mat& dist, const SkeletonGraphOptions& o) {
+SkeletonGraph build_skeleton_graph(const cv::Mat& mask, const cv::Mat& dist,
+                                   const SkeletonGraphOptions& o) {
   INKFLOW_CHECK_EQ(mask.type(), CV_8U);
   SkeletonGraph g;
   cv::Mat padded_mask;
@@ -102,7 +105,8 @@ SkeletonGraph build_skeleton_graph(const cv::Mat& mask, const cv::Mat& dist, con
   cv::Mat junction_px = cv::Mat::zeros(skel.size(), CV_8U);
   for (int y = 1; y < H - 1; ++y)
     for (int x = 1; x < W - 1; ++x)
-      if (skel.at<uchar>(y, x) && crossing_number(skel, x, y) >= 3) junction_px.at<uchar>(y, x) = 255;
+      if (skel.at<uchar>(y, x) && crossing_number(skel, x, y) >= 3)
+        junction_px.at<uchar>(y, x) = 255;
   // Junction regions: the junction pixels with their skeleton neighbours.
   cv::Mat jregion;
   cv::dilate(junction_px, jregion, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
@@ -138,7 +142,8 @@ SkeletonGraph build_skeleton_graph(const cv::Mat& mask, const cv::Mat& dist, con
   auto junction_near = [&](const cv::Point& p) {
     for (int k = 0; k < 8; ++k) {
       const int x = p.x + kDx[k], y = p.y + kDy[k];
-      if (x >= 0 && y >= 0 && x < W && y < H && jlabels.at<int>(y, x) > 0) return jlabels.at<int>(y, x);
+      if (x >= 0 && y >= 0 && x < W && y < H && jlabels.at<int>(y, x) > 0)
+        return jlabels.at<int>(y, x);
     }
     return -1;
   };

@@ -22,7 +22,7 @@ struct SkeletonBranch {
 /// stroke width are merged: two strokes crossing at a shallow angle leave two
 /// nearby forks).
 struct SkeletonJunction {
-  Vec2 centre;      ///< mean of its pixels, painting pixels
+  Vec2 centre;        ///< mean of its pixels, painting pixels
   double radius = 0;  ///< local ink half-width at the centre (distance transform), pixels
 };
 

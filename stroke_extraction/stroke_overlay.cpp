@@ -16,12 +16,15 @@ cv::Scalar stroke_colour(int id) {
 }
 std::vector<cv::Point> pts(const Polyline& line, double scale) {
   std::vector<cv::Point> out;
-  for (const auto& p : line) out.emplace_back(cvRound(((p.x + 0.5) * scale - 0.5) * 16), cvRound(((p.y + 0.5) * scale - 0.5) * 16));
+  for (const auto& p : line)
+    out.emplace_back(cvRound(((p.x + 0.5) * scale - 0.5) * 16),
+                     cvRound(((p.y + 0.5) * scale - 0.5) * 16));
   return out;
 }
 }  // namespace
 
-cv::Mat render_stroke_overlay(const cv::Mat& painting, const StrokeSet& set, const OverlayOptions& o) {
+cv::Mat render_stroke_overlay(const cv::Mat& painting, const StrokeSet& set,
+                              const OverlayOptions& o) {
   cv::Mat base;
   if (o.scale != 1.0) {
     cv::resize(painting, base, cv::Size(), o.scale, o.scale, cv::INTER_AREA);
@@ -29,7 +32,8 @@ cv::Mat render_stroke_overlay(const cv::Mat& painting, const StrokeSet& set, con
     base = painting.clone();
   }
   cv::Mat out;
-  cv::addWeighted(base, 0.45, cv::Mat(base.size(), base.type(), cv::Scalar(255, 255, 255)), 0.55, 0, out);
+  cv::addWeighted(base, 0.45, cv::Mat(base.size(), base.type(), cv::Scalar(255, 255, 255)), 0.55, 0,
+                  out);
   const int shift = 4;  // 1/16 pixel precision
   for (const auto& ob : set.obstacles) {
     std::vector<std::vector<cv::Point>> poly{pts(ob.outline, o.scale)};
@@ -39,12 +43,13 @@ cv::Mat render_stroke_overlay(const cv::Mat& painting, const StrokeSet& set, con
     cv::polylines(out, poly, true, cv::Scalar(160, 60, 0), 2, cv::LINE_AA, shift);
   }
   for (const auto& r : set.regions)
-    cv::rectangle(out, cv::Rect(cvRound(r.x * o.scale), cvRound(r.y * o.scale), cvRound(r.width * o.scale),
-                                cvRound(r.height * o.scale)),
+    cv::rectangle(out,
+                  cv::Rect(cvRound(r.x * o.scale), cvRound(r.y * o.scale),
+                           cvRound(r.width * o.scale), cvRound(r.height * o.scale)),
                   cv::Scalar(0, 160, 0), 1, cv::LINE_AA);
   for (const auto& p : set.polygons)
-    cv::polylines(out, std::vector<std::vector<cv::Point>>{pts(p, o.scale)}, true, cv::Scalar(0, 160, 0), 1,
-                  cv::LINE_AA, shift);
+    cv::polylines(out, std::vector<std::vector<cv::Point>>{pts(p, o.scale)}, true,
+                  cv::Scalar(0, 160, 0), 1, cv::LINE_AA, shift);
   for (const auto& s : set.strokes) {
     const cv::Scalar col = stroke_colour(s.id);
     const auto sk = pts(s.skeleton, o.scale);
@@ -54,7 +59,8 @@ cv::Mat render_stroke_overlay(const cv::Mat& painting, const StrokeSet& set, con
     }
     if (o.draw_flow_paths) {
       const auto fp = pts(s.flow_path.sample(24), o.scale);
-      cv::polylines(out, std::vector<std::vector<cv::Point>>{fp}, false, cv::Scalar(0, 0, 220), 1, cv::LINE_AA, shift);
+      cv::polylines(out, std::vector<std::vector<cv::Point>>{fp}, false, cv::Scalar(0, 0, 220), 1,
+                    cv::LINE_AA, shift);
     }
     if (o.draw_connection_points) {
       for (int k : s.connection_points)
@@ -68,9 +74,10 @@ std::string render_stroke_svg(const StrokeSet& set) {
   std::ostringstream os;
   os.setf(std::ios::fixed);
   os.precision(2);
-  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
-     << set.image_width << "\" height=\"" << set.image_height << "\" viewBox=\"0 0 " << set.image_width << " "
-     << set.image_height << "\">\n";
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+        "width=\""
+     << set.image_width << "\" height=\"" << set.image_height << "\" viewBox=\"0 0 "
+     << set.image_width << " " << set.image_height << "\">\n";
   os << "<g id=\"obstacles\" fill=\"#2878c8\" fill-opacity=\"0.35\" stroke=\"#003ca0\">\n";
   for (const auto& ob : set.obstacles) {
     os << "<polygon points=\"";
@@ -79,7 +86,8 @@ std::string render_stroke_svg(const StrokeSet& set) {
   }
   os << "</g>\n<g id=\"skeletons\" fill=\"none\" stroke=\"#202020\" stroke-linecap=\"round\">\n";
   for (const auto& s : set.strokes) {
-    os << "<polyline id=\"stroke-" << s.id << "\" stroke-width=\"" << s.mean_width << "\" points=\"";
+    os << "<polyline id=\"stroke-" << s.id << "\" stroke-width=\"" << s.mean_width
+       << "\" points=\"";
     for (const auto& p : s.skeleton) os << p.x + 0.5 << "," << p.y + 0.5 << " ";
     os << "\"/>\n";
   }

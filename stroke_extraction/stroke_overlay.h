@@ -9,7 +9,7 @@
 namespace inkflow {
 
 struct OverlayOptions {
-  double scale = 1.0;          ///< output size relative to the painting
+  double scale = 1.0;  ///< output size relative to the painting
   bool draw_flow_paths = true;
   bool draw_connection_points = true;
 };
@@ -17,7 +17,8 @@ struct OverlayOptions {
 /// Draws skeletons (one colour per stroke, thickness ~ width), flow paths (red
 /// with control points), connection points, obstacle candidates (blue, hatched)
 /// and region outlines over a faded copy of the CV_8UC3 painting.
-cv::Mat render_stroke_overlay(const cv::Mat& painting, const StrokeSet& strokes, const OverlayOptions& options = {});
+cv::Mat render_stroke_overlay(const cv::Mat& painting, const StrokeSet& strokes,
+                              const OverlayOptions& options = {});
 
 /// SVG document of the same (painting pixel coordinates).
 std::string render_stroke_svg(const StrokeSet& strokes);

@@ -17,7 +17,8 @@ float sample_bilinear(const cv::Mat& img, double x, double y) {
   const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
   const float* r0 = img.ptr<float>(y0);
   const float* r1 = img.ptr<float>(y0 + 1);
-  return (r0[x0] * (1 - fx) + r0[x0 + 1] * fx) * (1 - fy) + (r1[x0] * (1 - fx) + r1[x0 + 1] * fx) * fy;
+  return (r0[x0] * (1 - fx) + r0[x0 + 1] * fx) * (1 - fy) +
+         (r1[x0] * (1 - fx) + r1[x0 + 1] * fx) * fy;
 }
 
 Polyline smooth_polyline(const Polyline& line, double sigma) {
@@ -57,12 +58,14 @@ struct Cross {
   int dry = 0, total = 0;
 };
 
-Cross profile_at(const cv::Mat& density, const Vec2& p, const Vec2& n, double radius, double dip_tol) {
+Cross profile_at(const cv::Mat& density, const Vec2& p, const Vec2& n, double radius,
+                 double dip_tol) {
   Cross c;
   const double step = 0.25;
   const int half_n = static_cast<int>(std::ceil(radius / step));
   std::vector<float> prof(2 * half_n + 1);
-  for (int i = -half_n; i <= half_n; ++i) prof[i + half_n] = sample_bilinear(density, p.x + n.x * i * step, p.y + n.y * i * step);
+  for (int i = -half_n; i <= half_n; ++i)
+    prof[i + half_n] = sample_bilinear(density, p.x + n.x * i * step, p.y + n.y * i * step);
   // Peak near the centre.
   const int core = std::max(2, static_cast<int>(std::ceil(std::max(1.0, radius / 2.5) / step)));
   int ipk = half_n;
@@ -74,8 +77,10 @@ Cross profile_at(const cv::Mat& density, const Vec2& p, const Vec2& n, double ra
   auto edge = [&](int dir) {
     int last = ipk;
     for (int i = ipk + dir; i >= 0 && i < static_cast<int>(prof.size()); i += dir) {
-      if (prof[i] >= half) last = i;
-      else if (std::abs(i - last) * step > dip_tol) break;
+      if (prof[i] >= half)
+        last = i;
+      else if (std::abs(i - last) * step > dip_tol)
+        break;
     }
     const int nxt = last + dir;
     double t = last;
@@ -86,7 +91,8 @@ Cross profile_at(const cv::Mat& density, const Vec2& p, const Vec2& n, double ra
   };
   c.left = edge(-1);
   c.right = edge(1);
-  const int il = static_cast<int>(std::round(c.left / step)) + half_n, ir = static_cast<int>(std::round(c.right / step)) + half_n;
+  const int il = static_cast<int>(std::round(c.left / step)) + half_n,
+            ir = static_cast<int>(std::round(c.right / step)) + half_n;
   for (int i = std::max(0, il); i <= std::min(static_cast<int>(prof.size()) - 1, ir); ++i) {
     ++c.total;
     if (prof[i] < half) ++c.dry;
@@ -109,8 +115,8 @@ std::vector<double> median_filter(const std::vector<double>& v, int window) {
 
 }  // namespace
 
-StrokeProfile refine_stroke_profile(const Polyline& path, const cv::Mat& density, const cv::Mat& dist,
-                                    const StrokeProfileOptions& o) {
+StrokeProfile refine_stroke_profile(const Polyline& path, const cv::Mat& density,
+                                    const cv::Mat& dist, const StrokeProfileOptions& o) {
   INKFLOW_CHECK_EQ(density.type(), CV_32F);
   StrokeProfile out;
   if (path.empty()) return out;
@@ -156,7 +162,8 @@ StrokeProfile refine_stroke_profile(const Polyline& path, const cv::Mat& density
   out.dry_brush_ratio = total > 0 ? static_cast<double>(dry) / total : 0.0;
   if (o.extend_ends && n >= 3) {
     for (int side = 0; side < 2; ++side) {
-      const int i0 = side == 0 ? 0 : n - 1, i1 = side == 0 ? std::min(n - 1, 3) : std::max(0, n - 4);
+      const int i0 = side == 0 ? 0 : n - 1,
+                i1 = side == 0 ? std::min(n - 1, 3) : std::max(0, n - 4);
       const Vec2 dir = normalized(line[i0] - line[i1]);
       double ref = 0;
       int cnt = 0;
@@ -169,8 +176,10 @@ StrokeProfile refine_stroke_profile(const Polyline& path, const cv::Mat& density
       double reach = 0;
       for (double t = 0.5; t <= limit; t += 0.5) {
         const Vec2 q = line[i0] + dir * t;
-        if (sample_bilinear(density, q.x, q.y) >= 0.5 * ref) reach = t;
-        else break;
+        if (sample_bilinear(density, q.x, q.y) >= 0.5 * ref)
+          reach = t;
+        else
+          break;
       }
       if (reach >= 0.5) {
         const Vec2 q = line[i0] + dir * reach;

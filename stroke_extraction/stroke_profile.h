@@ -11,12 +11,13 @@
 namespace inkflow {
 
 struct StrokeProfileOptions {
-  double smoothing = 2.0;      ///< Gaussian smoothing of the traced path along its length, pixels
-  double max_shift = 1.5;      ///< largest centring move across the stroke, pixels
-  double dip_tolerance = 1.25; ///< dry-brush dips narrower than this do not end the profile, pixels
-  int width_median = 7;        ///< median window for widths along the stroke, samples (1 px apart)
-  bool extend_ends = true;     ///< walk the ends out to where the ink falls below half its density
-  double spacing = 2.0;        ///< spacing of the output samples, pixels
+  double smoothing = 2.0;  ///< Gaussian smoothing of the traced path along its length, pixels
+  double max_shift = 1.5;  ///< largest centring move across the stroke, pixels
+  double dip_tolerance =
+      1.25;                 ///< dry-brush dips narrower than this do not end the profile, pixels
+  int width_median = 7;     ///< median window for widths along the stroke, samples (1 px apart)
+  bool extend_ends = true;  ///< walk the ends out to where the ink falls below half its density
+  double spacing = 2.0;     ///< spacing of the output samples, pixels
 };
 
 struct StrokeProfile {
@@ -29,8 +30,8 @@ struct StrokeProfile {
 /// Refines a traced pixel path. density: CV_32F ink density (0 paper .. 1 black);
 /// dist: the ink mask's L2 distance transform (CV_32F), for the search radius.
 /// Both in the same frame as path.
-StrokeProfile refine_stroke_profile(const Polyline& path, const cv::Mat& density, const cv::Mat& dist,
-                                    const StrokeProfileOptions& options = {});
+StrokeProfile refine_stroke_profile(const Polyline& path, const cv::Mat& density,
+                                    const cv::Mat& dist, const StrokeProfileOptions& options = {});
 
 /// Bilinear sample of a CV_32F image at (x, y) (pixel centres at integers), 0 outside.
 float sample_bilinear(const cv::Mat& img, double x, double y);

@@ -11,19 +11,21 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Vec2 to_vec(const cv::Point& p) { return {static_cast<double>(p.x), static_cast<double>(p.y)}; }
+Vec2 to_vec(const cv::Point& p) {
+  return {static_cast<double>(p.x), static_cast<double>(p.y)};
+}
 
 struct End {
   int branch = -1;
   int side = 0;  // 0 = first pixel, 1 = last pixel
   Vec2 pos;
-  Vec2 dir;      // unit, pointing out of the branch at this end
+  Vec2 dir;  // unit, pointing out of the branch at this end
   double width = 0;
   double ink = 0;  // mean density along the arm near this end
 };
 
-End make_end(const SkeletonBranch& b, int bi, int side, const cv::Mat& density, const cv::Mat& dist, double len,
-             double skip) {
+End make_end(const SkeletonBranch& b, int bi, int side, const cv::Mat& density, const cv::Mat& dist,
+             double len, double skip) {
   End e;
   e.branch = bi;
   e.side = side;
@@ -47,7 +49,8 @@ End make_end(const SkeletonBranch& b, int bi, int side, const cv::Mat& density, 
   e.dir = normalized(to_vec(px[i_near]) - inner);
   if (norm(e.dir) == 0) e.dir = normalized(e.pos - inner);
   const cv::Point c = px[i0];
-  e.width = 2.0 * dist.at<float>(std::clamp(c.y, 0, dist.rows - 1), std::clamp(c.x, 0, dist.cols - 1));
+  e.width =
+      2.0 * dist.at<float>(std::clamp(c.y, 0, dist.rows - 1), std::clamp(c.x, 0, dist.cols - 1));
   return e;
 }
 
@@ -57,8 +60,8 @@ double angle_between(const Vec2& a, const Vec2& b) {
 
 }  // namespace
 
-std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& density, const cv::Mat& dist,
-                                    const StrokeTracingOptions& o) {
+std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& density,
+                                    const cv::Mat& dist, const StrokeTracingOptions& o) {
   const int nb = static_cast<int>(g.branches.size());
   // link[b][side] = (other branch, other side), or -1; bridge[b][side] = point to insert between.
   std::vector<std::array<int, 2>> link_b(nb, {-1, -1}), link_s(nb, {-1, -1});
@@ -72,7 +75,8 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& densi
       // Longer arms estimate direction better, but not beyond the junction's own width.
       const int j = g.branches[b].junction[s];
       if (j >= 0)
-        e = make_end(g.branches[b], b, s, density, dist, std::max(o.direction_length, 2.0 * g.junctions[j].radius),
+        e = make_end(g.branches[b], b, s, density, dist,
+                     std::max(o.direction_length, 2.0 * g.junctions[j].radius),
                      g.junctions[j].radius);
       ends.push_back(e);
       end_pos[b][s] = e.pos;
@@ -108,12 +112,14 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& densi
         if (a.branch == b.branch && !g.branches[a.branch].closed && arms[j].size() > 2) continue;
         const double turn = angle_between(a.dir, -b.dir);
         if (turn > max_turn) continue;
-        const double wdiff = std::abs(a.width - b.width) / std::max(1.0, std::max(a.width, b.width));
+        const double wdiff =
+            std::abs(a.width - b.width) / std::max(1.0, std::max(a.width, b.width));
         const double idiff = std::abs(a.ink - b.ink) / std::max(0.05, std::max(a.ink, b.ink));
         pairs.push_back({turn + 0.3 * wdiff + o.ink_weight * idiff, arms[j][x], arms[j][y], j});
       }
   }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) { return p.cost < q.cost; });
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& p, const Pair& q) { return p.cost < q.cost; });
   for (const auto& p : pairs)
     if (can_link(ends[p.a]) && can_link(ends[p.b])) do_link(ends[p.a], ends[p.b], p.junction);
   // 2. Gap bridging between free ends (dry-brush breaks).
@@ -139,7 +145,8 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& densi
       if (std::abs(a.ink - b.ink) > o.max_ink_ratio * std::max(a.ink, b.ink)) continue;
       pairs.push_back({d * (1.0 + aa + ba), free_ends[x], free_ends[y], -1});
     }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) { return p.cost < q.cost; });
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& p, const Pair& q) { return p.cost < q.cost; });
   for (const auto& p : pairs)
     if (can_link(ends[p.a]) && can_link(ends[p.b])) do_link(ends[p.a], ends[p.b], -1);
 

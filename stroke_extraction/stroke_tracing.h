@@ -12,22 +12,23 @@
 namespace inkflow {
 
 struct StrokeTracingOptions {
-  double max_turn_deg = 50.0;     ///< largest deflection for continuing through a junction, degrees
+  double max_turn_deg = 50.0;  ///< largest deflection for continuing through a junction, degrees
   /// Gaps between the ink tips (skeleton ends moved out by half the width) up
   /// to gap_factor * width + gap_min pixels are bridged.
   double gap_factor = 0.6;
-  double gap_min = 2.5;           ///< pixels
+  double gap_min = 2.5;             ///< pixels
   double gap_max_angle_deg = 35.0;  ///< each end must point at the other within this angle, degrees
-  double direction_length = 8.0;  ///< arc length used to estimate an arm's direction, pixels
-  double max_ink_ratio = 0.3;     ///< gaps are bridged only between ends whose ink differs less (relative)
-  double ink_weight = 1.0;        ///< weight of the ink difference in junction pairing
+  double direction_length = 8.0;    ///< arc length used to estimate an arm's direction, pixels
+  double max_ink_ratio =
+      0.3;  ///< gaps are bridged only between ends whose ink differs less (relative)
+  double ink_weight = 1.0;  ///< weight of the ink difference in junction pairing
 };
 
 /// Pixel-centre polylines (painting pixels), one per stroke, each ordered from
 /// one end to the other.
 /// density: the CV_32F ink density (same frame), so arms of different ink are
 /// not joined; dist: the ink mask's distance transform.
-std::vector<Polyline> trace_strokes(const SkeletonGraph& graph, const cv::Mat& density, const cv::Mat& dist,
-                                    const StrokeTracingOptions& options = {});
+std::vector<Polyline> trace_strokes(const SkeletonGraph& graph, const cv::Mat& density,
+                                    const cv::Mat& dist, const StrokeTracingOptions& options = {});
 
 }  // namespace inkflow

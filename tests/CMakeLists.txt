@@ -14,7 +14,7 @@ inkflow_add_test(stroke_extraction_tests
 
 inkflow_add_test(walkthrough_tests
   SOURCES walkthrough/headless_gl_test.cpp
-  DEPS inkflow::walkthrough)
+  DEPS inkflow::walkthrough OpenGL::OpenGL)
 
 # The command line, run as a user would: exit codes, messages, no partial output.
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:inkflow>

@@ -31,15 +31,18 @@ HeadlessGlContext::HeadlessGlContext(int width, int height)
     : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   INKFLOW_CHECK_GT(width, 0);
   INKFLOW_CHECK_GT(height, 0);
-  auto get_platform_display =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_platform_display)
-    impl_->display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (impl_->display == EGL_NO_DISPLAY) throw ProcessingError(egl_error("no surfaceless EGL display"));
+    impl_->display =
+        get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (impl_->display == EGL_NO_DISPLAY)
+    throw ProcessingError(egl_error("no surfaceless EGL display"));
   EGLint major = 0, minor = 0;
-  if (!eglInitialize(impl_->display, &major, &minor)) throw ProcessingError(egl_error("eglInitialize failed"));
-  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                   EGL_NONE};
+  if (!eglInitialize(impl_->display, &major, &minor))
+    throw ProcessingError(egl_error("eglInitialize failed"));
+  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                   EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint n = 0;
   if (!eglChooseConfig(impl_->display, config_attribs, &config, 1, &n) || n < 1) {
@@ -49,10 +52,16 @@ HeadlessGlContext::HeadlessGlContext(int width, int height)
       throw ProcessingError(egl_error("no EGL config with OpenGL"));
   }
   if (!eglBindAPI(EGL_OPENGL_API)) throw ProcessingError(egl_error("eglBindAPI(OpenGL) failed"));
-  const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                3,
+                                EGL_CONTEXT_MINOR_VERSION,
+                                3,
+                                EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                EGL_NONE};
   impl_->context = eglCreateContext(impl_->display, config, EGL_NO_CONTEXT, ctx_attribs);
-  if (impl_->context == EGL_NO_CONTEXT) throw ProcessingError(egl_error("cannot create an OpenGL 3.3 core context"));
+  if (impl_->context == EGL_NO_CONTEXT)
+    throw ProcessingError(egl_error("cannot create an OpenGL 3.3 core context"));
   if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context))
     throw ProcessingError(egl_error("eglMakeCurrent failed"));
   glGenFramebuffers(1, &impl_->fbo);

@@ -46,7 +46,8 @@ nlohmann::json SyntheticFlow::to_json() const {
   j["direction"] = {direction.x, direction.y};
   j["speed"] = speed;
   j["rocks"] = nlohmann::json::array();
-  for (const auto& r : rocks) j["rocks"].push_back({{"centre", {r.centre.x, r.centre.y}}, {"radius", r.radius}});
+  for (const auto& r : rocks)
+    j["rocks"].push_back({{"centre", {r.centre.x, r.centre.y}}, {"radius", r.radius}});
   if (whirl) {
     j["whirl"] = {{"centre", {whirl->centre.x, whirl->centre.y}},
                   {"core_radius", whirl->core_radius},
@@ -61,17 +62,20 @@ nlohmann::json SyntheticFlow::to_json() const {
 
 SyntheticFlow SyntheticFlow::from_json(const nlohmann::json& j, const std::string& source) {
   SyntheticFlow f;
-  const auto dir = json_points(nlohmann::json::array({json_array(j, "direction", source)}), source + ": direction");
+  const auto dir = json_points(nlohmann::json::array({json_array(j, "direction", source)}),
+                               source + ": direction");
   f.direction = normalized(dir[0]);
   f.speed = json_number(j, "speed", source);
   for (const auto& r : json_array(j, "rocks", source)) {
-    const auto c = json_points(nlohmann::json::array({json_array(r, "centre", source + ": rocks")}), source + ": rocks");
+    const auto c = json_points(nlohmann::json::array({json_array(r, "centre", source + ": rocks")}),
+                               source + ": rocks");
     f.rocks.push_back({c[0], json_number(r, "radius", source + ": rocks")});
   }
   if (j.contains("whirl") && j["whirl"].is_object()) {
     const auto& w = j["whirl"];
     SynthWhirl sw;
-    const auto c = json_points(nlohmann::json::array({json_array(w, "centre", source + ": whirl")}), source + ": whirl");
+    const auto c = json_points(nlohmann::json::array({json_array(w, "centre", source + ": whirl")}),
+                               source + ": whirl");
     sw.centre = c[0];
     sw.core_radius = json_number(w, "core_radius", source + ": whirl");
     sw.strength = json_number(w, "strength", source + ": whirl");

@@ -13,9 +13,12 @@ namespace inkflow {
 
 std::string to_string(StrokeStyle s) {
   switch (s) {
-    case StrokeStyle::kPingPo: return "ping-po";
-    case StrokeStyle::kWanJin: return "wan-jin";
-    case StrokeStyle::kChiuJe: return "chiu-je";
+    case StrokeStyle::kPingPo:
+      return "ping-po";
+    case StrokeStyle::kWanJin:
+      return "wan-jin";
+    case StrokeStyle::kChiuJe:
+      return "chiu-je";
   }
   return "unknown";
 }
@@ -35,14 +38,20 @@ SynthOptions SynthOptions::dense_aged(std::uint64_t seed) {
 }
 
 nlohmann::json SynthOptions::to_json() const {
-  return {{"width", width},       {"height", height},
-          {"seed", seed},         {"strokes", strokes},
-          {"dense", dense},       {"rocks", rocks},
-          {"bank", bank},         {"whirl", whirl},
+  return {{"width", width},
+          {"height", height},
+          {"seed", seed},
+          {"strokes", strokes},
+          {"dense", dense},
+          {"rocks", rocks},
+          {"bank", bank},
+          {"whirl", whirl},
           {"max_stroke_width", max_stroke_width},
-          {"faded", faded},       {"stains", stains},
+          {"faded", faded},
+          {"stains", stains},
           {"uneven_lighting", uneven_lighting},
-          {"bleeding", bleeding}, {"jpeg_quality", jpeg_quality},
+          {"bleeding", bleeding},
+          {"jpeg_quality", jpeg_quality},
           {"dry_brush", dry_brush}};
 }
 
@@ -162,14 +171,16 @@ std::vector<double> brush_widths(std::size_t n, double wmax, Rng& rng) {
     const double u = n > 1 ? static_cast<double>(i) / (n - 1) : 0.5;
     // Fast rise at the press point, long taper to the tail.
     const double rise = std::min(1.0, std::sqrt(std::max(0.0, u / press)));
-    const double fall = u <= press ? 1.0 : std::pow(std::max(0.0, 1.0 - (u - press) / (1.0 - press)), 0.45);
+    const double fall =
+        u <= press ? 1.0 : std::pow(std::max(0.0, 1.0 - (u - press) / (1.0 - press)), 0.45);
     double f = std::max(0.3, rise * fall) * (1.0 + bulge * std::sin(6.0 * u + ph));
     w[i] = std::max(1.3, wmax * std::min(1.0, f));
   }
   return w;
 }
 
-std::optional<Candidate> make_streaming(const Scene& sc, const SynthOptions& o, Rng& rng, bool long_stroke) {
+std::optional<Candidate> make_streaming(const Scene& sc, const SynthOptions& o, Rng& rng,
+                                        bool long_stroke) {
   const double s = sc.scale;
   const double target = long_stroke ? rng.uniform(110, 240) * s : rng.uniform(30, 70) * s;
   const double wmax = long_stroke ? rng.uniform(0.35, 0.7) * o.max_stroke_width
@@ -260,12 +271,16 @@ StrokeRaster paint_stroke(cv::Mat& ink, const SynthStroke& st, bool dry, Rng& rn
   for (double v : st.width) wmax = std::max(wmax, v);
   double minx = 1e9, miny = 1e9, maxx = -1e9, maxy = -1e9;
   for (const auto& p : st.centreline) {
-    minx = std::min(minx, p.x); miny = std::min(miny, p.y);
-    maxx = std::max(maxx, p.x); maxy = std::max(maxy, p.y);
+    minx = std::min(minx, p.x);
+    miny = std::min(miny, p.y);
+    maxx = std::max(maxx, p.x);
+    maxy = std::max(maxy, p.y);
   }
   const int pad = static_cast<int>(wmax / 2 + 3);
-  const int x0 = std::max(0, static_cast<int>(minx) - pad), y0 = std::max(0, static_cast<int>(miny) - pad);
-  const int x1 = std::min(W - 1, static_cast<int>(maxx) + pad + 1), y1 = std::min(H - 1, static_cast<int>(maxy) + pad + 1);
+  const int x0 = std::max(0, static_cast<int>(minx) - pad),
+            y0 = std::max(0, static_cast<int>(miny) - pad);
+  const int x1 = std::min(W - 1, static_cast<int>(maxx) + pad + 1),
+            y1 = std::min(H - 1, static_cast<int>(maxy) + pad + 1);
   const int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
   cv::Mat best_d(bh, bw, CV_32F, cv::Scalar(1e9)), best_u(bh, bw, CV_32F), best_t(bh, bw, CV_32F),
       best_w(bh, bw, CV_32F);
@@ -286,9 +301,11 @@ StrokeRaster paint_stroke(cv::Mat& ink, const SynthStroke& st, bool dry, Rng& rn
         float& bd = best_d.at<float>(y - y0, x - x0);
         if (d < bd) {
           bd = static_cast<float>(d);
-          best_u.at<float>(y - y0, x - x0) = static_cast<float>((arc[i] + t * (arc[i + 1] - arc[i])) / len);
+          best_u.at<float>(y - y0, x - x0) =
+              static_cast<float>((arc[i] + t * (arc[i + 1] - arc[i])) / len);
           best_t.at<float>(y - y0, x - x0) = static_cast<float>(cross(b - a, q - a) >= 0 ? d : -d);
-          best_w.at<float>(y - y0, x - x0) = static_cast<float>(st.width[i] + t * (st.width[i + 1] - st.width[i]));
+          best_w.at<float>(y - y0, x - x0) =
+              static_cast<float>(st.width[i] + t * (st.width[i + 1] - st.width[i]));
         }
       }
     }
@@ -341,10 +358,12 @@ void validate(const SynthOptions& o) {
     throw InputError("--size", "width and height must lie in 64..8192");
   if (o.strokes < 0 || o.strokes > 5000) throw InputError("--strokes", "must lie in 0..5000");
   if (o.rocks < 0 || o.rocks > 4) throw InputError("--rocks", "must lie in 0..4");
-  if (!(o.max_stroke_width >= 1.5 && o.max_stroke_width <= 30)) throw InputError("--max-width", "must lie in 1.5..30");
+  if (!(o.max_stroke_width >= 1.5 && o.max_stroke_width <= 30))
+    throw InputError("--max-width", "must lie in 1.5..30");
   if (!(o.faded >= 0 && o.faded <= 1)) throw InputError("--faded", "must lie in 0..1");
   if (o.stains < 0 || o.stains > 50) throw InputError("--stains", "must lie in 0..50");
-  if (!(o.uneven_lighting >= 0 && o.uneven_lighting <= 1)) throw InputError("--lighting", "must lie in 0..1");
+  if (!(o.uneven_lighting >= 0 && o.uneven_lighting <= 1))
+    throw InputError("--lighting", "must lie in 0..1");
   if (!(o.bleeding >= 0 && o.bleeding <= 5)) throw InputError("--bleeding", "must lie in 0..5");
   if (o.jpeg_quality < 0 || o.jpeg_quality > 100) throw InputError("--jpeg", "must lie in 0..100");
   if (!(o.dry_brush >= 0 && o.dry_brush <= 1)) throw InputError("--dry-brush", "must lie in 0..1");
@@ -399,7 +418,8 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
   for (int k = 0; k < o.rocks; ++k) {
     for (int attempt = 0; attempt < 200; ++attempt) {
       const double r = rng.uniform(24.0, 40.0) * sc.scale;
-      const Vec2 c{rng.uniform(0.15 * W, 0.85 * W), rng.uniform(water_top + r + 25, water_bottom - r - 25)};
+      const Vec2 c{rng.uniform(0.15 * W, 0.85 * W),
+                   rng.uniform(water_top + r + 25, water_bottom - r - 25)};
       if (water_bottom - water_top < 2 * r + 50) break;
       bool ok = true;
       for (const auto& other : sc.flow.rocks)
@@ -409,7 +429,8 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
       Polyline outline = blob_outline(c, r * 1.04, rng, 0.16);
       std::vector<std::vector<cv::Point>> pts{to_cv(outline)};
       cv::fillPoly(sc.obstacle, pts, cv::Scalar(255));
-      cv::circle(sc.obstacle, cv::Point(cvRound(c.x), cvRound(c.y)), cvRound(r), cv::Scalar(255), cv::FILLED);
+      cv::circle(sc.obstacle, cv::Point(cvRound(c.x), cvRound(c.y)), cvRound(r), cv::Scalar(255),
+                 cv::FILLED);
       truth.obstacles.push_back({"rock", outline});
       break;
     }
@@ -422,13 +443,17 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
       const double side = rng.chance(0.5) ? 1.0 : -1.0;
       if (!sc.flow.rocks.empty()) {
         const auto& rock = sc.flow.rocks[attempt % sc.flow.rocks.size()];
-        c = rock.centre + sc.flow.direction * (rock.radius + rng.uniform(2.6, 3.4) * rc) + n * (side * 0.45 * rock.radius);
+        c = rock.centre + sc.flow.direction * (rock.radius + rng.uniform(2.6, 3.4) * rc) +
+            n * (side * 0.45 * rock.radius);
         toward_stream = n * side;  // away from the wake axis
       } else {
-        c = {rng.uniform(0.25 * W, 0.75 * W), rng.uniform(water_top + 4 * rc, water_bottom - 4 * rc)};
+        c = {rng.uniform(0.25 * W, 0.75 * W),
+             rng.uniform(water_top + 4 * rc, water_bottom - 4 * rc)};
         toward_stream = n * side;
       }
-      if (c.x < 4 * rc || c.x > W - 4 * rc || c.y < water_top + 3.6 * rc || c.y > water_bottom - 3.6 * rc) continue;
+      if (c.x < 4 * rc || c.x > W - 4 * rc || c.y < water_top + 3.6 * rc ||
+          c.y > water_bottom - 3.6 * rc)
+        continue;
       SynthWhirl w;
       w.centre = c;
       w.core_radius = rc;
@@ -488,7 +513,9 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
       for (int x = 0; x < W; ++x) {
         const double m = mass.at<float>(y, x);
         if (m <= 0) continue;
-        const double a = m * dens * std::clamp(0.85 + 0.12 * tex.at<float>(y, x) + 0.1 * tex2.at<float>(y, x), 0.4, 1.0);
+        const double a =
+            m * dens *
+            std::clamp(0.85 + 0.12 * tex.at<float>(y, x) + 0.1 * tex2.at<float>(y, x), 0.4, 1.0);
         float& px = ink.at<float>(y, x);
         px = static_cast<float>(1.0 - (1.0 - px) * (1.0 - a));
       }
@@ -514,7 +541,8 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
       pts.emplace_back(cvRound(p.x), cvRound(p.y));
     }
     const double v = rng.chance(0.7) ? rng.uniform(0.015, 0.04) : -rng.uniform(0.01, 0.025);
-    cv::polylines(fibre, std::vector<std::vector<cv::Point>>{pts}, false, cv::Scalar(v), 1, cv::LINE_AA);
+    cv::polylines(fibre, std::vector<std::vector<cv::Point>>{pts}, false, cv::Scalar(v), 1,
+                  cv::LINE_AA);
   }
   cv::Mat mottle = smooth_noise(W, H, 40.0, rng);
   cv::Mat stain = cv::Mat::zeros(H, W, CV_32F);
@@ -537,10 +565,12 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
       for (int x = 0; x < W; ++x) {
         const double gx = (dot(Vec2(x - W / 2.0, y - H / 2.0), gd) / std::max(W, H)) + 0.5;
         const double rx = (x - W / 2.0) / (W / 2.0), ry = (y - H / 2.0) / (H / 2.0);
-        light.at<float>(y, x) = static_cast<float>(1.0 - o.uneven_lighting * (0.28 * gx + 0.18 * (rx * rx + ry * ry) / 2));
+        light.at<float>(y, x) = static_cast<float>(
+            1.0 - o.uneven_lighting * (0.28 * gx + 0.18 * (rx * rx + ry * ry) / 2));
       }
   }
-  const double paper[3] = {rng.uniform(188, 204), rng.uniform(212, 224), rng.uniform(226, 236)};  // BGR
+  const double paper[3] = {rng.uniform(188, 204), rng.uniform(212, 224),
+                           rng.uniform(226, 236)};  // BGR
   const double stain_tint[3] = {0.9, 0.55, 0.3};
   const double ink_col[3] = {24, 22, 26};
   cv::Mat img(H, W, CV_8UC3);
@@ -548,7 +578,8 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
   std::normal_distribution<double> grain(0.0, 1.6);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
-      const double a = std::clamp(static_cast<double>(ink.at<float>(y, x)) + fibre.at<float>(y, x), 0.0, 1.0);
+      const double a =
+          std::clamp(static_cast<double>(ink.at<float>(y, x)) + fibre.at<float>(y, x), 0.0, 1.0);
       const double l = light.at<float>(y, x);
       const double m = 3.0 * mottle.at<float>(y, x);
       const double s = stain.at<float>(y, x);
@@ -590,7 +621,8 @@ nlohmann::json SynthTruth::to_json() const {
                             {"dry_brush_ratio", s.dry_brush_ratio}});
   }
   j["obstacles"] = nlohmann::json::array();
-  for (const auto& o : obstacles) j["obstacles"].push_back({{"kind", o.kind}, {"outline", points_to_json(o.outline)}});
+  for (const auto& o : obstacles)
+    j["obstacles"].push_back({{"kind", o.kind}, {"outline", points_to_json(o.outline)}});
   return j;
 }
 
@@ -605,14 +637,19 @@ SynthTruth read_synth_truth(const nlohmann::json& j, const std::string& source) 
     SynthStroke st;
     st.id = json_int(s, "id", source + ": strokes");
     const std::string style = s.value("style", "ping-po");
-    st.style = style == "wan-jin" ? StrokeStyle::kWanJin : style == "chiu-je" ? StrokeStyle::kChiuJe : StrokeStyle::kPingPo;
-    st.centreline = json_points(json_array(s, "centreline", source + ": strokes"), source + ": strokes: centreline");
-    for (const auto& w : json_array(s, "width", source + ": strokes")) st.width.push_back(w.get<double>());
+    st.style = style == "wan-jin"   ? StrokeStyle::kWanJin
+               : style == "chiu-je" ? StrokeStyle::kChiuJe
+                                    : StrokeStyle::kPingPo;
+    st.centreline = json_points(json_array(s, "centreline", source + ": strokes"),
+                                source + ": strokes: centreline");
+    for (const auto& w : json_array(s, "width", source + ": strokes"))
+      st.width.push_back(w.get<double>());
     st.ink_density = json_number(s, "ink_density", source + ": strokes");
     t.strokes.push_back(st);
   }
   for (const auto& o : json_array(j, "obstacles", source))
-    t.obstacles.push_back({o.value("kind", "rock"), json_points(o.at("outline"), source + ": obstacles")});
+    t.obstacles.push_back(
+        {o.value("kind", "rock"), json_points(o.at("outline"), source + ": obstacles")});
   return t;
 }
 

@@ -21,15 +21,15 @@ std::string to_string(StrokeStyle s);
 
 /// Generator options. Defaults give a clean, sparse 640 x 480 painting.
 struct SynthOptions {
-  int width = 640;               ///< pixels
-  int height = 480;              ///< pixels
-  std::uint64_t seed = 1;        ///< every random choice comes from it
-  int strokes = 36;              ///< target number of strokes
-  bool dense = false;            ///< allow touching and crossing strokes
-  int rocks = 2;                 ///< circular rocks in the stream (0..4)
-  bool bank = true;              ///< a dark bank along the top or bottom edge
-  bool whirl = true;             ///< a whirl (with Chiu-je strokes) behind a rock
-  double max_stroke_width = 7.0; ///< widest brush, pixels
+  int width = 640;                ///< pixels
+  int height = 480;               ///< pixels
+  std::uint64_t seed = 1;         ///< every random choice comes from it
+  int strokes = 36;               ///< target number of strokes
+  bool dense = false;             ///< allow touching and crossing strokes
+  int rocks = 2;                  ///< circular rocks in the stream (0..4)
+  bool bank = true;               ///< a dark bank along the top or bottom edge
+  bool whirl = true;              ///< a whirl (with Chiu-je strokes) behind a rock
+  double max_stroke_width = 7.0;  ///< widest brush, pixels
   // Ageing / scan knobs (0 = off).
   double faded = 0.0;            ///< 0..1: ink density scaled by (1 - 0.55 * faded)
   int stains = 0;                ///< number of water stains
@@ -47,9 +47,9 @@ struct SynthOptions {
 struct SynthStroke {
   int id = 0;
   StrokeStyle style = StrokeStyle::kPingPo;
-  Polyline centreline;        ///< about 1 px spacing, painting pixels
-  std::vector<double> width;  ///< full brush width per centreline point, pixels
-  double ink_density = 0.0;   ///< peak ink density (0 paper .. 1 black) before ageing
+  Polyline centreline;           ///< about 1 px spacing, painting pixels
+  std::vector<double> width;     ///< full brush width per centreline point, pixels
+  double ink_density = 0.0;      ///< peak ink density (0 paper .. 1 black) before ageing
   double dry_brush_ratio = 0.0;  ///< fraction of the footprint left unpainted
 };
 

@@ -10,10 +10,14 @@ namespace {
 struct Box {
   double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
   void add(const Vec2& p) {
-    x0 = std::min(x0, p.x); y0 = std::min(y0, p.y);
-    x1 = std::max(x1, p.x); y1 = std::max(y1, p.y);
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
   }
-  bool near(const Box& o, double m) const { return x0 - m <= o.x1 && o.x0 - m <= x1 && y0 - m <= o.y1 && o.y0 - m <= y1; }
+  bool near(const Box& o, double m) const {
+    return x0 - m <= o.x1 && o.x0 - m <= x1 && y0 - m <= o.y1 && o.y0 - m <= y1;
+  }
 };
 
 struct Nearest {
@@ -37,13 +41,15 @@ Nearest nearest_on(const Vec2& p, const Polyline& line, const std::vector<double
 
 double nearest_dist(const Vec2& p, const Polyline& line) {
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) best = std::min(best, point_segment_distance(p, line[i], line[i + 1]));
+  for (std::size_t i = 0; i + 1 < line.size(); ++i)
+    best = std::min(best, point_segment_distance(p, line[i], line[i + 1]));
   return best;
 }
 
 }  // namespace
 
-ExtractionScore score_extraction(const std::vector<SynthStroke>& truth, const std::vector<SkeletalStroke>& found) {
+ExtractionScore score_extraction(const std::vector<SynthStroke>& truth,
+                                 const std::vector<SkeletalStroke>& found) {
   ExtractionScore sc;
   sc.true_strokes = static_cast<int>(truth.size());
   sc.extracted = static_cast<int>(found.size());
@@ -116,7 +122,8 @@ ExtractionScore score_extraction(const std::vector<SynthStroke>& truth, const st
   for (char c : correct) sc.correct += c;
   sc.precision = sc.extracted ? static_cast<double>(sc.correct) / sc.extracted : 0.0;
   sc.recall = sc.true_strokes ? static_cast<double>(sc.recovered) / sc.true_strokes : 0.0;
-  sc.f1 = sc.precision + sc.recall > 0 ? 2 * sc.precision * sc.recall / (sc.precision + sc.recall) : 0.0;
+  sc.f1 = sc.precision + sc.recall > 0 ? 2 * sc.precision * sc.recall / (sc.precision + sc.recall)
+                                       : 0.0;
   sc.centreline_error = cl_n ? cl_sum / cl_n : 0.0;
   sc.width_error = cl_n ? w_sum / cl_n : 0.0;
   sc.width_bias = cl_n ? b_sum / cl_n : 0.0;

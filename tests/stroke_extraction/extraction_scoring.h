@@ -22,6 +22,7 @@ struct ExtractionScore {
   double width_bias = 0;        ///< mean (extracted width - true width), pixels
 };
 
-ExtractionScore score_extraction(const std::vector<SynthStroke>& truth, const std::vector<SkeletalStroke>& found);
+ExtractionScore score_extraction(const std::vector<SynthStroke>& truth,
+                                 const std::vector<SkeletalStroke>& found);
 
 }  // namespace inkflow::testing

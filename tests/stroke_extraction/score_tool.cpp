@@ -16,9 +16,11 @@ int main(int argc, char** argv) {
     const auto truth = inkflow::read_synth_truth(inkflow::read_json_file(argv[1]), argv[1]);
     const auto set = inkflow::read_strokes_file(argv[2]);
     const auto s = inkflow::testing::score_extraction(truth.strokes, set.strokes);
-    std::printf("true %d extracted %d recovered %d correct %d  P %.3f R %.3f F1 %.3f  centreline %.3f px  width %.3f px (bias %+.3f)\n",
-                s.true_strokes, s.extracted, s.recovered, s.correct, s.precision, s.recall, s.f1,
-                s.centreline_error, s.width_error, s.width_bias);
+    std::printf(
+        "true %d extracted %d recovered %d correct %d  P %.3f R %.3f F1 %.3f  centreline %.3f px  "
+        "width %.3f px (bias %+.3f)\n",
+        s.true_strokes, s.extracted, s.recovered, s.correct, s.precision, s.recall, s.f1,
+        s.centreline_error, s.width_error, s.width_bias);
   } catch (const inkflow::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# The inkflow command line as a user meets it: exit codes, one clear message,
+# and no partial output on bad input.   usage: cli_test.sh INKFLOW REPO_ROOT
+set -u
+bin=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+pass=0
+
+expect() {  # expect CODE "description" -- command...
+  local want=$1 what=$2
+  shift 3
+  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL: $what: exit $got, expected $want"; sed 's/^/  | /' "$tmp/stderr"; fails=$((fails + 1))
+  else
+    pass=$((pass + 1))
+  fi
+}
+expect_msg() {  # the last command's stderr mentions TEXT
+  if ! grep -qF -- "$1" "$tmp/stderr"; then
+    echo "FAIL: message lacks '$1':"; sed 's/^/  | /' "$tmp/stderr"; fails=$((fails + 1))
+  fi
+}
+expect_absent() {
+  for f in "$@"; do
+    if [ -e "$f" ]; then echo "FAIL: partial output $f exists"; fails=$((fails + 1)); fi
+  done
+  if ls -a "$tmp/out" 2>/dev/null | grep -q '\.tmp'; then echo "FAIL: temporary file left in $tmp/out"; fails=$((fails + 1)); fi
+}
+
+mkdir -p "$tmp/out"
+expect 0 "--version" -- "$bin" --version
+grep -q "inkflow" "$tmp/stdout" || { echo "FAIL: --version prints no name"; fails=$((fails + 1)); }
+expect 0 "extract --help" -- "$bin" extract --help
+expect 0 "synth --help" -- "$bin" synth --help
+expect 2 "no subcommand" -- "$bin"
+expect 2 "unknown option" -- "$bin" extract x.png -o "$tmp/out/s.json" --bogus
+
+expect 0 "synth" -- "$bin" synth -o "$tmp/p.png" --seed 3 --size 320x240 --strokes 12
+[ -s "$tmp/p.png" ] && [ -s "$tmp/p.png.truth.json" ] && [ -s "$tmp/p.png.obstacles.png" ] || { echo "FAIL: synth outputs missing"; fails=$((fails + 1)); }
+expect 2 "synth nonsense size" -- "$bin" synth -o "$tmp/out/q.png" --size 10x10
+expect_msg "--size"
+expect_absent "$tmp/out/q.png" "$tmp/out/q.png.truth.json"
+
+expect 0 "extract" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/ok.json" --overlay "$tmp/out/ok.png" --svg "$tmp/out/ok.svg"
+grep -q '"strokes"' "$tmp/out/ok.json" || { echo "FAIL: strokes.json lacks strokes"; fails=$((fails + 1)); }
+[ -s "$tmp/out/ok.png" ] && [ -s "$tmp/out/ok.svg" ] || { echo "FAIL: overlay or svg missing"; fails=$((fails + 1)); }
+
+expect 2 "missing painting" -- "$bin" extract "$tmp/nope.png" -o "$tmp/out/a.json"
+expect_msg "nope.png"
+expect_absent "$tmp/out/a.json"
+
+echo "not an image" >"$tmp/corrupt.png"
+expect 2 "corrupt painting" -- "$bin" extract "$tmp/corrupt.png" -o "$tmp/out/b.json"
+expect_msg "corrupt.png"
+expect_absent "$tmp/out/b.json"
+
+expect 2 "region off the image" -- "$bin" extract "$tmp/p.png" --region 300,200,100,100 -o "$tmp/out/c.json"
+expect_msg "--region 300,200,100,100"
+expect_absent "$tmp/out/c.json"
+
+expect 2 "empty region" -- "$bin" extract "$tmp/p.png" --region 10,10,0,20 -o "$tmp/out/d.json"
+expect_msg "empty"
+expect_absent "$tmp/out/d.json"
+
+expect 2 "malformed region" -- "$bin" extract "$tmp/p.png" --region 10,10,abc -o "$tmp/out/e.json"
+expect_absent "$tmp/out/e.json"
+
+printf '{ "polygons": [ [[0,0],[10,0] ' >"$tmp/bad.json"
+expect 2 "malformed polygon JSON" -- "$bin" extract "$tmp/p.png" --polygon "$tmp/bad.json" -o "$tmp/out/f.json"
+expect_msg "bad.json"
+expect_absent "$tmp/out/f.json"
+
+echo '[[0,0],[100,100],[100,0],[0,100]]' >"$tmp/bowtie.json"
+expect 2 "self-intersecting polygon" -- "$bin" extract "$tmp/p.png" --polygon "$tmp/bowtie.json" -o "$tmp/out/g.json"
+expect_msg "crosses itself"
+expect_absent "$tmp/out/g.json"
+
+echo '[[0,0],[1000,0],[1000,100]]' >"$tmp/offpoly.json"
+expect 2 "polygon off the image" -- "$bin" extract "$tmp/p.png" --polygon "$tmp/offpoly.json" -o "$tmp/out/h.json"
+expect_absent "$tmp/out/h.json"
+
+expect 2 "unwritable output" -- "$bin" extract "$tmp/p.png" -o "$tmp/missing_dir/s.json"
+expect_msg "missing_dir"
+expect 2 "output is a folder" -- "$bin" extract "$tmp/p.png" -o "$tmp/out"
+expect 2 "nonsense t-stroke" -- "$bin" extract "$tmp/p.png" --t-stroke -5 -o "$tmp/out/i.json"
+expect_absent "$tmp/out/i.json"
+
+echo "cli: $pass passed, $fails failed"
+[ "$fails" -eq 0 ]

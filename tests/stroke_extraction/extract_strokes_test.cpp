@@ -1,0 +1,198 @@
+// Extraction scored against the synthetic generator's truth (issue #2, Sec. 4).
+#include "stroke_extraction/extract_strokes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include "core/error.h"
+#include "core/synth/synthetic_painting.h"
+#include "stroke_extraction/skeleton_graph.h"
+#include "tests/stroke_extraction/extraction_scoring.h"
+
+namespace inkflow {
+namespace {
+
+using testing::ExtractionScore;
+using testing::score_extraction;
+
+ExtractionScore run(const SynthOptions& o) {
+  const auto p = generate_synthetic_painting(o);
+  const StrokeSet set = extract_strokes(p.image, {}, {});
+  return score_extraction(p.truth.strokes, set.strokes);
+}
+
+// A plain Otsu threshold + thinning baseline: the thinned skeleton cut at its
+// junction pixels, each piece a stroke, widths from the distance transform.
+std::vector<SkeletalStroke> otsu_baseline(const cv::Mat& image) {
+  cv::Mat grey, mask, skel, dist;
+  cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  cv::threshold(grey, mask, 0, 255, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+  cv::distanceTransform(mask, dist, cv::DIST_L2, 5);
+  cv::ximgproc::thinning(mask, skel);
+  cv::Mat pieces = skel.clone();
+  for (int y = 1; y + 1 < skel.rows; ++y)
+    for (int x = 1; x + 1 < skel.cols; ++x)
+      if (skel.at<uchar>(y, x) && cv::countNonZero(skel(cv::Rect(x - 1, y - 1, 3, 3))) > 3)
+        pieces.at<uchar>(y, x) = 0;
+  cv::Mat labels;
+  const int n = cv::connectedComponents(pieces, labels, 8, CV_32S);
+  std::vector<SkeletalStroke> out(n);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) {
+      const int l = labels.at<int>(y, x);
+      if (l == 0) continue;
+      out[l].skeleton.push_back({static_cast<double>(x), static_cast<double>(y)});
+      out[l].width.push_back(2.0 * dist.at<float>(y, x));
+    }
+  std::vector<SkeletalStroke> kept;
+  for (auto& s : out) {
+    if (s.skeleton.size() < 8) continue;
+    // Order the piece's pixels along its principal axis.
+    const BSpline axis = fit_line(s.skeleton);
+    const Vec2 d = normalized(axis.control_points[1] - axis.control_points[0]);
+    std::vector<std::size_t> idx(s.skeleton.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+      return dot(s.skeleton[a], d) < dot(s.skeleton[b], d);
+    });
+    SkeletalStroke o;
+    for (auto i : idx) {
+      o.skeleton.push_back(s.skeleton[i]);
+      o.width.push_back(s.width[i]);
+    }
+    kept.push_back(o);
+  }
+  return kept;
+}
+
+TEST(ExtractStrokes, CleanPaintingsF1AtLeast097) {
+  for (std::uint64_t seed : {11u, 12u, 13u, 14u}) {
+    SynthOptions o;
+    o.seed = seed;
+    const auto s = run(o);
+    EXPECT_GE(s.f1, 0.97) << "seed " << seed << " P " << s.precision << " R " << s.recall;
+    EXPECT_LE(s.centreline_error, 1.0) << "seed " << seed;
+    EXPECT_LE(s.width_error, 1.0) << "seed " << seed;
+  }
+}
+
+TEST(ExtractStrokes, DenseAgedPaintingsF1AtLeast090AndBeatOtsu) {
+  double f1 = 0, base = 0, cl = 0, w = 0;
+  const std::vector<std::uint64_t> seeds{21, 22, 23, 24, 25, 26};
+  for (auto seed : seeds) {
+    const auto p = generate_synthetic_painting(SynthOptions::dense_aged(seed));
+    const StrokeSet set = extract_strokes(p.image, {}, {});
+    const auto s = score_extraction(p.truth.strokes, set.strokes);
+    const auto b = score_extraction(p.truth.strokes, otsu_baseline(p.image));
+    EXPECT_GE(s.f1, 0.8) << "seed " << seed;
+    f1 += s.f1;
+    base += b.f1;
+    cl += s.centreline_error;
+    w += s.width_error;
+  }
+  const double n = static_cast<double>(seeds.size());
+  EXPECT_GE(f1 / n, 0.90);
+  EXPECT_GE(f1 / n - base / n, 0.15) << "baseline F1 " << base / n;
+  EXPECT_LE(cl / n, 1.0);
+  EXPECT_LE(w / n, 1.0);
+  std::printf("dense+aged: mean F1 %.3f (Otsu baseline %.3f), centreline %.3f px, width %.3f px\n",
+              f1 / n, base / n, cl / n, w / n);
+}
+
+TEST(ExtractStrokes, RocksAndBanksAreObstaclesNotStrokes) {
+  SynthOptions o;
+  o.seed = 31;
+  o.rocks = 3;
+  const auto p = generate_synthetic_painting(o);
+  const StrokeSet set = extract_strokes(p.image, {}, {});
+  // Every stroke point lies off the obstacles.
+  int inside = 0, total = 0;
+  for (const auto& s : set.strokes)
+    for (const auto& q : s.skeleton) {
+      ++total;
+      inside += p.obstacle_mask.at<uchar>(cvRound(q.y), cvRound(q.x)) != 0;
+    }
+  EXPECT_EQ(inside, 0) << "of " << total;
+  // Every true obstacle is found: most of its area is covered by an obstacle candidate.
+  cv::Mat found = cv::Mat::zeros(p.image.size(), CV_8U);
+  for (const auto& m : set.obstacles) {
+    std::vector<std::vector<cv::Point>> pts(1);
+    for (const auto& v : m.outline) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
+    cv::fillPoly(found, pts, cv::Scalar(255));
+  }
+  for (const auto& ob : p.truth.obstacles) {
+    cv::Mat truth = cv::Mat::zeros(p.image.size(), CV_8U);
+    std::vector<std::vector<cv::Point>> pts(1);
+    for (const auto& v : ob.outline) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
+    cv::fillPoly(truth, pts, cv::Scalar(255));
+    const double area = cv::countNonZero(truth);
+    const double hit = cv::countNonZero(truth & found);
+    EXPECT_GT(hit / area, 0.85) << ob.kind;
+  }
+  EXPECT_LE(set.obstacles.size(), p.truth.obstacles.size() + 1);
+}
+
+TEST(ExtractStrokes, RegionsLimitTheStrokes) {
+  SynthOptions o;
+  o.seed = 41;
+  const auto p = generate_synthetic_painting(o);
+  FlowRegions r;
+  r.rects.push_back({100, 100, 300, 200});
+  const StrokeSet set = extract_strokes(p.image, r, {});
+  ASSERT_FALSE(set.strokes.empty());
+  for (const auto& s : set.strokes)
+    for (const auto& q : s.skeleton) {
+      EXPECT_GE(q.x, 99.0);
+      EXPECT_LE(q.x, 400.0);
+      EXPECT_GE(q.y, 99.0);
+      EXPECT_LE(q.y, 300.0);
+    }
+  EXPECT_EQ(set.regions.size(), 1u);
+}
+
+TEST(ExtractStrokes, BadRegionsAreInputErrors) {
+  const cv::Mat img(100, 100, CV_8UC3, cv::Scalar(230, 230, 230));
+  FlowRegions off;
+  off.rects.push_back({50, 50, 80, 10});
+  EXPECT_THROW(extract_strokes(img, off, {}), InputError);
+  FlowRegions empty;
+  empty.rects.push_back({10, 10, 0, 5});
+  EXPECT_THROW(extract_strokes(img, empty, {}), InputError);
+  FlowRegions bowtie;
+  bowtie.polygons.push_back({{0, 0}, {50, 50}, {50, 0}, {0, 50}});
+  EXPECT_THROW(extract_strokes(img, bowtie, {}), InputError);
+}
+
+TEST(ExtractStrokes, StrokeModelIsComplete) {
+  SynthOptions o;
+  o.seed = 51;
+  const auto p = generate_synthetic_painting(o);
+  ExtractOptions eo;
+  const StrokeSet set = extract_strokes(p.image, {}, eo);
+  ASSERT_GT(set.strokes.size(), 10u);
+  for (const auto& s : set.strokes) {
+    ASSERT_EQ(s.width.size(), s.skeleton.size());
+    ASSERT_GE(s.connection_points.size(), 2u);
+    EXPECT_EQ(s.connection_points.front(), 0);
+    EXPECT_EQ(s.connection_points.back(), static_cast<int>(s.skeleton.size()) - 1);
+    EXPECT_EQ(s.skeleton_path.degree, 3);
+    if (s.length < eo.fit.t_stroke) {
+      EXPECT_EQ(s.flow_path.degree, 1);
+    } else {
+      EXPECT_EQ(s.flow_path.degree, 3);
+      EXPECT_EQ(s.flow_path.control_points.size(), 5u);
+    }
+    EXPECT_EQ(s.flesh.vertices.size(), 2 * s.skeleton.size());
+    EXPECT_EQ(s.flesh.triangles.size(), 2 * (s.skeleton.size() - 1));
+    EXPECT_GT(s.ink_density, 0.2);
+    EXPECT_LE(s.ink_density, 1.0);
+  }
+  EXPECT_TRUE(set.params.contains("fit"));
+}
+
+}  // namespace
+}  // namespace inkflow

@@ -1,0 +1,35 @@
+// The headless OpenGL context renders and reads back (Mesa EGL, surfaceless).
+#include "walkthrough/headless_gl.h"
+
+#include <gtest/gtest.h>
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+
+namespace inkflow {
+namespace {
+
+TEST(HeadlessGl, ClearsAndReadsBackTopRowFirst) {
+  HeadlessGlContext ctx(64, 48);
+  std::printf("renderer: %s\n", ctx.renderer().c_str());
+  ctx.bind();
+  glClearColor(0.2f, 0.4f, 0.8f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  // Paint the top quarter red with a scissored clear: GL's y is up.
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 36, 64, 12);
+  glClearColor(1, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  const cv::Mat img = ctx.read_pixels();
+  ASSERT_EQ(img.cols, 64);
+  ASSERT_EQ(img.rows, 48);
+  const cv::Vec3b top = img.at<cv::Vec3b>(2, 10), bottom = img.at<cv::Vec3b>(40, 10);
+  EXPECT_EQ(top, cv::Vec3b(0, 0, 255));
+  EXPECT_NEAR(bottom[0], 204, 1);
+  EXPECT_NEAR(bottom[1], 102, 1);
+  EXPECT_NEAR(bottom[2], 51, 1);
+}
+
+}  // namespace
+}  // namespace inkflow
