@@ -141,17 +141,22 @@ InkDensity compute_ink_density(const cv::Mat& image, const InkDensityOptions& o)
     float* d = out.density.ptr<float>(y);
     for (int x = 0; x < W; ++x) d[x] = std::clamp(1.f - g[x] / std::max(1.f, b[x]), 0.f, 1.f);
   }
-  // Robust noise level: MAD of the density (most pixels are paper).
-  cv::Mat small;
+  // Paper noise: ink only darkens, so the residuals brighter than the paper
+  // model are paper grain alone; their half-normal median gives sigma.
   const int step = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(W) * H / 200000.0)));
   std::vector<float> s;
-  for (int y = 0; y < H; y += step)
-    for (int x = 0; x < W; x += step) s.push_back(out.density.at<float>(y, x));
-  std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
-  const float med = s[s.size() / 2];
-  for (auto& v : s) v = std::abs(v - med);
-  std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
-  out.noise = 1.4826 * s[s.size() / 2];
+  for (int y = 0; y < H; y += step) {
+    const float* g = grey.ptr<float>(y);
+    const float* b = bg.ptr<float>(y);
+    for (int x = 0; x < W; x += step) {
+      const float r = 1.f - g[x] / std::max(1.f, b[x]);
+      if (r < 0.f) s.push_back(-r);
+    }
+  }
+  if (!s.empty()) {
+    std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+    out.noise = s[s.size() / 2] / 0.6745;
+  }
   return out;
 }
 

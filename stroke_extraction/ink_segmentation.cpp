@@ -11,8 +11,9 @@ namespace inkflow {
 InkSegmentation segment_ink(const cv::Mat& density, double noise, const InkSegmentationOptions& o) {
   INKFLOW_CHECK_EQ(density.type(), CV_32F);
   InkSegmentation out;
-  out.low = o.low > 0 ? o.low : std::max(0.08, 6.0 * noise);
-  out.high = o.high > 0 ? o.high : std::max(0.17, 12.0 * noise);
+  // Automatic thresholds follow the paper noise, within sane bounds.
+  out.low = o.low > 0 ? o.low : std::clamp(6.0 * noise, 0.08, 0.2);
+  out.high = o.high > 0 ? o.high : std::clamp(12.0 * noise, 0.17, 0.35);
   if (out.high < out.low) out.high = out.low;
   cv::Mat d;  // a new buffer: the caller's density map stays unsmoothed
   if (o.smooth_sigma > 0) {
