@@ -12,8 +12,8 @@ InkSegmentation segment_ink(const cv::Mat& density, double noise, const InkSegme
   INKFLOW_CHECK_EQ(density.type(), CV_32F);
   InkSegmentation out;
   // Automatic thresholds follow the paper noise, within sane bounds.
-  out.low = o.low > 0 ? o.low : std::clamp(6.0 * noise, 0.08, 0.2);
-  out.high = o.high > 0 ? o.high : std::clamp(12.0 * noise, 0.17, 0.35);
+  out.low = o.low > 0 ? o.low : std::clamp(4.0 * noise, 0.12, 0.25);
+  out.high = o.high > 0 ? o.high : std::clamp(8.0 * noise, 0.24, 0.4);
   if (out.high < out.low) out.high = out.low;
   cv::Mat d;  // a new buffer: the caller's density map stays unsmoothed
   if (o.smooth_sigma > 0) {

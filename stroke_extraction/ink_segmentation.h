@@ -6,8 +6,8 @@
 namespace inkflow {
 
 struct InkSegmentationOptions {
-  double low = 0.0;   ///< grow threshold on density; 0 = automatic: 6 noise within [0.08, 0.2]
-  double high = 0.0;  ///< seed threshold on density; 0 = automatic: 12 noise within [0.17, 0.35]
+  double low = 0.0;   ///< grow threshold on density; 0 = automatic: 4 noise within [0.12, 0.25]
+  double high = 0.0;  ///< seed threshold on density; 0 = automatic: 8 noise within [0.24, 0.4]
   double smooth_sigma =
       0.9;            ///< extra smoothing before thresholding, bridges dry-brush streaks, pixels
   int min_area = 10;  ///< smaller components are dropped, pixels
