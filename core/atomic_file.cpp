@@ -32,8 +32,14 @@ void write_atomically(const std::string& path,
   const fs::path p(path);
   fs::path dir = p.parent_path();
   if (dir.empty()) dir = ".";
-  const fs::path tmp = dir / ("." + p.stem().string() + ".tmp" + std::to_string(getpid()) + "_" +
-                              std::to_string(counter++) + p.extension().string());
+  std::string name = ".";
+  name += p.stem().string();
+  name += ".tmp";
+  name += std::to_string(getpid());
+  name += '_';
+  name += std::to_string(counter++);
+  name += p.extension().string();  // format-by-extension writers need it last
+  const fs::path tmp = dir / name;
   std::error_code ec;
   try {
     write(tmp.string());

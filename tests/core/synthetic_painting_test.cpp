@@ -71,7 +71,9 @@ TEST(SynthPainting, StrokesFollowTheFlowAndAvoidObstacles) {
     }
     EXPECT_GT(styles[0], 0);
     EXPECT_GT(styles[1], 0);
-    if (p.truth.flow.whirl) EXPECT_GT(styles[2], 0);
+    if (p.truth.flow.whirl) {
+      EXPECT_GT(styles[2], 0);
+    }
   }
 }
 
