@@ -43,7 +43,6 @@ Command add_synth_command(CLI::App& app) {
   cmd->add_option("--bleeding", a->o.bleeding, "ink bleeding sigma, pixels");
   cmd->add_option("--jpeg", a->o.jpeg_quality, "JPEG quality of a round trip (0 = none)");
   cmd->add_option("--dry-brush", a->o.dry_brush, "fraction of dry-brush strokes");
-  cmd->preparse_callback([a](std::size_t) {});
   return [a, cmd]() {
     SynthOptions o = a->o;
     if (a->preset == "dense-aged") {

@@ -71,13 +71,12 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& densi
   for (int b = 0; b < nb; ++b) {
     if (g.branches[b].pixels.empty()) continue;
     for (int s = 0; s < 2; ++s) {
-      End e = make_end(g.branches[b], b, s, density, dist, o.direction_length, 0.0);
-      // Longer arms estimate direction better, but not beyond the junction's own width.
+      // At a junction, skip the part of the arm bent by it and measure further in.
       const int j = g.branches[b].junction[s];
-      if (j >= 0)
-        e = make_end(g.branches[b], b, s, density, dist,
-                     std::max(o.direction_length, 2.0 * g.junctions[j].radius),
-                     g.junctions[j].radius);
+      const double skip = j >= 0 ? g.junctions[j].radius : 0.0;
+      const double len =
+          j >= 0 ? std::max(o.direction_length, 2.0 * g.junctions[j].radius) : o.direction_length;
+      const End e = make_end(g.branches[b], b, s, density, dist, len, skip);
       ends.push_back(e);
       end_pos[b][s] = e.pos;
     }

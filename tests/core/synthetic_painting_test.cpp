@@ -27,8 +27,7 @@ TEST(SyntheticFlow, NoPenetrationThroughARock) {
 
 TEST(SyntheticFlow, WhirlSpinConvention) {
   SyntheticFlow f;
-  f.speed = 0;  // whirl alone (its speed scales with the stream speed, so use 1 below)
-  f.speed = 1;
+  f.speed = 1;  // the whirl's speed scales with the stream speed
   f.direction = {1, 0};
   SynthWhirl w;
   w.centre = {0, 0};
