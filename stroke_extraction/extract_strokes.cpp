@@ -21,7 +21,9 @@ nlohmann::json ExtractOptions::to_json() const {
           {"masses",
            {{"max_stroke_width", masses.max_stroke_width},
             {"min_mass_area", masses.min_mass_area},
-            {"margin", masses.margin}}},
+            {"margin", masses.margin},
+            {"wash_elongation", masses.wash_elongation},
+            {"max_wash_width", masses.max_wash_width}}},
           {"graph",
            {{"spur_factor", graph.spur_factor},
             {"spur_min", graph.spur_min},
@@ -34,6 +36,7 @@ nlohmann::json ExtractOptions::to_json() const {
             {"direction_length", tracing.direction_length},
             {"max_ink_ratio", tracing.max_ink_ratio},
             {"ink_weight", tracing.ink_weight}}},
+          {"wash", {{"bin", wash.bin}, {"smoothing", wash.smoothing}}},
           {"profile",
            {{"smoothing", profile.smoothing},
             {"max_shift", profile.max_shift},
@@ -118,7 +121,8 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
   seg.mask &= region;
   set.params["segmentation"]["low_used"] = seg.low;
   set.params["segmentation"]["high_used"] = seg.high;
-  const InkMasses masses = find_ink_masses(seg.mask, o.masses);
+  const InkMasses masses = find_ink_masses(seg.mask, o.masses, region);
+  set.params["masses"]["wash_strokes_found"] = masses.wash_bands.size();
   for (auto m : masses.masses) {
     for (auto& p : m.outline) p += Vec2(work.x, work.y);
     m.bounds.x += work.x;
@@ -133,6 +137,15 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
   const auto chains = trace_strokes(graph, ink.density, dist, o.tracing);
   prog.report("extract", 0.65);
   int id = 0;
+  for (const auto& band : masses.wash_bands) {
+    StrokeProfile prof = fit_wash_stroke(band, ink.density, o.wash);
+    if (prof.centre.size() < 2) continue;
+    for (auto& p : prof.centre) p += Vec2(work.x, work.y);
+    SkeletalStroke s =
+        fit_skeletal_stroke(prof.centre, prof.width, prof.ink, prof.dry_brush_ratio, W, H, o.fit);
+    s.id = id++;
+    set.strokes.push_back(std::move(s));
+  }
   for (std::size_t c = 0; c < chains.size(); ++c) {
     if ((c & 63) == 0)
       prog.report("extract", 0.65 + 0.35 * c / std::max<std::size_t>(1, chains.size()));

@@ -16,6 +16,7 @@
 #include "stroke_extraction/skeleton_graph.h"
 #include "stroke_extraction/stroke_profile.h"
 #include "stroke_extraction/stroke_tracing.h"
+#include "stroke_extraction/wash_stroke.h"
 
 namespace inkflow {
 
@@ -27,6 +28,7 @@ struct ExtractOptions {
   SkeletonGraphOptions graph;
   StrokeTracingOptions tracing;
   StrokeProfileOptions profile;
+  WashStrokeOptions wash;
   SkeletalStrokeOptions fit;
   double min_stroke_length = 8.0;  ///< shorter traces are dropped, pixels
   double min_aspect = 1.5;         ///< traces shorter than min_aspect * mean width are specks

@@ -1,14 +1,32 @@
 #include "stroke_extraction/ink_masses.h"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 
 namespace inkflow {
 
-InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o) {
+namespace {
+
+/// Distance (pixels) from every pixel to the nearest pixel outside the domain
+/// or outside the image.
+cv::Mat distance_to_domain_edge(const cv::Mat& domain, cv::Size size) {
+  cv::Mat inside = domain.empty() ? cv::Mat(size, CV_8U, cv::Scalar(255)) : (domain > 0);
+  cv::Mat padded;
+  cv::copyMakeBorder(inside, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat d;
+  cv::distanceTransform(padded, d, cv::DIST_L2, cv::DIST_MASK_5);
+  return d(cv::Rect(1, 1, size.width, size.height)).clone();
+}
+
+}  // namespace
+
+InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, const cv::Mat& domain) {
   INKFLOW_CHECK_EQ(ink_mask.type(), CV_8U);
+  INKFLOW_CHECK(domain.empty() || domain.size() == ink_mask.size());
   InkMasses out;
+  const cv::Mat to_edge = distance_to_domain_edge(domain, ink_mask.size());
   cv::Mat dist;
   cv::distanceTransform(ink_mask, dist, cv::DIST_L2, cv::DIST_MASK_5);
   const double r = o.max_stroke_width / 2.0;
@@ -25,10 +43,30 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o) {
   for (int i = 1; i < n; ++i) {
     if (stats.at<int>(i, cv::CC_STAT_AREA) < o.min_mass_area) continue;
     const cv::Mat comp = labels == i;
-    out.mass_mask |= comp;
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(comp, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
     if (contours.empty()) continue;
+    if (o.wash_elongation > 0) {
+      std::vector<cv::Point> all;
+      for (const auto& c : contours) all.insert(all.end(), c.begin(), c.end());
+      const cv::RotatedRect box = cv::minAreaRect(all);
+      const double length = std::max(box.size.width, box.size.height);
+      const double thickness = stats.at<int>(i, cv::CC_STAT_AREA) / std::max(length, 1.0);
+      double nearest_edge = 0;
+      cv::minMaxLoc(to_edge, &nearest_edge, nullptr, nullptr, nullptr, comp);
+      if (length >= o.wash_elongation * thickness && thickness <= o.max_wash_width &&
+          nearest_edge > o.max_stroke_width / 2.0 + 2.0) {
+        // The band with its tapering ends (ink within r of the thick core).
+        cv::Mat grown_band;
+        cv::dilate(
+            comp, grown_band,
+            cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * static_cast<int>(r) + 1,
+                                                                  2 * static_cast<int>(r) + 1)));
+        out.wash_bands.push_back(grown_band & ink_mask);
+        continue;
+      }
+    }
+    out.mass_mask |= comp;
     std::size_t best = 0;
     for (std::size_t k = 1; k < contours.size(); ++k)
       if (contours[k].size() > contours[best].size()) best = k;
@@ -55,6 +93,14 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o) {
     grown = out.mass_mask;
   }
   out.stroke_mask = ink_mask & ~grown;
+  for (const auto& band : out.wash_bands) {
+    cv::Mat g = band;
+    if (o.margin > 0)
+      cv::dilate(band, g,
+                 cv::getStructuringElement(cv::MORPH_ELLIPSE,
+                                           cv::Size(2 * o.margin + 1, 2 * o.margin + 1)));
+    out.stroke_mask &= ~g;
+  }
   return out;
 }
 

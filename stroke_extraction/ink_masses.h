@@ -13,17 +13,30 @@ struct InkMassOptions {
   double min_mass_area =
       300.0;       ///< smaller thick blobs stay strokes (a pressed brush tip), pixels^2
   int margin = 2;  ///< pixels around a mass removed from the stroke mask
+  /// A thick blob at least this many times longer (minimum-area rectangle's long
+  /// side) than its mean thickness (area / length) is a broad wash stroke, not a
+  /// mass, unless it touches the edge of the flow region (a bank does). 0 = never.
+  double wash_elongation = 6.0;
+  double max_wash_width = 70.0;  ///< wash strokes are never thicker than this, pixels
 };
 
 struct InkMasses {
   std::vector<InkMass> masses;  ///< outlines in the mask's pixel frame
   cv::Mat mass_mask;            ///< CV_8UC1, 255 inside masses
   cv::Mat stroke_mask;          ///< the input mask with masses (and margin) removed
+  /// Broad wash strokes: one CV_8UC1 mask each (255 = the band's ink), removed
+  /// from stroke_mask like masses and fitted by fit_wash_stroke.
+  std::vector<cv::Mat> wash_bands;
 };
 
 /// Splits an ink mask into masses and strokes. A mass is the morphological
 /// opening of the ink by a disc of diameter max_stroke_width (the ink where such
-/// a disc fits), kept when its area is at least min_mass_area.
-InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& options = {});
+/// a disc fits), kept when its area is at least min_mass_area. Elongated thick
+/// blobs lying wholly inside the domain are broad wash strokes (the soft bands
+/// of a lake, TVCG 2016 Sec. 4.2: "both are strokes"), returned in wash_bands.
+/// ink_mask: CV_8UC1 (255 = ink); domain: CV_8UC1 of the same size (255 = flow
+/// region) or empty for the whole image. Pixel frame of the inputs.
+InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& options = {},
+                          const cv::Mat& domain = {});
 
 }  // namespace inkflow

@@ -1,0 +1,101 @@
+// Broad wash strokes: one stroke with its real width; a band along the region's
+// edge (a bank) stays an obstacle.
+#include "stroke_extraction/wash_stroke.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "stroke_extraction/extract_strokes.h"
+
+namespace inkflow {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// A soft-edged band on paper: centre y = cy + 6 sin(..), full width (at half
+/// density) 36 px in the middle, tapering to nothing over the last 60 px.
+struct Band {
+  double x0, x1, cy;
+  double centre(double x) const { return cy + 6.0 * std::sin(2 * kPi * (x - x0) / (x1 - x0)); }
+  double width(double x) const {
+    const double e = std::min(x - x0, x1 - x);
+    return 36.0 * std::clamp(e / 60.0, 0.0, 1.0);
+  }
+};
+
+cv::Mat paint(const std::vector<Band>& bands, cv::Size size) {
+  cv::Mat img(size, CV_8UC3, cv::Scalar(205, 225, 235));
+  cv::Mat ink = cv::Mat::zeros(size, CV_32F);
+  for (const auto& b : bands)
+    for (int y = 0; y < size.height; ++y)
+      for (int x = 0; x < size.width; ++x) {
+        if (x < b.x0 || x > b.x1) continue;
+        const double half = 0.5 * b.width(x);
+        if (half <= 0) continue;
+        const double d = std::abs(y - b.centre(x));
+        // Soft edge: 0.55 inside, falling through half density at |d| = half.
+        const double a = 0.55 / (1.0 + std::exp((d - half) / 1.5));
+        ink.at<float>(y, x) = std::max<float>(ink.at<float>(y, x), a);
+      }
+  for (int y = 0; y < size.height; ++y)
+    for (int x = 0; x < size.width; ++x) {
+      auto& p = img.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c)
+        p[c] = cv::saturate_cast<uchar>(p[c] * (1.0 - ink.at<float>(y, x)));
+    }
+  return img;
+}
+
+TEST(WashStroke, BroadBandIsOneStrokeWithItsWidth) {
+  const Band band{60, 460, 120};
+  const cv::Mat img = paint({band}, {520, 240});
+  const StrokeSet set = extract_strokes(img, {}, {});
+  ASSERT_EQ(set.strokes.size(), 1u);
+  EXPECT_TRUE(set.obstacles.empty());
+  const SkeletalStroke& s = set.strokes[0];
+  EXPECT_GT(s.length, 0.85 * (band.x1 - band.x0));
+  double cerr = 0, werr = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < s.skeleton.size(); ++i) {
+    const double x = s.skeleton[i].x;
+    if (x < band.x0 + 70 || x > band.x1 - 70) continue;  // the flat middle
+    cerr += std::abs(s.skeleton[i].y - band.centre(x));
+    werr += std::abs(s.width[i] - band.width(x));
+    ++n;
+  }
+  ASSERT_GT(n, 50);
+  EXPECT_LT(cerr / n, 1.5);
+  EXPECT_LT(werr / n, 3.0);
+}
+
+TEST(WashStroke, BandAlongTheRegionEdgeIsAnObstacle) {
+  const Band band{-100, 620, 120};  // runs off both sides of the painting, like a bank
+  const cv::Mat img = paint({band}, {520, 240});
+  const StrokeSet set = extract_strokes(img, {}, {});
+  EXPECT_EQ(set.obstacles.size(), 1u);
+  for (const auto& s : set.strokes) EXPECT_LT(s.mean_width, 20.0);
+}
+
+TEST(WashStroke, FitFollowsTheBand) {
+  cv::Mat mask = cv::Mat::zeros(200, 400, CV_8U), density = cv::Mat::zeros(200, 400, CV_32F);
+  // A 30-px band tilted by 20 degrees.
+  const double a = 20.0 * kPi / 180.0;
+  cv::RotatedRect r({200, 100}, {300, 30}, 20.0f);
+  cv::Point2f c[4];
+  r.points(c);
+  std::vector<cv::Point> poly(c, c + 4);
+  cv::fillConvexPoly(mask, poly, cv::Scalar(255));
+  density.setTo(0.5f, mask);
+  const StrokeProfile p = fit_wash_stroke(mask, density);
+  ASSERT_GT(p.centre.size(), 100u);
+  const Vec2 dir = p.centre.back() - p.centre.front();
+  EXPECT_NEAR(std::abs(std::atan2(dir.y, dir.x)), a, 0.02);
+  for (std::size_t i = p.width.size() / 4; i < 3 * p.width.size() / 4; ++i)
+    EXPECT_NEAR(p.width[i], 30.0, 1.5);
+  EXPECT_NEAR(p.ink[p.ink.size() / 2], 0.5, 1e-6);
+}
+
+}  // namespace
+}  // namespace inkflow
