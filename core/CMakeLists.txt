@@ -2,5 +2,6 @@ inkflow_add_library(core
   SOURCES
     atomic_file.cpp bspline.cpp geometry.cpp image_io.cpp json_io.cpp progress.cpp stroke_io.cpp
     synth/synthetic_flow.cpp synth/synthetic_painting.cpp
+    field/flow_grid.cpp field/pressure_multigrid.cpp field/stable_fluids.cpp
   PUBLIC_DEPS opencv_core nlohmann_json::nlohmann_json
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs Eigen3::Eigen)

@@ -1,0 +1,124 @@
+// Navier–Stokes flow field (TVCG 2016 Sec. 5.1; Stam's stable fluids): semi-
+// Lagrangian advection, implicit diffusion and pressure projection on a MAC
+// grid, vorticity confinement (Fedkiw et al.), obstacles as fixed
+// no-penetration boundaries, open entrance and exit sides, and the paper's
+// driving forces: the data-driven initial field, user scribbles and moving
+// objects.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "core/field/flow_grid.h"
+#include "core/field/pressure_multigrid.h"
+#include "core/progress.h"
+
+namespace inkflow {
+
+struct FluidOptions {
+  double dt = 1.0;                 ///< frames per step
+  double viscosity = 0.0;          ///< kinematic viscosity, painting pixels^2 per frame
+  int diffusion_sweeps = 4;        ///< Jacobi sweeps of the implicit diffusion solve
+  double vorticity_epsilon = 0.3;  ///< vorticity confinement strength epsilon (0 = off)
+  /// Relaxation rate towards the driving (initial) field per frame: the force
+  /// is drive_rate * (U_drive - u). 0 = no driving field.
+  double drive_rate = 0.25;
+  double scribble_rate = 0.5;  ///< relaxation rate towards a scribble's speed along its tangent
+  double dynamic_strength =
+      0.5;  ///< S_dynamic: force per unit relative velocity of a moving object
+  PressureSolveOptions pressure;
+  nlohmann::json to_json() const;
+};
+
+/// A user scribble: a polyline (painting pixels) with the speed the water
+/// should have along it (pixels per frame); it drives the cells it crosses
+/// (within radius of the line, fading to 0 at radius) along its tangent.
+struct Scribble {
+  Polyline path;
+  double speed = 1.0;
+  double radius = 12.0;  ///< painting pixels
+};
+
+/// A moving object (a boat): pushes the water around its centre.
+struct MovingObject {
+  Vec2 centre;         ///< painting pixels
+  Vec2 velocity;       ///< painting pixels per frame
+  double radius = 10;  ///< pixels: the force acts within this radius
+};
+
+/// The sides of a region that are open for a flow along direction: the sides
+/// the flow enters or leaves through (|cos| of the angle between the side's
+/// normal and the direction >= 0.3); the others are walls.
+OpenSides open_sides_for(const Vec2& direction);
+
+/// Stable-fluids solver on an nx x ny MAC grid over a region.
+/// Velocities are painting pixels per frame; u faces at x = i (cell units, i
+/// = 0..nx), v faces at y = j; cell centres at (i + 0.5, j + 0.5).
+class FluidSolver {
+ public:
+  /// solid: nx * ny bytes (1 = obstacle cell), see rasterize_obstacles.
+  FluidSolver(int nx, int ny, const Rect& region, const std::vector<unsigned char>& solid,
+              const OpenSides& open, const FluidOptions& options = {});
+
+  /// The driving field (cell-centred), e.g. the data-driven initial field.
+  void set_drive(const FlowGrid& drive);
+  void set_scribbles(std::vector<Scribble> scribbles);
+  void set_moving_objects(std::vector<MovingObject> objects);
+  /// Replaces the velocity (cell-centred values averaged onto faces), then
+  /// enforces the boundaries.
+  void set_velocity(const FlowGrid& field);
+
+  /// One step: forces, vorticity confinement, advection, diffusion, projection.
+  void step();
+  /// Steps until the largest change of a face velocity in one step is below
+  /// tolerance (pixels per frame) or max_steps; returns the steps taken.
+  int run_to_steady_state(double tolerance, int max_steps, ProgressSink& progress);
+  /// Makes the velocity divergence-free with no flow into solids or walls.
+  PressureSolveReport project();
+
+  /// Sets solid and wall faces to 0 (no penetration).
+  void enforce_boundaries();
+  /// Cell-centred velocity (average of each cell's two faces per axis).
+  FlowGrid velocity() const;
+  /// Discrete divergence per cell (pixels per frame per pixel), 0 in solids.
+  std::vector<float> divergence() const;
+  /// Face velocities (read-only, for tests): u is (nx + 1) * ny, v is nx * (ny + 1).
+  const std::vector<float>& u_faces() const { return u_; }
+  const std::vector<float>& v_faces() const { return v_; }
+  std::vector<float>& u_faces() { return u_; }
+  std::vector<float>& v_faces() { return v_; }
+  const std::vector<unsigned char>& solid() const { return solid_; }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  const PressureSolveReport& last_projection() const { return last_projection_; }
+  /// Largest |change| of a face velocity in the last step of run_to_steady_state.
+  double last_change() const { return last_change_; }
+
+ private:
+  int nx_, ny_;
+  Rect region_;
+  double dx_, dy_;
+  std::vector<unsigned char> solid_;
+  OpenSides open_;
+  FluidOptions o_;
+  PressureMultigrid pressure_solver_;
+  std::vector<float> u_, v_, u_tmp_, v_tmp_, p_, rhs_;
+  std::vector<float> drive_u_, drive_v_;  // face values of the driving field
+  std::vector<float> scrib_u_, scrib_v_;  // face target velocities of scribbles
+  std::vector<float> scrib_mu_, scrib_mv_;
+  std::vector<MovingObject> objects_;
+  std::vector<unsigned char> u_fixed_, v_fixed_;  // faces held at 0 (solids, walls)
+  std::vector<float> u_free_, v_free_, fluid_;    // the same as 0/1 multipliers
+  std::vector<float> u_prev_, v_prev_, w_, aw_, fx_, fy_, row_a_, row_b_;  // scratch
+  PressureSolveReport last_projection_;
+  double last_change_ = 0;
+
+  void apply_forces();
+  void divergence_into(std::vector<float>& d, float scale) const;
+  void confine_vorticity();
+  void advect();
+  void diffuse();
+};
+
+}  // namespace inkflow
