@@ -20,6 +20,8 @@ endif()
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(OpenImageIO REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)

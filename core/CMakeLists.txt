@@ -2,6 +2,8 @@ inkflow_add_library(core
   SOURCES
     atomic_file.cpp bspline.cpp geometry.cpp image_io.cpp json_io.cpp progress.cpp stroke_io.cpp
     synth/synthetic_flow.cpp synth/synthetic_painting.cpp
-    field/flow_grid.cpp field/pressure_multigrid.cpp field/stable_fluids.cpp
+    field/flow_grid.cpp field/pressure_multigrid.cpp field/stable_fluids.cpp field/initial_field.cpp
+    field/singularities.cpp field/harmonic_whirl.cpp field/tensor_smoothing.cpp
+    field/laplacian_smoothing.cpp field/build_field.cpp field/field_picture.cpp field/field_io.cpp
   PUBLIC_DEPS opencv_core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs Eigen3::Eigen)
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs Eigen3::Eigen CGAL::CGAL OpenImageIO::OpenImageIO)

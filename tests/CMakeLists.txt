@@ -10,6 +10,7 @@ inkflow_add_test(stroke_extraction_tests
   SOURCES stroke_extraction/extraction_scoring.cpp stroke_extraction/extract_strokes_test.cpp
           stroke_extraction/skeleton_graph_test.cpp stroke_extraction/skeletal_stroke_fit_test.cpp
           stroke_extraction/ink_density_test.cpp stroke_extraction/wash_stroke_test.cpp
+          stroke_extraction/field_scoring.cpp stroke_extraction/field_from_strokes_test.cpp
   DEPS inkflow::stroke_extraction opencv_imgproc)
 
 inkflow_add_test(walkthrough_tests

@@ -22,11 +22,11 @@ nlohmann::json FluidOptions::to_json() const {
             {"jacobi_weight", pressure.jacobi_weight}}}};
 }
 
-OpenSides open_sides_for(const Vec2& direction) {
+OpenSides open_sides_for(const Vec2& direction, double min_cos) {
   const Vec2 d = normalized(direction);
   OpenSides s;
-  s.left = s.right = std::abs(d.x) >= 0.3;
-  s.top = s.bottom = std::abs(d.y) >= 0.3;
+  s.left = s.right = std::abs(d.x) >= min_cos;
+  s.top = s.bottom = std::abs(d.y) >= min_cos;
   return s;
 }
 

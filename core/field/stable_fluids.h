@@ -48,9 +48,11 @@ struct MovingObject {
 };
 
 /// The sides of a region that are open for a flow along direction: the sides
-/// the flow enters or leaves through (|cos| of the angle between the side's
-/// normal and the direction >= 0.3); the others are walls.
-OpenSides open_sides_for(const Vec2& direction);
+/// the flow enters or leaves through, |cos| of the angle between the side's
+/// normal and the direction >= min_cos; the others are walls. The default
+/// (0) opens every side: a flow region cut out of a lake has no walls but its
+/// obstacles, and a wall along a side the stream crosses at a slant would bend it.
+OpenSides open_sides_for(const Vec2& direction, double min_cos = 0.0);
 
 /// Stable-fluids solver on an nx x ny MAC grid over a region.
 /// Velocities are painting pixels per frame; u faces at x = i (cell units, i

@@ -1,0 +1,169 @@
+// inkflow field: the artistic flow field of a painting's water (TVCG 2016
+// Sec. 4.3–5.3) as a float EXR, with an LIC picture.
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "app/commands.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/field/build_field.h"
+#include "core/field/field_io.h"
+#include "core/field/field_picture.h"
+#include "core/image_io.h"
+#include "core/json_io.h"
+#include "core/progress.h"
+#include "core/stroke_io.h"
+
+namespace inkflow::app {
+
+namespace {
+
+std::vector<Scribble> read_scribbles(const std::string& path, int width, int height) {
+  const auto doc = read_json_file(path);
+  if (!doc.is_object() || !doc.contains("scribbles"))
+    throw InputError(path, "expected {\"scribbles\": [{\"path\": [[x,y],...], \"speed\": s}]}");
+  const auto& list = json_array(doc, "scribbles", path);
+  std::vector<Scribble> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string src = path + ": scribbles[" + std::to_string(i) + "]";
+    if (!list[i].is_object()) throw InputError(src, "expected an object");
+    Scribble s;
+    if (!list[i].contains("path")) throw InputError(src, "missing \"path\"");
+    s.path = json_points(list[i]["path"], src + ".path");
+    if (s.path.size() < 2) throw InputError(src + ".path", "needs at least 2 points");
+    for (const auto& p : s.path)
+      if (p.x < 0 || p.y < 0 || p.x >= width || p.y >= height)
+        throw InputError(src + ".path", "point off the painting");
+    s.speed = list[i].contains("speed") ? json_number(list[i], "speed", src) : 1.0;
+    if (list[i].contains("radius")) s.radius = json_number(list[i], "radius", src);
+    if (!(s.radius > 0)) throw InputError(src + ".radius", "must be positive");
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace
+
+Command add_field_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "field", "Build the flow field of the water from extracted strokes (EXR + LIC picture)");
+  struct Args {
+    std::string painting, strokes, obstacles, out, png, scribble, region;
+    std::string direction = "1,0", relation = "parallel", grid = "256x256",
+                smooth = "tensor,laplacian", whirls = "auto";
+    double png_scale = 1.0;
+    FieldOptions o;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("painting", a->painting, "the painting the strokes came from")->required();
+  cmd->add_option("--region", a->region, "flow region x,y,w,h in pixels")->required();
+  cmd->add_option("--strokes", a->strokes, "strokes.json from inkflow extract")->required();
+  cmd->add_option("--obstacles", a->obstacles,
+                  "obstacle mask PNG (non-zero = obstacle; default: the strokes' ink masses)");
+  cmd->add_option("--direction", a->direction, "global flow direction dx,dy (default 1,0)");
+  cmd->add_option("--relation", a->relation, "strokes run parallel or perpendicular to the flow");
+  cmd->add_option("--grid", a->grid, "grid cells NXxNY (default 256x256)");
+  cmd->add_option("--smooth", a->smooth, "smoothers: tensor,laplacian | tensor | laplacian | none");
+  cmd->add_option("--whirls", a->whirls, "auto (detect and synthesise) or none");
+  cmd->add_option("--scribble", a->scribble,
+                  "JSON {\"scribbles\":[{\"path\":[[x,y],...],\"speed\":s,\"radius\":r}]}");
+  cmd->add_option("--max-steps", a->o.max_steps, "Navier–Stokes steps at most (default 400)");
+  cmd->add_option("--strength", a->o.initial.strength_scale,
+                  "S_field: mean speed in painting pixels per frame (default 1)");
+  cmd->add_option("--vorticity", a->o.fluid.vorticity_epsilon,
+                  "vorticity confinement epsilon (default 0.3)");
+  cmd->add_option("-o,--output", a->out, "field.exr to write")->required();
+  cmd->add_option("--png", a->png, "LIC picture of the field over the painting");
+  cmd->add_option("--png-scale", a->png_scale, "size of the picture relative to the region");
+  return [a]() {
+    FieldOptions& o = a->o;
+    const auto region = parse_rect(a->region);
+    if (!region) throw InputError("--region " + a->region, "expected x,y,w,h as four integers");
+    const auto dir = parse_vec2(a->direction);
+    if (!dir || !std::isfinite(dir->x) || !std::isfinite(dir->y) || norm(*dir) == 0)
+      throw InputError("--direction " + a->direction, "expected a non-zero dx,dy");
+    o.direction = normalized(*dir);
+    o.relation = parse_relation(a->relation, "--relation");
+    {
+      int gx = 0, gy = 0;
+      char x = 0, extra = 0;
+      std::istringstream s(a->grid);
+      if (!(s >> gx >> x >> gy) || (x != 'x' && x != 'X') || (s >> extra))
+        throw InputError("--grid " + a->grid, "expected NXxNY, e.g. 256x256");
+      if (gx < 2 || gy < 2 || gx > 4096 || gy > 4096)
+        throw InputError("--grid " + a->grid, "each side must lie in 2..4096");
+      o.nx = gx, o.ny = gy;
+    }
+    o.tensor_smoothing = o.laplacian_smoothing = false;
+    {
+      std::stringstream s(a->smooth);
+      std::string item;
+      while (std::getline(s, item, ',')) {
+        if (item == "tensor")
+          o.tensor_smoothing = true;
+        else if (item == "laplacian")
+          o.laplacian_smoothing = true;
+        else if (item != "none")
+          throw InputError("--smooth " + a->smooth, "items must be tensor, laplacian or none");
+      }
+    }
+    if (a->whirls != "auto" && a->whirls != "none")
+      throw InputError("--whirls " + a->whirls, "must be auto or none");
+    o.whirls = a->whirls == "auto";
+    if (o.max_steps < 0) throw InputError("--max-steps", "must be >= 0");
+    if (!(o.initial.strength_scale > 0) || !std::isfinite(o.initial.strength_scale))
+      throw InputError("--strength", "must be a positive number");
+    if (!(o.fluid.vorticity_epsilon >= 0)) throw InputError("--vorticity", "must be >= 0");
+    if (!(a->png_scale > 0 && a->png_scale <= 8))
+      throw InputError("--png-scale", "must lie in (0, 8]");
+    for (const auto& p : {a->out, a->png})
+      if (!p.empty()) check_output_path(p);
+    const cv::Mat painting = read_image_bgr(a->painting);
+    if (region->empty() || !region->inside_image(painting.cols, painting.rows))
+      throw InputError("--region " + a->region, "is empty or off the " +
+                                                    std::to_string(painting.cols) + "x" +
+                                                    std::to_string(painting.rows) + " painting");
+    const StrokeSet strokes = read_strokes_file(a->strokes);
+    if (strokes.image_width != painting.cols || strokes.image_height != painting.rows)
+      throw InputError(a->strokes,
+                       "is for a " + std::to_string(strokes.image_width) + "x" +
+                           std::to_string(strokes.image_height) + " image, but the painting is " +
+                           std::to_string(painting.cols) + "x" + std::to_string(painting.rows));
+    cv::Mat mask;
+    if (!a->obstacles.empty()) {
+      mask = read_image_gray(a->obstacles);
+      if (mask.cols != painting.cols || mask.rows != painting.rows)
+        throw InputError(a->obstacles, "is " + std::to_string(mask.cols) + "x" +
+                                           std::to_string(mask.rows) + ", the painting is " +
+                                           std::to_string(painting.cols) + "x" +
+                                           std::to_string(painting.rows));
+    } else {
+      mask = obstacle_mask_from_strokes(strokes);
+    }
+    std::vector<Scribble> scribbles;
+    if (!a->scribble.empty()) scribbles = read_scribbles(a->scribble, painting.cols, painting.rows);
+    StderrProgress progress;
+    const FieldResult r = build_field(strokes, *region, mask, scribbles, o, progress);
+    nlohmann::json params = {{"painting", a->painting},
+                             {"strokes", a->strokes},
+                             {"obstacles", a->obstacles},
+                             {"region", {region->x, region->y, region->width, region->height}},
+                             {"options", o.to_json()},
+                             {"result", r.to_json()}};
+    write_field_exr(a->out, r.field, params);
+    if (!a->png.empty()) {
+      FieldPictureOptions po;
+      po.scale = a->png_scale;
+      write_image(a->png,
+                  render_field_picture(painting, r.field, r.solid, r.singularities, r.regions, po));
+    }
+    std::cout << "field " << o.nx << "x" << o.ny << " over " << a->region << ": "
+              << r.regions.size() << " circulating regions, " << r.singularities.size()
+              << " singular points, " << r.fluid_steps << " Navier-Stokes steps -> " << a->out
+              << "\n";
+    return 0;
+  };
+}
+
+}  // namespace inkflow::app

@@ -1,0 +1,72 @@
+#include "core/field/field_io.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace inkflow {
+
+void write_field_exr(const std::string& path, const FlowGrid& f, const nlohmann::json& params) {
+  INKFLOW_CHECK(f.nx > 0 && f.ny > 0);
+  std::vector<float> px(f.size() * 2);
+  for (std::size_t c = 0; c < f.size(); ++c) px[2 * c] = f.u[c], px[2 * c + 1] = f.v[c];
+  write_atomically(path, [&](const std::string& tmp) {
+    auto out = OIIO::ImageOutput::create(tmp);
+    if (!out) throw InputError(path, "cannot write EXR: " + OIIO::geterror());
+    OIIO::ImageSpec spec(f.nx, f.ny, 2, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = {"R", "G"};
+    spec.attribute("compression", "zip");
+    spec.attribute("inkflow:region", std::to_string(f.region.x) + "," + std::to_string(f.region.y) +
+                                         "," + std::to_string(f.region.width) + "," +
+                                         std::to_string(f.region.height));
+    spec.attribute("inkflow:units", "painting pixels per frame");
+    spec.attribute("inkflow:params", params.dump());
+    if (!out->open(tmp, spec)) throw InputError(path, "cannot write EXR: " + out->geterror());
+    if (!out->write_image(OIIO::TypeDesc::FLOAT, px.data()))
+      throw InputError(path, "cannot write EXR: " + out->geterror());
+    out->close();
+  });
+}
+
+FieldFile read_field_exr(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw InputError(path, "not a readable EXR field: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.nchannels < 2 || spec.width <= 0 || spec.height <= 0)
+    throw InputError(path, "needs at least 2 channels (R = u, G = v)");
+  std::vector<float> px(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
+    throw InputError(path, "corrupt EXR: " + in->geterror());
+  Rect region{0, 0, spec.width, spec.height};
+  const std::string r = spec.get_string_attribute("inkflow:region");
+  if (!r.empty()) {
+    const auto parsed = parse_rect(r);
+    if (!parsed || parsed->empty()) throw InputError(path, "bad inkflow:region '" + r + "'");
+    region = *parsed;
+  }
+  FieldFile out;
+  out.field = FlowGrid(spec.width, spec.height, region);
+  for (std::size_t c = 0; c < out.field.size(); ++c) {
+    out.field.u[c] = px[c * spec.nchannels];
+    out.field.v[c] = px[c * spec.nchannels + 1];
+  }
+  const std::string p = spec.get_string_attribute("inkflow:params");
+  out.params = nlohmann::json::object();
+  if (!p.empty()) {
+    try {
+      out.params = nlohmann::json::parse(p);
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(path, "inkflow:params metadata is not JSON");
+    }
+  }
+  in->close();
+  return out;
+}
+
+}  // namespace inkflow

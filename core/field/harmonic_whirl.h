@@ -1,0 +1,49 @@
+// Circulating field synthesis (TVCG 2016 Sec. 5.2): in each circulating region
+// the Laplace equation is solved for omega with omega = 1 on the central
+// singularity and 0 on the region's boundary; the whirling field is the
+// gradient turned by 90 degrees, the radiant field the gradient itself; they
+// are blended into the field with a smooth falloff towards the boundary.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/field/flow_grid.h"
+#include "core/field/singularities.h"
+
+namespace inkflow {
+
+/// Solves the discrete Laplace equation (5-point stencil with cell spacing dx,
+/// dy) on an nx x ny grid: cells with fixed[c] != 0 keep value[c] (Dirichlet),
+/// the others get the harmonic interpolation; cells outside the grid count as
+/// fixed at 0. Returns nx * ny values (row-major). Sparse Cholesky (Eigen).
+std::vector<double> solve_harmonic(int nx, int ny, double dx, double dy,
+                                   const std::vector<unsigned char>& fixed,
+                                   const std::vector<double>& value);
+
+struct WhirlOptions {
+  double centre_radius = 1.0;  ///< cells within this many cells of the centre hold omega = 1
+  double speed = 1.5;          ///< whirl speed in units of the stream speed round the region
+  double blend = 0.3;          ///< whirl weight = smoothstep(0, blend, omega)
+  int stream_sweeps = 200;     ///< relaxation sweeps of the stream interpolated through a region
+  double min_profile = 0.3;    ///< clamp of |grad omega| / its region mean
+  double max_profile = 3.0;
+  nlohmann::json to_json() const;
+};
+
+/// Harmonic omega of one region on the field's grid (0 outside the region).
+std::vector<double> region_omega(const FlowGrid& grid, const CirculatingRegion& region,
+                                 const std::vector<unsigned char>& solid,
+                                 double centre_radius = 1.0);
+
+/// Blends the whirling (or, for radiant regions, the radiant) field of every
+/// region into field, in place: inside a region the stream is re-interpolated
+/// from the field round it (propagate_fill + relax_fill), the whirl W (speed
+/// = options.speed * the stream speed round the region, times |grad omega| /
+/// its mean, clamped) is added with weight smoothstep(0, blend, omega), and
+/// the stream fades out where omega > blend. Solid cells stay 0.
+void synthesize_circulating_field(FlowGrid& field, const std::vector<CirculatingRegion>& regions,
+                                  const std::vector<unsigned char>& solid,
+                                  const WhirlOptions& options = {});
+
+}  // namespace inkflow

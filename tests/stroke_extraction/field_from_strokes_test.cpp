@@ -1,0 +1,65 @@
+// The flow field built from extracted strokes against the synthetic
+// generator's known flow (issue 3, "Measured"): mean angle over water cells,
+// within 2.5 rock radii of a rock and within 4 core radii of the whirl, and
+// the uniform field V_global as the baseline.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "core/field/build_field.h"
+#include "field_scoring.h"
+#include "stroke_extraction/extract_strokes.h"
+
+namespace inkflow {
+namespace {
+
+struct Totals {
+  double water = 0, rocks = 0, whirl = 0, uw = 0, ur = 0, uh = 0;
+  int n = 0, nr = 0, nh = 0;
+};
+
+void score_seed(const SynthOptions& so, Totals& t) {
+  const SynthPainting p = generate_synthetic_painting(so);
+  const StrokeSet set = extract_strokes(p.image, {}, {});
+  FieldOptions fo;
+  fo.direction = p.truth.flow.direction;
+  NullProgress np;
+  const FieldResult r =
+      build_field(set, p.truth.flow_region, obstacle_mask_from_strokes(set), {}, fo, np);
+  const FieldScore s = score_field(r.field, p.truth.flow, p.obstacle_mask);
+  const FieldScore u =
+      score_field(uniform_field(r.field, fo.direction), p.truth.flow, p.obstacle_mask);
+  std::printf(
+      "seed %llu: water %.1f (uniform %.1f)  rocks %.1f (%.1f)  whirl %.1f (%.1f)  "
+      "circulating regions %zu\n",
+      static_cast<unsigned long long>(so.seed), s.water_deg, u.water_deg, s.rocks_deg, u.rocks_deg,
+      s.whirl_deg, u.whirl_deg, r.regions.size());
+  t.water += s.water_deg, t.uw += u.water_deg, ++t.n;
+  if (s.rock_cells) t.rocks += s.rocks_deg, t.ur += u.rocks_deg, ++t.nr;
+  if (s.whirl_cells) t.whirl += s.whirl_deg, t.uh += u.whirl_deg, ++t.nh;
+}
+
+TEST(FieldFromStrokes, MatchesTheKnownFlow) {
+  Totals t;
+  for (std::uint64_t seed : {41, 42, 43, 44}) {
+    SynthOptions so;
+    so.seed = seed;
+    so.strokes = 60;
+    score_seed(so, t);
+  }
+  for (std::uint64_t seed : {51, 52}) score_seed(SynthOptions::dense_aged(seed), t);
+  ASSERT_GT(t.nr, 0);
+  ASSERT_GT(t.nh, 0);
+  std::printf("mean: water %.2f (uniform %.2f), rocks %.2f (%.2f), whirl %.2f (%.2f)\n",
+              t.water / t.n, t.uw / t.n, t.rocks / t.nr, t.ur / t.nr, t.whirl / t.nh, t.uh / t.nh);
+  EXPECT_LE(t.water / t.n, 6.0);
+  EXPECT_LE(t.rocks / t.nr, 12.0);
+  EXPECT_LE(t.whirl / t.nh, 25.0);
+  // Beat the uniform field where it matters.
+  EXPECT_LT(t.rocks / t.nr, t.ur / t.nr - 5.0);
+  EXPECT_LT(t.whirl / t.nh, t.uh / t.nh - 15.0);
+}
+
+}  // namespace
+}  // namespace inkflow
