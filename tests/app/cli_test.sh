@@ -89,5 +89,41 @@ expect 2 "output is a folder" -- "$bin" extract "$tmp/p.png" -o "$tmp/out"
 expect 2 "nonsense t-stroke" -- "$bin" extract "$tmp/p.png" --t-stroke -5 -o "$tmp/out/i.json"
 expect_absent "$tmp/out/i.json"
 
+# inkflow field
+expect 0 "field --help" -- "$bin" field --help
+expect 0 "field" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --grid 64x48 -o "$tmp/out/f.exr" --png "$tmp/out/f.png"
+[ -s "$tmp/out/f.exr" ] && [ -s "$tmp/out/f.png" ] || { echo "FAIL: field outputs missing"; fails=$((fails + 1)); }
+"$bin" synth -o "$tmp/other.png" --seed 4 --size 400x300 --strokes 8 >/dev/null
+"$bin" extract "$tmp/other.png" -o "$tmp/other.json" >/dev/null 2>&1
+expect 2 "field: strokes of another image size" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/other.json" -o "$tmp/out/fa.exr"
+expect_msg "other.json"
+expect_absent "$tmp/out/fa.exr"
+expect 2 "field: mask of the wrong size" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --obstacles "$tmp/other.png.obstacles.png" -o "$tmp/out/fb.exr"
+expect_msg "obstacles.png"
+expect_absent "$tmp/out/fb.exr"
+expect 2 "field: grid 0x0" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --grid 0x0 -o "$tmp/out/fc.exr"
+expect_msg "--grid"
+expect_absent "$tmp/out/fc.exr"
+expect 2 "field: NaN direction" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --direction nan,1 -o "$tmp/out/fd.exr"
+expect_msg "--direction"
+expect_absent "$tmp/out/fd.exr"
+expect 2 "field: zero direction" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --direction 0,0 -o "$tmp/out/fe.exr"
+expect_absent "$tmp/out/fe.exr"
+expect 2 "field: region off the painting" -- "$bin" field "$tmp/p.png" --region 200,100,300,300 --strokes "$tmp/out/ok.json" -o "$tmp/out/ff.exr"
+expect_msg "--region"
+expect_absent "$tmp/out/ff.exr"
+expect 2 "field: bad relation" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --relation sideways -o "$tmp/out/fg.exr"
+expect_msg "--relation"
+printf '{ "strokes": [ ' >"$tmp/badstrokes.json"
+expect 2 "field: corrupt strokes.json" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/badstrokes.json" -o "$tmp/out/fh.exr"
+expect_msg "badstrokes.json"
+expect_absent "$tmp/out/fh.exr"
+echo '{"scribbles":[{"path":[[10,10],[900,10]],"speed":1}]}' >"$tmp/offscribble.json"
+expect 2 "field: scribble off the painting" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --scribble "$tmp/offscribble.json" -o "$tmp/out/fi.exr"
+expect_msg "offscribble.json"
+expect_absent "$tmp/out/fi.exr"
+expect 2 "field: unwritable output" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" -o "$tmp/missing_dir/f.exr"
+expect_msg "missing_dir"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -1,0 +1,255 @@
+// The flow-field stages of TVCG 2016 Sec. 4.3–5.3 on planted inputs with
+// known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/field/field_io.h"
+#include "core/field/harmonic_whirl.h"
+#include "core/field/initial_field.h"
+#include "core/field/laplacian_smoothing.h"
+#include "core/field/singularities.h"
+#include "core/field/tensor_smoothing.h"
+
+namespace inkflow {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+FlowGrid uniform(int nx, int ny, const Vec2& v) {
+  FlowGrid f(nx, ny, {0, 0, nx * 4, ny * 4});
+  for (std::size_t c = 0; c < f.size(); ++c)
+    f.u[c] = static_cast<float>(v.x), f.v[c] = static_cast<float>(v.y);
+  return f;
+}
+
+/// Plants a vortex (spin +1: clockwise on screen) of radius r cells at (ci, cj).
+void plant_vortex(FlowGrid& f, double ci, double cj, double r) {
+  for (int j = 0; j < f.ny; ++j)
+    for (int i = 0; i < f.nx; ++i) {
+      const Vec2 d{i - ci, j - cj};
+      if (norm(d) >= r || norm(d) == 0) continue;
+      f.set(i, j, perp(normalized(d)));
+    }
+}
+
+int count_centres(const FlowGrid& f) {
+  int n = 0;
+  for (const auto& s : find_singularities(f, false, {}, {0.0, 3.0, 3.0})) n += s.index == 1;
+  return n;
+}
+
+TEST(PoincareIndex, VortexSaddleAndUniform) {
+  FlowGrid f = uniform(32, 32, {1, 0});
+  EXPECT_NEAR(poincare_index(f, 10, 10), 0.0, 1e-9);
+  for (int j = 0; j < 32; ++j)
+    for (int i = 0; i < 32; ++i) {
+      const Vec2 d{i - 15.5, j - 15.5};
+      f.set(i, j, perp(d));  // centre
+    }
+  EXPECT_NEAR(poincare_index(f, 15, 15), 1.0, 1e-9);
+  auto s = find_singularities(f, false, {});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].kind, SingularityKind::kCentre);
+  EXPECT_NEAR(s[0].position.x, 64.0, 4.0);
+  for (int j = 0; j < 32; ++j)
+    for (int i = 0; i < 32; ++i) f.set(i, j, {i - 15.5, -(j - 15.5)});  // saddle
+  EXPECT_NEAR(poincare_index(f, 15, 15), -1.0, 1e-9);
+  s = find_singularities(f, false, {});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].kind, SingularityKind::kSaddle);
+  for (int j = 0; j < 32; ++j)
+    for (int i = 0; i < 32; ++i) f.set(i, j, {i - 15.5, j - 15.5});  // source
+  s = find_singularities(f, false, {});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].kind, SingularityKind::kNode);
+}
+
+TEST(HarmonicField, MeetsItsBoundaryValuesAndIsHarmonicInside) {
+  const int nx = 40, ny = 30;
+  const double dx = 2.0, dy = 1.5;
+  std::vector<unsigned char> fixed(nx * ny, 0);
+  std::vector<double> value(nx * ny, 0.0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const bool edge = i == 0 || j == 0 || i == nx - 1 || j == ny - 1;
+      const bool hot = std::hypot(i - 20, j - 15) < 2.0;
+      if (edge || hot) {
+        fixed[j * nx + i] = 1;
+        value[j * nx + i] = hot ? 1.0 : 0.1 * std::sin(0.3 * i);
+      }
+    }
+  const auto w = solve_harmonic(nx, ny, dx, dy, fixed, value);
+  double worst_boundary = 0, worst_laplacian = 0, interior_max = 0;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int c = j * nx + i;
+      if (fixed[c]) {
+        worst_boundary = std::max(worst_boundary, std::abs(w[c] - value[c]));
+        continue;
+      }
+      const double lap = (w[c - 1] - 2 * w[c] + w[c + 1]) / (dx * dx) +
+                         (w[c - nx] - 2 * w[c] + w[c + nx]) / (dy * dy);
+      worst_laplacian = std::max(worst_laplacian, std::abs(lap));
+      interior_max = std::max(interior_max, w[c]);
+    }
+  EXPECT_EQ(worst_boundary, 0.0);
+  EXPECT_LT(worst_laplacian, 1e-9);
+  EXPECT_LT(interior_max, 1.0);  // maximum principle
+  EXPECT_GT(interior_max, 0.3);
+}
+
+TEST(HarmonicWhirl, SpinsTheWayItIsTold) {
+  for (int spin : {1, -1}) {
+    FlowGrid f = uniform(64, 64, {1, 0});
+    CirculatingRegion reg;
+    reg.centre = {128, 128};
+    reg.radius = 80;
+    reg.spin = spin;
+    synthesize_circulating_field(f, {reg}, {});
+    // Near the centre the field runs round it: velocity at centre + r e = spin * perp(e).
+    int agree = 0, total = 0;
+    for (int k = 0; k < 16; ++k) {
+      const double a = 2 * kPi * k / 16;
+      const Vec2 e{std::cos(a), std::sin(a)};
+      const Vec2 v = f.sample(reg.centre + e * 16.0);
+      ++total;
+      agree += dot(normalized(v), perp(e) * static_cast<double>(spin)) > 0.8;
+    }
+    EXPECT_EQ(agree, total) << "spin " << spin;
+    // Far outside the region the stream is untouched.
+    EXPECT_NEAR(f.sample({10, 10}).x, 1.0, 1e-6);
+  }
+}
+
+TEST(TensorSmoothing, RemovesAPlantedConcentricSingularity) {
+  FlowGrid f = uniform(64, 64, {1, 0.2});
+  plant_vortex(f, 30.5, 30.5, 6.0);
+  ASSERT_GE(count_centres(f), 1);
+  tensor_smooth(f, {1, 0.2}, {});
+  EXPECT_EQ(count_centres(f), 0);
+  // Every cell now runs with the global direction (within 90 degrees).
+  for (std::size_t c = 0; c < f.size(); ++c) EXPECT_GT(f.u[c] + 0.2f * f.v[c], 0.f);
+}
+
+TEST(TensorSmoothing, LeavesSkippedCellsAlone) {
+  FlowGrid f = uniform(32, 32, {1, 0});
+  plant_vortex(f, 15.5, 15.5, 5.0);
+  const FlowGrid before = f;
+  std::vector<unsigned char> skip(f.size(), 0);
+  for (int j = 8; j < 24; ++j)
+    for (int i = 8; i < 24; ++i) skip[f.index(i, j)] = 1;
+  tensor_smooth(f, {1, 0}, skip);
+  for (int j = 8; j < 24; ++j)
+    for (int i = 8; i < 24; ++i) EXPECT_EQ(f.u[f.index(i, j)], before.u[f.index(i, j)]);
+}
+
+TEST(LaplacianSmoothing, RemovesAPlantedCrease) {
+  FlowGrid f = uniform(48, 48, {1, 0});
+  for (int j = 0; j < 48; ++j)
+    for (int i = 0; i < 48; ++i) {
+      const double a = (j < 24 ? 50.0 : -50.0) * kPi / 180.0;  // 100 degrees across row 24
+      f.set(i, j, {std::cos(a), std::sin(a)});
+    }
+  const auto before = find_creases(f, {});
+  int n_before = 0;
+  for (auto c : before) n_before += c;
+  ASSERT_GT(n_before, 40);
+  const auto rep = laplacian_smooth_creases(f, {}, {});
+  EXPECT_EQ(rep.crease_cells, n_before);
+  EXPECT_GT(rep.solved_cells, rep.crease_cells);
+  const auto after = find_creases(f, {});
+  int n_after = 0;
+  for (auto c : after) n_after += c;
+  EXPECT_EQ(n_after, 0);
+  // Far from the crease nothing moved.
+  EXPECT_NEAR(std::atan2(f.v[f.index(10, 2)], f.u[f.index(10, 2)]) * 180 / kPi, 50.0, 1e-4);
+}
+
+SkeletalStroke line_stroke(int id, const Vec2& a, const Vec2& b) {
+  SkeletalStroke s;
+  s.id = id;
+  s.skeleton = {a, b};
+  s.length = distance(a, b);
+  s.mean_width = 3;
+  s.ink_density = 0.6;
+  s.flow_path.degree = 1;
+  s.flow_path.knots = {0, 0, 1, 1};
+  s.flow_path.control_points = {a, b};
+  return s;
+}
+
+TEST(InitialField, FollowsTheStrokesOrientedByTheGlobalDirection) {
+  std::vector<SkeletalStroke> strokes;
+  // Strokes drawn right-to-left and left-to-right at 20 degrees below the x axis.
+  const Vec2 d{std::cos(0.35), std::sin(0.35)};
+  for (int k = 0; k < 6; ++k) {
+    const Vec2 a{40.0, 30.0 + 30 * k};
+    strokes.push_back(k % 2 ? line_stroke(k, a, a + d * 150) : line_stroke(k, a + d * 150, a));
+  }
+  const Rect region{0, 0, 256, 256};
+  const InitialField f =
+      build_initial_field(strokes, 64, 64, region, {}, {1, 0}, StrokeRelation::kParallel);
+  int checked = 0;
+  for (int j = 0; j < 64; ++j)
+    for (int i = 0; i < 64; ++i) {
+      EXPECT_LT(angle_between_deg(f.field.at(i, j), d), 3.0) << i << "," << j;
+      checked += f.known[f.field.index(i, j)];
+    }
+  EXPECT_GT(checked, 200);
+  // Perpendicular relation: the flow crosses the strokes, on the side of V_global = (0, 1).
+  const InitialField g =
+      build_initial_field(strokes, 64, 64, region, {}, {0, 1}, StrokeRelation::kPerpendicular);
+  EXPECT_LT(angle_between_deg(g.field.at(32, 32), perp(d) * (perp(d).y > 0 ? 1.0 : -1.0)), 3.0);
+}
+
+TEST(ArcStrokes, FindsAWhirlsArcsButNotStraightStrokes) {
+  std::vector<SkeletalStroke> strokes;
+  const Vec2 c{200, 150};
+  for (int k = 0; k < 3; ++k) {
+    SkeletalStroke s;
+    s.id = k;
+    const double r = 20 + 12 * k, a0 = k * 2.0;
+    for (int t = 0; t <= 40; ++t) {
+      const double a = a0 + 2.2 * t / 40;
+      s.skeleton.push_back(c + Vec2(std::cos(a), std::sin(a)) * r);
+    }
+    strokes.push_back(s);
+  }
+  strokes.push_back(line_stroke(9, {20, 20}, {180, 30}));
+  strokes.back().skeleton = {{20, 20}, {60, 22}, {100, 25}, {140, 27}, {180, 30}, {200, 31}};
+  const auto arcs = find_arc_strokes(strokes, {0, 0, 400, 300});
+  ASSERT_EQ(arcs.size(), 3u);
+  FlowGrid stream = uniform(100, 75, {1, 0});
+  const auto regions = regions_from_arcs(arcs, {}, stream, {}, {Vec2(150, 170)}, {1, 0});
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_LT(distance(regions[0].centre, c), 2.0);
+  // The whirl sits downstream of the rock at (150, 170) and above its wake axis
+  // (smaller y), so its stream side is the top: the top must move with the
+  // stream (+x). Velocity at centre + r e is spin * perp(e); e = (0, -1):
+  // perp(e) = (1, 0), so spin = +1.
+  EXPECT_EQ(regions[0].spin, 1);
+}
+
+TEST(FieldIo, ExrRoundTripKeepsValuesRegionAndParams) {
+  FlowGrid f(5, 3, {10, 20, 50, 30});
+  for (std::size_t c = 0; c < f.size(); ++c) f.u[c] = 0.25f * c, f.v[c] = -1.5f + c;
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "inkflow_field_test.exr").string();
+  write_field_exr(path, f, {{"answer", 42}});
+  const FieldFile back = read_field_exr(path);
+  EXPECT_EQ(back.field.nx, 5);
+  EXPECT_EQ(back.field.ny, 3);
+  EXPECT_EQ(back.field.region, f.region);
+  EXPECT_EQ(back.field.u, f.u);
+  EXPECT_EQ(back.field.v, f.v);
+  EXPECT_EQ(back.params.at("answer"), 42);
+  std::filesystem::remove(path);
+  EXPECT_THROW(read_field_exr(path), InputError);
+}
+
+}  // namespace
+}  // namespace inkflow
