@@ -1,8 +1,10 @@
-// Speed of stroke extraction (issue #2: a 1600 x 1000 region in <= 1 s on one core).
+// Speed of stroke extraction (issue #2: a 1600 x 1000 region in <= 1 s on one core)
+// and of the whole field builder (issue #3).
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core.hpp>
 
+#include "core/field/build_field.h"
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
 
@@ -24,6 +26,27 @@ void BM_ExtractStrokes(benchmark::State& state) {
   state.counters["strokes"] = static_cast<double>(strokes);
 }
 BENCHMARK(BM_ExtractStrokes)->Args({640, 480})->Args({1600, 1000})->Unit(benchmark::kMillisecond);
+
+/// The whole field builder (inkflow field) on a 640x480 synthetic painting's
+/// extracted strokes, 256x256 grid.
+void BM_BuildField(benchmark::State& state) {
+  using namespace inkflow;
+  cv::setNumThreads(1);
+  SynthOptions o;
+  o.seed = 41;
+  o.strokes = 60;
+  const SynthPainting p = generate_synthetic_painting(o);
+  const StrokeSet set = extract_strokes(p.image, {}, {});
+  const cv::Mat mask = obstacle_mask_from_strokes(set);
+  FieldOptions fo;
+  fo.direction = p.truth.flow.direction;
+  NullProgress np;
+  for (auto _ : state) {
+    const FieldResult r = build_field(set, p.truth.flow_region, mask, {}, fo, np);
+    benchmark::DoNotOptimize(r.field.u.data());
+  }
+}
+BENCHMARK(BM_BuildField)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -7,6 +7,26 @@
 
 namespace inkflow {
 
+namespace {
+
+/// sum a[i] * b[i] with 8 independent float lanes (vectorisable without
+/// reassociation flags), flushed to double every 1024 elements.
+double dot8(const float* __restrict a, const float* __restrict b, std::size_t n) {
+  double total = 0;
+  std::size_t i = 0;
+  while (i < n) {
+    const std::size_t end = std::min(n, i + 1024);
+    float lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    for (; i + 8 <= end; i += 8)
+      for (int k = 0; k < 8; ++k) lane[k] += a[i + k] * b[i + k];
+    for (; i < end; ++i) lane[0] += a[i] * b[i];
+    for (float l : lane) total += l;
+  }
+  return total;
+}
+
+}  // namespace
+
 /// One grid of the hierarchy, stored with a one-cell ghost border (all
 /// coefficients 0 there) so the stencil loops need no bounds checks.
 struct PressureMultigrid::Level {
@@ -25,10 +45,10 @@ struct PressureMultigrid::Level {
   void apply(const std::vector<float>& in, std::vector<float>& out) const {
     for (int j = 0; j < ny; ++j) {
       const int row = at(0, j);
-      const float* p = in.data() + row;
-      float* o = out.data() + row;
+      const float* __restrict p = in.data() + row;
+      float* __restrict o = out.data() + row;
       // West coupling of c is the east coupling of c - 1, north that of south.
-      const float *e = ce.data() + row, *s = cs.data() + row, *d = diag.data() + row;
+      const float* __restrict e = ce.data() + row, * __restrict s = cs.data() + row, * __restrict d = diag.data() + row;
       for (int i = 0; i < nx; ++i)
         o[i] = d[i] * p[i] - (e[i - 1] * p[i - 1] + e[i] * p[i + 1] +
                               s[i - stride] * p[i - stride] + s[i] * p[i + stride]);
@@ -46,10 +66,10 @@ struct PressureMultigrid::Level {
     for (; k < sweeps; ++k) {
       for (int j = 0; j < ny; ++j) {
         const int row = at(0, j);
-        const float* p = x.data() + row;
-        float* o = tmp.data() + row;
-        const float *e = ce.data() + row, *s = cs.data() + row, *id = inv_diag.data() + row,
-                    *bb = b.data() + row;
+        const float* __restrict p = x.data() + row;
+        float* __restrict o = tmp.data() + row;
+        const float *__restrict e = ce.data() + row, *__restrict s = cs.data() + row,
+                    *__restrict id = inv_diag.data() + row, *__restrict bb = b.data() + row;
         for (int i = 0; i < nx; ++i) {
           // Solid and ghost cells have inv_diag 0 and stay 0.
           const float jac = (bb[i] + e[i - 1] * p[i - 1] + e[i] * p[i + 1] +
@@ -62,13 +82,12 @@ struct PressureMultigrid::Level {
     }
   }
 
-  void residual() const {
+  void residual(const std::vector<float>& fluid) const {
     apply(x, r);
-    for (int j = 0; j < ny; ++j) {
-      const int row = at(0, j);
-      for (int i = 0; i < nx; ++i)
-        r[row + i] = (b[row + i] - r[row + i]) * (inv_diag[row + i] != 0.f);
-    }
+    float* __restrict rr = r.data();
+    const float* __restrict bb = b.data();
+    const float* __restrict fl = fluid.data();
+    for (std::size_t c = 0; c < r.size(); ++c) rr[c] = (bb[c] - rr[c]) * fl[c];
   }
 };
 
@@ -139,6 +158,7 @@ PressureMultigrid::PressureMultigrid(int nx, int ny, double dx, double dy,
       }
     levels_.push_back(std::move(c));
   }
+  for (auto& v : work_) v.assign(levels_[0]->x.size(), 0.f);
   // Only east and south couplings are read from here on (the operator is symmetric).
   for (auto& l : levels_) {
     std::vector<float>().swap(l->cw);
@@ -173,7 +193,7 @@ void PressureMultigrid::vcycle(std::size_t k) const {
   } else {
     std::fill(l.x.begin(), l.x.end(), 0.f);
   }
-  l.residual();
+  l.residual(fluid_[k]);
   const Level& c = *levels_[k + 1];
   for (int J = 0; J < c.ny; ++J)
     for (int I = 0; I < c.nx; ++I) {
@@ -226,15 +246,24 @@ PressureSolveReport PressureMultigrid::solve(const std::vector<float>& rhs,
     const float* fl = fluid_[0].data() + c0;
     float* x = X.data() + c0;
     float* b = l.b.data() + c0;
-    float acc = 0;
     for (int i = 0; i < l.nx; ++i) {
       x[i] = pk[i] * fl[i];
       b[i] = rk[i] * fl[i];
-      acc += b[i] * b[i];
     }
-    bnorm2 += acc;
+    bnorm2 += dot8(b, b, l.nx);
   }
   PressureSolveReport rep;
+  if (options_.method == PressureMethod::kJacobi) {
+    // The papers' solver: plain Jacobi sweeps from p = 0.
+    l.smooth(options_.jacobi_iterations, 1.0f, true);
+    l.residual(fluid_[0]);
+    rep.iterations = options_.jacobi_iterations;
+    rep.relative_residual =
+        bnorm2 > 0 ? std::sqrt(dot8(l.r.data(), l.r.data(), padded) / bnorm2) : 0;
+    for (int j = 0; j < l.ny; ++j)
+      for (int i = 0; i < l.nx; ++i) p[static_cast<std::size_t>(j) * l.nx + i] = l.x[l.at(i, j)];
+    return rep;
+  }
   if (bnorm2 == 0) {
     std::fill(p.begin(), p.end(), 0.f);
     return rep;
@@ -243,12 +272,8 @@ PressureSolveReport PressureMultigrid::solve(const std::vector<float>& rhs,
   double rnorm2 = 0;
   {
     const float* fl = fluid_[0].data();
-    float acc = 0;
-    for (std::size_t c = 0; c < padded; ++c) {
-      R[c] = (l.b[c] - R[c]) * fl[c];
-      acc += R[c] * R[c];
-    }
-    rnorm2 = acc;
+    for (std::size_t c = 0; c < padded; ++c) R[c] = (l.b[c] - R[c]) * fl[c];
+    rnorm2 = dot8(R.data(), R.data(), padded);
   }
   const double tol2 = options_.tolerance * options_.tolerance * bnorm2;
   auto precondition = [&]() {
@@ -261,31 +286,39 @@ PressureSolveReport PressureMultigrid::solve(const std::vector<float>& rhs,
   if (rnorm2 > tol2) {
     precondition();
     std::copy(Z.begin(), Z.end(), D.begin());
-    double rz = 0;
-    for (std::size_t c = 0; c < padded; ++c) rz += static_cast<double>(R[c]) * Z[c];
+    double rz = dot8(R.data(), Z.data(), padded);
     while (rep.iterations < options_.max_iterations) {
       l.apply(D, Q);
-      double dq = 0;
-      for (std::size_t c = 0; c < padded; ++c) {
-        Q[c] *= fluid_[0][c];
-        dq += static_cast<double>(D[c]) * Q[c];
+      {
+        const float* __restrict fl = fluid_[0].data();
+        float* __restrict q = Q.data();
+        for (std::size_t c = 0; c < padded; ++c) q[c] *= fl[c];
       }
+      const double dq = dot8(D.data(), Q.data(), padded);
       if (dq <= 0) break;
       const float alpha = static_cast<float>(rz / dq);
-      rnorm2 = 0;
-      for (std::size_t c = 0; c < padded; ++c) {
-        X[c] += alpha * D[c];
-        R[c] -= alpha * Q[c];
-        rnorm2 += static_cast<double>(R[c]) * R[c];
+      {
+        float* __restrict x = X.data();
+        float* __restrict r = R.data();
+        const float* __restrict d = D.data();
+        const float* __restrict q = Q.data();
+        for (std::size_t c = 0; c < padded; ++c) {
+          x[c] += alpha * d[c];
+          r[c] -= alpha * q[c];
+        }
       }
+      rnorm2 = dot8(R.data(), R.data(), padded);
       ++rep.iterations;
       if (rnorm2 <= tol2) break;
       precondition();
-      double rz_new = 0;
-      for (std::size_t c = 0; c < padded; ++c) rz_new += static_cast<double>(R[c]) * Z[c];
+      const double rz_new = dot8(R.data(), Z.data(), padded);
       const float beta = static_cast<float>(rz_new / rz);
       rz = rz_new;
-      for (std::size_t c = 0; c < padded; ++c) D[c] = Z[c] + beta * D[c];
+      {
+        float* __restrict d = D.data();
+        const float* __restrict z = Z.data();
+        for (std::size_t c = 0; c < padded; ++c) d[c] = z[c] + beta * d[c];
+      }
     }
   }
   rep.relative_residual = std::sqrt(rnorm2 / bnorm2);

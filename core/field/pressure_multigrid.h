@@ -16,10 +16,15 @@ struct OpenSides {
   bool left = false, right = false, top = false, bottom = false;
 };
 
+/// MGPCG (default), or the papers' plain Jacobi iterations from p = 0.
+enum class PressureMethod { kMgpcg, kJacobi };
+
 struct PressureSolveOptions {
-  double tolerance = 1e-3;  ///< stop at ||residual|| <= tolerance * ||rhs|| (L2)
-  int max_iterations = 50;  ///< CG iterations
-  int smoothing = 2;        ///< damped-Jacobi sweeps before and after each coarse correction
+  PressureMethod method = PressureMethod::kMgpcg;
+  int jacobi_iterations = 40;  ///< for PressureMethod::kJacobi
+  double tolerance = 1e-3;     ///< stop at ||residual|| <= tolerance * ||rhs|| (L2)
+  int max_iterations = 50;     ///< CG iterations
+  int smoothing = 2;           ///< damped-Jacobi sweeps before and after each coarse correction
   double jacobi_weight = 0.8;
 };
 

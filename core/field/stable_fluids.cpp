@@ -16,7 +16,9 @@ nlohmann::json FluidOptions::to_json() const {
           {"scribble_rate", scribble_rate},
           {"dynamic_strength", dynamic_strength},
           {"pressure",
-           {{"tolerance", pressure.tolerance},
+           {{"method", pressure.method == PressureMethod::kMgpcg ? "mgpcg" : "jacobi"},
+            {"jacobi_iterations", pressure.jacobi_iterations},
+            {"tolerance", pressure.tolerance},
             {"max_iterations", pressure.max_iterations},
             {"smoothing", pressure.smoothing},
             {"jacobi_weight", pressure.jacobi_weight}}}};
@@ -289,11 +291,14 @@ namespace {
 /// its neighbours on the upwind sides. Branch-free, so the compiler vectorises
 /// it. Faces that move a cell or more are left for the caller (they are
 /// computed here with the step cut to one cell).
-void advect_row_small_steps(const float* __restrict f, int w, int j, const float* __restrict a,
+/// Returns whether any face of the row moves a cell or more.
+bool advect_row_small_steps(const float* __restrict f, int w, int j, const float* __restrict a,
                             const float* __restrict b, float* __restrict out) {
   const float* r0 = f + static_cast<std::ptrdiff_t>(j) * w;
   const float* rm = r0 - w;
   const float* rp = r0 + w;
+  float worst = 0;
+  for (int i = 1; i < w - 1; ++i) worst = std::max(worst, std::max(std::abs(a[i]), std::abs(b[i])));
   for (int i = 1; i < w - 1; ++i) {
     const bool ap = a[i] > 0, bp = b[i] > 0;
     const float fx = std::min(std::abs(a[i]), 1.f), fy = std::min(std::abs(b[i]), 1.f);
@@ -307,6 +312,7 @@ void advect_row_small_steps(const float* __restrict f, int w, int j, const float
     const float bot = f01 + fx * (f11 - f01);
     out[i] = top + fy * (bot - top);
   }
+  return !(worst < 1.f);
 }
 
 }  // namespace
@@ -319,8 +325,8 @@ void FluidSolver::advect() {
   const float* U = u_.data();
   const float* V = v_.data();
   const int su = nx + 1;
-  std::vector<float>& a = row_a_;
-  std::vector<float>& b = row_b_;
+  float* __restrict a = row_a_.data();
+  float* __restrict b = row_b_.data();
   // u faces: position (i, j + 0.5) in cell units; u-grid index space = (x, y - 0.5).
   for (int j = 0; j < ny; ++j) {
     const float* v0 = V + static_cast<std::size_t>(j) * nx;
@@ -332,8 +338,8 @@ void FluidSolver::advect() {
       b[i] = 0.25f * (v0[i - 1] + v0[i] + v1[i - 1] + v1[i]) * sy;
     }
     const bool fast = j > 0 && j + 1 < ny;
-    if (fast) advect_row_small_steps(U, su, j, a.data(), b.data(), out);
-    for (int i = 0; i <= nx; ++i) {
+    const bool slow_faces = fast && advect_row_small_steps(U, su, j, a, b, out);
+    for (int i = 0; i <= nx; i += (fast && !slow_faces && i == 0) ? nx : 1) {
       if (fast && i > 0 && i < nx && std::abs(a[i]) < 1.f && std::abs(b[i]) < 1.f) continue;
       const int ia = i > 0 ? i - 1 : 0, ib = i < nx ? i : nx - 1;
       const float vf = 0.25f * (v0[ia] + v0[ib] + v1[ia] + v1[ib]);
@@ -351,8 +357,8 @@ void FluidSolver::advect() {
       b[i] = vrow[i] * sy;
     }
     const bool fast = j > 0 && j < ny;
-    if (fast) advect_row_small_steps(V, nx, j, a.data(), b.data(), out);
-    for (int i = 0; i < nx; ++i) {
+    const bool slow_faces = fast && advect_row_small_steps(V, nx, j, a, b, out);
+    for (int i = 0; i < nx; i += (fast && !slow_faces && i == 0) ? nx - 1 : 1) {
       if (fast && i > 0 && i + 1 < nx && std::abs(a[i]) < 1.f && std::abs(b[i]) < 1.f) continue;
       const float uf = 0.25f * (ua[i] + ua[i + 1] + ub[i] + ub[i + 1]);
       out[i] = bilerp(V, nx, ny + 1, i - uf * sx, j - vrow[i] * sy);

@@ -6,6 +6,7 @@
 // objects.
 #pragma once
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
@@ -77,7 +78,10 @@ class FluidSolver {
   /// tolerance (pixels per frame) or max_steps; returns the steps taken.
   int run_to_steady_state(double tolerance, int max_steps, ProgressSink& progress);
   /// Makes the velocity divergence-free with no flow into solids or walls.
+  /// The pressure solve starts from the previous step's pressure.
   PressureSolveReport project();
+  /// Forgets the previous pressure (the next projection starts cold).
+  void clear_pressure() { std::fill(p_.begin(), p_.end(), 0.f); }
 
   /// Sets solid and wall faces to 0 (no penetration).
   void enforce_boundaries();
