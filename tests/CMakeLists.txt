@@ -32,3 +32,5 @@ endif()
 # Development tool (not a test): score a strokes.json against a synth truth.
 add_executable(extraction_score stroke_extraction/score_tool.cpp stroke_extraction/extraction_scoring.cpp)
 target_link_libraries(extraction_score PRIVATE inkflow::core)
+add_executable(field_score stroke_extraction/field_score_tool.cpp stroke_extraction/field_scoring.cpp)
+target_link_libraries(field_score PRIVATE inkflow::core)

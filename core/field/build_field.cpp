@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
 
@@ -24,6 +25,7 @@ nlohmann::json FieldOptions::to_json() const {
           {"navier_stokes", navier_stokes},
           {"smooth", {{"tensor", tensor_smoothing}, {"laplacian", laplacian_smoothing}}},
           {"bank_layer", bank_layer},
+          {"strength_after_projection", strength_after_projection},
           {"steady_tolerance", steady_tolerance},
           {"max_steps", max_steps},
           {"initial", initial.to_json()},
@@ -177,11 +179,24 @@ FieldResult build_field(const StrokeSet& strokes, const Rect& region, const cv::
                                   r.initial.field, r.solid, centres, o.direction, o.arcs);
   }
   progress.report("field", 0.2);
-  FlowGrid field = r.initial.field;
+  // The drive: the initial field, or its directions at speed S_field.
+  FlowGrid drive = r.initial.field;
+  std::vector<float> strength(drive.size(), 1.f);
+  if (o.strength_after_projection) {
+    const double s_field = o.initial.strength_scale;
+    for (std::size_t c = 0; c < drive.size(); ++c) {
+      const double m = std::hypot(drive.u[c], drive.v[c]);
+      if (m <= 0) continue;
+      strength[c] = static_cast<float>(m / s_field);
+      drive.u[c] = static_cast<float>(drive.u[c] / m * s_field);
+      drive.v[c] = static_cast<float>(drive.v[c] / m * s_field);
+    }
+  }
+  FlowGrid field = drive;
   if (o.navier_stokes) {
     FluidSolver fs(o.nx, o.ny, region, walls, open_sides_for(o.direction), o.fluid);
-    fs.set_drive(r.initial.field);
-    fs.set_velocity(r.initial.field);
+    fs.set_drive(drive);
+    fs.set_velocity(drive);
     fs.set_scribbles(scribbles);
     struct Sub final : ProgressSink {
       ProgressSink& p;
@@ -200,6 +215,12 @@ FieldResult build_field(const StrokeSet& strokes, const Rect& region, const cv::
   progress.report("field", 0.9);
   if (o.laplacian_smoothing)
     r.laplacian = laplacian_smooth_creases(field, r.solid, circ, o.laplacian);
+  if (o.strength_after_projection)
+    for (std::size_t c = 0; c < field.size(); ++c) {
+      if (circ[c]) continue;  // whirls have their own speed
+      field.u[c] *= strength[c];
+      field.v[c] *= strength[c];
+    }
   if (o.bank_layer > 0) bank_boundary_layer(field, r.banks, o.bank_layer);
   r.singularities = find_singularities(field, false, r.solid, o.singularities);
   r.field = std::move(field);

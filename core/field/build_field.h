@@ -41,6 +41,13 @@ struct FieldOptions {
   /// stream to run along them, against what the strokes far from them say.
   /// 0 = banks are walls like rocks.
   double bank_layer = 16.0;
+  /// The initial field's strength (Sec. 4.3) scales the final speeds instead of
+  /// driving the solver: the solver is driven by its directions at speed
+  /// S_field, and each cell's final speed is multiplied by strength / S_field
+  /// (the painter's energy on top of the physical speed-up round rocks). A
+  /// non-uniform drive would make the projection bend the stream to even out
+  /// its speed. false = drive with the full initial field.
+  bool strength_after_projection = true;
   double steady_tolerance = 1e-3;  ///< pixels per frame per step
   int max_steps = 400;
   InitialFieldOptions initial;

@@ -29,8 +29,8 @@ struct InitialFieldOptions {
   /// fraction of the stroke long each side (and at least half a wavelength).
   double chord_fraction = 0.3;
   double strength_scale = 1.0;  ///< S_field: mean speed of the field, painting pixels per frame
-  double min_strength = 1.0;    ///< strength clamp, in units of S_field
-  double max_strength = 1.0;
+  double min_strength = 0.3;    ///< strength clamp, in units of S_field
+  double max_strength = 2.5;
   int max_fill_iterations = 10000;  ///< propagation sweeps for the unknown cells
   /// Gauss–Seidel sweeps that then relax the filled cells to the mean of their
   /// neighbours (a membrane between the strokes instead of flat patches).

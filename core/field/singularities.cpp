@@ -167,7 +167,7 @@ std::vector<CirculatingRegion> regions_from_arcs(const std::vector<ArcStroke>& a
     std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
     const double median_r = radii[radii.size() / 2];
     for (std::size_t a = 0; a < arcs.size(); ++a)
-      if (group[a] == gi && arcs[a].radius > 1.5 * median_r) group[a] = -2;
+      if (group[a] == gi && arcs[a].radius > 2.2 * median_r) group[a] = -2;
     Vec2 c{0, 0};
     double wsum = 0, rmax = 0, span_max = 0, span_total = 0;
     std::vector<int> ids;

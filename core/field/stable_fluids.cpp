@@ -98,7 +98,7 @@ FluidSolver::FluidSolver(int nx, int ny, const Rect& region,
   for (std::size_t f = 0; f < nv; ++f) v_free_[f] = v_fixed_[f] ? 0.f : 1.f;
   for (std::size_t c = 0; c < solid_.size(); ++c) fluid_[c] = solid_[c] ? 0.f : 1.f;
   u_prev_.assign(nu, 0.f), v_prev_.assign(nv, 0.f);
-  row_a_.assign(nx + 2, 0.f), row_b_.assign(nx + 2, 0.f);
+  row_a_.assign(nx + 2, 0.f), row_b_.assign(nx + 2, 0.f), row_slow_.assign(nx + 2, 0);
   for (auto* a : {&w_, &aw_, &fx_, &fy_}) a->assign(solid_.size(), 0.f);
 }
 
@@ -291,28 +291,34 @@ namespace {
 /// its neighbours on the upwind sides. Branch-free, so the compiler vectorises
 /// it. Faces that move a cell or more are left for the caller (they are
 /// computed here with the step cut to one cell).
-/// Returns whether any face of the row moves a cell or more.
-bool advect_row_small_steps(const float* __restrict f, int w, int j, const float* __restrict a,
-                            const float* __restrict b, float* __restrict out) {
+/// Writes the indices of the faces that move a cell or more into slow and
+/// returns their count.
+int advect_row_small_steps(const float* __restrict f, int w, int j, const float* __restrict a,
+                           const float* __restrict b, float* __restrict out, int* __restrict slow) {
   const float* r0 = f + static_cast<std::ptrdiff_t>(j) * w;
   const float* rm = r0 - w;
   const float* rp = r0 + w;
-  float worst = 0;
-  for (int i = 1; i < w - 1; ++i) worst = std::max(worst, std::max(std::abs(a[i]), std::abs(b[i])));
+  int n = 0;
   for (int i = 1; i < w - 1; ++i) {
-    const bool ap = a[i] > 0, bp = b[i] > 0;
+    slow[n] = i;
+    n += !(std::abs(a[i]) < 1.f && std::abs(b[i]) < 1.f);
+  }
+  for (int i = 1; i < w - 1; ++i) {
+    // Upwind selections as arithmetic blends (both neighbours are loaded), so
+    // the loop has no conditional loads and vectorises.
+    const float ma = a[i] > 0 ? 1.f : 0.f, mb = b[i] > 0 ? 1.f : 0.f;
     const float fx = std::min(std::abs(a[i]), 1.f), fy = std::min(std::abs(b[i]), 1.f);
     const float f00 = r0[i];
-    const float f10 = ap ? r0[i - 1] : r0[i + 1];
-    const float ym = ap ? rm[i - 1] : rm[i + 1];
-    const float yp = ap ? rp[i - 1] : rp[i + 1];
-    const float f01 = bp ? rm[i] : rp[i];
-    const float f11 = bp ? ym : yp;
+    const float f10 = r0[i + 1] + ma * (r0[i - 1] - r0[i + 1]);
+    const float ym = rm[i + 1] + ma * (rm[i - 1] - rm[i + 1]);
+    const float yp = rp[i + 1] + ma * (rp[i - 1] - rp[i + 1]);
+    const float f01 = rp[i] + mb * (rm[i] - rp[i]);
+    const float f11 = yp + mb * (ym - yp);
     const float top = f00 + fx * (f10 - f00);
     const float bot = f01 + fx * (f11 - f01);
     out[i] = top + fy * (bot - top);
   }
-  return !(worst < 1.f);
+  return n;
 }
 
 }  // namespace
@@ -327,6 +333,7 @@ void FluidSolver::advect() {
   const int su = nx + 1;
   float* __restrict a = row_a_.data();
   float* __restrict b = row_b_.data();
+  int* __restrict slow = row_slow_.data();
   // u faces: position (i, j + 0.5) in cell units; u-grid index space = (x, y - 0.5).
   for (int j = 0; j < ny; ++j) {
     const float* v0 = V + static_cast<std::size_t>(j) * nx;
@@ -337,13 +344,18 @@ void FluidSolver::advect() {
       a[i] = urow[i] * sx;
       b[i] = 0.25f * (v0[i - 1] + v0[i] + v1[i - 1] + v1[i]) * sy;
     }
-    const bool fast = j > 0 && j + 1 < ny;
-    const bool slow_faces = fast && advect_row_small_steps(U, su, j, a, b, out);
-    for (int i = 0; i <= nx; i += (fast && !slow_faces && i == 0) ? nx : 1) {
-      if (fast && i > 0 && i < nx && std::abs(a[i]) < 1.f && std::abs(b[i]) < 1.f) continue;
+    auto scalar = [&](int i) {
       const int ia = i > 0 ? i - 1 : 0, ib = i < nx ? i : nx - 1;
       const float vf = 0.25f * (v0[ia] + v0[ib] + v1[ia] + v1[ib]);
       out[i] = bilerp(U, su, ny, i - urow[i] * sx, j - vf * sy);
+    };
+    if (j > 0 && j + 1 < ny) {
+      const int n = advect_row_small_steps(U, su, j, a, b, out, slow);
+      for (int k = 0; k < n; ++k) scalar(slow[k]);
+      scalar(0);
+      scalar(nx);
+    } else {
+      for (int i = 0; i <= nx; ++i) scalar(i);
     }
   }
   // v faces: position (i + 0.5, j); v-grid index space = (x - 0.5, y).
@@ -356,12 +368,17 @@ void FluidSolver::advect() {
       a[i] = 0.25f * (ua[i] + ua[i + 1] + ub[i] + ub[i + 1]) * sx;
       b[i] = vrow[i] * sy;
     }
-    const bool fast = j > 0 && j < ny;
-    const bool slow_faces = fast && advect_row_small_steps(V, nx, j, a, b, out);
-    for (int i = 0; i < nx; i += (fast && !slow_faces && i == 0) ? nx - 1 : 1) {
-      if (fast && i > 0 && i + 1 < nx && std::abs(a[i]) < 1.f && std::abs(b[i]) < 1.f) continue;
+    auto scalar = [&](int i) {
       const float uf = 0.25f * (ua[i] + ua[i + 1] + ub[i] + ub[i + 1]);
       out[i] = bilerp(V, nx, ny + 1, i - uf * sx, j - vrow[i] * sy);
+    };
+    if (j > 0 && j < ny) {
+      const int n = advect_row_small_steps(V, nx, j, a, b, out, slow);
+      for (int k = 0; k < n; ++k) scalar(slow[k]);
+      scalar(0);
+      scalar(nx - 1);
+    } else {
+      for (int i = 0; i < nx; ++i) scalar(i);
     }
   }
   u_.swap(u_tmp_);

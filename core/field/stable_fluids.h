@@ -117,6 +117,7 @@ class FluidSolver {
   std::vector<unsigned char> u_fixed_, v_fixed_;  // faces held at 0 (solids, walls)
   std::vector<float> u_free_, v_free_, fluid_;    // the same as 0/1 multipliers
   std::vector<float> u_prev_, v_prev_, w_, aw_, fx_, fy_, row_a_, row_b_;  // scratch
+  std::vector<int> row_slow_;
   PressureSolveReport last_projection_;
   double last_change_ = 0;
 

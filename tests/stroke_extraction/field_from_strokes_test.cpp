@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/field/build_field.h"
-#include "field_scoring.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "tests/stroke_extraction/field_scoring.h"
 
 namespace inkflow {
 namespace {

@@ -1,4 +1,4 @@
-#include "field_scoring.h"
+#include "tests/stroke_extraction/field_scoring.h"
 
 #include <cmath>
 
