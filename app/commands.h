@@ -12,5 +12,6 @@ using Command = std::function<int()>;
 Command add_synth_command(CLI::App& app);
 Command add_extract_command(CLI::App& app);
 Command add_field_command(CLI::App& app);
+Command add_init_command(CLI::App& app);
 
 }  // namespace inkflow::app

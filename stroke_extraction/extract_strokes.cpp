@@ -1,5 +1,6 @@
 #include "stroke_extraction/extract_strokes.h"
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -51,6 +52,75 @@ nlohmann::json ExtractOptions::to_json() const {
             {"oscillation_deadband", fit.oscillation_deadband}}},
           {"min_stroke_length", min_stroke_length},
           {"min_aspect", min_aspect}};
+}
+
+namespace {
+template <class T>
+void take(const nlohmann::json& j, const char* section, const char* key, T& target) {
+  const nlohmann::json* v = &j;
+  if (section) {
+    if (!j.contains(section)) return;
+    v = &j.at(section);
+  }
+  if (v->contains(key)) target = v->at(key).get<T>();
+}
+}  // namespace
+
+ExtractOptions ExtractOptions::with_json(const nlohmann::json& j, const std::string& source) const {
+  ExtractOptions o = *this;
+  take(j, "density", "block", o.density.block);
+  take(j, "density", "paper_percentile", o.density.paper_percentile);
+  take(j, "density", "paper_tolerance", o.density.paper_tolerance);
+  take(j, "density", "denoise_sigma", o.density.denoise_sigma);
+  take(j, "segmentation", "low", o.segmentation.low);
+  take(j, "segmentation", "high", o.segmentation.high);
+  take(j, "segmentation", "smooth_sigma", o.segmentation.smooth_sigma);
+  take(j, "segmentation", "min_area", o.segmentation.min_area);
+  take(j, "segmentation", "max_hole_area", o.segmentation.max_hole_area);
+  take(j, "masses", "max_stroke_width", o.masses.max_stroke_width);
+  take(j, "masses", "min_mass_area", o.masses.min_mass_area);
+  take(j, "masses", "margin", o.masses.margin);
+  take(j, "masses", "wash_elongation", o.masses.wash_elongation);
+  take(j, "masses", "max_wash_width", o.masses.max_wash_width);
+  take(j, "graph", "spur_factor", o.graph.spur_factor);
+  take(j, "graph", "spur_min", o.graph.spur_min);
+  take(j, "graph", "merge_factor", o.graph.merge_factor);
+  take(j, "tracing", "max_turn_deg", o.tracing.max_turn_deg);
+  take(j, "tracing", "gap_factor", o.tracing.gap_factor);
+  take(j, "tracing", "gap_min", o.tracing.gap_min);
+  take(j, "tracing", "gap_max_angle_deg", o.tracing.gap_max_angle_deg);
+  take(j, "tracing", "direction_length", o.tracing.direction_length);
+  take(j, "tracing", "max_ink_ratio", o.tracing.max_ink_ratio);
+  take(j, "tracing", "ink_weight", o.tracing.ink_weight);
+  take(j, "wash", "bin", o.wash.bin);
+  take(j, "wash", "smoothing", o.wash.smoothing);
+  take(j, "profile", "smoothing", o.profile.smoothing);
+  take(j, "profile", "max_shift", o.profile.max_shift);
+  take(j, "profile", "dip_tolerance", o.profile.dip_tolerance);
+  take(j, "profile", "width_median", o.profile.width_median);
+  take(j, "profile", "extend_ends", o.profile.extend_ends);
+  take(j, "profile", "spacing", o.profile.spacing);
+  take(j, "fit", "t_stroke", o.fit.t_stroke);
+  take(j, "fit", "rdp_epsilon", o.fit.rdp_epsilon);
+  take(j, "fit", "flow_control_points", o.fit.flow_control_points);
+  take(j, "fit", "oscillation_deadband", o.fit.oscillation_deadband);
+  take(j, nullptr, "min_stroke_length", o.min_stroke_length);
+  take(j, nullptr, "min_aspect", o.min_aspect);
+  auto positive = [&](double v, const char* key) {
+    if (!(v > 0) || !std::isfinite(v)) throw InputError(source + ": " + key, "must be positive");
+  };
+  positive(o.masses.max_stroke_width, "masses.max_stroke_width");
+  positive(o.fit.t_stroke, "fit.t_stroke");
+  positive(o.density.block, "density.block");
+  positive(o.profile.spacing, "profile.spacing");
+  positive(o.wash.bin, "wash.bin");
+  if (o.fit.flow_control_points < 4)
+    throw InputError(source + ": fit.flow_control_points", "must be at least 4");
+  if (!(o.segmentation.low >= 0 && o.segmentation.low < 1))
+    throw InputError(source + ": segmentation.low", "must lie in [0, 1)");
+  if (!(o.segmentation.high >= 0 && o.segmentation.high < 1))
+    throw InputError(source + ": segmentation.high", "must lie in [0, 1)");
+  return o;
 }
 
 void validate_regions(const FlowRegions& regions, int W, int H, const std::string& name_rect,

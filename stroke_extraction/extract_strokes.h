@@ -34,6 +34,11 @@ struct ExtractOptions {
   double min_aspect = 1.5;         ///< traces shorter than min_aspect * mean width are specks
 
   nlohmann::json to_json() const;
+  /// Options from JSON of to_json()'s shape (keys present replace the
+  /// defaults of *this); keys and types must already be checked against
+  /// to_json() (check_against_schema). Nonsense values throw InputError
+  /// naming source.
+  ExtractOptions with_json(const nlohmann::json& j, const std::string& source) const;
 };
 
 /// The flow regions to extract from: rectangles and polygons (painting pixels).

@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 
 inkflow_add_test(core_tests
   SOURCES core/geometry_test.cpp core/bspline_test.cpp core/stroke_io_test.cpp core/synthetic_painting_test.cpp
-          core/atomic_file_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp
+          core/atomic_file_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp core/project_test.cpp
   DEPS inkflow::core opencv_imgproc)
 
 inkflow_add_test(stroke_extraction_tests
@@ -11,6 +11,7 @@ inkflow_add_test(stroke_extraction_tests
           stroke_extraction/skeleton_graph_test.cpp stroke_extraction/skeletal_stroke_fit_test.cpp
           stroke_extraction/ink_density_test.cpp stroke_extraction/wash_stroke_test.cpp
           stroke_extraction/field_scoring.cpp stroke_extraction/field_from_strokes_test.cpp
+          stroke_extraction/project_sample_test.cpp
   DEPS inkflow::stroke_extraction opencv_imgproc)
 
 inkflow_add_test(walkthrough_tests

@@ -38,6 +38,126 @@ nlohmann::json FieldOptions::to_json() const {
           {"laplacian", laplacian.to_json()}};
 }
 
+namespace {
+template <class T>
+void take(const nlohmann::json& j, const char* key, T& target) {
+  if (j.contains(key)) target = j.at(key).get<T>();
+}
+}  // namespace
+
+FieldOptions FieldOptions::with_json(const nlohmann::json& j, const std::string& source) const {
+  FieldOptions o = *this;
+  if (j.contains("grid")) {
+    const auto& g = j.at("grid");
+    if (!g.is_array() || g.size() != 2) throw InputError(source + ": grid", "expected [nx, ny]");
+    o.nx = g[0].get<int>(), o.ny = g[1].get<int>();
+    if (o.nx < 2 || o.ny < 2 || o.nx > 4096 || o.ny > 4096)
+      throw InputError(source + ": grid", "each side must lie in 2..4096");
+  }
+  if (j.contains("direction")) {
+    const auto& d = j.at("direction");
+    if (!d.is_array() || d.size() != 2) throw InputError(source + ": direction", "expected [dx, dy]");
+    const Vec2 v{d[0].get<double>(), d[1].get<double>()};
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || norm(v) == 0)
+      throw InputError(source + ": direction", "must be a finite, non-zero vector");
+    o.direction = normalized(v);
+  }
+  if (j.contains("relation")) o.relation = parse_relation(j.at("relation").get<std::string>(), source + ": relation");
+  if (j.contains("whirls")) {
+    const std::string w = j.at("whirls").get<std::string>();
+    if (w != "auto" && w != "none") throw InputError(source + ": whirls", "must be auto or none");
+    o.whirls = w == "auto";
+  }
+  take(j, "navier_stokes", o.navier_stokes);
+  if (j.contains("smooth")) {
+    take(j.at("smooth"), "tensor", o.tensor_smoothing);
+    take(j.at("smooth"), "laplacian", o.laplacian_smoothing);
+  }
+  take(j, "bank_layer", o.bank_layer);
+  take(j, "strength_after_projection", o.strength_after_projection);
+  take(j, "steady_tolerance", o.steady_tolerance);
+  take(j, "max_steps", o.max_steps);
+  if (j.contains("initial")) {
+    const auto& k = j.at("initial");
+    take(k, "samples_per_stroke", o.initial.samples_per_stroke);
+    take(k, "circle_radius", o.initial.circle_radius);
+    take(k, "splat_radius", o.initial.splat_radius);
+    take(k, "known_weight", o.initial.known_weight);
+    take(k, "relax_sweeps", o.initial.relax_sweeps);
+    take(k, "chord_fraction", o.initial.chord_fraction);
+    take(k, "strength_scale", o.initial.strength_scale);
+    take(k, "min_strength", o.initial.min_strength);
+    take(k, "max_strength", o.initial.max_strength);
+    take(k, "max_fill_iterations", o.initial.max_fill_iterations);
+  }
+  if (j.contains("singularities")) {
+    const auto& k = j.at("singularities");
+    take(k, "smoothing", o.singularities.smoothing);
+    take(k, "merge_distance", o.singularities.merge_distance);
+    take(k, "ring_radius", o.singularities.ring_radius);
+  }
+  if (j.contains("circulation")) {
+    const auto& k = j.at("circulation");
+    take(k, "tangential_cos", o.circulation.tangential_cos);
+    take(k, "ring_fraction", o.circulation.ring_fraction);
+    take(k, "min_radius_cells", o.circulation.min_radius_cells);
+    take(k, "max_radius_cells", o.circulation.max_radius_cells);
+    take(k, "stroke_inside", o.circulation.stroke_inside);
+    take(k, "min_strokes", o.circulation.min_strokes);
+  }
+  if (j.contains("arcs")) {
+    const auto& k = j.at("arcs");
+    take(k, "min_span_deg", o.arcs.min_span_deg);
+    take(k, "max_residual", o.arcs.max_residual);
+    take(k, "max_radius", o.arcs.max_radius);
+    take(k, "cluster", o.arcs.cluster);
+    take(k, "min_arcs", o.arcs.min_arcs);
+    take(k, "region_scale", o.arcs.region_scale);
+  }
+  if (j.contains("fluid")) {
+    const auto& k = j.at("fluid");
+    take(k, "dt", o.fluid.dt);
+    take(k, "viscosity", o.fluid.viscosity);
+    take(k, "diffusion_sweeps", o.fluid.diffusion_sweeps);
+    take(k, "vorticity_epsilon", o.fluid.vorticity_epsilon);
+    take(k, "drive_rate", o.fluid.drive_rate);
+    take(k, "scribble_rate", o.fluid.scribble_rate);
+    take(k, "dynamic_strength", o.fluid.dynamic_strength);
+    if (k.contains("pressure")) {
+      const auto& q = k.at("pressure");
+      if (q.contains("method")) {
+        const std::string m = q.at("method").get<std::string>();
+        if (m != "mgpcg" && m != "jacobi")
+          throw InputError(source + ": fluid.pressure.method", "must be mgpcg or jacobi");
+        o.fluid.pressure.method = m == "mgpcg" ? PressureMethod::kMgpcg : PressureMethod::kJacobi;
+      }
+      take(q, "jacobi_iterations", o.fluid.pressure.jacobi_iterations);
+      take(q, "tolerance", o.fluid.pressure.tolerance);
+      take(q, "max_iterations", o.fluid.pressure.max_iterations);
+      take(q, "smoothing", o.fluid.pressure.smoothing);
+      take(q, "jacobi_weight", o.fluid.pressure.jacobi_weight);
+    }
+  }
+  if (j.contains("whirl")) {
+    const auto& k = j.at("whirl");
+    take(k, "centre_radius", o.whirl.centre_radius);
+    take(k, "speed", o.whirl.speed);
+    take(k, "stream_sweeps", o.whirl.stream_sweeps);
+    take(k, "blend", o.whirl.blend);
+    take(k, "min_profile", o.whirl.min_profile);
+    take(k, "max_profile", o.whirl.max_profile);
+  }
+  if (j.contains("tensor")) take(j.at("tensor"), "sigma", o.tensor.sigma);
+  if (j.contains("laplacian")) {
+    take(j.at("laplacian"), "grow", o.laplacian.grow);
+    take(j.at("laplacian"), "crease_deg", o.laplacian.crease_deg);
+  }
+  if (!(o.initial.strength_scale > 0)) throw InputError(source + ": initial.strength_scale", "must be positive");
+  if (o.max_steps < 0) throw InputError(source + ": max_steps", "must be >= 0");
+  if (!(o.fluid.dt > 0)) throw InputError(source + ": fluid.dt", "must be positive");
+  return o;
+}
+
 nlohmann::json FieldResult::to_json() const {
   auto sing = [](const std::vector<Singularity>& v) {
     nlohmann::json a = nlohmann::json::array();

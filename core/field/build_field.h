@@ -61,6 +61,11 @@ struct FieldOptions {
   TensorSmoothingOptions tensor;
   LaplacianSmoothingOptions laplacian;
   nlohmann::json to_json() const;
+  /// Options from JSON of to_json()'s shape: keys present replace the
+  /// defaults of *this. Types and keys must already be checked (see
+  /// check_against_schema); bad values (grid < 2, zero direction, unknown
+  /// relation) throw InputError naming source.
+  FieldOptions with_json(const nlohmann::json& j, const std::string& source) const;
 };
 
 struct FieldResult {

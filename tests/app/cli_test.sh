@@ -125,5 +125,19 @@ expect_absent "$tmp/out/fi.exr"
 expect 2 "field: unwritable output" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" -o "$tmp/missing_dir/f.exr"
 expect_msg "missing_dir"
 
+# inkflow init
+expect 0 "init" -- "$bin" init "$tmp/p.png" --region 0,0,320,240 -o "$tmp/out/proj.json"
+grep -q '"inkflow_project"' "$tmp/out/proj.json" || { echo "FAIL: init wrote no project"; fails=$((fails + 1)); }
+expect 2 "init: missing painting" -- "$bin" init "$tmp/nope.png" -o "$tmp/out/pa.json"
+expect_msg "nope.png"
+expect_absent "$tmp/out/pa.json"
+expect 2 "init: region off the painting" -- "$bin" init "$tmp/p.png" --region 300,200,100,100 -o "$tmp/out/pb.json"
+expect_msg "--region"
+expect_absent "$tmp/out/pb.json"
+expect 2 "init: mask of the wrong size" -- "$bin" init "$tmp/p.png" --obstacles "$tmp/other.png.obstacles.png" -o "$tmp/out/pc.json"
+expect_absent "$tmp/out/pc.json"
+expect 2 "init: unwritable output" -- "$bin" init "$tmp/p.png" -o "$tmp/missing_dir/p.json"
+expect_msg "missing_dir"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -1,0 +1,91 @@
+// inkflow init: a starter project file for a painting, with every parameter of
+// every stage at its default (docs/project.md).
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/json_io.h"
+#include "core/progress.h"
+#include "core/project.h"
+#include "core/stroke_io.h"
+#include "stroke_extraction/extract_strokes.h"
+
+namespace inkflow::app {
+
+namespace fs = std::filesystem;
+
+Command add_init_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("init", "Write a starter project file for a painting");
+  struct Args {
+    std::string painting, out, obstacles, direction = "1,0", relation = "parallel";
+    std::vector<std::string> regions;
+    bool extract = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("painting", a->painting, "the scanned painting")->required();
+  cmd->add_option("--region", a->regions, "flow region x,y,w,h (repeatable; default: whole image)");
+  cmd->add_option("--obstacles", a->obstacles, "obstacle mask PNG (non-zero = obstacle)");
+  cmd->add_option("--direction", a->direction, "global flow direction dx,dy (default 1,0)");
+  cmd->add_option("--relation", a->relation, "strokes run parallel or perpendicular to the flow");
+  cmd->add_flag("--extract", a->extract,
+                "extract the strokes now and cache them beside the project (<name>.strokes.json)");
+  cmd->add_option("-o,--output", a->out, "project.json to write")->required();
+  return [a]() {
+    check_output_path(a->out);
+    const cv::Mat painting = read_image_bgr(a->painting);
+    Project p;
+    p.file = a->out;
+    const fs::path base = fs::absolute(a->out).parent_path();
+    auto relative = [&](const std::string& path) {
+      return fs::relative(fs::absolute(path), base).generic_string();
+    };
+    p.painting = relative(a->painting);
+    FlowRegions regions;
+    for (const auto& r : a->regions) {
+      const auto rect = parse_rect(r);
+      if (!rect) throw InputError("--region " + r, "expected x,y,w,h as four integers");
+      regions.rects.push_back(*rect);
+    }
+    validate_regions(regions, painting.cols, painting.rows, "--region");
+    p.regions = regions.rects;
+    if (!a->obstacles.empty()) {
+      const cv::Mat mask = read_image_gray(a->obstacles);
+      if (mask.size() != painting.size())
+        throw InputError(a->obstacles, "is " + std::to_string(mask.cols) + "x" +
+                                           std::to_string(mask.rows) + ", the painting is " +
+                                           std::to_string(painting.cols) + "x" +
+                                           std::to_string(painting.rows));
+      p.obstacle_mask = relative(a->obstacles);
+    }
+    const auto dir = parse_vec2(a->direction);
+    if (!dir || !std::isfinite(dir->x) || !std::isfinite(dir->y) || norm(*dir) == 0)
+      throw InputError("--direction " + a->direction, "expected a non-zero dx,dy");
+    p.field.direction = normalized(*dir);
+    p.field.relation = parse_relation(a->relation, "--relation");
+    const ExtractOptions eo;
+    p.extraction = eo.to_json();
+    if (a->extract) {
+      const std::string strokes =
+          (fs::path(a->out).parent_path() / (fs::path(a->out).stem().string() + ".strokes.json"))
+              .string();
+      check_output_path(strokes);
+      StderrProgress progress;
+      StrokeSet set = extract_strokes(painting, regions, eo, &progress);
+      set.painting = a->painting;
+      write_strokes_file(strokes, set);
+      p.strokes = relative(strokes);
+    }
+    write_project(a->out, p);
+    std::cout << "wrote project " << a->out << " for " << a->painting << " ("
+              << (p.regions.empty() ? std::string("whole image")
+                                    : std::to_string(p.regions.size()) + " region(s)")
+              << (p.strokes.empty() ? "" : ", strokes cached in " + p.strokes) << ")\n";
+    return 0;
+  };
+}
+
+}  // namespace inkflow::app

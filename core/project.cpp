@@ -1,0 +1,168 @@
+#include "core/project.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/json_io.h"
+#include "core/json_lines.h"
+
+namespace inkflow {
+
+namespace fs = std::filesystem;
+
+std::string Project::resolve(const std::string& relative) const {
+  if (relative.empty()) return relative;
+  const fs::path p(relative);
+  if (p.is_absolute() || file.empty()) return relative;
+  return (fs::path(file).parent_path() / p).lexically_normal().string();
+}
+
+namespace {
+
+nlohmann::json object_json(const ProjectObject& o) {
+  return {{"name", o.name},     {"path", points_to_json(o.path)},
+          {"start", o.start},   {"duration", o.duration},
+          {"radius", o.radius}, {"loop", o.loop}};
+}
+
+nlohmann::json scribble_json(const Scribble& s) {
+  return {{"path", points_to_json(s.path)}, {"speed", s.speed}, {"radius", s.radius}};
+}
+
+/// The schema every project is checked against: a full default project,
+/// with one example element in each list.
+nlohmann::json project_schema(const nlohmann::json& extraction, const nlohmann::json& animation) {
+  Project p;
+  nlohmann::json j = p.to_json();
+  j["regions"] = nlohmann::json::array({{0, 0, 1, 1}});
+  j["polygons"] = nlohmann::json::array({nlohmann::json::array({{0.0, 0.0}})});
+  j["obstacles"]["polygons"] = j["polygons"];
+  j["objects"] = nlohmann::json::array({object_json(ProjectObject{})});
+  j["scribbles"] = nlohmann::json::array({scribble_json(Scribble{})});
+  j["extraction"] = extraction.empty() ? nlohmann::json() : extraction;
+  j["animation"] = animation.empty() ? nlohmann::json() : animation;
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json Project::to_json() const {
+  nlohmann::json j;
+  j["inkflow_project"] = kVersion;
+  j["painting"] = painting;
+  j["regions"] = nlohmann::json::array();
+  for (const auto& r : regions) j["regions"].push_back({r.x, r.y, r.width, r.height});
+  j["polygons"] = nlohmann::json::array();
+  for (const auto& p : polygons) j["polygons"].push_back(points_to_json(p));
+  j["obstacles"] = {{"mask", obstacle_mask},
+                    {"polygons", nlohmann::json::array()},
+                    {"extracted", extracted_obstacles}};
+  for (const auto& p : obstacle_polygons) j["obstacles"]["polygons"].push_back(points_to_json(p));
+  j["direction"] = {field.direction.x, field.direction.y};
+  j["relation"] = to_string(field.relation);
+  j["objects"] = nlohmann::json::array();
+  for (const auto& o : objects) j["objects"].push_back(object_json(o));
+  j["scribbles"] = nlohmann::json::array();
+  for (const auto& s : scribbles) j["scribbles"].push_back(scribble_json(s));
+  j["strokes"] = strokes;
+  j["extraction"] = extraction;
+  nlohmann::json f = field.to_json();
+  f.erase("direction");  // the project's own keys
+  f.erase("relation");
+  j["field"] = f;
+  j["animation"] = animation;
+  return j;
+}
+
+Project read_project(const std::string& path, const nlohmann::json& extraction_schema,
+                     const nlohmann::json& animation_schema) {
+  const JsonDocument doc = read_json_document(path);
+  const nlohmann::json& j = doc.value;
+  if (!j.is_object()) throw InputError(doc.where(""), "a project file is a JSON object");
+  if (!j.contains("inkflow_project"))
+    throw InputError(doc.where(""),
+                     "missing \"inkflow_project\": " + std::to_string(Project::kVersion));
+  check_against_schema(doc, "", j, project_schema(extraction_schema, animation_schema));
+  if (j.at("inkflow_project").get<double>() != Project::kVersion)
+    throw InputError(doc.where("/inkflow_project"),
+                     "this inkflow reads version " + std::to_string(Project::kVersion));
+  Project p;
+  p.file = path;
+  if (!j.contains("painting") || j.at("painting").get<std::string>().empty())
+    throw InputError(doc.where("/painting"), "names no painting");
+  p.painting = j.at("painting").get<std::string>();
+  auto points = [&](const nlohmann::json& v, const std::string& ptr) {
+    try {
+      return json_points(v, doc.where(ptr));
+    } catch (const InputError&) {
+      throw;
+    }
+  };
+  if (j.contains("regions"))
+    for (std::size_t k = 0; k < j["regions"].size(); ++k) {
+      const auto& r = j["regions"][k];
+      const std::string ptr = "/regions/" + std::to_string(k);
+      if (r.size() != 4) throw InputError(doc.where(ptr), "expected [x, y, width, height]");
+      for (const auto& v : r)
+        if (!v.is_number_integer()) throw InputError(doc.where(ptr), "expected four integers");
+      p.regions.push_back({r[0].get<int>(), r[1].get<int>(), r[2].get<int>(), r[3].get<int>()});
+      if (p.regions.back().empty()) throw InputError(doc.where(ptr), "is empty");
+    }
+  if (j.contains("polygons"))
+    for (std::size_t k = 0; k < j["polygons"].size(); ++k)
+      p.polygons.push_back(points(j["polygons"][k], "/polygons/" + std::to_string(k)));
+  if (j.contains("obstacles")) {
+    const auto& o = j["obstacles"];
+    if (o.contains("mask")) p.obstacle_mask = o["mask"].get<std::string>();
+    if (o.contains("extracted")) p.extracted_obstacles = o["extracted"].get<bool>();
+    if (o.contains("polygons"))
+      for (std::size_t k = 0; k < o["polygons"].size(); ++k)
+        p.obstacle_polygons.push_back(
+            points(o["polygons"][k], "/obstacles/polygons/" + std::to_string(k)));
+  }
+  nlohmann::json field = j.contains("field") ? j["field"] : nlohmann::json::object();
+  if (j.contains("direction")) field["direction"] = j["direction"];
+  if (j.contains("relation")) field["relation"] = j["relation"];
+  p.field = FieldOptions().with_json(field, doc.where("/field"));
+  if (j.contains("objects"))
+    for (std::size_t k = 0; k < j["objects"].size(); ++k) {
+      const auto& v = j["objects"][k];
+      const std::string ptr = "/objects/" + std::to_string(k);
+      ProjectObject ob;
+      if (v.contains("name")) ob.name = v["name"].get<std::string>();
+      if (!v.contains("path")) throw InputError(doc.where(ptr), "needs a \"path\"");
+      ob.path = points(v["path"], ptr + "/path");
+      if (ob.path.size() < 2) throw InputError(doc.where(ptr + "/path"), "needs at least 2 points");
+      if (v.contains("start")) ob.start = v["start"].get<double>();
+      if (v.contains("duration")) ob.duration = v["duration"].get<double>();
+      if (v.contains("radius")) ob.radius = v["radius"].get<double>();
+      if (v.contains("loop")) ob.loop = v["loop"].get<bool>();
+      if (!(ob.duration > 0)) throw InputError(doc.where(ptr + "/duration"), "must be positive");
+      if (!(ob.radius > 0)) throw InputError(doc.where(ptr + "/radius"), "must be positive");
+      p.objects.push_back(std::move(ob));
+    }
+  if (j.contains("scribbles"))
+    for (std::size_t k = 0; k < j["scribbles"].size(); ++k) {
+      const auto& v = j["scribbles"][k];
+      const std::string ptr = "/scribbles/" + std::to_string(k);
+      Scribble s;
+      if (!v.contains("path")) throw InputError(doc.where(ptr), "needs a \"path\"");
+      s.path = points(v["path"], ptr + "/path");
+      if (s.path.size() < 2) throw InputError(doc.where(ptr + "/path"), "needs at least 2 points");
+      if (v.contains("speed")) s.speed = v["speed"].get<double>();
+      if (v.contains("radius")) s.radius = v["radius"].get<double>();
+      if (!(s.radius > 0)) throw InputError(doc.where(ptr + "/radius"), "must be positive");
+      p.scribbles.push_back(std::move(s));
+    }
+  if (j.contains("strokes")) p.strokes = j["strokes"].get<std::string>();
+  if (j.contains("extraction")) p.extraction = j["extraction"];
+  if (j.contains("animation")) p.animation = j["animation"];
+  return p;
+}
+
+void write_project(const std::string& path, const Project& project) {
+  write_json_file(path, project.to_json(), 2);
+}
+
+}  // namespace inkflow

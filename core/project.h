@@ -1,0 +1,62 @@
+// The inkflow project file (issue 4): one hand-editable JSON document naming
+// the painting, its flow regions, obstacles, global direction, stroke/flow
+// relation, moving objects, scribbles and every parameter of every stage.
+// Paths inside it are relative to the project file's folder.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/field/build_field.h"
+#include "core/geometry.h"
+
+namespace inkflow {
+
+/// A moving object (a boat): its centre follows path (painting pixels) from
+/// start to start + duration seconds, pushing the water (Sec. 5.1).
+struct ProjectObject {
+  std::string name = "boat";
+  Polyline path;
+  double start = 0.0;      ///< seconds
+  double duration = 10.0;  ///< seconds to travel the whole path
+  double radius = 20.0;    ///< painting pixels
+  bool loop = true;        ///< start again at the beginning of the path
+};
+
+struct Project {
+  static constexpr int kVersion = 1;
+  std::string file;      ///< where it was read from / will be written (for relative paths)
+  std::string painting;  ///< as written in the file (relative to the file's folder)
+  std::vector<Rect> regions;
+  std::vector<Polyline> polygons;
+  std::string obstacle_mask;                ///< "" = none (relative path)
+  std::vector<Polyline> obstacle_polygons;  ///< painting pixels
+  bool extracted_obstacles = true;          ///< also use the ink masses extraction finds
+  std::vector<ProjectObject> objects;
+  std::vector<Scribble> scribbles;
+  std::string strokes;  ///< cached strokes.json ("" = extract at run time)
+  /// Stage parameters. extraction is checked by the app against
+  /// ExtractOptions (core does not know it); field is FieldOptions (its
+  /// direction and relation are the project's global direction and relation);
+  /// animation is read by the animation stage.
+  nlohmann::json extraction = nlohmann::json::object();
+  FieldOptions field;
+  nlohmann::json animation = nlohmann::json::object();
+
+  /// A path from the file resolved against the project file's folder.
+  std::string resolve(const std::string& relative) const;
+  nlohmann::json to_json() const;
+};
+
+/// Reads a project file. Unknown keys, wrong types and bad values throw
+/// InputError naming the file, the line and the key. extraction_schema and
+/// animation_schema are the defaults' JSON those sections are checked
+/// against (an empty object skips the check).
+Project read_project(const std::string& path, const nlohmann::json& extraction_schema,
+                     const nlohmann::json& animation_schema);
+
+/// Writes a project file atomically.
+void write_project(const std::string& path, const Project& project);
+
+}  // namespace inkflow
