@@ -56,13 +56,15 @@ FieldOptions FieldOptions::with_json(const nlohmann::json& j, const std::string&
   }
   if (j.contains("direction")) {
     const auto& d = j.at("direction");
-    if (!d.is_array() || d.size() != 2) throw InputError(source + ": direction", "expected [dx, dy]");
+    if (!d.is_array() || d.size() != 2)
+      throw InputError(source + ": direction", "expected [dx, dy]");
     const Vec2 v{d[0].get<double>(), d[1].get<double>()};
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || norm(v) == 0)
       throw InputError(source + ": direction", "must be a finite, non-zero vector");
     o.direction = normalized(v);
   }
-  if (j.contains("relation")) o.relation = parse_relation(j.at("relation").get<std::string>(), source + ": relation");
+  if (j.contains("relation"))
+    o.relation = parse_relation(j.at("relation").get<std::string>(), source + ": relation");
   if (j.contains("whirls")) {
     const std::string w = j.at("whirls").get<std::string>();
     if (w != "auto" && w != "none") throw InputError(source + ": whirls", "must be auto or none");
@@ -152,7 +154,8 @@ FieldOptions FieldOptions::with_json(const nlohmann::json& j, const std::string&
     take(j.at("laplacian"), "grow", o.laplacian.grow);
     take(j.at("laplacian"), "crease_deg", o.laplacian.crease_deg);
   }
-  if (!(o.initial.strength_scale > 0)) throw InputError(source + ": initial.strength_scale", "must be positive");
+  if (!(o.initial.strength_scale > 0))
+    throw InputError(source + ": initial.strength_scale", "must be positive");
   if (o.max_steps < 0) throw InputError(source + ": max_steps", "must be >= 0");
   if (!(o.fluid.dt > 0)) throw InputError(source + ": fluid.dt", "must be positive");
   return o;
