@@ -1,4 +1,4 @@
-add_executable(inkflow main.cpp commands_synth.cpp commands_extract.cpp commands_field.cpp commands_init.cpp)
+add_executable(inkflow main.cpp commands_synth.cpp commands_extract.cpp commands_field.cpp commands_init.cpp commands_groups.cpp)
 target_link_libraries(inkflow PRIVATE inkflow::core inkflow::stroke_extraction CLI11::CLI11)
 target_compile_definitions(inkflow PRIVATE INKFLOW_VERSION="${PROJECT_VERSION}")
 inkflow_target_defaults(inkflow)

@@ -13,5 +13,6 @@ Command add_synth_command(CLI::App& app);
 Command add_extract_command(CLI::App& app);
 Command add_field_command(CLI::App& app);
 Command add_init_command(CLI::App& app);
+Command add_groups_command(CLI::App& app);
 
 }  // namespace inkflow::app

@@ -139,5 +139,16 @@ expect_absent "$tmp/out/pc.json"
 expect 2 "init: unwritable output" -- "$bin" init "$tmp/p.png" -o "$tmp/missing_dir/p.json"
 expect_msg "missing_dir"
 
+# inkflow groups
+expect 0 "groups" -- "$bin" groups "$tmp/p.png" --strokes "$tmp/out/ok.json" --field "$tmp/out/f.exr" -o "$tmp/out/g.json" --png "$tmp/out/g.png"
+grep -q '"groups"' "$tmp/out/g.json" || { echo "FAIL: groups.json lacks groups"; fails=$((fails + 1)); }
+expect 2 "groups: missing field" -- "$bin" groups "$tmp/p.png" --strokes "$tmp/out/ok.json" --field "$tmp/nofield.exr" -o "$tmp/out/ga.json"
+expect_msg "nofield.exr"
+expect_absent "$tmp/out/ga.json"
+echo "not an exr" >"$tmp/corrupt.exr"
+expect 2 "groups: corrupt field" -- "$bin" groups "$tmp/p.png" --strokes "$tmp/out/ok.json" --field "$tmp/corrupt.exr" -o "$tmp/out/gb.json"
+expect_msg "corrupt.exr"
+expect_absent "$tmp/out/gb.json"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
