@@ -46,7 +46,9 @@ bool in_tube(const Vec2& p, const Polyline& path, double half) {
 
 struct Box {
   double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
-  void add(const Vec2& p) { x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y); }
+  void add(const Vec2& p) {
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  }
   bool hits(const Box& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
 };
 
@@ -221,7 +223,7 @@ PatternGroups group_strokes(const std::vector<SkeletalStroke>& strokes, const Fl
       auto& g = out.groups[bg];
       out.group_of[k] = bg;
       (strokes[k].length >= o.transition_fraction * strokes[g.main].length ? g.transition
-                                                                            : g.decoration)
+                                                                           : g.decoration)
           .push_back(k);
     }
   } else {

@@ -15,19 +15,24 @@
 namespace inkflow {
 
 struct PatternGroupOptions {
-  double t_main = 60.0;    ///< T_main: streaming strokes longer than this are main-stroke candidates, px
-  double n_stroke = 24.0;  ///< N_stroke: side of the square swept along a main stroke's flow path, px
-  int max_advect_steps = 12;  ///< how far (in snake steps) a candidate is advected to meet a main stroke
-  double transition_fraction = 0.5;  ///< group members at least this fraction of the main's length are transition strokes
-  double distance_weight = 1.0;      ///< weight of the distance (per main length) in the best-match cost
+  double t_main =
+      60.0;  ///< T_main: streaming strokes longer than this are main-stroke candidates, px
+  double n_stroke =
+      24.0;  ///< N_stroke: side of the square swept along a main stroke's flow path, px
+  int max_advect_steps =
+      12;  ///< how far (in snake steps) a candidate is advected to meet a main stroke
+  double transition_fraction =
+      0.5;  ///< group members at least this fraction of the main's length are transition strokes
+  double distance_weight =
+      1.0;  ///< weight of the distance (per main length) in the best-match cost
   nlohmann::json to_json() const;
 };
 
 /// One stroke pattern group: a main stroke and the strokes that travel with it.
 struct StrokeGroup {
-  int main = -1;                ///< stroke index (into the strokes vector)
-  std::vector<int> transition;  ///< longer members
-  std::vector<int> decoration;  ///< shorter members
+  int main = -1;                     ///< stroke index (into the strokes vector)
+  std::vector<int> transition;       ///< longer members
+  std::vector<int> decoration;       ///< shorter members
   std::vector<int> members() const;  ///< main, transition, decoration
 };
 

@@ -20,7 +20,6 @@ Polyline advect_snake(const Polyline& points, const FlowGrid& field, double step
 
 /// A fraction t in [0, 1) of the step above: every point moves the fraction t
 /// of the way to its position after the step (for drawing between steps).
-Polyline advect_snake_partial(const Polyline& points, const FlowGrid& field, double step,
-                              double t);
+Polyline advect_snake_partial(const Polyline& points, const FlowGrid& field, double step, double t);
 
 }  // namespace inkflow

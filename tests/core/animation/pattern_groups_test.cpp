@@ -13,7 +13,8 @@ namespace {
 
 FlowGrid uniform(const Rect& r, const Vec2& v) {
   FlowGrid f(64, 64, r);
-  for (std::size_t c = 0; c < f.size(); ++c) f.u[c] = static_cast<float>(v.x), f.v[c] = static_cast<float>(v.y);
+  for (std::size_t c = 0; c < f.size(); ++c)
+    f.u[c] = static_cast<float>(v.x), f.v[c] = static_cast<float>(v.y);
   return f;
 }
 
