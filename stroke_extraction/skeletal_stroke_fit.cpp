@@ -72,23 +72,6 @@ StrokeOscillation measure_oscillation(const Polyline& points, const Polyline& cu
   return osc;
 }
 
-std::vector<Vec2> deform_flesh(const StrokeFlesh& flesh, const Polyline& skeleton) {
-  INKFLOW_CHECK_GE(skeleton.size(), 2u);
-  const auto arc = cumulative_arc_length(skeleton);
-  std::vector<Vec2> out;
-  out.reserve(flesh.skeletal.size());
-  for (const auto& st : flesh.skeletal) {
-    const double s = st.x;
-    std::size_t seg = std::upper_bound(arc.begin(), arc.end(), s) - arc.begin();
-    seg = std::clamp<std::size_t>(seg == 0 ? 0 : seg - 1, 0, skeleton.size() - 2);
-    const double len = arc[seg + 1] - arc[seg];
-    const double t = len > 0 ? (s - arc[seg]) / len : 0.0;
-    const Vec2 tangent = normalized(skeleton[seg + 1] - skeleton[seg]);
-    out.push_back(skeleton[seg] + (skeleton[seg + 1] - skeleton[seg]) * t + perp(tangent) * st.y);
-  }
-  return out;
-}
-
 SkeletalStroke fit_skeletal_stroke(const Polyline& skel, const std::vector<double>& width,
                                    const std::vector<double>& ink, double dry_ratio, int W, int H,
                                    const SkeletalStrokeOptions& o) {

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/skeletal_deform.h"  // deform_flesh
 #include "core/stroke.h"
 
 namespace inkflow {
@@ -32,9 +33,5 @@ std::vector<double> signed_offsets(const Polyline& points, const Polyline& curve
 StrokeOscillation measure_oscillation(const Polyline& points, const Polyline& curve,
                                       double deadband);
 
-/// Re-deforms a flesh mesh along a (moved) skeleton: each vertex goes to
-/// skeleton(s) + t * normal(s) from its skeletal coordinates (s, t) (Hsu et al.).
-/// skeleton: >= 2 points; s beyond its length extrapolates along the end tangent.
-std::vector<Vec2> deform_flesh(const StrokeFlesh& flesh, const Polyline& skeleton);
 
 }  // namespace inkflow
