@@ -1,0 +1,85 @@
+#include "core/animation/stroke_track.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace inkflow {
+
+namespace {
+
+bool blocked_at(const Vec2& p, const FlowGrid& f, const std::vector<unsigned char>& blocked) {
+  if (!f.region.contains(p)) return true;
+  if (blocked.empty()) return false;
+  const Vec2 g = f.to_grid(p);
+  const int i = std::clamp(static_cast<int>(std::lround(g.x)), 0, f.nx - 1);
+  const int j = std::clamp(static_cast<int>(std::lround(g.y)), 0, f.ny - 1);
+  return blocked[f.index(i, j)] != 0;
+}
+
+}  // namespace
+
+Polyline StrokeTrack::at(double t) const {
+  INKFLOW_CHECK(!steps.empty());
+  if (t <= times.front()) return steps.front();
+  if (t >= times.back()) return steps.back();
+  const std::size_t k = std::upper_bound(times.begin(), times.end(), t) - times.begin() - 1;
+  const double span = times[k + 1] - times[k];
+  const double u = span > 0 ? (t - times[k]) / span : 0.0;
+  Polyline out(steps[k].size());
+  for (std::size_t q = 0; q < out.size(); ++q)
+    out[q] = steps[k][q] + (steps[k + 1][q] - steps[k][q]) * u;
+  return out;
+}
+
+StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& f,
+                               const std::vector<unsigned char>& blocked,
+                               const StrokeTrackOptions& o) {
+  INKFLOW_CHECK_GE(control.size(), 2u);
+  const double spacing = std::max(1.0, polyline_length(control) / (control.size() - 1));
+  // Forward: the head moves along the field, the others take their successor's place.
+  std::vector<Polyline> fwd{control};
+  std::vector<double> tf{0.0};
+  while (tf.back() < o.max_frames) {
+    const Polyline& p = fwd.back();
+    const Vec2 u = f.sample(p.back());
+    const double speed = norm(u);
+    if (speed < o.min_speed) break;
+    Polyline q(p.size());
+    for (std::size_t k = 0; k + 1 < p.size(); ++k) q[k] = p[k + 1];
+    q.back() = p.back() + u * (spacing / speed);
+    if (blocked_at(q.back(), f, blocked)) break;
+    fwd.push_back(std::move(q));
+    tf.push_back(tf.back() + spacing / speed);
+  }
+  // Backward: the tail moves against the field, the others take their predecessor's place.
+  std::vector<Polyline> back;
+  std::vector<double> tb;
+  Polyline p = control;
+  double t = 0;
+  while (-t < o.max_frames) {
+    const Vec2 u = f.sample(p.front());
+    const double speed = norm(u);
+    if (speed < o.min_speed) break;
+    Polyline q(p.size());
+    for (std::size_t k = p.size() - 1; k > 0; --k) q[k] = p[k - 1];
+    q.front() = p.front() - u * (spacing / speed);
+    if (blocked_at(q.front(), f, blocked)) break;
+    t -= spacing / speed;
+    back.push_back(q);
+    tb.push_back(t);
+    p = std::move(q);
+  }
+  StrokeTrack tr;
+  for (std::size_t k = back.size(); k-- > 0;) {
+    tr.steps.push_back(back[k]);
+    tr.times.push_back(tb[k]);
+  }
+  tr.painted = static_cast<int>(tr.steps.size());
+  tr.steps.insert(tr.steps.end(), fwd.begin(), fwd.end());
+  tr.times.insert(tr.times.end(), tf.begin(), tf.end());
+  return tr;
+}
+
+}  // namespace inkflow

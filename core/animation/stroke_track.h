@@ -1,0 +1,40 @@
+// Placement and removal along the field (TVCG 2016 Sec. 5.4): a stroke's
+// control points are advected back (upstream) and forward (downstream) from
+// where it was painted with the snake rule of Eq. 2, recording where and when
+// it can be placed and where it must be removed (an obstacle, the edge of the
+// flow region, a circulating region).
+#pragma once
+
+#include <vector>
+
+#include "core/field/flow_grid.h"
+#include "core/geometry.h"
+
+namespace inkflow {
+
+struct StrokeTrackOptions {
+  double max_frames = 400;  ///< how far back and forward to trace, frames
+  double min_speed = 0.02;  ///< slower than this (px/frame) the stroke stops
+};
+
+/// The control points of one stroke at snake steps along the field, with the
+/// time (frames, 0 = as painted) of each step.
+struct StrokeTrack {
+  std::vector<Polyline> steps;                    ///< steps[k]: control points, head last
+  std::vector<double> times;                      ///< increasing; times[painted] == 0
+  int painted = 0;                                ///< index of the painted position
+  double t_min() const { return times.front(); }  ///< placement time (<= 0)
+  double t_max() const { return times.back(); }   ///< removal time (>= 0)
+  /// Control points at time t (clamped to the track), interpolated between steps.
+  Polyline at(double t) const;
+};
+
+/// Traces the track. control: control points oriented downstream (head last);
+/// blocked: nx * ny cell mask of the field's grid where a stroke must not go
+/// (obstacles, circulating regions; may be empty); each snake step moves the
+/// head (forward) or the tail (backward) by the mean control spacing.
+StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& field,
+                               const std::vector<unsigned char>& blocked,
+                               const StrokeTrackOptions& options = {});
+
+}  // namespace inkflow
