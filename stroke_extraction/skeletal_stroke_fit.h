@@ -33,5 +33,4 @@ std::vector<double> signed_offsets(const Polyline& points, const Polyline& curve
 StrokeOscillation measure_oscillation(const Polyline& points, const Polyline& curve,
                                       double deadband);
 
-
 }  // namespace inkflow
