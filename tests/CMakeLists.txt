@@ -17,8 +17,8 @@ inkflow_add_test(stroke_extraction_tests
   DEPS inkflow::stroke_extraction opencv_imgproc)
 
 inkflow_add_test(walkthrough_tests
-  SOURCES walkthrough/headless_gl_test.cpp
-  DEPS inkflow::walkthrough OpenGL::OpenGL)
+  SOURCES walkthrough/headless_gl_test.cpp walkthrough/stroke_renderer_test.cpp
+  DEPS inkflow::walkthrough OpenGL::OpenGL opencv_imgproc)
 
 # The command line, run as a user would: exit codes, messages, no partial output.
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:inkflow>

@@ -1,4 +1,12 @@
+# GLSL sources live in shaders/; they are compiled into the library as strings.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS shaders/stroke.vert shaders/stroke.frag
+                                                               shaders/shaders.h.in)
+file(READ shaders/stroke.vert STROKE_VERT)
+file(READ shaders/stroke.frag STROKE_FRAG)
+configure_file(shaders/shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/walkthrough/shaders.h @ONLY)
+
 inkflow_add_library(walkthrough
-  SOURCES headless_gl.cpp
+  SOURCES headless_gl.cpp stroke_renderer.cpp
   PUBLIC_DEPS inkflow::core
   PRIVATE_DEPS OpenGL::OpenGL OpenGL::EGL opencv_imgproc)
+target_include_directories(inkflow_walkthrough PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,0 +1,87 @@
+// The shared stroke renderer: full ink in place gives back the painting, no
+// ink gives the background, a moved stroke carries its ink, and a broken
+// shader reports its info log.
+#include "walkthrough/stroke_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "walkthrough/headless_gl.h"
+
+namespace inkflow {
+namespace {
+
+struct Scene {
+  cv::Mat painting, background;
+  StrokeMesh mesh;
+  Scene() {
+    background = cv::Mat(120, 160, CV_8UC3, cv::Scalar(200, 220, 235));
+    painting = background.clone();
+    cv::rectangle(painting, cv::Rect(40, 50, 60, 10), cv::Scalar(60, 70, 80), cv::FILLED);
+    // A quad mesh over the stroke (a little wider than its ink).
+    const Vec2 v[4] = {{36, 46}, {104, 46}, {104, 64}, {36, 64}};
+    for (const auto& p : v) {
+      mesh.vertices.push_back(p);
+      mesh.uv.push_back({p.x / 160, p.y / 120});
+      mesh.alpha.push_back(1.f);
+    }
+    mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  }
+};
+
+double mean_abs_diff(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  const cv::Scalar m = cv::mean(d);
+  return (m[0] + m[1] + m[2]) / 3;
+}
+
+TEST(StrokeRenderer, FullInkInPlaceIsThePaintingNoInkIsTheBackground) {
+  const Scene sc;
+  HeadlessGlContext ctx(160, 120);
+  ctx.bind();
+  StrokeRenderer r(sc.painting, sc.background);
+  r.draw({sc.mesh}, {0, 0, 160, 120});
+  EXPECT_LT(mean_abs_diff(ctx.read_pixels(), sc.painting), 0.5);
+  StrokeMesh faded = sc.mesh;
+  for (auto& a : faded.alpha) a = 0.f;
+  r.draw({faded}, {0, 0, 160, 120});
+  EXPECT_LT(mean_abs_diff(ctx.read_pixels(), sc.background), 0.5);
+  // Half ink: half way (multiplicatively) between.
+  for (auto& a : faded.alpha) a = 0.5f;
+  r.draw({faded}, {0, 0, 160, 120});
+  const cv::Vec3b mid = ctx.read_pixels().at<cv::Vec3b>(55, 70);
+  EXPECT_NEAR(mid[0], 200 * (0.5 + 0.5 * 60.0 / 200), 2);
+}
+
+TEST(StrokeRenderer, AMovedStrokeCarriesItsInk) {
+  const Scene sc;
+  HeadlessGlContext ctx(160, 120);
+  ctx.bind();
+  StrokeRenderer r(sc.painting, sc.background);
+  StrokeMesh moved = sc.mesh;
+  for (auto& v : moved.vertices) v += Vec2(30, 40);
+  r.draw({moved}, {0, 0, 160, 120});
+  const cv::Mat img = ctx.read_pixels();
+  EXPECT_NEAR(img.at<cv::Vec3b>(55 + 40, 70 + 30)[0], 60, 2);  // ink at the new place
+  EXPECT_NEAR(img.at<cv::Vec3b>(55, 70)[0], 200, 2);           // background at the old one
+}
+
+TEST(StrokeRenderer, ABrokenShaderThrowsWithItsInfoLog) {
+  HeadlessGlContext ctx(16, 16);
+  try {
+    compile_gl_program("#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n",
+                       "#version 330 core\nout vec4 c;\nvoid main() { c = undefined_thing; }\n",
+                       "test shader");
+    FAIL() << "compiled";
+  } catch (const ProcessingError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("test shader"), std::string::npos) << what;
+    EXPECT_NE(what.find("undefined_thing"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace inkflow

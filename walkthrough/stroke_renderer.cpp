@@ -1,0 +1,180 @@
+#include "walkthrough/stroke_renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "walkthrough/shaders.h"
+
+namespace inkflow {
+
+namespace {
+
+GLuint compile(GLenum type, const std::string& src, const std::string& name) {
+  const GLuint s = glCreateShader(type);
+  const char* p = src.c_str();
+  glShaderSource(s, 1, &p, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096] = {0};
+    glGetShaderInfoLog(s, sizeof(log), nullptr, log);
+    glDeleteShader(s);
+    throw ProcessingError(name + ": " + (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                          " shader does not compile: " + log);
+  }
+  return s;
+}
+
+GLuint upload_texture(const cv::Mat& bgr) {
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, rgb.cols, rgb.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
+               rgb.data);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+}  // namespace
+
+unsigned int compile_gl_program(const std::string& vs, const std::string& fs,
+                                const std::string& name) {
+  const GLuint v = compile(GL_VERTEX_SHADER, vs, name);
+  GLuint f = 0;
+  try {
+    f = compile(GL_FRAGMENT_SHADER, fs, name);
+  } catch (...) {
+    glDeleteShader(v);
+    throw;
+  }
+  const GLuint p = glCreateProgram();
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096] = {0};
+    glGetProgramInfoLog(p, sizeof(log), nullptr, log);
+    glDeleteProgram(p);
+    throw ProcessingError(name + ": program does not link: " + log);
+  }
+  return p;
+}
+
+struct StrokeRenderer::Impl {
+  GLuint program = 0, vao = 0, vbo = 0, background = 0, ratio = 0;
+  int width = 0, height = 0;
+  GLint u_view = -1, u_mode = -1, u_image = -1;
+};
+
+StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& background)
+    : impl_(std::make_unique<Impl>()) {
+  INKFLOW_CHECK(painting.type() == CV_8UC3 && background.type() == CV_8UC3);
+  INKFLOW_CHECK(painting.size() == background.size());
+  Impl& m = *impl_;
+  m.width = painting.cols, m.height = painting.rows;
+  m.program = compile_gl_program(shaders::kStrokeVert, shaders::kStrokeFrag, "stroke shader");
+  m.u_view = glGetUniformLocation(m.program, "view");
+  m.u_mode = glGetUniformLocation(m.program, "mode");
+  m.u_image = glGetUniformLocation(m.program, "image");
+  // The ink's darkening: painting / background, per channel, at most 1.
+  cv::Mat p, b, r;
+  painting.convertTo(p, CV_32FC3);
+  background.convertTo(b, CV_32FC3);
+  cv::divide(p, cv::max(b, 1.0), r);
+  r = cv::min(r, 1.0);
+  cv::Mat r8;
+  r.convertTo(r8, CV_8UC3, 255.0);
+  m.ratio = upload_texture(r8);
+  m.background = upload_texture(background);
+  glGenVertexArrays(1, &m.vao);
+  glGenBuffers(1, &m.vbo);
+  glBindVertexArray(m.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+  const GLsizei stride = 5 * sizeof(float);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(2 * sizeof(float)));
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(4 * sizeof(float)));
+  glEnableVertexAttribArray(0);
+  glEnableVertexAttribArray(1);
+  glEnableVertexAttribArray(2);
+  glBindVertexArray(0);
+}
+
+StrokeRenderer::~StrokeRenderer() {
+  Impl& m = *impl_;
+  glDeleteBuffers(1, &m.vbo);
+  glDeleteVertexArrays(1, &m.vao);
+  glDeleteTextures(1, &m.background);
+  glDeleteTextures(1, &m.ratio);
+  glDeleteProgram(m.program);
+}
+
+void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& view) const {
+  const Impl& m = *impl_;
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(m.program);
+  glUniform4f(m.u_view, static_cast<float>(view.x), static_cast<float>(view.y),
+              static_cast<float>(view.width), static_cast<float>(view.height));
+  glUniform1i(m.u_image, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindVertexArray(m.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+  // Background: one quad over the view.
+  {
+    const float x0 = static_cast<float>(view.x), y0 = static_cast<float>(view.y);
+    const float x1 = x0 + view.width, y1 = y0 + view.height;
+    const float W = static_cast<float>(m.width), H = static_cast<float>(m.height);
+    const float q[6][5] = {{x0, y0, x0 / W, y0 / H, 1}, {x1, y0, x1 / W, y0 / H, 1},
+                           {x1, y1, x1 / W, y1 / H, 1}, {x0, y0, x0 / W, y0 / H, 1},
+                           {x1, y1, x1 / W, y1 / H, 1}, {x0, y1, x0 / W, y1 / H, 1}};
+    glBufferData(GL_ARRAY_BUFFER, sizeof(q), q, GL_STREAM_DRAW);
+    glDisable(GL_BLEND);
+    glUniform1i(m.u_mode, 0);
+    glBindTexture(GL_TEXTURE_2D, m.background);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+  }
+  // Strokes: one buffer of all triangles, multiplied into the framebuffer.
+  std::vector<float> data;
+  std::size_t tris = 0;
+  for (const auto& s : strokes) tris += s.triangles.size();
+  data.reserve(tris * 15);
+  for (const auto& s : strokes)
+    for (const auto& t : s.triangles)
+      for (int k : t) {
+        data.push_back(static_cast<float>(s.vertices[k].x));
+        data.push_back(static_cast<float>(s.vertices[k].y));
+        data.push_back(static_cast<float>(s.uv[k].x));
+        data.push_back(static_cast<float>(s.uv[k].y));
+        data.push_back(s.alpha[k]);
+      }
+  if (!data.empty()) {
+    glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STREAM_DRAW);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_DST_COLOR, GL_ZERO);  // dst *= src
+    glUniform1i(m.u_mode, 1);
+    glBindTexture(GL_TEXTURE_2D, m.ratio);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(data.size() / 5));
+    glDisable(GL_BLEND);
+  }
+  glBindVertexArray(0);
+}
+
+}  // namespace inkflow

@@ -1,0 +1,51 @@
+// The one stroke renderer that `inkflow animate` and the viewer share
+// (issues 4 and 5): the background (the painting with its flow strokes
+// inpainted), then every stroke's flesh mesh textured from the painting and
+// drawn with its ink alpha. Ink is subtractive: a stroke multiplies what is
+// under it by painting / background at its texture coordinates, so a stroke at
+// full ink in its painted place gives back the painting exactly.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace inkflow {
+
+/// One stroke to draw: its (deformed) flesh mesh in painting pixels.
+struct StrokeMesh {
+  std::vector<Vec2> vertices;                 ///< painting pixels
+  std::vector<Vec2> uv;                       ///< into the painting, [0, 1]
+  std::vector<float> alpha;                   ///< ink alpha per vertex
+  std::vector<std::array<int, 3>> triangles;  ///< vertex indices
+};
+
+/// Compiles and links a GLSL program; throws ProcessingError carrying the
+/// info log when a shader does not compile or the program does not link.
+/// name names the program in the message. Needs a current GL 3.3 context.
+unsigned int compile_gl_program(const std::string& vertex_source,
+                                const std::string& fragment_source, const std::string& name);
+
+class StrokeRenderer {
+ public:
+  /// painting and background: CV_8UC3 BGR of the same size. Needs a current
+  /// OpenGL 3.3 core context (HeadlessGlContext or a window).
+  StrokeRenderer(const cv::Mat& painting, const cv::Mat& background);
+  ~StrokeRenderer();
+  StrokeRenderer(const StrokeRenderer&) = delete;
+  StrokeRenderer& operator=(const StrokeRenderer&) = delete;
+
+  /// Draws the background and the strokes into the bound framebuffer, showing
+  /// the painting rectangle view over the whole viewport.
+  void draw(const std::vector<StrokeMesh>& strokes, const Rect& view) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace inkflow
