@@ -18,7 +18,7 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo video videoio ximgproc)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(OpenImageIO REQUIRED)

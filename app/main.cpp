@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add(inkflow::app::add_field_command);
   add(inkflow::app::add_init_command);
   add(inkflow::app::add_groups_command);
+  add(inkflow::app::add_animate_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -12,17 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "core/animation/stroke_mesh.h"  // StrokeMesh
 #include "core/geometry.h"
 
 namespace inkflow {
-
-/// One stroke to draw: its (deformed) flesh mesh in painting pixels.
-struct StrokeMesh {
-  std::vector<Vec2> vertices;                 ///< painting pixels
-  std::vector<Vec2> uv;                       ///< into the painting, [0, 1]
-  std::vector<float> alpha;                   ///< ink alpha per vertex
-  std::vector<std::array<int, 3>> triangles;  ///< vertex indices
-};
 
 /// Compiles and links a GLSL program; throws ProcessingError carrying the
 /// info log when a shader does not compile or the program does not link.

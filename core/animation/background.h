@@ -1,0 +1,26 @@
+// The background behind the moving strokes (TVCG 2016 Sec. 5.5): the painting
+// with its flow strokes removed, the paper under them inpainted, so no stroke
+// is seen twice once it moves.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/stroke.h"
+
+namespace inkflow {
+
+struct BackgroundOptions {
+  int margin = 2;             ///< pixels added round each stroke's flesh
+  double inpaint_radius = 5;  ///< cv::inpaint (Telea) neighbourhood, pixels
+};
+
+/// CV_8UC1 painting-sized mask of the strokes' flesh meshes (255 inside),
+/// grown by margin.
+cv::Mat stroke_mask(const std::vector<SkeletalStroke>& strokes, cv::Size size, int margin = 2);
+
+/// The painting (CV_8UC3) with the strokes' flesh inpainted (Telea).
+cv::Mat inpaint_strokes(const cv::Mat& painting, const std::vector<SkeletalStroke>& strokes,
+                        const BackgroundOptions& options = {});
+
+}  // namespace inkflow
