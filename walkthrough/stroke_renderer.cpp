@@ -79,7 +79,7 @@ unsigned int compile_gl_program(const std::string& vs, const std::string& fs,
 struct StrokeRenderer::Impl {
   GLuint program = 0, vao = 0, vbo = 0, background = 0, ratio = 0;
   int width = 0, height = 0;
-  GLint u_view = -1, u_mode = -1, u_image = -1;
+  GLint u_view = -1, u_mode = -1, u_image = -1, u_background = -1, u_viewport = -1, u_size = -1;
 };
 
 StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& background)
@@ -92,6 +92,9 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   m.u_view = glGetUniformLocation(m.program, "view");
   m.u_mode = glGetUniformLocation(m.program, "mode");
   m.u_image = glGetUniformLocation(m.program, "image");
+  m.u_background = glGetUniformLocation(m.program, "background");
+  m.u_viewport = glGetUniformLocation(m.program, "viewport");
+  m.u_size = glGetUniformLocation(m.program, "painting_size");
   // The ink's darkening: painting / background, per channel, at most 1.
   cv::Mat p, b, r;
   painting.convertTo(p, CV_32FC3);
@@ -134,6 +137,13 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   glUniform4f(m.u_view, static_cast<float>(view.x), static_cast<float>(view.y),
               static_cast<float>(view.width), static_cast<float>(view.height));
   glUniform1i(m.u_image, 0);
+  glUniform1i(m.u_background, 1);
+  GLint vp[4] = {0, 0, 1, 1};
+  glGetIntegerv(GL_VIEWPORT, vp);
+  glUniform2f(m.u_viewport, static_cast<float>(vp[2]), static_cast<float>(vp[3]));
+  glUniform2f(m.u_size, static_cast<float>(m.width), static_cast<float>(m.height));
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, m.background);
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(m.vao);
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
@@ -168,10 +178,11 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   if (!data.empty()) {
     glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STREAM_DRAW);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_DST_COLOR, GL_ZERO);  // dst *= src
+    glBlendEquation(GL_MIN);  // the darkest ink wins where meshes overlap
     glUniform1i(m.u_mode, 1);
     glBindTexture(GL_TEXTURE_2D, m.ratio);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(data.size() / 5));
+    glBlendEquation(GL_FUNC_ADD);
     glDisable(GL_BLEND);
   }
   glBindVertexArray(0);

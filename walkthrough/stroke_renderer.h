@@ -1,9 +1,11 @@
 // The one stroke renderer that `inkflow animate` and the viewer share
 // (issues 4 and 5): the background (the painting with its flow strokes
 // inpainted), then every stroke's flesh mesh textured from the painting and
-// drawn with its ink alpha. Ink is subtractive: a stroke multiplies what is
-// under it by painting / background at its texture coordinates, so a stroke at
-// full ink in its painted place gives back the painting exactly.
+// drawn with its ink alpha. Ink is subtractive: a stroke darkens the
+// background under it by painting / background at its texture coordinates,
+// so a stroke at full ink in its painted place gives back the painting
+// exactly; overlapping strokes take the darkest ink (MIN blending) rather than
+// compounding.
 #pragma once
 
 #include <array>

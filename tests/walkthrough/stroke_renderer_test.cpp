@@ -69,6 +69,15 @@ TEST(StrokeRenderer, AMovedStrokeCarriesItsInk) {
   EXPECT_NEAR(img.at<cv::Vec3b>(55, 70)[0], 200, 2);           // background at the old one
 }
 
+TEST(StrokeRenderer, OverlappingMeshesDoNotCompoundTheInk) {
+  const Scene sc;
+  HeadlessGlContext ctx(160, 120);
+  ctx.bind();
+  StrokeRenderer r(sc.painting, sc.background);
+  r.draw({sc.mesh, sc.mesh}, {0, 0, 160, 120});  // the same stroke twice
+  EXPECT_LT(mean_abs_diff(ctx.read_pixels(), sc.painting), 0.5);
+}
+
 TEST(StrokeRenderer, ABrokenShaderThrowsWithItsInfoLog) {
   HeadlessGlContext ctx(16, 16);
   try {
