@@ -80,9 +80,13 @@ double fade_cycle(const SkeletalStroke& s, const InkFadingOptions& o) {
 }
 
 std::vector<double> stroke_alpha(const SkeletalStroke& s, double t, const InkFadingOptions& o) {
+  return stroke_alpha(s, t, fading_splits(s, o), cumulative_arc_length(s.skeleton), o);
+}
+
+std::vector<double> stroke_alpha(const SkeletalStroke& s, double t,
+                                 const std::vector<double>& splits, const std::vector<double>& arc,
+                                 const InkFadingOptions& o) {
   const double period = fade_period(s.length, o);
-  const std::vector<double> splits = fading_splits(s, o);
-  const std::vector<double> arc = cumulative_arc_length(s.skeleton);
   std::vector<double> alpha(s.skeleton.size(), 0.0);
   for (std::size_t k = 0; k < alpha.size(); ++k) {
     // Segment index, and a smooth blend across each split so neighbouring

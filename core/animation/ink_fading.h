@@ -46,6 +46,12 @@ std::vector<double> fading_splits(const SkeletalStroke& stroke,
 std::vector<double> stroke_alpha(const SkeletalStroke& stroke, double t,
                                  const InkFadingOptions& options = {});
 
+/// The same with the stroke's fading_splits and skeleton arc lengths given
+/// (precomputed, for per-frame use).
+std::vector<double> stroke_alpha(const SkeletalStroke& stroke, double t,
+                                 const std::vector<double>& splits, const std::vector<double>& arc,
+                                 const InkFadingOptions& options = {});
+
 /// Frames from the first segment appearing to the last one gone.
 double fade_cycle(const SkeletalStroke& stroke, const InkFadingOptions& options = {});
 

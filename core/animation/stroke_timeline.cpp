@@ -62,11 +62,13 @@ StrokeTimeline::StrokeTimeline(const std::vector<SkeletalStroke>& strokes,
     st.path = path;
     st.skeletal = skeletal_coordinates(s.skeleton, flow_polyline(path, control));
     st.track = build_stroke_track(control, field, blocked, o.track);
+    st.splits = fading_splits(s, o.fading);
+    st.arc = cumulative_arc_length(s.skeleton);
     // The phase at which the middle of the skeleton is at full ink.
     const std::size_t mid = s.skeleton.size() / 2;
     double best = -1;
     for (double t = 0; t < natural; t += 0.5) {
-      const double a = stroke_alpha(s, t, o.fading)[mid];
+      const double a = stroke_alpha(s, t, st.splits, st.arc, o.fading)[mid];
       if (a > best) best = a, st.t_mid = t * st.fade_scale;
     }
   }
@@ -80,7 +82,7 @@ StrokeInstance StrokeTimeline::make(int k, double phase, double hold, bool suppr
   const double tau = phase - st.t_mid;  // time along the track (0 = painted place)
   const Polyline control = st.track.at(tau);
   in.skeleton = deform_along(st.skeletal, flow_polyline(st.path, control));
-  in.alpha = stroke_alpha(s, phase / st.fade_scale, o_.fading);
+  in.alpha = stroke_alpha(s, phase / st.fade_scale, st.splits, st.arc, o_.fading);
   // Fade near the ends of the track (obstacles, the region's edge).
   const double e =
       o_.edge_frames > 0

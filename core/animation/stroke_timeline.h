@@ -54,8 +54,9 @@ class StrokeTimeline {
     double t_mid = 0;   ///< phase at which the stroke's middle is at full ink (passes its place)
     double fade_scale = 1;  ///< period / natural fade cycle
     StrokeTrack track;
-    BSpline path;                ///< the flow path, oriented downstream
-    std::vector<Vec2> skeletal;  ///< skeleton in skeletal coordinates of the flow path
+    BSpline path;                     ///< the flow path, oriented downstream
+    std::vector<Vec2> skeletal;       ///< skeleton in skeletal coordinates of the flow path
+    std::vector<double> splits, arc;  ///< fading splits and skeleton arc lengths
   };
   const std::vector<SkeletalStroke>& strokes_;
   TimelineOptions o_;
