@@ -150,5 +150,25 @@ expect 2 "groups: corrupt field" -- "$bin" groups "$tmp/p.png" --strokes "$tmp/o
 expect_msg "corrupt.exr"
 expect_absent "$tmp/out/gb.json"
 
+# inkflow animate
+mkdir -p "$tmp/frames"
+expect 0 "animate" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/a.mp4" --seconds 1 --fps 10 --frames "$tmp/frames"
+[ -s "$tmp/out/a.mp4" ] || { echo "FAIL: animate wrote no MP4"; fails=$((fails + 1)); }
+[ "$(ls "$tmp/frames" | wc -l)" -eq 10 ] || { echo "FAIL: animate wrote $(ls "$tmp/frames" | wc -l) frames, not 10"; fails=$((fails + 1)); }
+printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "field": {"max_stepz": 3}\n}\n' >"$tmp/badproj.json"
+expect 2 "animate: unknown key in the project" -- "$bin" animate "$tmp/badproj.json" -o "$tmp/out/b.mp4"
+expect_msg "line 4: field/max_stepz"
+expect_absent "$tmp/out/b.mp4"
+printf '{"inkflow_project": 1, "painting": "gone.png"}' >"$tmp/goneproj.json"
+expect 2 "animate: the project's painting is missing" -- "$bin" animate "$tmp/goneproj.json" -o "$tmp/out/c.mp4"
+expect_msg "gone.png"
+expect_absent "$tmp/out/c.mp4"
+expect 2 "animate: unwritable output" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/missing_dir/a.mp4"
+expect_msg "missing_dir"
+expect 2 "animate: nonsense seconds" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/d.mp4" --seconds -3
+expect_absent "$tmp/out/d.mp4"
+expect 2 "animate: not an mp4" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/e.avi"
+expect_absent "$tmp/out/e.avi"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
