@@ -1,4 +1,4 @@
-add_executable(inkflow main.cpp commands_synth.cpp commands_extract.cpp commands_field.cpp commands_init.cpp commands_groups.cpp commands_animate.cpp)
+add_executable(inkflow main.cpp commands_synth.cpp commands_extract.cpp commands_field.cpp commands_init.cpp commands_groups.cpp commands_animate.cpp input_checks.cpp)
 target_link_libraries(inkflow PRIVATE inkflow::core inkflow::stroke_extraction inkflow::walkthrough
                                       opencv_videoio opencv_imgproc opencv_imgcodecs CLI11::CLI11)
 target_compile_definitions(inkflow PRIVATE INKFLOW_VERSION="${PROJECT_VERSION}")

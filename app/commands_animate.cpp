@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/input_checks.h"
 #include "core/animation/background.h"
 #include "core/animation/pattern_groups.h"
 #include "core/animation/stroke_mesh.h"
@@ -17,6 +18,7 @@
 #include "core/error.h"
 #include "core/field/build_field.h"
 #include "core/image_io.h"
+#include "core/json_io.h"
 #include "core/progress.h"
 #include "core/project.h"
 #include "core/stroke_io.h"
@@ -36,7 +38,7 @@ nlohmann::json animation_schema() {
 
 void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOptions& t) {
   auto take = [](const nlohmann::json& o, const char* key, auto& target) {
-    if (o.contains(key)) target = o.at(key).get<std::decay_t<decltype(target)>>();
+    json_take(o, key, target);
   };
   if (j.contains("groups")) {
     const auto& o = j["groups"];
@@ -112,8 +114,7 @@ Command add_animate_command(CLI::App& app) {
     StrokeSet set;
     if (!p.strokes.empty()) {
       set = read_strokes_file(p.resolve(p.strokes));
-      if (set.image_width != painting.cols || set.image_height != painting.rows)
-        throw InputError(p.resolve(p.strokes), "is for another image size than the painting");
+      check_strokes_fit(set, painting, p.resolve(p.strokes));
     } else {
       set = extract_strokes(painting, regions, ExtractOptions().with_json(p.extraction, a->project),
                             &progress);
@@ -122,8 +123,7 @@ Command add_animate_command(CLI::App& app) {
     cv::Mat mask = cv::Mat::zeros(painting.size(), CV_8U);
     if (!p.obstacle_mask.empty()) {
       const cv::Mat m = read_image_gray(p.resolve(p.obstacle_mask));
-      if (m.size() != painting.size())
-        throw InputError(p.resolve(p.obstacle_mask), "is not the painting's size");
+      check_same_size(m, painting, p.resolve(p.obstacle_mask));
       mask |= m > 0;
     }
     for (const auto& poly : p.obstacle_polygons) {

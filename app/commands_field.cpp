@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/input_checks.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/field/build_field.h"
@@ -125,19 +126,11 @@ Command add_field_command(CLI::App& app) {
                                                     std::to_string(painting.cols) + "x" +
                                                     std::to_string(painting.rows) + " painting");
     const StrokeSet strokes = read_strokes_file(a->strokes);
-    if (strokes.image_width != painting.cols || strokes.image_height != painting.rows)
-      throw InputError(a->strokes,
-                       "is for a " + std::to_string(strokes.image_width) + "x" +
-                           std::to_string(strokes.image_height) + " image, but the painting is " +
-                           std::to_string(painting.cols) + "x" + std::to_string(painting.rows));
+    check_strokes_fit(strokes, painting, a->strokes);
     cv::Mat mask;
     if (!a->obstacles.empty()) {
       mask = read_image_gray(a->obstacles);
-      if (mask.cols != painting.cols || mask.rows != painting.rows)
-        throw InputError(a->obstacles, "is " + std::to_string(mask.cols) + "x" +
-                                           std::to_string(mask.rows) + ", the painting is " +
-                                           std::to_string(painting.cols) + "x" +
-                                           std::to_string(painting.rows));
+      check_same_size(mask, painting, a->obstacles);
     } else {
       mask = obstacle_mask_from_strokes(strokes);
     }

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/input_checks.h"
 #include "core/animation/group_picture.h"
 #include "core/animation/pattern_groups.h"
 #include "core/atomic_file.h"
@@ -61,8 +62,7 @@ Command add_groups_command(CLI::App& app) {
       if (!p.empty()) check_output_path(p);
     const cv::Mat painting = read_image_bgr(a->painting);
     const StrokeSet set = read_strokes_file(a->strokes);
-    if (set.image_width != painting.cols || set.image_height != painting.rows)
-      throw InputError(a->strokes, "is for another image size than " + a->painting);
+    check_strokes_fit(set, painting, a->strokes);
     const FieldFile field = read_field_exr(a->field);
     const PatternGroups g =
         group_strokes(set.strokes, field.field, regions_from_params(field.params, a->field), a->o);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/input_checks.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -54,11 +55,7 @@ Command add_init_command(CLI::App& app) {
     p.regions = regions.rects;
     if (!a->obstacles.empty()) {
       const cv::Mat mask = read_image_gray(a->obstacles);
-      if (mask.size() != painting.size())
-        throw InputError(a->obstacles, "is " + std::to_string(mask.cols) + "x" +
-                                           std::to_string(mask.rows) + ", the painting is " +
-                                           std::to_string(painting.cols) + "x" +
-                                           std::to_string(painting.rows));
+      check_same_size(mask, painting, a->obstacles);
       p.obstacle_mask = relative(a->obstacles);
     }
     const auto dir = parse_vec2(a->direction);

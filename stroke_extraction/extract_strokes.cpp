@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/json_io.h"
 
 namespace inkflow {
 
@@ -55,14 +56,11 @@ nlohmann::json ExtractOptions::to_json() const {
 }
 
 namespace {
+/// json_take from j[section] (or from j itself when section is null).
 template <class T>
 void take(const nlohmann::json& j, const char* section, const char* key, T& target) {
-  const nlohmann::json* v = &j;
-  if (section) {
-    if (!j.contains(section)) return;
-    v = &j.at(section);
-  }
-  if (v->contains(key)) target = v->at(key).get<T>();
+  if (!section) return json_take(j, key, target);
+  if (j.contains(section)) json_take(j.at(section), key, target);
 }
 }  // namespace
 

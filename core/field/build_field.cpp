@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/json_io.h"
 
 namespace inkflow {
 
@@ -38,13 +39,6 @@ nlohmann::json FieldOptions::to_json() const {
           {"laplacian", laplacian.to_json()}};
 }
 
-namespace {
-template <class T>
-void take(const nlohmann::json& j, const char* key, T& target) {
-  if (j.contains(key)) target = j.at(key).get<T>();
-}
-}  // namespace
-
 FieldOptions FieldOptions::with_json(const nlohmann::json& j, const std::string& source) const {
   FieldOptions o = *this;
   if (j.contains("grid")) {
@@ -70,61 +64,61 @@ FieldOptions FieldOptions::with_json(const nlohmann::json& j, const std::string&
     if (w != "auto" && w != "none") throw InputError(source + ": whirls", "must be auto or none");
     o.whirls = w == "auto";
   }
-  take(j, "navier_stokes", o.navier_stokes);
+  json_take(j, "navier_stokes", o.navier_stokes);
   if (j.contains("smooth")) {
-    take(j.at("smooth"), "tensor", o.tensor_smoothing);
-    take(j.at("smooth"), "laplacian", o.laplacian_smoothing);
+    json_take(j.at("smooth"), "tensor", o.tensor_smoothing);
+    json_take(j.at("smooth"), "laplacian", o.laplacian_smoothing);
   }
-  take(j, "bank_layer", o.bank_layer);
-  take(j, "strength_after_projection", o.strength_after_projection);
-  take(j, "steady_tolerance", o.steady_tolerance);
-  take(j, "max_steps", o.max_steps);
+  json_take(j, "bank_layer", o.bank_layer);
+  json_take(j, "strength_after_projection", o.strength_after_projection);
+  json_take(j, "steady_tolerance", o.steady_tolerance);
+  json_take(j, "max_steps", o.max_steps);
   if (j.contains("initial")) {
     const auto& k = j.at("initial");
-    take(k, "samples_per_stroke", o.initial.samples_per_stroke);
-    take(k, "circle_radius", o.initial.circle_radius);
-    take(k, "splat_radius", o.initial.splat_radius);
-    take(k, "known_weight", o.initial.known_weight);
-    take(k, "relax_sweeps", o.initial.relax_sweeps);
-    take(k, "chord_fraction", o.initial.chord_fraction);
-    take(k, "strength_scale", o.initial.strength_scale);
-    take(k, "min_strength", o.initial.min_strength);
-    take(k, "max_strength", o.initial.max_strength);
-    take(k, "max_fill_iterations", o.initial.max_fill_iterations);
+    json_take(k, "samples_per_stroke", o.initial.samples_per_stroke);
+    json_take(k, "circle_radius", o.initial.circle_radius);
+    json_take(k, "splat_radius", o.initial.splat_radius);
+    json_take(k, "known_weight", o.initial.known_weight);
+    json_take(k, "relax_sweeps", o.initial.relax_sweeps);
+    json_take(k, "chord_fraction", o.initial.chord_fraction);
+    json_take(k, "strength_scale", o.initial.strength_scale);
+    json_take(k, "min_strength", o.initial.min_strength);
+    json_take(k, "max_strength", o.initial.max_strength);
+    json_take(k, "max_fill_iterations", o.initial.max_fill_iterations);
   }
   if (j.contains("singularities")) {
     const auto& k = j.at("singularities");
-    take(k, "smoothing", o.singularities.smoothing);
-    take(k, "merge_distance", o.singularities.merge_distance);
-    take(k, "ring_radius", o.singularities.ring_radius);
+    json_take(k, "smoothing", o.singularities.smoothing);
+    json_take(k, "merge_distance", o.singularities.merge_distance);
+    json_take(k, "ring_radius", o.singularities.ring_radius);
   }
   if (j.contains("circulation")) {
     const auto& k = j.at("circulation");
-    take(k, "tangential_cos", o.circulation.tangential_cos);
-    take(k, "ring_fraction", o.circulation.ring_fraction);
-    take(k, "min_radius_cells", o.circulation.min_radius_cells);
-    take(k, "max_radius_cells", o.circulation.max_radius_cells);
-    take(k, "stroke_inside", o.circulation.stroke_inside);
-    take(k, "min_strokes", o.circulation.min_strokes);
+    json_take(k, "tangential_cos", o.circulation.tangential_cos);
+    json_take(k, "ring_fraction", o.circulation.ring_fraction);
+    json_take(k, "min_radius_cells", o.circulation.min_radius_cells);
+    json_take(k, "max_radius_cells", o.circulation.max_radius_cells);
+    json_take(k, "stroke_inside", o.circulation.stroke_inside);
+    json_take(k, "min_strokes", o.circulation.min_strokes);
   }
   if (j.contains("arcs")) {
     const auto& k = j.at("arcs");
-    take(k, "min_span_deg", o.arcs.min_span_deg);
-    take(k, "max_residual", o.arcs.max_residual);
-    take(k, "max_radius", o.arcs.max_radius);
-    take(k, "cluster", o.arcs.cluster);
-    take(k, "min_arcs", o.arcs.min_arcs);
-    take(k, "region_scale", o.arcs.region_scale);
+    json_take(k, "min_span_deg", o.arcs.min_span_deg);
+    json_take(k, "max_residual", o.arcs.max_residual);
+    json_take(k, "max_radius", o.arcs.max_radius);
+    json_take(k, "cluster", o.arcs.cluster);
+    json_take(k, "min_arcs", o.arcs.min_arcs);
+    json_take(k, "region_scale", o.arcs.region_scale);
   }
   if (j.contains("fluid")) {
     const auto& k = j.at("fluid");
-    take(k, "dt", o.fluid.dt);
-    take(k, "viscosity", o.fluid.viscosity);
-    take(k, "diffusion_sweeps", o.fluid.diffusion_sweeps);
-    take(k, "vorticity_epsilon", o.fluid.vorticity_epsilon);
-    take(k, "drive_rate", o.fluid.drive_rate);
-    take(k, "scribble_rate", o.fluid.scribble_rate);
-    take(k, "dynamic_strength", o.fluid.dynamic_strength);
+    json_take(k, "dt", o.fluid.dt);
+    json_take(k, "viscosity", o.fluid.viscosity);
+    json_take(k, "diffusion_sweeps", o.fluid.diffusion_sweeps);
+    json_take(k, "vorticity_epsilon", o.fluid.vorticity_epsilon);
+    json_take(k, "drive_rate", o.fluid.drive_rate);
+    json_take(k, "scribble_rate", o.fluid.scribble_rate);
+    json_take(k, "dynamic_strength", o.fluid.dynamic_strength);
     if (k.contains("pressure")) {
       const auto& q = k.at("pressure");
       if (q.contains("method")) {
@@ -133,26 +127,26 @@ FieldOptions FieldOptions::with_json(const nlohmann::json& j, const std::string&
           throw InputError(source + ": fluid.pressure.method", "must be mgpcg or jacobi");
         o.fluid.pressure.method = m == "mgpcg" ? PressureMethod::kMgpcg : PressureMethod::kJacobi;
       }
-      take(q, "jacobi_iterations", o.fluid.pressure.jacobi_iterations);
-      take(q, "tolerance", o.fluid.pressure.tolerance);
-      take(q, "max_iterations", o.fluid.pressure.max_iterations);
-      take(q, "smoothing", o.fluid.pressure.smoothing);
-      take(q, "jacobi_weight", o.fluid.pressure.jacobi_weight);
+      json_take(q, "jacobi_iterations", o.fluid.pressure.jacobi_iterations);
+      json_take(q, "tolerance", o.fluid.pressure.tolerance);
+      json_take(q, "max_iterations", o.fluid.pressure.max_iterations);
+      json_take(q, "smoothing", o.fluid.pressure.smoothing);
+      json_take(q, "jacobi_weight", o.fluid.pressure.jacobi_weight);
     }
   }
   if (j.contains("whirl")) {
     const auto& k = j.at("whirl");
-    take(k, "centre_radius", o.whirl.centre_radius);
-    take(k, "speed", o.whirl.speed);
-    take(k, "stream_sweeps", o.whirl.stream_sweeps);
-    take(k, "blend", o.whirl.blend);
-    take(k, "min_profile", o.whirl.min_profile);
-    take(k, "max_profile", o.whirl.max_profile);
+    json_take(k, "centre_radius", o.whirl.centre_radius);
+    json_take(k, "speed", o.whirl.speed);
+    json_take(k, "stream_sweeps", o.whirl.stream_sweeps);
+    json_take(k, "blend", o.whirl.blend);
+    json_take(k, "min_profile", o.whirl.min_profile);
+    json_take(k, "max_profile", o.whirl.max_profile);
   }
-  if (j.contains("tensor")) take(j.at("tensor"), "sigma", o.tensor.sigma);
+  if (j.contains("tensor")) json_take(j.at("tensor"), "sigma", o.tensor.sigma);
   if (j.contains("laplacian")) {
-    take(j.at("laplacian"), "grow", o.laplacian.grow);
-    take(j.at("laplacian"), "crease_deg", o.laplacian.crease_deg);
+    json_take(j.at("laplacian"), "grow", o.laplacian.grow);
+    json_take(j.at("laplacian"), "crease_deg", o.laplacian.crease_deg);
   }
   if (!(o.initial.strength_scale > 0))
     throw InputError(source + ": initial.strength_scale", "must be positive");

@@ -21,7 +21,7 @@ TEST(ProjectSamples, BundledProjectsReadAsTheyAre) {
     EXPECT_TRUE(std::filesystem::exists(p.resolve(p.painting))) << file;
     const ExtractOptions eo = ExtractOptions().with_json(p.extraction, file.string());
     EXPECT_EQ(eo.to_json(), ExtractOptions().with_json(eo.to_json(), "x").to_json());
-    EXPECT_FALSE(p.regions.empty()) << file;
+    EXPECT_FALSE(p.regions.empty() && p.polygons.empty()) << file;
   }
   EXPECT_GE(found, 2);
 }

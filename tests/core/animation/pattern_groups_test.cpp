@@ -7,26 +7,16 @@
 #include <cmath>
 
 #include "core/animation/snake_advection.h"
+#include "tests/core/animation/test_scenes.h"
 
 namespace inkflow {
 namespace {
 
 FlowGrid uniform(const Rect& r, const Vec2& v) {
-  FlowGrid f(64, 64, r);
-  for (std::size_t c = 0; c < f.size(); ++c)
-    f.u[c] = static_cast<float>(v.x), f.v[c] = static_cast<float>(v.y);
-  return f;
+  return test::uniform_field(r, v);
 }
-
 SkeletalStroke line(int id, Vec2 a, Vec2 b) {
-  SkeletalStroke s;
-  s.id = id;
-  s.skeleton = {a, b};
-  s.length = distance(a, b);
-  s.flow_path.degree = 1;
-  s.flow_path.knots = {0, 0, 1, 1};
-  s.flow_path.control_points = {a, b};
-  return s;
+  return test::line_stroke(id, a, b);
 }
 
 TEST(SnakeAdvection, HeadFollowsTheFieldAndTheRestFollowsTheHead) {

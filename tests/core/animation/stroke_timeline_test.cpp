@@ -7,25 +7,16 @@
 
 #include <cmath>
 
+#include "tests/core/animation/test_scenes.h"
+
 namespace inkflow {
 namespace {
 
 FlowGrid uniform(const Rect& r, const Vec2& v) {
-  FlowGrid f(80, 60, r);
-  for (std::size_t c = 0; c < f.size(); ++c)
-    f.u[c] = static_cast<float>(v.x), f.v[c] = static_cast<float>(v.y);
-  return f;
+  return test::uniform_field(r, v, 80, 60);
 }
-
 SkeletalStroke line(int id, Vec2 a, Vec2 b) {
-  SkeletalStroke s;
-  s.id = id;
-  for (int k = 0; k <= 20; ++k) s.skeleton.push_back(a + (b - a) * (k / 20.0));
-  s.length = distance(a, b);
-  s.flow_path.degree = 1;
-  s.flow_path.knots = {0, 0, 1, 1};
-  s.flow_path.control_points = {a, b};
-  return s;
+  return test::line_stroke(id, a, b, 20);
 }
 
 TEST(StrokeTrack, FollowsTheFieldAndStopsAtObstacles) {

@@ -1,0 +1,26 @@
+#include "app/input_checks.h"
+
+#include "core/error.h"
+
+namespace inkflow::app {
+
+namespace {
+std::string size_text(int w, int h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
+}  // namespace
+
+void check_same_size(const cv::Mat& image, const cv::Mat& painting, const std::string& name) {
+  if (image.size() != painting.size())
+    throw InputError(name, "is " + size_text(image.cols, image.rows) + ", the painting is " +
+                               size_text(painting.cols, painting.rows));
+}
+
+void check_strokes_fit(const StrokeSet& s, const cv::Mat& painting, const std::string& name) {
+  if (s.image_width != painting.cols || s.image_height != painting.rows)
+    throw InputError(name, "is for a " + size_text(s.image_width, s.image_height) +
+                               " image, but the painting is " +
+                               size_text(painting.cols, painting.rows));
+}
+
+}  // namespace inkflow::app

@@ -1,0 +1,18 @@
+// Checks the subcommands share on their inputs (InputError naming the input).
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "core/stroke.h"
+
+namespace inkflow::app {
+
+/// Throws InputError(name, "is WxH, the painting is WxH") unless image has the painting's size.
+void check_same_size(const cv::Mat& image, const cv::Mat& painting, const std::string& name);
+
+/// Throws InputError(name, "is for a WxH image, but the painting is WxH") unless the
+/// strokes were extracted from an image of the painting's size.
+void check_strokes_fit(const StrokeSet& strokes, const cv::Mat& painting, const std::string& name);
+
+}  // namespace inkflow::app
