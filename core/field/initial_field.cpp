@@ -30,33 +30,43 @@ nlohmann::json InitialFieldOptions::to_json() const {
           {"max_fill_iterations", max_fill_iterations}};
 }
 
+namespace {
+
+/// Mean of the 8-neighbours of cell (i, j) for which use(k) holds; false when none does.
+template <class Use>
+bool neighbour_mean(const FlowGrid& f, int i, int j, Use use, float& u, float& v) {
+  double su = 0, sv = 0;
+  int n = 0;
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di) {
+      const int a = i + di, b = j + dj;
+      if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= f.nx || b >= f.ny) continue;
+      const std::size_t k = static_cast<std::size_t>(b) * f.nx + a;
+      if (!use(k)) continue;
+      su += f.u[k], sv += f.v[k], ++n;
+    }
+  if (n == 0) return false;
+  u = static_cast<float>(su / n), v = static_cast<float>(sv / n);
+  return true;
+}
+
+}  // namespace
+
 void propagate_fill(FlowGrid& f, std::vector<unsigned char> known,
                     const std::vector<unsigned char>& solid, int max_iterations) {
-  const int nx = f.nx, ny = f.ny;
   INKFLOW_CHECK_EQ(known.size(), f.size());
   auto is_solid = [&](std::size_t c) { return !solid.empty() && solid[c]; };
+  auto is_known = [&](std::size_t k) { return known[k] != 0; };
   std::vector<std::size_t> front;
+  std::vector<float> nu, nv;
   for (int it = 0; it < max_iterations; ++it) {
-    front.clear();
-    std::vector<float> nu, nv;
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t c = static_cast<std::size_t>(j) * nx + i;
-        if (known[c] || is_solid(c)) continue;
-        double su = 0, sv = 0;
-        int n = 0;
-        for (int dj = -1; dj <= 1; ++dj)
-          for (int di = -1; di <= 1; ++di) {
-            const int a = i + di, b = j + dj;
-            if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny) continue;
-            const std::size_t k = static_cast<std::size_t>(b) * nx + a;
-            if (!known[k]) continue;
-            su += f.u[k], sv += f.v[k], ++n;
-          }
-        if (n == 0) continue;
-        front.push_back(c);
-        nu.push_back(static_cast<float>(su / n));
-        nv.push_back(static_cast<float>(sv / n));
+    front.clear(), nu.clear(), nv.clear();
+    for (int j = 0; j < f.ny; ++j)
+      for (int i = 0; i < f.nx; ++i) {
+        const std::size_t c = static_cast<std::size_t>(j) * f.nx + i;
+        float u = 0, v = 0;
+        if (known[c] || is_solid(c) || !neighbour_mean(f, i, j, is_known, u, v)) continue;
+        front.push_back(c), nu.push_back(u), nv.push_back(v);
       }
     if (front.empty()) break;
     for (std::size_t k = 0; k < front.size(); ++k) {
@@ -68,23 +78,13 @@ void propagate_fill(FlowGrid& f, std::vector<unsigned char> known,
 
 void relax_fill(FlowGrid& f, const std::vector<unsigned char>& fixed,
                 const std::vector<unsigned char>& solid, int sweeps) {
-  const int nx = f.nx, ny = f.ny;
+  auto fluid = [&](std::size_t k) { return solid.empty() || !solid[k]; };
   for (int it = 0; it < sweeps; ++it)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t c = static_cast<std::size_t>(j) * nx + i;
-        if (fixed[c] || (!solid.empty() && solid[c])) continue;
-        double su = 0, sv = 0;
-        int n = 0;
-        for (int dj = -1; dj <= 1; ++dj)
-          for (int di = -1; di <= 1; ++di) {
-            const int a = i + di, b = j + dj;
-            if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny) continue;
-            const std::size_t k = static_cast<std::size_t>(b) * nx + a;
-            if (!solid.empty() && solid[k]) continue;
-            su += f.u[k], sv += f.v[k], ++n;
-          }
-        if (n) f.u[c] = static_cast<float>(su / n), f.v[c] = static_cast<float>(sv / n);
+    for (int j = 0; j < f.ny; ++j)
+      for (int i = 0; i < f.nx; ++i) {
+        const std::size_t c = static_cast<std::size_t>(j) * f.nx + i;
+        if (fixed[c] || !fluid(c)) continue;
+        neighbour_mean(f, i, j, fluid, f.u[c], f.v[c]);
       }
 }
 
