@@ -37,3 +37,8 @@ add_executable(extraction_score stroke_extraction/score_tool.cpp stroke_extracti
 target_link_libraries(extraction_score PRIVATE inkflow::core)
 add_executable(field_score stroke_extraction/field_score_tool.cpp stroke_extraction/field_scoring.cpp)
 target_link_libraries(field_score PRIVATE inkflow::core)
+
+# The whole pipeline as the app runs it (extraction + field + animation + GL renderer).
+inkflow_add_test(app_tests
+  SOURCES app/animate_test.cpp
+  DEPS inkflow::stroke_extraction inkflow::walkthrough opencv_imgproc opencv_video)
