@@ -8,11 +8,9 @@
 namespace inkflow {
 
 nlohmann::json InkFadingOptions::to_json() const {
-  return {{"base_period", base_period},
-          {"period_per_pixel", period_per_pixel},
-          {"max_period", max_period},
-          {"segment_delay", segment_delay},
-          {"min_segment", min_segment}};
+  return {{"base_period", base_period},         {"period_per_pixel", period_per_pixel},
+          {"max_period", max_period},           {"segment_delay", segment_delay},
+          {"max_total_delay", max_total_delay}, {"min_segment", min_segment}};
 }
 
 const std::vector<double>& ink_alpha_map() {
@@ -23,6 +21,10 @@ const std::vector<double>& ink_alpha_map() {
     return m;
   }();
   return map;
+}
+
+double segment_step(std::size_t segments, const InkFadingOptions& o) {
+  return segments == 0 ? 0.0 : std::min(o.segment_delay, o.max_total_delay / segments);
 }
 
 double fade_period(double length, const InkFadingOptions& o) {
@@ -76,7 +78,7 @@ std::vector<double> fading_splits(const SkeletalStroke& s, const InkFadingOption
 double fade_cycle(const SkeletalStroke& s, const InkFadingOptions& o) {
   const double period = fade_period(s.length, o);
   const std::size_t segments = fading_splits(s, o).size() - 1;
-  return period * (1.0 + o.segment_delay * segments);
+  return period * (1.0 + segment_step(segments, o) * segments);
 }
 
 std::vector<double> stroke_alpha(const SkeletalStroke& s, double t, const InkFadingOptions& o) {
@@ -98,7 +100,7 @@ std::vector<double> stroke_alpha(const SkeletalStroke& s, double t,
     const double a0 = splits[si], a1 = splits[si + 1];
     const double u = a1 > a0 ? (arc[k] - a0) / (a1 - a0) : 0.0;
     // Continuous delay along the stroke: segment start plus the fraction within it.
-    const double delay = (si + u) * o.segment_delay * period;
+    const double delay = (si + u) * segment_step(splits.size() - 1, o) * period;
     alpha[k] = fade_alpha(t - delay, period);
   }
   return alpha;

@@ -21,10 +21,16 @@ struct InkFadingOptions {
   double period_per_pixel = 0.25;  ///< extra frames per pixel of stroke length
   double max_period = 176.0 * 4;   ///< longest period, frames
   double segment_delay =
-      0.35;  ///< each segment starts this fraction of the period after the previous
+      0.35;  ///< each segment starts this fraction of the period after the previous...
+  double max_total_delay =
+      0.2;  ///< ...but the last starts at most this fraction of the period after the first
   double min_segment = 24.0;  ///< segments shorter than this (px) merge with their neighbour
   nlohmann::json to_json() const;
 };
+
+/// The delay between consecutive segments' fades, as a fraction of the period:
+/// min(segment_delay, max_total_delay / segments).
+double segment_step(std::size_t segments, const InkFadingOptions& options = {});
 
 /// The frames the alpha map takes for a stroke of this length.
 double fade_period(double length, const InkFadingOptions& options = {});
@@ -42,7 +48,7 @@ std::vector<double> fading_splits(const SkeletalStroke& stroke,
 
 /// Alpha per skeleton point of a stroke at frame t of its life cycle (t = 0:
 /// the first segment starts to appear). Segment k runs the map delayed by
-/// k * segment_delay * period; the whole cycle lasts fade_cycle() frames.
+/// k * segment_step * period; the whole cycle lasts fade_cycle() frames.
 std::vector<double> stroke_alpha(const SkeletalStroke& stroke, double t,
                                  const InkFadingOptions& options = {});
 

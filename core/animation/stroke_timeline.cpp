@@ -103,13 +103,17 @@ std::vector<StrokeInstance> StrokeTimeline::at(double frame) const {
       const double offset = st.t_mid + inst * 0.5 * st.period;
       const double phase = std::fmod(frame + offset, st.period);
       double hold = 0;
-      bool suppressed = false;
+      const bool suppressed = false;
       if (first_cycle && inst == 0)
         hold = o_.hold_frames > 0 ? std::clamp(1.0 - frame / o_.hold_frames, 0.0, 1.0) : 0.0;
-      // Instance B has not been born before its phase first wraps to 0.
-      if (o_.loop_frames <= 0 && inst == 1 && frame < st.period - std::fmod(offset, st.period))
-        suppressed = true;
+      // Instance B was not painted: it fades in while A's hold fades out, so
+      // frame 0 is the painting and the ink density holds from the start.
+      double b_weight = 1.0;
+      if (first_cycle && inst == 1 && o_.hold_frames > 0)
+        b_weight = std::clamp(frame / o_.hold_frames, 0.0, 1.0);
       StrokeInstance in = make(static_cast<int>(k), phase, hold, suppressed);
+      if (b_weight < 1.0)
+        for (auto& a : in.alpha) a *= b_weight;
       bool visible = false;
       for (double a : in.alpha) visible |= a > 1e-6;
       if (visible) out.push_back(std::move(in));
