@@ -81,10 +81,7 @@ Command add_field_command(CLI::App& app) {
     FieldOptions& o = a->o;
     const auto region = parse_rect(a->region);
     if (!region) throw InputError("--region " + a->region, "expected x,y,w,h as four integers");
-    const auto dir = parse_vec2(a->direction);
-    if (!dir || !std::isfinite(dir->x) || !std::isfinite(dir->y) || norm(*dir) == 0)
-      throw InputError("--direction " + a->direction, "expected a non-zero dx,dy");
-    o.direction = normalized(*dir);
+    o.direction = parse_direction(a->direction);
     o.relation = parse_relation(a->relation, "--relation");
     {
       int gx = 0, gy = 0;

@@ -58,10 +58,7 @@ Command add_init_command(CLI::App& app) {
       check_same_size(mask, painting, a->obstacles);
       p.obstacle_mask = relative(a->obstacles);
     }
-    const auto dir = parse_vec2(a->direction);
-    if (!dir || !std::isfinite(dir->x) || !std::isfinite(dir->y) || norm(*dir) == 0)
-      throw InputError("--direction " + a->direction, "expected a non-zero dx,dy");
-    p.field.direction = normalized(*dir);
+    p.field.direction = parse_direction(a->direction);
     p.field.relation = parse_relation(a->relation, "--relation");
     const ExtractOptions eo;
     p.extraction = eo.to_json();

@@ -1,5 +1,7 @@
 #include "app/input_checks.h"
 
+#include <cmath>
+
 #include "core/error.h"
 
 namespace inkflow::app {
@@ -21,6 +23,13 @@ void check_strokes_fit(const StrokeSet& s, const cv::Mat& painting, const std::s
     throw InputError(name, "is for a " + size_text(s.image_width, s.image_height) +
                                " image, but the painting is " +
                                size_text(painting.cols, painting.rows));
+}
+
+Vec2 parse_direction(const std::string& text) {
+  const auto dir = parse_vec2(text);
+  if (!dir || !std::isfinite(dir->x) || !std::isfinite(dir->y) || norm(*dir) == 0)
+    throw InputError("--direction " + text, "expected a non-zero dx,dy");
+  return normalized(*dir);
 }
 
 }  // namespace inkflow::app

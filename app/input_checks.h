@@ -15,4 +15,8 @@ void check_same_size(const cv::Mat& image, const cv::Mat& painting, const std::s
 /// strokes were extracted from an image of the painting's size.
 void check_strokes_fit(const StrokeSet& strokes, const cv::Mat& painting, const std::string& name);
 
+/// The unit global flow direction from "dx,dy" (the --direction option);
+/// throws InputError("--direction <text>", ...) unless it is finite and non-zero.
+Vec2 parse_direction(const std::string& text);
+
 }  // namespace inkflow::app
