@@ -8,6 +8,7 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
+#include "app/animation_pipeline.h"
 #include "app/commands.h"
 #include "app/input_checks.h"
 #include "core/animation/background.h"
@@ -29,45 +30,6 @@
 namespace inkflow::app {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-nlohmann::json animation_schema() {
-  return {{"groups", PatternGroupOptions().to_json()}, {"timeline", TimelineOptions().to_json()}};
-}
-
-void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOptions& t) {
-  auto take = [](const nlohmann::json& o, const char* key, auto& target) {
-    json_take(o, key, target);
-  };
-  if (j.contains("groups")) {
-    const auto& o = j["groups"];
-    take(o, "t_main", g.t_main);
-    take(o, "n_stroke", g.n_stroke);
-    take(o, "max_advect_steps", g.max_advect_steps);
-    take(o, "transition_fraction", g.transition_fraction);
-    take(o, "distance_weight", g.distance_weight);
-  }
-  if (j.contains("timeline")) {
-    const auto& o = j["timeline"];
-    take(o, "hold_frames", t.hold_frames);
-    take(o, "edge_frames", t.edge_frames);
-    if (o.contains("fading")) {
-      const auto& f = o["fading"];
-      take(f, "base_period", t.fading.base_period);
-      take(f, "period_per_pixel", t.fading.period_per_pixel);
-      take(f, "max_period", t.fading.max_period);
-      take(f, "segment_delay", t.fading.segment_delay);
-      take(f, "min_segment", t.fading.min_segment);
-    }
-    if (o.contains("track")) {
-      take(o["track"], "max_frames", t.track.max_frames);
-      take(o["track"], "min_speed", t.track.min_speed);
-    }
-  }
-}
-
-}  // namespace
 
 Command add_animate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("animate",
@@ -100,52 +62,10 @@ Command add_animate_command(CLI::App& app) {
     if (!a->frames.empty() && !fs::is_directory(a->frames))
       throw InputError("--frames " + a->frames, "is not an existing folder");
     const Project p = read_project(a->project, ExtractOptions().to_json(), animation_schema());
-    PatternGroupOptions go;
-    TimelineOptions to;
-    read_animation(p.animation, go, to);
     const int frames = std::max(1, static_cast<int>(std::lround(a->seconds * a->fps)));
-    if (a->loop) to.loop_frames = frames;
     StderrProgress progress;
-    const cv::Mat painting = read_image_bgr(p.resolve(p.painting));
-    FlowRegions regions{p.regions, p.polygons};
-    validate_regions(regions, painting.cols, painting.rows, a->project + ": regions",
-                     a->project + ": polygons");
-    // Strokes: cached or extracted now.
-    StrokeSet set;
-    if (!p.strokes.empty()) {
-      set = read_strokes_file(p.resolve(p.strokes));
-      check_strokes_fit(set, painting, p.resolve(p.strokes));
-    } else {
-      set = extract_strokes(painting, regions, ExtractOptions().with_json(p.extraction, a->project),
-                            &progress);
-    }
-    // Obstacles: the mask, the polygons and (optionally) the extracted ink masses.
-    cv::Mat mask = cv::Mat::zeros(painting.size(), CV_8U);
-    if (!p.obstacle_mask.empty()) {
-      const cv::Mat m = read_image_gray(p.resolve(p.obstacle_mask));
-      check_same_size(m, painting, p.resolve(p.obstacle_mask));
-      mask |= m > 0;
-    }
-    for (const auto& poly : p.obstacle_polygons) {
-      std::vector<std::vector<cv::Point>> pts(1);
-      for (const auto& v : poly) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
-      cv::fillPoly(mask, pts, cv::Scalar(255));
-    }
-    if (p.extracted_obstacles) mask |= obstacle_mask_from_strokes(set);
-    const cv::Mat rmask = region_mask(regions, painting.cols, painting.rows);
-    const cv::Rect rb = cv::boundingRect(rmask);
-    const Rect field_rect{rb.x, rb.y, rb.width, rb.height};
-    const FieldResult field = build_field(set, field_rect, mask, p.scribbles, p.field, progress);
-    const PatternGroups groups = group_strokes(set.strokes, field.field, field.regions, go);
-    std::vector<unsigned char> blocked = field.solid;
-    const auto circ = circulating_mask(field.field, field.regions);
-    for (std::size_t c = 0; c < blocked.size(); ++c) blocked[c] = blocked[c] || circ[c];
-    const StrokeTimeline timeline(set.strokes, groups, field.field, blocked, to);
-    // The background: the animated strokes inpainted away.
-    std::vector<SkeletalStroke> moving;
-    for (std::size_t k = 0; k < set.strokes.size(); ++k)
-      if (groups.group_of[k] >= 0) moving.push_back(set.strokes[k]);
-    const cv::Mat background = inpaint_strokes(painting, moving);
+    const auto scene = prepare_animation(p, a->project, a->loop ? frames : 0, a->seed, progress);
+    const cv::Mat& painting = scene->painting;
     // Output size.
     int W = painting.cols, H = painting.rows;
     if (!a->size.empty()) {
@@ -157,25 +77,8 @@ Command add_animate_command(CLI::App& app) {
       H = static_cast<int>(std::lround(H * 1920.0 / W)), W = 1920;
     }
     W &= ~1, H &= ~1;  // H.264 wants even sizes
-    HeadlessGlContext gl(W, H);
-    gl.bind();
-    const StrokeRenderer renderer(painting, background);
-    cv::Mat outside;  // pixels outside the flow region never change
-    cv::resize(painting, outside, cv::Size(W, H), 0, 0, cv::INTER_AREA);
-    cv::Mat inside;
-    cv::resize(rmask, inside, cv::Size(W, H), 0, 0, cv::INTER_NEAREST);
-    const Rect view{0, 0, painting.cols, painting.rows};
-    auto render = [&](int f) {
-      std::vector<StrokeMesh> meshes;
-      for (int k = 0; k < static_cast<int>(set.strokes.size()); ++k)
-        if (groups.group_of[k] < 0) meshes.push_back(painted_mesh(set.strokes[k]));
-      for (const auto& in : timeline.at(f))
-        meshes.push_back(instance_mesh(set.strokes[in.stroke], in));
-      renderer.draw(meshes, view);
-      cv::Mat img = gl.read_pixels();
-      outside.copyTo(img, inside == 0);
-      return img;
-    };
+    FrameRenderer renderer(*scene, W, H);
+    auto render = [&](int f) { return renderer.render(f); };
     auto write_all = [&](const std::string& mp4) {
       cv::VideoWriter vw;
       if (!mp4.empty()) {
@@ -201,10 +104,10 @@ Command add_animate_command(CLI::App& app) {
     } else {
       write_all("");
     }
-    std::cout << "animated " << moving.size() << " strokes in " << groups.groups.size()
-              << " groups, " << frames << " frames at " << a->fps << " fps, " << W << "x" << H
-              << (a->loop ? ", looping" : "") << " -> " << (a->out.empty() ? a->frames : a->out)
-              << "\n";
+    std::cout << "animated " << scene->animated_count() << " strokes in "
+              << scene->groups.groups.size() << " groups, " << frames << " frames at " << a->fps
+              << " fps, " << W << "x" << H << (a->loop ? ", looping" : "") << " -> "
+              << (a->out.empty() ? a->frames : a->out) << "\n";
     return 0;
   };
 }

@@ -32,7 +32,7 @@ void BM_AnimateFrame(benchmark::State& state) {
   const FieldResult field =
       build_field(set, p.truth.flow_region, obstacle_mask_from_strokes(set), {}, fo, np);
   const PatternGroups groups = group_strokes(set.strokes, field.field, field.regions);
-  const StrokeTimeline timeline(set.strokes, groups, field.field, field.solid);
+  const StrokeTimeline timeline(set.strokes, groups, field.field, field.solid, field.regions);
   const cv::Mat background = inpaint_strokes(p.image, set.strokes);
   std::unique_ptr<HeadlessGlContext> gl;
   try {

@@ -41,4 +41,4 @@ target_link_libraries(field_score PRIVATE inkflow::core)
 # The whole pipeline as the app runs it (extraction + field + animation + GL renderer).
 inkflow_add_test(app_tests
   SOURCES app/animate_test.cpp
-  DEPS inkflow::stroke_extraction inkflow::walkthrough opencv_imgproc opencv_video)
+  DEPS inkflow::app opencv_imgproc opencv_video opencv_imgcodecs)

@@ -31,15 +31,17 @@ GLuint compile(GLenum type, const std::string& src, const std::string& name) {
   return s;
 }
 
+/// Uploads BGR (CV_8UC3) as RGB, or BGRA (CV_8UC4) as RGBA.
 GLuint upload_texture(const cv::Mat& bgr) {
+  const bool rgba = bgr.channels() == 4;
   cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  cv::cvtColor(bgr, rgb, rgba ? cv::COLOR_BGRA2RGBA : cv::COLOR_BGR2RGB);
   GLuint t = 0;
   glGenTextures(1, &t);
   glBindTexture(GL_TEXTURE_2D, t);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, rgb.cols, rgb.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
-               rgb.data);
+  glTexImage2D(GL_TEXTURE_2D, 0, rgba ? GL_RGBA8 : GL_RGB8, rgb.cols, rgb.rows, 0,
+               rgba ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, rgb.data);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -82,10 +84,13 @@ struct StrokeRenderer::Impl {
   GLint u_view = -1, u_mode = -1, u_image = -1, u_background = -1, u_viewport = -1, u_size = -1;
 };
 
-StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& background)
+StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& background,
+                               const cv::Mat& keep_out)
     : impl_(std::make_unique<Impl>()) {
   INKFLOW_CHECK(painting.type() == CV_8UC3 && background.type() == CV_8UC3);
   INKFLOW_CHECK(painting.size() == background.size());
+  INKFLOW_CHECK(keep_out.empty() ||
+                (keep_out.type() == CV_8UC1 && keep_out.size() == painting.size()));
   Impl& m = *impl_;
   m.width = painting.cols, m.height = painting.rows;
   m.program = compile_gl_program(shaders::kStrokeVert, shaders::kStrokeFrag, "stroke shader");
@@ -104,7 +109,14 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   cv::Mat r8;
   r.convertTo(r8, CV_8UC3, 255.0);
   m.ratio = upload_texture(r8);
-  m.background = upload_texture(background);
+  // The background carries the keep-out mask in its alpha (0 = no ink here).
+  cv::Mat bgra;
+  cv::cvtColor(background, bgra, cv::COLOR_BGR2BGRA);
+  if (!keep_out.empty()) {
+    cv::Mat a = 255 - (keep_out > 0);
+    cv::insertChannel(a, bgra, 3);
+  }
+  m.background = upload_texture(bgra);
   glGenVertexArrays(1, &m.vao);
   glGenBuffers(1, &m.vbo);
   glBindVertexArray(m.vao);
@@ -178,11 +190,11 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   if (!data.empty()) {
     glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STREAM_DRAW);
     glEnable(GL_BLEND);
-    glBlendEquation(GL_MIN);  // the darkest ink wins where meshes overlap
+    glBlendFunc(GL_DST_COLOR, GL_ZERO);  // ink multiplies: layers of ink compound
     glUniform1i(m.u_mode, 1);
     glBindTexture(GL_TEXTURE_2D, m.ratio);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(data.size() / 5));
-    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ZERO);
     glDisable(GL_BLEND);
   }
   glBindVertexArray(0);

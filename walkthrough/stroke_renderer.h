@@ -4,8 +4,8 @@
 // drawn with its ink alpha. Ink is subtractive: a stroke darkens the
 // background under it by painting / background at its texture coordinates,
 // so a stroke at full ink in its painted place gives back the painting
-// exactly; overlapping strokes take the darkest ink (MIN blending) rather than
-// compounding.
+// exactly; where strokes overlap their ink layers multiply, as layers of ink
+// on paper do, so two half-faded strokes carry nearly the ink of one full one.
 #pragma once
 
 #include <array>
@@ -27,9 +27,12 @@ unsigned int compile_gl_program(const std::string& vertex_source,
 
 class StrokeRenderer {
  public:
-  /// painting and background: CV_8UC3 BGR of the same size. Needs a current
-  /// OpenGL 3.3 core context (HeadlessGlContext or a window).
-  StrokeRenderer(const cv::Mat& painting, const cv::Mat& background);
+  /// painting and background: CV_8UC3 BGR of the same size; keep_out:
+  /// optional CV_8UC1 of that size, no ink is drawn where it is non-zero
+  /// (obstacles). Needs a current OpenGL 3.3 core context (HeadlessGlContext
+  /// or a window).
+  StrokeRenderer(const cv::Mat& painting, const cv::Mat& background,
+                 const cv::Mat& keep_out = cv::Mat());
   ~StrokeRenderer();
   StrokeRenderer(const StrokeRenderer&) = delete;
   StrokeRenderer& operator=(const StrokeRenderer&) = delete;

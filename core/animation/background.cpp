@@ -24,9 +24,11 @@ cv::Mat stroke_mask(const std::vector<SkeletalStroke>& strokes, cv::Size size, i
 }
 
 cv::Mat inpaint_strokes(const cv::Mat& painting, const std::vector<SkeletalStroke>& strokes,
-                        const BackgroundOptions& o) {
+                        const BackgroundOptions& o, const cv::Mat& keep) {
   INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
-  const cv::Mat mask = stroke_mask(strokes, painting.size(), o.margin);
+  INKFLOW_CHECK(keep.empty() || (keep.type() == CV_8UC1 && keep.size() == painting.size()));
+  cv::Mat mask = stroke_mask(strokes, painting.size(), o.margin);
+  if (!keep.empty()) mask.setTo(0, keep);
   cv::Mat out;
   cv::inpaint(painting, mask, out, o.inpaint_radius, cv::INPAINT_TELEA);
   return out;

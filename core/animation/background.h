@@ -19,8 +19,10 @@ struct BackgroundOptions {
 /// grown by margin.
 cv::Mat stroke_mask(const std::vector<SkeletalStroke>& strokes, cv::Size size, int margin = 2);
 
-/// The painting (CV_8UC3) with the strokes' flesh inpainted (Telea).
+/// The painting (CV_8UC3) with the strokes' flesh inpainted (Telea). keep:
+/// optional CV_8UC1 painting-sized mask of pixels left as painted (obstacles,
+/// where no moving ink is ever drawn).
 cv::Mat inpaint_strokes(const cv::Mat& painting, const std::vector<SkeletalStroke>& strokes,
-                        const BackgroundOptions& options = {});
+                        const BackgroundOptions& options = {}, const cv::Mat& keep = cv::Mat());
 
 }  // namespace inkflow

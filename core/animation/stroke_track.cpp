@@ -35,7 +35,9 @@ Polyline StrokeTrack::at(double t) const {
 
 StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& f,
                                const std::vector<unsigned char>& blocked,
-                               const StrokeTrackOptions& o) {
+                               const StrokeTrackOptions& o,
+                               const std::function<bool(const Vec2&)>& inside) {
+  auto stop = [&](const Vec2& p) { return blocked_at(p, f, blocked) || (inside && !inside(p)); };
   INKFLOW_CHECK_GE(control.size(), 2u);
   const double spacing = std::max(1.0, polyline_length(control) / (control.size() - 1));
   // Forward: the head moves along the field, the others take their successor's place.
@@ -49,7 +51,7 @@ StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& f,
     Polyline q(p.size());
     for (std::size_t k = 0; k + 1 < p.size(); ++k) q[k] = p[k + 1];
     q.back() = p.back() + u * (spacing / speed);
-    if (blocked_at(q.back(), f, blocked)) break;
+    if (stop(q.back())) break;
     fwd.push_back(std::move(q));
     tf.push_back(tf.back() + spacing / speed);
   }
@@ -65,7 +67,7 @@ StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& f,
     Polyline q(p.size());
     for (std::size_t k = p.size() - 1; k > 0; --k) q[k] = p[k - 1];
     q.front() = p.front() - u * (spacing / speed);
-    if (blocked_at(q.front(), f, blocked)) break;
+    if (stop(q.front())) break;
     t -= spacing / speed;
     back.push_back(q);
     tb.push_back(t);

@@ -5,6 +5,7 @@
 // flow region, a circulating region).
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "core/field/flow_grid.h"
@@ -31,10 +32,13 @@ struct StrokeTrack {
 
 /// Traces the track. control: control points oriented downstream (head last);
 /// blocked: nx * ny cell mask of the field's grid where a stroke must not go
-/// (obstacles, circulating regions; may be empty); each snake step moves the
-/// head (forward) or the tail (backward) by the mean control spacing.
+/// (obstacles, circulating regions; may be empty); inside: where the stroke
+/// may go, painting pixels (its destined region; empty = anywhere in the
+/// field); each snake step moves the head (forward) or the tail (backward) by
+/// the mean control spacing.
 StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& field,
                                const std::vector<unsigned char>& blocked,
-                               const StrokeTrackOptions& options = {});
+                               const StrokeTrackOptions& options = {},
+                               const std::function<bool(const Vec2&)>& inside = {});
 
 }  // namespace inkflow

@@ -1,91 +1,95 @@
 // The moving painting as a viewer sees it (issue 4, "Measured"): frames from
-// the whole pipeline on a synthetic painting — extraction, field, groups,
-// timeline, inpainted background, the shared GL stroke renderer.
+// the whole pipeline of `inkflow animate` on a synthetic painting written as a
+// project — extraction, field, groups, timeline, inpainted background, the
+// shared GL stroke renderer, the outside-region copy.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
-#include "core/animation/background.h"
-#include "core/animation/pattern_groups.h"
-#include "core/animation/stroke_mesh.h"
-#include "core/animation/stroke_timeline.h"
-#include "core/field/build_field.h"
+#include "app/animation_pipeline.h"
+#include "core/image_io.h"
+#include "core/project.h"
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
-#include "walkthrough/headless_gl.h"
-#include "walkthrough/stroke_renderer.h"
 
 namespace inkflow {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct Movie {
-  SynthPainting p;
-  StrokeSet set;
-  FieldResult field;
-  std::vector<cv::Mat> frames;
+  SynthPainting painting;
+  std::unique_ptr<app::AnimationScene> scene;
 };
 
-Movie make_movie(std::uint64_t seed, int n_frames) {
+/// A synthetic painting and its project file in a temporary folder, prepared
+/// as `inkflow animate` prepares it.
+Movie make_movie(std::uint64_t seed, int loop_frames) {
   Movie m;
   SynthOptions o;
   o.seed = seed;
   o.strokes = 60;
-  m.p = generate_synthetic_painting(o);
-  m.set = extract_strokes(m.p.image, {}, {});
-  FieldOptions fo;
-  fo.direction = m.p.truth.flow.direction;
+  m.painting = generate_synthetic_painting(o);
+  const fs::path dir = fs::temp_directory_path() / ("inkflow_animate_" + std::to_string(seed));
+  fs::create_directories(dir);
+  write_image((dir / "painting.png").string(), m.painting.image);
+  Project p;
+  p.painting = "painting.png";
+  p.regions = {m.painting.truth.flow_region};
+  p.field.direction = m.painting.truth.flow.direction;
+  const std::string file = (dir / "project.json").string();
+  write_project(file, p);
+  const Project q = read_project(file, ExtractOptions().to_json(), app::animation_schema());
   NullProgress np;
-  m.field =
-      build_field(m.set, m.p.truth.flow_region, obstacle_mask_from_strokes(m.set), {}, fo, np);
-  const PatternGroups groups = group_strokes(m.set.strokes, m.field.field, m.field.regions);
-  std::vector<unsigned char> blocked = m.field.solid;
-  const auto circ = circulating_mask(m.field.field, m.field.regions);
-  for (std::size_t c = 0; c < blocked.size(); ++c) blocked[c] = blocked[c] || circ[c];
-  const StrokeTimeline tl(m.set.strokes, groups, m.field.field, blocked);
-  std::vector<SkeletalStroke> moving;
-  for (std::size_t k = 0; k < m.set.strokes.size(); ++k)
-    if (groups.group_of[k] >= 0) moving.push_back(m.set.strokes[k]);
-  const cv::Mat background = inpaint_strokes(m.p.image, moving);
-  HeadlessGlContext gl(m.p.image.cols, m.p.image.rows);
-  gl.bind();
-  const StrokeRenderer r(m.p.image, background);
-  for (int f = 0; f < n_frames; ++f) {
-    std::vector<StrokeMesh> meshes;
-    for (std::size_t k = 0; k < m.set.strokes.size(); ++k)
-      if (groups.group_of[k] < 0) meshes.push_back(painted_mesh(m.set.strokes[k]));
-    for (const auto& in : tl.at(f)) meshes.push_back(instance_mesh(m.set.strokes[in.stroke], in));
-    r.draw(meshes, {0, 0, m.p.image.cols, m.p.image.rows});
-    m.frames.push_back(gl.read_pixels());
-  }
+  m.scene = app::prepare_animation(q, file, loop_frames, 1, np);
   return m;
 }
 
+cv::Mat grey(const cv::Mat& bgr) {
+  cv::Mat g;
+  cv::cvtColor(bgr, g, cv::COLOR_BGR2GRAY);
+  return g;
+}
+
+/// Ink in the flow region: how far the frame is below the background, summed.
+double ink(const cv::Mat& frame, const cv::Mat& background, const cv::Mat& region) {
+  cv::Mat f, b, d;
+  grey(frame).convertTo(f, CV_32F);
+  grey(background).convertTo(b, CV_32F);
+  d = cv::max(b - f, 0.0);
+  d.setTo(0, region == 0);
+  return cv::sum(d)[0] / 255;
+}
+
+double mad(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask) {
+  cv::Mat d;
+  cv::absdiff(grey(a), grey(b), d);
+  return cv::mean(d, mask)[0];
+}
+
 TEST(Animate, FrameZeroIsThePaintingAndInkMovesWithTheField) {
-  const Movie m = make_movie(41, 80);
-  cv::Mat g0, gp, d;
-  cv::cvtColor(m.frames[0], g0, cv::COLOR_BGR2GRAY);
-  cv::cvtColor(m.p.image, gp, cv::COLOR_BGR2GRAY);
-  cv::absdiff(g0, gp, d);
-  const double mad0 = cv::mean(d)[0];
+  const Movie m = make_movie(41, 0);
+  const auto& sc = *m.scene;
+  app::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
+  const double mad0 = mad(r.render(0), sc.painting, sc.region);
   // Dense optical flow between consecutive frames where ink moves.
   double angle = 0;
   int n = 0;
-  for (int t = 30; t < 78; t += 4) {
-    cv::Mat a, b, flow;
-    cv::cvtColor(m.frames[t], a, cv::COLOR_BGR2GRAY);
-    cv::cvtColor(m.frames[t + 1], b, cv::COLOR_BGR2GRAY);
+  for (int t = 30; t < 400; t += 20) {
+    const cv::Mat a = grey(r.render(t)), b = grey(r.render(t + 1));
+    cv::Mat flow, diff;
     cv::calcOpticalFlowFarneback(a, b, flow, 0.5, 3, 15, 3, 5, 1.2, 0);
-    cv::Mat diff;
     cv::absdiff(a, b, diff);
     for (int y = 0; y < a.rows; y += 2)
       for (int x = 0; x < a.cols; x += 2) {
-        if (diff.at<uchar>(y, x) < 3) continue;
+        if (diff.at<uchar>(y, x) < 3 || sc.region.at<uchar>(y, x) == 0) continue;
         const cv::Point2f f = flow.at<cv::Point2f>(y, x);
         if (std::hypot(f.x, f.y) < 0.2) continue;
-        const Vec2 u = m.field.field.sample({x + 0.5, y + 0.5});
+        const Vec2 u = sc.field.field.sample({x + 0.5, y + 0.5});
         if (norm(u) < 1e-3) continue;
         angle += angle_between_deg({f.x, f.y}, u);
         ++n;
@@ -96,6 +100,61 @@ TEST(Animate, FrameZeroIsThePaintingAndInkMovesWithTheField) {
   EXPECT_LE(mad0, 4.0);
   ASSERT_GT(n, 500);
   EXPECT_LE(angle / n, 25.0);
+}
+
+TEST(Animate, DensityHoldsNoInkInObstaclesAndNothingChangesOutside) {
+  const Movie m = make_movie(41, 0);
+  const auto& sc = *m.scene;
+  app::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
+  const cv::Mat f0 = r.render(0);
+  const double ink0 = ink(f0, sc.background, sc.region);
+  cv::Mat obstacles = sc.obstacles & sc.region;
+  const cv::Mat outside = sc.region == 0;
+  double lo = 1e30, hi = 0, sum = 0;
+  int samples = 0, obstacle_pixels = 0, outside_pixels = 0;
+  // 60 s at 30 fps, every 5th frame.
+  for (int t = 0; t < 1800; t += 5) {
+    const cv::Mat f = r.render(t);
+    const double c = ink(f, sc.background, sc.region) / ink0;
+    if (c < 0.85) std::printf("frame %d coverage %.3f\n", t, c);
+    lo = std::min(lo, c), hi = std::max(hi, c), sum += c, ++samples;
+    cv::Mat d;
+    cv::absdiff(grey(f), grey(f0), d);
+    obstacle_pixels += cv::countNonZero((d > 2) & obstacles);
+    outside_pixels += cv::countNonZero((d > 0) & outside);
+  }
+  std::printf(
+      "ink coverage over 60 s relative to the painting: min %.3f max %.3f mean %.3f "
+      "(%d frames); obstacle pixels changed %d; outside pixels changed %d\n",
+      lo, hi, sum / samples, samples, obstacle_pixels, outside_pixels);
+  EXPECT_GE(lo, 0.8);
+  EXPECT_LE(hi, 1.2);
+  EXPECT_EQ(obstacle_pixels, 0);
+  EXPECT_EQ(outside_pixels, 0);
+  ASSERT_GT(cv::countNonZero(obstacles), 1000);  // the painting has rocks in its water
+}
+
+TEST(Animate, LoopLeadsBackIntoTheFirstFrame) {
+  const int loop = 300;
+  const Movie m = make_movie(41, loop);
+  const auto& sc = *m.scene;
+  app::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
+  std::vector<cv::Mat> frames;
+  for (int t = 0; t < loop; ++t) frames.push_back(r.render(t));
+  double worst = 0;
+  for (int t = 1; t < loop; ++t) worst = std::max(worst, mad(frames[t - 1], frames[t], sc.region));
+  const double jump = mad(frames[loop - 1], frames[0], sc.region);
+  const double again = mad(r.render(loop), frames[0], sc.region);
+  for (int t = loop - 6; t < loop + 6; ++t)
+    std::printf("step %d->%d %.3f\n", t % loop, (t + 1) % loop,
+                mad(frames[t % loop], frames[(t + 1) % loop], sc.region));
+  std::printf(
+      "loop of %d frames: last -> first %.3f grey levels; largest neighbour step %.3f; "
+      "frame %d vs frame 0 %.3f; frame 0 vs painting %.2f\n",
+      loop, jump, worst, loop, again, mad(frames[0], sc.painting, sc.region));
+  EXPECT_LE(jump, worst + 1e-9);
+  EXPECT_LE(again, 0.01);
+  EXPECT_LE(mad(frames[0], sc.painting, sc.region), 4.0);
 }
 
 }  // namespace

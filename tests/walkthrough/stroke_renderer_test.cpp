@@ -1,6 +1,7 @@
 // The shared stroke renderer: full ink in place gives back the painting, no
-// ink gives the background, a moved stroke carries its ink, and a broken
-// shader reports its info log.
+// ink gives the background, a moved stroke carries its ink, ink layers
+// multiply, no ink lands in the keep-out mask, and a broken shader reports
+// its info log.
 #include "walkthrough/stroke_renderer.h"
 
 #include <gtest/gtest.h>
@@ -69,13 +70,35 @@ TEST(StrokeRenderer, AMovedStrokeCarriesItsInk) {
   EXPECT_NEAR(img.at<cv::Vec3b>(55, 70)[0], 200, 2);           // background at the old one
 }
 
-TEST(StrokeRenderer, OverlappingMeshesDoNotCompoundTheInk) {
+TEST(StrokeRenderer, OverlappingInkLayersMultiply) {
   const Scene sc;
   HeadlessGlContext ctx(160, 120);
   ctx.bind();
   StrokeRenderer r(sc.painting, sc.background);
   r.draw({sc.mesh, sc.mesh}, {0, 0, 160, 120});  // the same stroke twice
-  EXPECT_LT(mean_abs_diff(ctx.read_pixels(), sc.painting), 0.5);
+  const cv::Mat img = ctx.read_pixels();
+  // Two layers: background x ratio^2 (ratio = 60 / 200 in blue).
+  EXPECT_NEAR(img.at<cv::Vec3b>(55, 70)[0], 200 * 0.3 * 0.3, 2);
+  EXPECT_NEAR(img.at<cv::Vec3b>(10, 10)[0], 200, 1);  // no ink outside the meshes
+  // Two half-ink layers darken less than one full layer, more than one half.
+  StrokeMesh half = sc.mesh;
+  for (auto& a : half.alpha) a = 0.5f;
+  r.draw({half, half}, {0, 0, 160, 120});
+  const double two_halves = ctx.read_pixels().at<cv::Vec3b>(55, 70)[0];
+  EXPECT_NEAR(two_halves, 200 * 0.65 * 0.65, 2);
+}
+
+TEST(StrokeRenderer, NoInkInsideTheKeepOutMask) {
+  const Scene sc;
+  HeadlessGlContext ctx(160, 120);
+  ctx.bind();
+  cv::Mat keep_out = cv::Mat::zeros(120, 160, CV_8U);
+  keep_out(cv::Rect(70, 0, 90, 120)).setTo(255);  // the right part is an obstacle
+  StrokeRenderer r(sc.painting, sc.background, keep_out);
+  r.draw({sc.mesh}, {0, 0, 160, 120});
+  const cv::Mat img = ctx.read_pixels();
+  EXPECT_NEAR(img.at<cv::Vec3b>(55, 50)[0], 60, 2);   // ink left of the mask
+  EXPECT_NEAR(img.at<cv::Vec3b>(55, 90)[0], 200, 2);  // none inside it
 }
 
 TEST(StrokeRenderer, ABrokenShaderThrowsWithItsInfoLog) {

@@ -1,0 +1,205 @@
+#include "app/animation_pipeline.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "app/input_checks.h"
+#include "core/animation/background.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/json_io.h"
+#include "core/stroke_io.h"
+#include "stroke_extraction/extract_strokes.h"
+
+namespace inkflow::app {
+
+nlohmann::json animation_schema() {
+  return {{"groups", PatternGroupOptions().to_json()}, {"timeline", TimelineOptions().to_json()}};
+}
+
+namespace {
+
+template <class T>
+void take(const nlohmann::json& o, const char* key, T& target) {
+  json_take(o, key, target);
+}
+
+void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOptions& t) {
+  if (j.contains("groups")) {
+    const auto& o = j["groups"];
+    take(o, "t_main", g.t_main);
+    take(o, "n_stroke", g.n_stroke);
+    take(o, "max_advect_steps", g.max_advect_steps);
+    take(o, "transition_fraction", g.transition_fraction);
+    take(o, "distance_weight", g.distance_weight);
+  }
+  if (!j.contains("timeline")) return;
+  const auto& o = j["timeline"];
+  take(o, "hold_frames", t.hold_frames);
+  take(o, "edge_frames", t.edge_frames);
+  take(o, "max_instances", t.max_instances);
+  take(o, "max_gain", t.max_gain);
+  take(o, "min_track_fraction", t.min_track_fraction);
+  take(o, "decoration_jitter", t.decoration_jitter);
+  take(o, "swap_probability", t.swap_probability);
+  take(o, "ripple_fade_frames", t.ripple_fade_frames);
+  if (o.contains("fading")) {
+    const auto& f = o["fading"];
+    take(f, "base_period", t.fading.base_period);
+    take(f, "period_per_pixel", t.fading.period_per_pixel);
+    take(f, "max_period", t.fading.max_period);
+    take(f, "segment_delay", t.fading.segment_delay);
+    take(f, "max_total_delay", t.fading.max_total_delay);
+    take(f, "min_segment", t.fading.min_segment);
+  }
+  if (o.contains("track")) {
+    take(o["track"], "max_frames", t.track.max_frames);
+    take(o["track"], "min_speed", t.track.min_speed);
+  }
+  if (o.contains("destined")) {
+    const auto& d = o["destined"];
+    take(d, "o_forward", t.destined.o_forward);
+    take(d, "o_perpendicular", t.destined.o_perpendicular);
+    take(d, "valve_reach", t.destined.valve_reach);
+  }
+  if (o.contains("whirl")) {
+    const auto& w = o["whirl"];
+    take(w, "seeds", t.whirl.seeds);
+    take(w, "step", t.whirl.step);
+    take(w, "min_spacing", t.whirl.min_spacing);
+    take(w, "closure", t.whirl.closure);
+    take(w, "max_steps", t.whirl.max_steps);
+  }
+}
+
+/// Nonsense values in the animation section: InputError naming the key.
+void check_animation(const PatternGroupOptions& g, const TimelineOptions& t,
+                     const std::string& source) {
+  auto require = [&](bool ok, const std::string& key, const std::string& what) {
+    if (!ok) throw InputError(source, "animation." + key + " " + what);
+  };
+  require(g.t_main > 0, "groups.t_main", "must be > 0");
+  require(g.n_stroke > 0, "groups.n_stroke", "must be > 0");
+  require(g.max_advect_steps >= 0, "groups.max_advect_steps", "must be >= 0");
+  require(t.hold_frames >= 0, "timeline.hold_frames", "must be >= 0");
+  require(t.edge_frames >= 0, "timeline.edge_frames", "must be >= 0");
+  require(t.max_instances >= 2 && t.max_instances <= 16, "timeline.max_instances",
+          "must lie in [2, 16]");
+  require(t.max_gain >= 1 && t.max_gain <= 4, "timeline.max_gain", "must lie in [1, 4]");
+  require(t.min_track_fraction >= 0 && t.min_track_fraction <= 1, "timeline.min_track_fraction",
+          "must lie in [0, 1]");
+  require(t.swap_probability >= 0 && t.swap_probability <= 1, "timeline.swap_probability",
+          "must lie in [0, 1]");
+  require(t.fading.base_period >= 40, "timeline.fading.base_period",
+          "must be >= 40 frames (faster fading pops)");
+  require(t.fading.period_per_pixel >= 0, "timeline.fading.period_per_pixel", "must be >= 0");
+  require(t.fading.max_period >= t.fading.base_period, "timeline.fading.max_period",
+          "must be >= base_period");
+  require(t.track.max_frames > 0, "timeline.track.max_frames", "must be > 0");
+  require(t.destined.o_forward >= 0 && t.destined.o_perpendicular >= 0, "timeline.destined",
+          "extensions must be >= 0");
+  require(t.whirl.seeds >= 1 && t.whirl.seeds <= 100, "timeline.whirl.seeds",
+          "must lie in [1, 100]");
+  require(t.whirl.step > 0.05, "timeline.whirl.step", "must be > 0.05");
+}
+
+}  // namespace
+
+std::vector<StrokeMesh> AnimationScene::meshes(double frame) const {
+  std::vector<StrokeMesh> out;
+  const auto& s = strokes.strokes;
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (!timeline->animated(static_cast<int>(k)) && !s[k].flesh.triangles.empty())
+      out.push_back(painted_mesh(s[k]));
+  for (const auto& in : timeline->at(frame)) out.push_back(instance_mesh(s[in.stroke], in));
+  return out;
+}
+
+std::size_t AnimationScene::animated_count() const {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < strokes.strokes.size(); ++k)
+    n += timeline->animated(static_cast<int>(k));
+  return n;
+}
+
+std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::string& path,
+                                                  int loop_frames, std::uint64_t seed,
+                                                  ProgressSink& progress) {
+  auto sc = std::make_unique<AnimationScene>();
+  read_animation(p.animation, sc->group_options, sc->timeline_options);
+  check_animation(sc->group_options, sc->timeline_options, path);
+  sc->timeline_options.loop_frames = loop_frames;
+  sc->timeline_options.seed = seed;
+  sc->painting = read_image_bgr(p.resolve(p.painting));
+  const cv::Mat& painting = sc->painting;
+  const FlowRegions regions{p.regions, p.polygons};
+  validate_regions(regions, painting.cols, painting.rows, path + ": regions", path + ": polygons");
+  // Strokes: cached or extracted now.
+  if (!p.strokes.empty()) {
+    sc->strokes = read_strokes_file(p.resolve(p.strokes));
+    check_strokes_fit(sc->strokes, painting, p.resolve(p.strokes));
+  } else {
+    sc->strokes = extract_strokes(painting, regions, ExtractOptions().with_json(p.extraction, path),
+                                  &progress);
+  }
+  // Obstacles: the mask, the polygons and (optionally) the extracted ink masses.
+  cv::Mat mask = cv::Mat::zeros(painting.size(), CV_8U);
+  if (!p.obstacle_mask.empty()) {
+    const cv::Mat m = read_image_gray(p.resolve(p.obstacle_mask));
+    check_same_size(m, painting, p.resolve(p.obstacle_mask));
+    mask |= m > 0;
+  }
+  for (const auto& poly : p.obstacle_polygons) {
+    std::vector<std::vector<cv::Point>> pts(1);
+    for (const auto& v : poly) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
+    cv::fillPoly(mask, pts, cv::Scalar(255));
+  }
+  if (p.extracted_obstacles) mask |= obstacle_mask_from_strokes(sc->strokes);
+  sc->obstacles = mask;
+  sc->region = region_mask(regions, painting.cols, painting.rows);
+  const cv::Rect rb = cv::boundingRect(sc->region);
+  const Rect field_rect{rb.x, rb.y, rb.width, rb.height};
+  sc->field = build_field(sc->strokes, field_rect, mask, p.scribbles, p.field, progress);
+  const auto& strokes = sc->strokes.strokes;
+  sc->groups = group_strokes(strokes, sc->field.field, sc->field.regions, sc->group_options);
+  // Where streaming strokes must not go: obstacles, circulating regions and
+  // cells outside the flow regions (polygons leave some of the box out).
+  const FlowGrid& f = sc->field.field;
+  std::vector<unsigned char> blocked = sc->field.solid;
+  const auto circ = circulating_mask(f, sc->field.regions);
+  for (int j = 0; j < f.ny; ++j)
+    for (int i = 0; i < f.nx; ++i) {
+      const Vec2 c = f.cell_centre(i, j);
+      const int x = std::clamp(static_cast<int>(c.x), 0, painting.cols - 1);
+      const int y = std::clamp(static_cast<int>(c.y), 0, painting.rows - 1);
+      const int idx = f.index(i, j);
+      blocked[idx] = blocked[idx] || circ[idx] || sc->region.at<uchar>(y, x) == 0;
+    }
+  progress.report("timeline", 0.0);
+  sc->timeline = std::make_unique<StrokeTimeline>(strokes, sc->groups, f, blocked,
+                                                  sc->field.regions, sc->timeline_options);
+  progress.report("timeline", 1.0);
+  // The background: the animated strokes inpainted away (not inside obstacles).
+  std::vector<SkeletalStroke> moving;
+  for (std::size_t k = 0; k < strokes.size(); ++k)
+    if (sc->timeline->animated(static_cast<int>(k))) moving.push_back(strokes[k]);
+  sc->background = inpaint_strokes(painting, moving, {}, sc->obstacles);
+  return sc;
+}
+
+FrameRenderer::FrameRenderer(const AnimationScene& scene, int width, int height)
+    : scene_(scene), gl_(width, height) {
+  gl_.bind();
+  renderer_ = std::make_unique<StrokeRenderer>(scene.painting, scene.background, scene.obstacles);
+  cv::resize(scene.painting, outside_, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  cv::resize(scene.region, inside_, cv::Size(width, height), 0, 0, cv::INTER_NEAREST);
+}
+
+cv::Mat FrameRenderer::render(double frame) {
+  gl_.bind();
+  renderer_->draw(scene_.meshes(frame), {0, 0, scene_.painting.cols, scene_.painting.rows});
+  cv::Mat img = gl_.read_pixels();
+  outside_.copyTo(img, inside_ == 0);
+  return img;
+}
+
+}  // namespace inkflow::app

@@ -1,0 +1,50 @@
+// Closed whirl tracks (TVCG 2016 Sec. 5.6): particles started along a radius
+// of a whirl are traced with a small step through the whirling field; the
+// tracks that close on themselves are kept when they are evenly spread and
+// do not collide, and whirl strokes then circulate along them.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/field/flow_grid.h"
+#include "core/field/singularities.h"
+#include "core/geometry.h"
+
+namespace inkflow {
+
+struct WhirlTrackOptions {
+  int seeds = 10;            ///< particles started along a radius of the whirl
+  double step = 0.5;         ///< tracing step, painting pixels
+  double min_spacing = 5.0;  ///< kept tracks are at least this far apart, px
+  double closure = 0.15;     ///< a loop closes within this fraction of its radius of its start
+  int max_steps = 40000;     ///< per particle
+  nlohmann::json to_json() const;
+};
+
+/// A closed track: a loop of points with arc length and travel time.
+struct ClosedTrack {
+  Polyline points;           ///< the loop, first point not repeated; painting pixels
+  std::vector<double> arc;   ///< arc length at each point (arc[0] = 0), px
+  std::vector<double> time;  ///< travel time at each point (time[0] = 0), frames
+  double length = 0;         ///< total arc length, px
+  double period = 0;         ///< time for one round, frames
+  double radius = 0;         ///< mean distance from the whirl centre, px
+
+  /// The point at arc length s (wrapped round the loop).
+  Vec2 at_arc(double s) const;
+  /// Arc length reached at travel time t (wrapped), and the travel time at arc s.
+  double arc_at_time(double t) const;
+  double time_at_arc(double s) const;
+  /// Arc length of the loop point nearest p.
+  double project(const Vec2& p) const;
+  /// n points from arc s_end - len to s_end (a section ending at its head).
+  Polyline section(double s_end, double len, int n) const;
+};
+
+/// Traces and selects the closed tracks of one whirl, innermost first.
+/// field: the flow field (px/frame); region: the whirl's circulating region.
+std::vector<ClosedTrack> whirl_tracks(const FlowGrid& field, const CirculatingRegion& region,
+                                      const WhirlTrackOptions& options = {});
+
+}  // namespace inkflow
