@@ -108,9 +108,10 @@ std::vector<StrokeMesh> AnimationScene::meshes(double frame) const {
   std::vector<StrokeMesh> out;
   const auto& s = strokes.strokes;
   for (std::size_t k = 0; k < s.size(); ++k)
-    if (!timeline->animated(static_cast<int>(k)) && !s[k].flesh.triangles.empty())
-      out.push_back(painted_mesh(s[k]));
-  for (const auto& in : timeline->at(frame)) out.push_back(instance_mesh(s[in.stroke], in));
+    if (!timeline->animated(static_cast<int>(k)) && !ribbons[k].triangles.empty())
+      out.push_back(painted_mesh(ribbons[k]));
+  for (const auto& in : timeline->at(frame))
+    out.push_back(instance_mesh(s[in.stroke], ribbons[in.stroke], in));
   return out;
 }
 
@@ -183,6 +184,8 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   for (std::size_t k = 0; k < strokes.size(); ++k)
     if (sc->timeline->animated(static_cast<int>(k))) moving.push_back(strokes[k]);
   sc->background = inpaint_strokes(painting, moving, {}, sc->obstacles);
+  for (const auto& s : strokes)
+    sc->ribbons.push_back(ribbon_flesh(s, painting.cols, painting.rows));
   return sc;
 }
 

@@ -37,6 +37,7 @@ struct AnimationScene {
   PatternGroupOptions group_options;
   TimelineOptions timeline_options;
   std::unique_ptr<StrokeTimeline> timeline;  ///< refers to strokes.strokes
+  std::vector<StrokeFlesh> ribbons;          ///< render mesh per stroke (ribbon_flesh)
   /// Meshes to draw at a frame: the still strokes in place, the instances.
   std::vector<StrokeMesh> meshes(double frame) const;
   /// Strokes that move (and were inpainted away).

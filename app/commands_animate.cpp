@@ -104,10 +104,15 @@ Command add_animate_command(CLI::App& app) {
     } else {
       write_all("");
     }
-    std::cout << "animated " << scene->animated_count() << " strokes in "
-              << scene->groups.groups.size() << " groups, " << frames << " frames at " << a->fps
-              << " fps, " << W << "x" << H << (a->loop ? ", looping" : "") << " -> "
-              << (a->out.empty() ? a->frames : a->out) << "\n";
+    int by_motion[4] = {0, 0, 0, 0};
+    for (std::size_t k = 0; k < scene->strokes.strokes.size(); ++k)
+      ++by_motion[static_cast<int>(scene->timeline->motion(static_cast<int>(k)))];
+    std::cout << "animated " << scene->animated_count() << " strokes (" << by_motion[1]
+              << " streaming in " << scene->groups.groups.size() << " groups, " << by_motion[2]
+              << " whirling, " << by_motion[3] << " rippling; " << by_motion[0] << " still), "
+              << frames << " frames at " << a->fps << " fps, " << W << "x" << H
+              << (a->loop ? ", looping" : "") << " -> " << (a->out.empty() ? a->frames : a->out)
+              << "\n";
     return 0;
   };
 }

@@ -19,21 +19,51 @@
 
 namespace {
 
+/// The 300-stroke scene of the speed target, built once.
+struct BenchScene {
+  inkflow::SynthPainting p;
+  inkflow::StrokeSet set;
+  inkflow::FieldResult field;
+  inkflow::PatternGroups groups;
+  std::unique_ptr<inkflow::StrokeTimeline> timeline;
+  cv::Mat background;
+  std::vector<inkflow::StrokeFlesh> ribbons;
+  BenchScene() {
+    using namespace inkflow;
+    cv::setNumThreads(1);
+    SynthOptions o = SynthOptions::dense_aged(7);
+    o.width = 1600, o.height = 1000, o.strokes = 300;
+    p = generate_synthetic_painting(o);
+    set = extract_strokes(p.image, {}, {});
+    FieldOptions fo;
+    fo.direction = p.truth.flow.direction;
+    NullProgress np;
+    field = build_field(set, p.truth.flow_region, obstacle_mask_from_strokes(set), {}, fo, np);
+    groups = group_strokes(set.strokes, field.field, field.regions);
+    timeline = std::make_unique<StrokeTimeline>(set.strokes, groups, field.field, field.solid,
+                                                field.regions);
+    background = inpaint_strokes(p.image, set.strokes);
+    for (const auto& s : set.strokes) ribbons.push_back(ribbon_flesh(s, 1600, 1000));
+  }
+  std::vector<inkflow::StrokeMesh> meshes(double frame) const {
+    std::vector<inkflow::StrokeMesh> out;
+    for (std::size_t k = 0; k < set.strokes.size(); ++k)
+      if (!timeline->animated(static_cast<int>(k))) out.push_back(painted_mesh(ribbons[k]));
+    for (const auto& in : timeline->at(frame))
+      out.push_back(instance_mesh(set.strokes[in.stroke], ribbons[in.stroke], in));
+    return out;
+  }
+};
+
+const BenchScene& scene() {
+  static const BenchScene s;
+  return s;
+}
+
+/// The whole step: timeline, flesh deformation, GL draw, read-back.
 void BM_AnimateFrame(benchmark::State& state) {
   using namespace inkflow;
-  cv::setNumThreads(1);
-  SynthOptions o = SynthOptions::dense_aged(7);
-  o.width = 1600, o.height = 1000, o.strokes = 300;
-  const SynthPainting p = generate_synthetic_painting(o);
-  const StrokeSet set = extract_strokes(p.image, {}, {});
-  FieldOptions fo;
-  fo.direction = p.truth.flow.direction;
-  NullProgress np;
-  const FieldResult field =
-      build_field(set, p.truth.flow_region, obstacle_mask_from_strokes(set), {}, fo, np);
-  const PatternGroups groups = group_strokes(set.strokes, field.field, field.regions);
-  const StrokeTimeline timeline(set.strokes, groups, field.field, field.solid, field.regions);
-  const cv::Mat background = inpaint_strokes(p.image, set.strokes);
+  const BenchScene& sc = scene();
   std::unique_ptr<HeadlessGlContext> gl;
   try {
     gl = std::make_unique<HeadlessGlContext>(1600, 1000);
@@ -42,22 +72,103 @@ void BM_AnimateFrame(benchmark::State& state) {
     return;
   }
   gl->bind();
-  const StrokeRenderer renderer(p.image, background);
+  const StrokeRenderer renderer(sc.p.image, sc.background,
+                                getenv("NOKEEP") ? cv::Mat() : obstacle_mask_from_strokes(sc.set));
   double frame = 100;
   std::size_t drawn = 0;
   for (auto _ : state) {
-    std::vector<StrokeMesh> meshes;
-    for (const auto& in : timeline.at(frame))
-      meshes.push_back(instance_mesh(set.strokes[in.stroke], in));
+    const auto meshes = sc.meshes(frame);
     drawn = meshes.size();
     renderer.draw(meshes, {0, 0, 1600, 1000});
     const cv::Mat img = gl->read_pixels();
     benchmark::DoNotOptimize(img.data);
     frame += 1;
   }
-  state.counters["strokes"] = static_cast<double>(set.strokes.size());
-  state.counters["instances_drawn"] = static_cast<double>(drawn);
+  state.counters["strokes"] = static_cast<double>(sc.set.strokes.size());
+  state.counters["meshes_drawn"] = static_cast<double>(drawn);
 }
-BENCHMARK(BM_AnimateFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnimateFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Its parts: the timeline and the deformed meshes (CPU only) ...
+void BM_AnimateTimeline(benchmark::State& state) {
+  const BenchScene& sc = scene();
+  double frame = 100;
+  for (auto _ : state) {
+    const auto meshes = sc.meshes(frame);
+    benchmark::DoNotOptimize(meshes.data());
+    frame += 1;
+  }
+}
+BENCHMARK(BM_AnimateTimeline)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// ... the GL draw of one frame's meshes (finished) ...
+void BM_AnimateDraw(benchmark::State& state) {
+  using namespace inkflow;
+  const BenchScene& sc = scene();
+  std::unique_ptr<HeadlessGlContext> gl;
+  try {
+    gl = std::make_unique<HeadlessGlContext>(1600, 1000);
+  } catch (const ProcessingError& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  gl->bind();
+  const StrokeRenderer renderer(sc.p.image, sc.background,
+                                getenv("NOKEEP") ? cv::Mat() : obstacle_mask_from_strokes(sc.set));
+  const auto meshes = sc.meshes(100);
+  double triangles = 0, area = 0;
+  for (const auto& m : meshes)
+    for (const auto& t : m.triangles) {
+      ++triangles;
+      area += 0.5 * std::abs(cross(m.vertices[t[1]] - m.vertices[t[0]],
+                                   m.vertices[t[2]] - m.vertices[t[0]]));
+    }
+  for (auto _ : state) {
+    renderer.draw(meshes, {0, 0, 1600, 1000});
+    gl->finish();
+  }
+  state.counters["triangles"] = triangles;
+  state.counters["ink_pixels"] = area;
+}
+BENCHMARK(BM_AnimateDraw)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// ... of which the background and keep-out passes (no strokes) ...
+void BM_AnimateDrawBackground(benchmark::State& state) {
+  using namespace inkflow;
+  const BenchScene& sc = scene();
+  std::unique_ptr<HeadlessGlContext> gl;
+  try {
+    gl = std::make_unique<HeadlessGlContext>(1600, 1000);
+  } catch (const ProcessingError& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  gl->bind();
+  const StrokeRenderer renderer(sc.p.image, sc.background,
+                                getenv("NOKEEP") ? cv::Mat() : obstacle_mask_from_strokes(sc.set));
+  for (auto _ : state) {
+    renderer.draw({}, {0, 0, 1600, 1000});
+    gl->finish();
+  }
+}
+BENCHMARK(BM_AnimateDrawBackground)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// ... and the read-back of a finished frame.
+void BM_AnimateReadBack(benchmark::State& state) {
+  using namespace inkflow;
+  std::unique_ptr<HeadlessGlContext> gl;
+  try {
+    gl = std::make_unique<HeadlessGlContext>(1600, 1000);
+  } catch (const ProcessingError& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  gl->bind();
+  for (auto _ : state) {
+    const cv::Mat img = gl->read_pixels();
+    benchmark::DoNotOptimize(img.data);
+  }
+}
+BENCHMARK(BM_AnimateReadBack)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

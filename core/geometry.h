@@ -52,8 +52,10 @@ inline double dot(const Vec2& a, const Vec2& b) {
 inline double cross(const Vec2& a, const Vec2& b) {
   return a.x * b.y - a.y * b.x;
 }
+/// Euclidean length (sqrt of the sum of squares: pixel-scale values never
+/// overflow, and std::hypot is several times slower in the per-frame paths).
 inline double norm(const Vec2& v) {
-  return std::hypot(v.x, v.y);
+  return std::sqrt(v.x * v.x + v.y * v.y);
 }
 inline double distance(const Vec2& a, const Vec2& b) {
   return norm(a - b);

@@ -101,6 +101,10 @@ void HeadlessGlContext::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
+void HeadlessGlContext::finish() const {
+  glFinish();
+}
+
 cv::Mat HeadlessGlContext::read_pixels() const {
   cv::Mat rgba(height_, width_, CV_8UC4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->fbo);

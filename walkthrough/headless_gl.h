@@ -29,6 +29,8 @@ class HeadlessGlContext {
   void bind() const;
   /// Reads the framebuffer as a CV_8UC3 BGR image, top row first.
   cv::Mat read_pixels() const;
+  /// Waits until the GL has finished drawing (glFinish).
+  void finish() const;
 
  private:
   struct Impl;

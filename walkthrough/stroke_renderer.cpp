@@ -14,6 +14,8 @@ namespace inkflow {
 
 namespace {
 
+constexpr float kInvisible = 0.5f / 255.f;
+
 GLuint compile(GLenum type, const std::string& src, const std::string& name) {
   const GLuint s = glCreateShader(type);
   const char* p = src.c_str();
@@ -32,7 +34,7 @@ GLuint compile(GLenum type, const std::string& src, const std::string& name) {
 }
 
 /// Uploads BGR (CV_8UC3) as RGB, or BGRA (CV_8UC4) as RGBA.
-GLuint upload_texture(const cv::Mat& bgr) {
+GLuint upload_texture(const cv::Mat& bgr, GLint filter) {
   const bool rgba = bgr.channels() == 4;
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, rgba ? cv::COLOR_BGRA2RGBA : cv::COLOR_BGR2RGB);
@@ -42,8 +44,8 @@ GLuint upload_texture(const cv::Mat& bgr) {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, rgba ? GL_RGBA8 : GL_RGB8, rgb.cols, rgb.rows, 0,
                rgba ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, rgb.data);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   return t;
@@ -79,10 +81,39 @@ unsigned int compile_gl_program(const std::string& vs, const std::string& fs,
 }
 
 struct StrokeRenderer::Impl {
-  GLuint program = 0, vao = 0, vbo = 0, background = 0, ratio = 0;
+  GLuint program = 0, vao = 0, vbo = 0, background = 0, ratio = 0, keep_out = 0;
+  GLuint blit_texture = 0, blit_fbo = 0;  ///< the background bottom row first, for 1:1 copies
+  GLsizei keep_out_vertices = 0;
   int width = 0, height = 0;
-  GLint u_view = -1, u_mode = -1, u_image = -1, u_background = -1, u_viewport = -1, u_size = -1;
+  GLint u_view = -1, u_mode = -1, u_image = -1;
 };
+
+namespace {
+
+/// The keep-out mask as quads, one per run of non-zero pixels in a row
+/// (6 vertices of 5 floats each: painting pixels, texture coordinates, 1).
+std::vector<float> run_quads(const cv::Mat& mask) {
+  const float W = static_cast<float>(mask.cols), H = static_cast<float>(mask.rows);
+  std::vector<float> q;
+  for (int y = 0; y < mask.rows; ++y) {
+    const uchar* row = mask.ptr<uchar>(y);
+    for (int x = 0; x < mask.cols;) {
+      if (!row[x]) {
+        ++x;
+        continue;
+      }
+      const int x0 = x;
+      while (x < mask.cols && row[x]) ++x;
+      const float a = static_cast<float>(x0), b = static_cast<float>(x);
+      const float t = static_cast<float>(y), u = static_cast<float>(y + 1);
+      const float v[6][2] = {{a, t}, {b, t}, {b, u}, {a, t}, {b, u}, {a, u}};
+      for (const auto& p : v) q.insert(q.end(), {p[0], p[1], p[0] / W, p[1] / H, 1.f});
+    }
+  }
+  return q;
+}
+
+}  // namespace
 
 StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& background,
                                const cv::Mat& keep_out)
@@ -97,9 +128,6 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   m.u_view = glGetUniformLocation(m.program, "view");
   m.u_mode = glGetUniformLocation(m.program, "mode");
   m.u_image = glGetUniformLocation(m.program, "image");
-  m.u_background = glGetUniformLocation(m.program, "background");
-  m.u_viewport = glGetUniformLocation(m.program, "viewport");
-  m.u_size = glGetUniformLocation(m.program, "painting_size");
   // The ink's darkening: painting / background, per channel, at most 1.
   cv::Mat p, b, r;
   painting.convertTo(p, CV_32FC3);
@@ -108,15 +136,26 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   r = cv::min(r, 1.0);
   cv::Mat r8;
   r.convertTo(r8, CV_8UC3, 255.0);
-  m.ratio = upload_texture(r8);
-  // The background carries the keep-out mask in its alpha (0 = no ink here).
-  cv::Mat bgra;
-  cv::cvtColor(background, bgra, cv::COLOR_BGR2BGRA);
-  if (!keep_out.empty()) {
-    cv::Mat a = 255 - (keep_out > 0);
-    cv::insertChannel(a, bgra, 3);
+  // Linear filtering for the ink, which moves by fractions of a pixel; the
+  // background is drawn 1:1 (nearest) unless the view is scaled.
+  cv::Mat r8a;
+  cv::cvtColor(r8, r8a, cv::COLOR_BGR2BGRA);  // four bytes a texel: the rasterizer's own layout
+  m.ratio = upload_texture(r8a, GL_LINEAR);
+  m.background = upload_texture(background, GL_NEAREST);
+  {
+    // The same, bottom row first and RGBA like the framebuffer, so a 1:1 view
+    // is a plain copy (glBlitFramebuffer) instead of a textured quad.
+    cv::Mat flipped, bgra;
+    cv::flip(background, flipped, 0);
+    cv::cvtColor(flipped, bgra, cv::COLOR_BGR2BGRA);
+    m.blit_texture = upload_texture(bgra, GL_NEAREST);
+    GLint previous = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    glGenFramebuffers(1, &m.blit_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.blit_fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m.blit_texture, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
   }
-  m.background = upload_texture(bgra);
   glGenVertexArrays(1, &m.vao);
   glGenBuffers(1, &m.vbo);
   glBindVertexArray(m.vao);
@@ -130,12 +169,22 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   glEnableVertexAttribArray(0);
   glEnableVertexAttribArray(1);
   glEnableVertexAttribArray(2);
+  if (!keep_out.empty()) {
+    const std::vector<float> q = run_quads(keep_out);
+    m.keep_out_vertices = static_cast<GLsizei>(q.size() / 5);
+    glGenBuffers(1, &m.keep_out);
+    glBindBuffer(GL_ARRAY_BUFFER, m.keep_out);
+    glBufferData(GL_ARRAY_BUFFER, q.size() * sizeof(float), q.data(), GL_STATIC_DRAW);
+  }
   glBindVertexArray(0);
 }
 
 StrokeRenderer::~StrokeRenderer() {
   Impl& m = *impl_;
   glDeleteBuffers(1, &m.vbo);
+  if (m.keep_out) glDeleteBuffers(1, &m.keep_out);
+  glDeleteFramebuffers(1, &m.blit_fbo);
+  glDeleteTextures(1, &m.blit_texture);
   glDeleteVertexArrays(1, &m.vao);
   glDeleteTextures(1, &m.background);
   glDeleteTextures(1, &m.ratio);
@@ -144,23 +193,29 @@ StrokeRenderer::~StrokeRenderer() {
 
 void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& view) const {
   const Impl& m = *impl_;
-  glDisable(GL_DEPTH_TEST);
   glUseProgram(m.program);
   glUniform4f(m.u_view, static_cast<float>(view.x), static_cast<float>(view.y),
               static_cast<float>(view.width), static_cast<float>(view.height));
   glUniform1i(m.u_image, 0);
-  glUniform1i(m.u_background, 1);
   GLint vp[4] = {0, 0, 1, 1};
   glGetIntegerv(GL_VIEWPORT, vp);
-  glUniform2f(m.u_viewport, static_cast<float>(vp[2]), static_cast<float>(vp[3]));
-  glUniform2f(m.u_size, static_cast<float>(m.width), static_cast<float>(m.height));
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, m.background);
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(m.vao);
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
-  // Background: one quad over the view.
-  {
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  // Background: a plain copy when the view is the whole painting at 1:1 at
+  // the framebuffer's origin, else one textured quad over the view.
+  const bool copy = vp[0] == 0 && vp[1] == 0 && vp[2] == m.width && vp[3] == m.height &&
+                    view == Rect{0, 0, m.width, m.height};
+  if (copy) {
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.blit_fbo);
+    glBlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(target));
+  } else {
     const float x0 = static_cast<float>(view.x), y0 = static_cast<float>(view.y);
     const float x1 = x0 + view.width, y1 = y0 + view.height;
     const float W = static_cast<float>(m.width), H = static_cast<float>(m.height);
@@ -168,9 +223,11 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
                            {x1, y1, x1 / W, y1 / H, 1}, {x0, y0, x0 / W, y0 / H, 1},
                            {x1, y1, x1 / W, y1 / H, 1}, {x0, y1, x0 / W, y1 / H, 1}};
     glBufferData(GL_ARRAY_BUFFER, sizeof(q), q, GL_STREAM_DRAW);
-    glDisable(GL_BLEND);
     glUniform1i(m.u_mode, 0);
     glBindTexture(GL_TEXTURE_2D, m.background);
+    const GLint filter = vp[2] == view.width && vp[3] == view.height ? GL_NEAREST : GL_LINEAR;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
     glDrawArrays(GL_TRIANGLES, 0, 6);
   }
   // Strokes: one buffer of all triangles, multiplied into the framebuffer.
@@ -179,7 +236,10 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   for (const auto& s : strokes) tris += s.triangles.size();
   data.reserve(tris * 15);
   for (const auto& s : strokes)
-    for (const auto& t : s.triangles)
+    for (const auto& t : s.triangles) {
+      // Ink below half a grey level everywhere on the triangle: nothing to draw.
+      if (s.alpha[t[0]] < kInvisible && s.alpha[t[1]] < kInvisible && s.alpha[t[2]] < kInvisible)
+        continue;
       for (int k : t) {
         data.push_back(static_cast<float>(s.vertices[k].x));
         data.push_back(static_cast<float>(s.vertices[k].y));
@@ -187,6 +247,7 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
         data.push_back(static_cast<float>(s.uv[k].y));
         data.push_back(s.alpha[k]);
       }
+    }
   if (!data.empty()) {
     glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STREAM_DRAW);
     glEnable(GL_BLEND);
@@ -196,6 +257,21 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(data.size() / 5));
     glBlendFunc(GL_ONE, GL_ZERO);
     glDisable(GL_BLEND);
+  }
+  // Keep-out: the obstacles' pixels are drawn again from the background over
+  // whatever ink reached them.
+  if (m.keep_out_vertices > 0 && !data.empty()) {
+    glUniform1i(m.u_mode, 0);
+    glBindTexture(GL_TEXTURE_2D, m.background);
+    glBindBuffer(GL_ARRAY_BUFFER, m.keep_out);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
+                          reinterpret_cast<void*>(2 * sizeof(float)));
+    glDrawArrays(GL_TRIANGLES, 0, m.keep_out_vertices);
+    glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
+                          reinterpret_cast<void*>(2 * sizeof(float)));
   }
   glBindVertexArray(0);
 }

@@ -23,7 +23,29 @@ struct StrokeMesh {
 /// instance's per-skeleton-point alpha at the vertex's arc length.
 StrokeMesh instance_mesh(const SkeletalStroke& stroke, const StrokeInstance& instance);
 
+/// The same with another flesh for the stroke (e.g. its ribbon_flesh).
+StrokeMesh instance_mesh(const SkeletalStroke& stroke, const StrokeFlesh& flesh,
+                         const StrokeInstance& instance);
+
+struct RibbonOptions {
+  double spacing = 8.0;  ///< pixels of arc length between cross-sections
+  double margin = 1.0;   ///< pixels added on both sides of the flesh's extent
+};
+
+/// A coarse render mesh covering the stroke's flesh: a ribbon of quads along
+/// the skeleton whose cross-section at each sample spans the flesh vertices
+/// near it (skeletal coordinates) plus the margin. The ink comes from the
+/// painting through the texture coordinates, so the ribbon draws the same
+/// ink as the fine flesh mesh with a few triangles per stroke instead of
+/// hundreds (rasterizer set-up dominates on CPU GL). width, height: the
+/// painting's size, for the texture coordinates (x / width, y / height).
+StrokeFlesh ribbon_flesh(const SkeletalStroke& stroke, int width, int height,
+                         const RibbonOptions& options = {});
+
 /// The stroke as painted, at full ink.
 StrokeMesh painted_mesh(const SkeletalStroke& stroke);
+
+/// A flesh (e.g. the stroke's ribbon_flesh) as painted, at full ink.
+StrokeMesh painted_mesh(const StrokeFlesh& flesh);
 
 }  // namespace inkflow

@@ -4,16 +4,13 @@
 // towards 1, mix(1, ratio, alpha); the framebuffer blends by multiplication,
 // so overlapping ink layers compound and a stroke at full ink in place over
 // the background gives back the painting exactly. The background pass draws
-// the background as it is (mode 0). No ink is drawn where the background's
-// alpha is 0 (obstacles).
+// the background as it is (mode 0); after the ink, the obstacles' pixels are
+// drawn again from the background (mode 0 on the keep-out quads), so no ink
+// remains inside obstacles.
 in vec2 v_uv;
 in float v_alpha;
-uniform sampler2D image;       // background (mode 0) or ratio (mode 1)
-uniform sampler2D background;  // for mode 1: the background under the fragment; alpha 0 = keep out
-uniform vec4 view;             // painting rect shown: x, y, width, height
-uniform vec2 viewport;         // framebuffer size, pixels
-uniform vec2 painting_size;    // painting size, pixels
-uniform int mode;              // 0 = background, 1 = ink
+uniform sampler2D image;  // background (mode 0) or ratio (mode 1)
+uniform int mode;         // 0 = background (and keep-out), 1 = ink
 out vec4 colour;
 void main() {
   vec3 t = texture(image, v_uv).rgb;
@@ -21,9 +18,5 @@ void main() {
     colour = vec4(t, 1.0);
     return;
   }
-  vec2 f = gl_FragCoord.xy / viewport;
-  vec2 p = vec2(view.x + f.x * view.z, view.y + (1.0 - f.y) * view.w);
-  vec4 under = texture(background, p / painting_size);
-  if (under.a < 0.5) discard;  // no ink inside obstacles
   colour = vec4(mix(vec3(1.0), t, clamp(v_alpha, 0.0, 1.0)), 1.0);
 }
