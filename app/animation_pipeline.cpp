@@ -42,6 +42,8 @@ void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOpt
   take(o, "decoration_jitter", t.decoration_jitter);
   take(o, "swap_probability", t.swap_probability);
   take(o, "ripple_fade_frames", t.ripple_fade_frames);
+  take(o, "loop_frames", t.loop_frames);
+  take(o, "seed", t.seed);
   if (o.contains("fading")) {
     const auto& f = o["fading"];
     take(f, "base_period", t.fading.base_period);
@@ -68,6 +70,7 @@ void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOpt
     take(w, "min_spacing", t.whirl.min_spacing);
     take(w, "closure", t.whirl.closure);
     take(w, "max_steps", t.whirl.max_steps);
+    take(w, "max_offset", t.whirl.max_offset);
   }
 }
 
@@ -81,6 +84,7 @@ void check_animation(const PatternGroupOptions& g, const TimelineOptions& t,
   require(g.n_stroke > 0, "groups.n_stroke", "must be > 0");
   require(g.max_advect_steps >= 0, "groups.max_advect_steps", "must be >= 0");
   require(t.hold_frames >= 0, "timeline.hold_frames", "must be >= 0");
+  require(t.loop_frames >= 0, "timeline.loop_frames", "must be >= 0 (0 = no loop)");
   require(t.edge_frames >= 0, "timeline.edge_frames", "must be >= 0");
   require(t.max_instances >= 2 && t.max_instances <= 16, "timeline.max_instances",
           "must lie in [2, 16]");
@@ -115,6 +119,10 @@ std::vector<StrokeMesh> AnimationScene::meshes(double frame) const {
   return out;
 }
 
+nlohmann::json AnimationScene::options_json() const {
+  return {{"groups", group_options.to_json()}, {"timeline", timeline_options.to_json()}};
+}
+
 std::size_t AnimationScene::animated_count() const {
   std::size_t n = 0;
   for (std::size_t k = 0; k < strokes.strokes.size(); ++k)
@@ -123,13 +131,14 @@ std::size_t AnimationScene::animated_count() const {
 }
 
 std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::string& path,
-                                                  int loop_frames, std::uint64_t seed,
+                                                  std::optional<int> loop_frames,
+                                                  std::optional<std::uint64_t> seed,
                                                   ProgressSink& progress) {
   auto sc = std::make_unique<AnimationScene>();
   read_animation(p.animation, sc->group_options, sc->timeline_options);
   check_animation(sc->group_options, sc->timeline_options, path);
-  sc->timeline_options.loop_frames = loop_frames;
-  sc->timeline_options.seed = seed;
+  if (loop_frames) sc->timeline_options.loop_frames = *loop_frames;
+  if (seed) sc->timeline_options.seed = *seed;
   sc->painting = read_image_bgr(p.resolve(p.painting));
   const cv::Mat& painting = sc->painting;
   const FlowRegions regions{p.regions, p.polygons};

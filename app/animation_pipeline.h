@@ -4,8 +4,10 @@
 // background), and a frame renderer on the shared GL stroke renderer.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,14 +44,19 @@ struct AnimationScene {
   std::vector<StrokeMesh> meshes(double frame) const;
   /// Strokes that move (and were inpainted away).
   std::size_t animated_count() const;
+  /// The options in force, as the project's "animation" section.
+  nlohmann::json options_json() const;
 };
 
-/// Builds the scene from a project file (already read). loop_frames > 0 makes
-/// the animation repeat after that many frames; seed seeds the timeline.
-/// project_path names the file in messages. Throws InputError for bad input.
+/// Builds the scene from a project file (already read). loop_frames (> 0:
+/// the animation repeats after that many frames; 0: no loop) and seed, when
+/// given, override the project's animation.timeline values. project_path
+/// names the file in messages. Throws InputError for bad input.
 std::unique_ptr<AnimationScene> prepare_animation(const Project& project,
-                                                  const std::string& project_path, int loop_frames,
-                                                  std::uint64_t seed, ProgressSink& progress);
+                                                  const std::string& project_path,
+                                                  std::optional<int> loop_frames,
+                                                  std::optional<std::uint64_t> seed,
+                                                  ProgressSink& progress);
 
 /// Renders frames of a scene at W x H through headless GL; pixels outside the
 /// flow regions are the painting's (resized) and never change.

@@ -48,8 +48,10 @@ Command add_animate_command(CLI::App& app) {
   cmd->add_option("--fps", a->fps, "frames per second (default 30)");
   cmd->add_option("--size", a->size, "output WxH (default: the painting, at most 1920 wide)");
   cmd->add_flag("--loop", a->loop, "make the last frame lead seamlessly into the first");
-  cmd->add_option("--seed", a->seed, "random seed (recorded; the animation is deterministic)");
-  return [a]() {
+  auto* seed_opt = cmd->add_option("--seed", a->seed,
+                                   "random seed: group clocks, decoration jitter, whirl track "
+                                   "swaps (default: the project's, 1)");
+  return [a, seed_opt]() {
     if (a->out.empty() && a->frames.empty())
       throw InputError("animate", "give -o out.mp4 and/or --frames DIR");
     if (!(a->seconds > 0 && a->seconds <= 3600))
@@ -64,7 +66,11 @@ Command add_animate_command(CLI::App& app) {
     const Project p = read_project(a->project, ExtractOptions().to_json(), animation_schema());
     const int frames = std::max(1, static_cast<int>(std::lround(a->seconds * a->fps)));
     StderrProgress progress;
-    const auto scene = prepare_animation(p, a->project, a->loop ? frames : 0, a->seed, progress);
+    std::optional<int> loop;
+    if (a->loop) loop = frames;
+    std::optional<std::uint64_t> seed;
+    if (seed_opt->count() > 0) seed = a->seed;
+    const auto scene = prepare_animation(p, a->project, loop, seed, progress);
     const cv::Mat& painting = scene->painting;
     // Output size.
     int W = painting.cols, H = painting.rows;
@@ -99,11 +105,20 @@ Command add_animate_command(CLI::App& app) {
       }
       progress.report("animate", 1.0);
     };
+    // What made the video, so a run can be reproduced: beside the MP4 and in
+    // the frames folder.
+    const nlohmann::json record = {{"project", a->project}, {"frames", frames},
+                                   {"fps", a->fps},         {"size", {W, H}},
+                                   {"loop", a->loop},       {"animation", scene->options_json()}};
+    if (!a->out.empty()) check_output_path(a->out + ".json");
     if (!a->out.empty()) {
       write_atomically(a->out, write_all);
+      write_json_file(a->out + ".json", record);
     } else {
       write_all("");
     }
+    if (!a->frames.empty())
+      write_json_file((fs::path(a->frames) / "animation.json").string(), record);
     int by_motion[4] = {0, 0, 0, 0};
     for (std::size_t k = 0; k < scene->strokes.strokes.size(); ++k)
       ++by_motion[static_cast<int>(scene->timeline->motion(static_cast<int>(k)))];

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/animation_pipeline.h"
 #include "app/commands.h"
 #include "app/input_checks.h"
 #include "core/atomic_file.h"
@@ -62,6 +63,7 @@ Command add_init_command(CLI::App& app) {
     p.field.relation = parse_relation(a->relation, "--relation");
     const ExtractOptions eo;
     p.extraction = eo.to_json();
+    p.animation = animation_schema();
     if (a->extract) {
       const std::string strokes =
           (fs::path(a->out).parent_path() / (fs::path(a->out).stem().string() + ".strokes.json"))

@@ -155,7 +155,11 @@ StrokeTimeline::StrokeTimeline(const std::vector<SkeletalStroke>& strokes,
       continue;
     const CirculatingRegion& region = regions[cg.region];
     if (!cg.ripples) {
-      closed_[c] = whirl_tracks(field, region, o.whirl);
+      std::vector<Vec2> through;
+      for (int k : cg.strokes)
+        if (!strokes[k].skeleton.empty())
+          through.push_back(strokes[k].skeleton[strokes[k].skeleton.size() / 2]);
+      closed_[c] = whirl_tracks(field, region, o.whirl, through);
       const auto& tracks = closed_[c];
       if (tracks.empty()) continue;
       for (int k : cg.strokes) {
@@ -181,6 +185,15 @@ StrokeTimeline::StrokeTimeline(const std::vector<SkeletalStroke>& strokes,
         st.section_points = std::max<int>(8, static_cast<int>(s.skeleton.size()));
         st.skeletal = skeletal_coordinates(
             s.skeleton, home.section(st.head_on[st.home], st.section, st.section_points));
+        // Only strokes that lie along their track circulate: a stroke far off
+        // it, or longer than half of it, stays where it was painted.
+        double off = 0;
+        for (const Vec2& c : st.skeletal) off += std::abs(c.y);
+        off /= st.skeletal.size();
+        if (off > o.whirl.max_offset || st.section > 0.5 * home.length) {
+          st.cgroup = -1, st.home = -1;
+          continue;
+        }
         common(k, fade_cycle(s, o.fading));
         st.motion = StrokeMotion::kWhirl;
         choose_instances(k);

@@ -2,17 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/error.h"
 
 namespace inkflow {
 
 nlohmann::json WhirlTrackOptions::to_json() const {
-  return {{"seeds", seeds},
-          {"step", step},
-          {"min_spacing", min_spacing},
-          {"closure", closure},
-          {"max_steps", max_steps}};
+  return {{"seeds", seeds},     {"step", step},           {"min_spacing", min_spacing},
+          {"closure", closure}, {"max_steps", max_steps}, {"max_offset", max_offset}};
 }
 
 namespace {
@@ -84,62 +82,94 @@ Polyline ClosedTrack::section(double s_end, double len, int n) const {
   return out;
 }
 
+namespace {
+
+/// The velocity a particle follows: the field, or (whirling) only its turn
+/// round the centre, at least 0.05 px/frame, the way the whirl spins.
+Vec2 velocity(const FlowGrid& f, const CirculatingRegion& region, const Vec2& p, bool whirling) {
+  const Vec2 u = f.sample(p);
+  if (!whirling) return u;
+  const Vec2 r = p - region.centre;
+  if (norm(r) < 1e-9) return {0, 0};
+  // Clockwise on screen (y down) is the direction of increasing angle.
+  const Vec2 t = normalized(Vec2{-r.y, r.x}) * static_cast<double>(region.spin >= 0 ? 1 : -1);
+  return t * std::max(0.05, std::abs(dot(u, t)));
+}
+
+/// Traces one particle from start round the whirl; nothing when it does not
+/// close. whirling: follow only the field's turn round the centre.
+std::optional<ClosedTrack> trace_loop(const FlowGrid& f, const CirculatingRegion& region,
+                                      const Vec2& start, const WhirlTrackOptions& o,
+                                      bool whirling) {
+  const double r0 = distance(start, region.centre);
+  ClosedTrack tr;
+  tr.points.push_back(start);
+  tr.arc.push_back(0), tr.time.push_back(0);
+  Vec2 p = start;
+  double winding = 0, prev_angle = std::atan2(p.y - region.centre.y, p.x - region.centre.x);
+  bool closed = false;
+  for (int s = 0; s < o.max_steps; ++s) {
+    // Midpoint (RK2) step of fixed length along the field direction.
+    const Vec2 u0 = velocity(f, region, p, whirling);
+    if (norm(u0) < 1e-4) break;
+    const Vec2 mid = p + normalized(u0) * (0.5 * o.step);
+    const Vec2 um = velocity(f, region, mid, whirling);
+    if (norm(um) < 1e-4) break;
+    const Vec2 q = p + normalized(um) * o.step;
+    if (distance(q, region.centre) > region.radius * 1.05) break;
+    const double angle = std::atan2(q.y - region.centre.y, q.x - region.centre.x);
+    double d = angle - prev_angle;
+    if (d > M_PI) d -= 2 * M_PI;
+    if (d < -M_PI) d += 2 * M_PI;
+    winding += d, prev_angle = angle;
+    const double dt = o.step / norm(um);
+    if (std::abs(winding) >= 2 * M_PI) {
+      // Back round: closed when the loop meets its start.
+      const double gap = distance(q, start);
+      closed = gap <= std::max(1.0, o.closure * r0);
+      tr.length = tr.arc.back() + gap;
+      tr.period = tr.time.back() + dt * gap / o.step;
+      break;
+    }
+    tr.points.push_back(q);
+    tr.arc.push_back(tr.arc.back() + o.step);
+    tr.time.push_back(tr.time.back() + dt);
+    p = q;
+  }
+  if (!closed || tr.points.size() < 8) return std::nullopt;
+  double rsum = 0;
+  for (const Vec2& q : tr.points) rsum += distance(q, region.centre);
+  tr.radius = rsum / tr.points.size();
+  return tr;
+}
+
+}  // namespace
+
 std::vector<ClosedTrack> whirl_tracks(const FlowGrid& f, const CirculatingRegion& region,
-                                      const WhirlTrackOptions& o) {
+                                      const WhirlTrackOptions& o,
+                                      const std::vector<Vec2>& through) {
   INKFLOW_CHECK_GT(o.step, 0.0);
-  std::vector<ClosedTrack> candidates;
+  std::vector<ClosedTrack> kept;
+  auto keep = [&](ClosedTrack&& c) {
+    for (const auto& k : kept)
+      if (min_distance(c.points, k.points) < o.min_spacing) return;
+    kept.push_back(std::move(c));
+  };
+  // Through the strokes first, then evenly spread along a radius. Where the
+  // field's own streamline does not close (the stream blends into the whirl
+  // there), the track follows the field's turn round the centre.
+  auto trace = [&](const Vec2& p) {
+    auto t = trace_loop(f, region, p, o, false);
+    return t ? t : trace_loop(f, region, p, o, true);
+  };
+  for (const Vec2& p : through)
+    if (auto t = trace(p)) keep(std::move(*t));
   for (int i = 0; i < o.seeds; ++i) {
     const double r0 = region.radius * (i + 0.5) / o.seeds;
-    const Vec2 start = region.centre + Vec2{r0, 0};
-    ClosedTrack tr;
-    tr.points.push_back(start);
-    tr.arc.push_back(0), tr.time.push_back(0);
-    Vec2 p = start;
-    double winding = 0, prev_angle = std::atan2(p.y - region.centre.y, p.x - region.centre.x);
-    bool closed = false;
-    for (int s = 0; s < o.max_steps; ++s) {
-      // Midpoint (RK2) step of fixed length along the field direction.
-      const Vec2 u0 = f.sample(p);
-      if (norm(u0) < 1e-4) break;
-      const Vec2 mid = p + normalized(u0) * (0.5 * o.step);
-      const Vec2 um = f.sample(mid);
-      if (norm(um) < 1e-4) break;
-      const Vec2 q = p + normalized(um) * o.step;
-      if (distance(q, region.centre) > region.radius * 1.05) break;
-      const double angle = std::atan2(q.y - region.centre.y, q.x - region.centre.x);
-      double d = angle - prev_angle;
-      if (d > M_PI) d -= 2 * M_PI;
-      if (d < -M_PI) d += 2 * M_PI;
-      winding += d, prev_angle = angle;
-      const double dt = o.step / norm(um);
-      if (std::abs(winding) >= 2 * M_PI) {
-        // Back round: closed when the loop meets its start.
-        const double gap = distance(q, start);
-        closed = gap <= std::max(1.0, o.closure * r0);
-        tr.length = tr.arc.back() + gap;
-        tr.period = tr.time.back() + dt * gap / o.step;
-        break;
-      }
-      tr.points.push_back(q);
-      tr.arc.push_back(tr.arc.back() + o.step);
-      tr.time.push_back(tr.time.back() + dt);
-      p = q;
-    }
-    if (!closed || tr.points.size() < 8) continue;
-    double rsum = 0;
-    for (const Vec2& q : tr.points) rsum += distance(q, region.centre);
-    tr.radius = rsum / tr.points.size();
-    candidates.push_back(std::move(tr));
+    if (auto t = trace(region.centre + Vec2{r0, 0})) keep(std::move(*t));
   }
-  // Evenly spread, non-colliding: keep greedily from the inside out.
-  std::sort(candidates.begin(), candidates.end(),
+  std::sort(kept.begin(), kept.end(),
             [](const ClosedTrack& a, const ClosedTrack& b) { return a.radius < b.radius; });
-  std::vector<ClosedTrack> kept;
-  for (auto& c : candidates) {
-    bool ok = true;
-    for (const auto& k : kept) ok = ok && min_distance(c.points, k.points) >= o.min_spacing;
-    if (ok) kept.push_back(std::move(c));
-  }
   return kept;
 }
 

@@ -19,6 +19,7 @@ struct WhirlTrackOptions {
   double min_spacing = 5.0;  ///< kept tracks are at least this far apart, px
   double closure = 0.15;     ///< a loop closes within this fraction of its radius of its start
   int max_steps = 40000;     ///< per particle
+  double max_offset = 6.0;   ///< whirl strokes further (mean, px) from their track stay still
   nlohmann::json to_json() const;
 };
 
@@ -43,8 +44,12 @@ struct ClosedTrack {
 };
 
 /// Traces and selects the closed tracks of one whirl, innermost first.
-/// field: the flow field (px/frame); region: the whirl's circulating region.
+/// field: the flow field (px/frame); region: the whirl's circulating region;
+/// through: points tracks should pass (the whirl strokes' middles, painting
+/// pixels): their tracks are traced first and kept first, then particles
+/// evenly spread along a radius fill in where they do not collide.
 std::vector<ClosedTrack> whirl_tracks(const FlowGrid& field, const CirculatingRegion& region,
-                                      const WhirlTrackOptions& options = {});
+                                      const WhirlTrackOptions& options = {},
+                                      const std::vector<Vec2>& through = {});
 
 }  // namespace inkflow

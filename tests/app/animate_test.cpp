@@ -28,9 +28,9 @@ struct Movie {
 
 /// A synthetic painting and its project file in a temporary folder, prepared
 /// as `inkflow animate` prepares it.
-Movie make_movie(std::uint64_t seed, int loop_frames) {
+Movie make_movie(std::uint64_t seed, int loop_frames, bool dense_aged = false) {
   Movie m;
-  SynthOptions o;
+  SynthOptions o = dense_aged ? SynthOptions::dense_aged(seed) : SynthOptions();
   o.seed = seed;
   o.strokes = 60;
   m.painting = generate_synthetic_painting(o);
@@ -45,7 +45,7 @@ Movie make_movie(std::uint64_t seed, int loop_frames) {
   write_project(file, p);
   const Project q = read_project(file, ExtractOptions().to_json(), app::animation_schema());
   NullProgress np;
-  m.scene = app::prepare_animation(q, file, loop_frames, 1, np);
+  m.scene = app::prepare_animation(q, file, loop_frames, 1u, np);
   return m;
 }
 
@@ -102,8 +102,11 @@ TEST(Animate, FrameZeroIsThePaintingAndInkMovesWithTheField) {
   EXPECT_LE(angle / n, 25.0);
 }
 
-TEST(Animate, DensityHoldsNoInkInObstaclesAndNothingChangesOutside) {
-  const Movie m = make_movie(41, 0);
+/// Seed 41 clean, seed 72 dense and aged.
+class AnimateDensity : public ::testing::TestWithParam<std::pair<int, bool>> {};
+
+TEST_P(AnimateDensity, HoldsNoInkInObstaclesAndNothingChangesOutside) {
+  const Movie m = make_movie(GetParam().first, 0, GetParam().second);
   const auto& sc = *m.scene;
   app::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
   const cv::Mat f0 = r.render(0);
@@ -134,6 +137,9 @@ TEST(Animate, DensityHoldsNoInkInObstaclesAndNothingChangesOutside) {
   ASSERT_GT(cv::countNonZero(obstacles), 1000);  // the painting has rocks in its water
 }
 
+INSTANTIATE_TEST_SUITE_P(Seeds, AnimateDensity,
+                         ::testing::Values(std::make_pair(41, false), std::make_pair(72, true)));
+
 TEST(Animate, LoopLeadsBackIntoTheFirstFrame) {
   const int loop = 300;
   const Movie m = make_movie(41, loop);
@@ -145,9 +151,6 @@ TEST(Animate, LoopLeadsBackIntoTheFirstFrame) {
   for (int t = 1; t < loop; ++t) worst = std::max(worst, mad(frames[t - 1], frames[t], sc.region));
   const double jump = mad(frames[loop - 1], frames[0], sc.region);
   const double again = mad(r.render(loop), frames[0], sc.region);
-  for (int t = loop - 6; t < loop + 6; ++t)
-    std::printf("step %d->%d %.3f\n", t % loop, (t + 1) % loop,
-                mad(frames[t % loop], frames[(t + 1) % loop], sc.region));
   std::printf(
       "loop of %d frames: last -> first %.3f grey levels; largest neighbour step %.3f; "
       "frame %d vs frame 0 %.3f; frame 0 vs painting %.2f\n",

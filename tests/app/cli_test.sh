@@ -154,7 +154,8 @@ expect_absent "$tmp/out/gb.json"
 mkdir -p "$tmp/frames"
 expect 0 "animate" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/a.mp4" --seconds 1 --fps 10 --frames "$tmp/frames"
 [ -s "$tmp/out/a.mp4" ] || { echo "FAIL: animate wrote no MP4"; fails=$((fails + 1)); }
-[ "$(ls "$tmp/frames" | wc -l)" -eq 10 ] || { echo "FAIL: animate wrote $(ls "$tmp/frames" | wc -l) frames, not 10"; fails=$((fails + 1)); }
+[ "$(ls "$tmp/frames"/frame_*.png | wc -l)" -eq 10 ] || { echo "FAIL: animate wrote $(ls "$tmp/frames" | wc -l) frames, not 10"; fails=$((fails + 1)); }
+grep -q '"max_instances"' "$tmp/out/a.mp4.json" || { echo "FAIL: animate recorded no options beside the MP4"; fails=$((fails + 1)); }
 printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "field": {"max_stepz": 3}\n}\n' >"$tmp/badproj.json"
 expect 2 "animate: unknown key in the project" -- "$bin" animate "$tmp/badproj.json" -o "$tmp/out/b.mp4"
 expect_msg "line 4: field/max_stepz"
@@ -169,6 +170,14 @@ expect 2 "animate: nonsense seconds" -- "$bin" animate "$tmp/out/proj.json" -o "
 expect_absent "$tmp/out/d.mp4"
 expect 2 "animate: not an mp4" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/e.avi"
 expect_absent "$tmp/out/e.avi"
+printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "animation": {"timeline": {"max_instances": 1}}\n}\n' >"$tmp/badanim.json"
+expect 2 "animate: nonsense timeline value" -- "$bin" animate "$tmp/badanim.json" -o "$tmp/out/f.mp4"
+expect_msg "max_instances"
+expect_absent "$tmp/out/f.mp4"
+printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "animation": {"timeline": {"whirl": {"seeds": "ten"}}}\n}\n' >"$tmp/badtype.json"
+expect 2 "animate: wrong type in the project" -- "$bin" animate "$tmp/badtype.json" -o "$tmp/out/g.mp4"
+expect_msg "line 4"
+expect_absent "$tmp/out/g.mp4"
 
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
