@@ -321,6 +321,14 @@ double StrokeTimeline::signed_offset(double frame) const {
   return x > 0.5 * o_.loop_frames ? x - o_.loop_frames : x;
 }
 
+double StrokeTimeline::eased(double d) const {
+  const double H = o_.hold_frames;
+  if (H <= 0) return d;
+  const double u = std::min(1.0, std::abs(d) / H);
+  const double tau = H * (u * u * u - 0.5 * u * u * u * u) + std::max(0.0, std::abs(d) - H);
+  return d < 0 ? -tau : tau;
+}
+
 double StrokeTimeline::hold(double frame) const {
   const double d = std::abs(signed_offset(frame));
   if (o_.loop_frames <= 0 && frame < 0) return 0.0;
@@ -361,9 +369,10 @@ void StrokeTimeline::add_ripple_instances(const Ripples& r, double age, double w
 std::vector<StrokeInstance> StrokeTimeline::at(double frame) const {
   std::vector<StrokeInstance> out;
   const double h = hold(frame), w = 1.0 - h;
-  // Painted instances ease out of (and, looping, into) their places: time
-  // along the track d (1 - h) is still at frame 0 and meets d after the hold.
-  const double d = signed_offset(frame) * (1.0 - h);
+  // Painted instances ease out of (and, looping, into) their places: their
+  // speed along the track ramps from 0 at frame 0 to the field's by the end
+  // of the hold (smoothstep), so they start still and never outrun the flow.
+  const double d = eased(signed_offset(frame));
   auto visible = [](const StrokeInstance& in) {
     for (double a : in.alpha)
       if (a > 1e-6) return true;

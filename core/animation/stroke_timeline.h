@@ -141,6 +141,7 @@ class StrokeTimeline {
 
   double hold(double frame) const;
   double signed_offset(double frame) const;
+  double eased(double d) const;
   std::vector<double> raw_alpha(int k, double t) const;
   double edge(const State& st, double tau) const;
   Polyline skeleton_at(int k, double tau, int track) const;

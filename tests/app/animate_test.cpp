@@ -15,6 +15,7 @@
 #include "core/project.h"
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "tests/core/animation/pop_check.h"
 
 namespace inkflow {
 namespace {
@@ -98,6 +99,7 @@ TEST(Animate, FrameZeroIsThePaintingAndInkMovesWithTheField) {
   std::printf("frame 0 MAD %.2f grey levels; optical flow vs field %.1f deg over %d samples\n",
               mad0, angle / std::max(1, n), n);
   EXPECT_LE(mad0, 4.0);
+  test::expect_no_pops(*sc.timeline, 900);  // every instance of the real pipeline's timeline
   ASSERT_GT(n, 500);
   EXPECT_LE(angle / n, 25.0);
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tests/core/animation/pop_check.h"
 #include "tests/core/animation/test_scenes.h"
 
 namespace inkflow {
@@ -33,42 +34,6 @@ TEST(StrokeTrack, FollowsTheFieldAndStopsAtObstacles) {
   EXPECT_NEAR(t.at(-20)[0].x, 170, 1e-6);
   for (const auto& p : t.steps) EXPECT_LT(p.back().x, 600.0);  // never into the wall
   EXPECT_GE(t.steps.front().front().x, 0.0);                   // nor off the region
-}
-
-/// Alpha of every instance point changes by at most 1/10 per frame; instances
-/// are matched by stroke and by continuity of position, and a newly placed
-/// instance starts faintly.
-void expect_no_pops(const StrokeTimeline& tl, int frames_to_check) {
-  std::vector<std::vector<StrokeInstance>> frames;
-  for (int t = 0; t < frames_to_check; ++t) frames.push_back(tl.at(t));
-  auto faint = [](const StrokeInstance& in) {
-    for (double a : in.alpha)
-      if (a > 0.1 + 1e-9) return false;
-    return true;
-  };
-  // The largest alpha change to the best matching instance of the same stroke
-  // within 5 px in the other frame (instances may pass over each other).
-  auto best_match = [](const StrokeInstance& in, const std::vector<StrokeInstance>& other) {
-    double best = 1e30;
-    for (const auto& p : other)
-      if (p.stroke == in.stroke && distance(p.skeleton[0], in.skeleton[0]) <= 5.0) {
-        double d = 0;
-        for (std::size_t k = 0; k < in.alpha.size(); ++k)
-          d = std::max(d, std::abs(in.alpha[k] - p.alpha[k]));
-        best = std::min(best, d);
-      }
-    return best;
-  };
-  int failures = 0;
-  for (int t = 1; t < frames_to_check && failures < 5; ++t) {
-    // Nothing appears or brightens, nor disappears or fades, by more than 1/10.
-    for (const auto& cur : frames[t])
-      if (!faint(cur) && best_match(cur, frames[t - 1]) > 0.1 + 1e-9)
-        ++failures, ADD_FAILURE() << "frame " << t << ": stroke " << cur.stroke << " pops in";
-    for (const auto& prev : frames[t - 1])
-      if (!faint(prev) && best_match(prev, frames[t]) > 0.1 + 1e-9)
-        ++failures, ADD_FAILURE() << "frame " << t << ": stroke " << prev.stroke << " pops out";
-  }
 }
 
 double mean_radius(const Polyline& p, const Vec2& c) {
@@ -114,7 +79,7 @@ TEST(StrokeTimeline, FrameZeroIsThePaintingAndNothingPops) {
       EXPECT_DOUBLE_EQ(in.alpha[k], 1.0);
     }
   }
-  expect_no_pops(tl, 900);
+  test::expect_no_pops(tl, 900);
 }
 
 TEST(StrokeTimeline, StrokesMoveWithTheFieldAndDensityHolds) {
@@ -137,12 +102,22 @@ TEST(StrokeTimeline, StrokesMoveWithTheFieldAndDensityHolds) {
   EXPECT_GT(lo, 0.9 * painted);
   EXPECT_LT(hi, 1.1 * painted);
   EXPECT_NEAR(sum / n, painted, 0.05 * painted);
-  // Motion: the skeleton of instance A moves along +x (the field) over time.
-  const auto a = tl.at(10), b = tl.at(20);
-  ASSERT_FALSE(a.empty());
-  const Vec2 d = b[0].skeleton[10] - a[0].skeleton[10];
-  EXPECT_GT(d.x, 5.0);
-  EXPECT_LT(std::abs(std::atan2(d.y, d.x) - std::atan2(0.1, 1.0)), 0.2);
+  // Motion: every instance moves with the field, (1, 0.1) px/frame: 10 frames
+  // later the same activation is 10 px further along it.
+  int matched = 0;
+  for (int t = 100; t < 1000; t += 100) {
+    const auto a = tl.at(t), b = tl.at(t + 10);
+    for (const auto& in : a)
+      for (const auto& nx : b) {
+        if (nx.stroke != in.stroke) continue;
+        const Vec2 d = nx.skeleton[10] - in.skeleton[10];
+        if (norm(d) > 15) continue;  // another activation
+        EXPECT_NEAR(d.x, 10.0, 1.0) << "frame " << t;
+        EXPECT_LT(std::abs(std::atan2(d.y, d.x) - std::atan2(0.1, 1.0)), 0.1) << "frame " << t;
+        ++matched;
+      }
+  }
+  EXPECT_GT(matched, 20);
 }
 
 TEST(StrokeTimeline, LoopingClosesExactly) {
@@ -262,7 +237,7 @@ TEST(StrokeTimeline, WhirlStrokesCirculateOnClosedTracks) {
     }
   }
   EXPECT_GT(matched, 10);
-  expect_no_pops(tl, 900);
+  test::expect_no_pops(tl, 900);
 }
 
 /// Ripples: a radial field from (400, 300) at 0.5 px/frame, three ripple strokes.
@@ -318,7 +293,7 @@ TEST(StrokeTimeline, RipplesSpreadFromTheCentreAndFadeAtTheBoundary) {
   int grew = 0;
   for (int t = 100; t < 400; t += 10) grew += outer(t + 2) > outer(t);
   EXPECT_GT(grew, 20);
-  expect_no_pops(tl, 900);
+  test::expect_no_pops(tl, 900);
 }
 
 }  // namespace
