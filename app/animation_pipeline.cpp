@@ -71,6 +71,7 @@ void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOpt
     take(w, "closure", t.whirl.closure);
     take(w, "max_steps", t.whirl.max_steps);
     take(w, "max_offset", t.whirl.max_offset);
+    take(w, "max_turn", t.whirl.max_turn);
   }
 }
 
@@ -104,6 +105,7 @@ void check_animation(const PatternGroupOptions& g, const TimelineOptions& t,
   require(t.whirl.seeds >= 1 && t.whirl.seeds <= 100, "timeline.whirl.seeds",
           "must lie in [1, 100]");
   require(t.whirl.step > 0.05, "timeline.whirl.step", "must be > 0.05");
+  require(t.whirl.max_turn > 0, "timeline.whirl.max_turn", "must be > 0");
 }
 
 }  // namespace

@@ -72,8 +72,7 @@ void BM_AnimateFrame(benchmark::State& state) {
     return;
   }
   gl->bind();
-  const StrokeRenderer renderer(sc.p.image, sc.background,
-                                getenv("NOKEEP") ? cv::Mat() : obstacle_mask_from_strokes(sc.set));
+  const StrokeRenderer renderer(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
   double frame = 100;
   std::size_t drawn = 0;
   for (auto _ : state) {
@@ -113,8 +112,7 @@ void BM_AnimateDraw(benchmark::State& state) {
     return;
   }
   gl->bind();
-  const StrokeRenderer renderer(sc.p.image, sc.background,
-                                getenv("NOKEEP") ? cv::Mat() : obstacle_mask_from_strokes(sc.set));
+  const StrokeRenderer renderer(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
   const auto meshes = sc.meshes(100);
   double triangles = 0, area = 0;
   for (const auto& m : meshes)
@@ -144,8 +142,7 @@ void BM_AnimateDrawBackground(benchmark::State& state) {
     return;
   }
   gl->bind();
-  const StrokeRenderer renderer(sc.p.image, sc.background,
-                                getenv("NOKEEP") ? cv::Mat() : obstacle_mask_from_strokes(sc.set));
+  const StrokeRenderer renderer(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
   for (auto _ : state) {
     renderer.draw({}, {0, 0, 1600, 1000});
     gl->finish();

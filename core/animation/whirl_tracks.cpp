@@ -122,7 +122,10 @@ std::optional<ClosedTrack> trace_loop(const FlowGrid& f, const CirculatingRegion
     if (d > M_PI) d -= 2 * M_PI;
     if (d < -M_PI) d += 2 * M_PI;
     winding += d, prev_angle = angle;
-    const double dt = o.step / norm(um);
+    // Travel time at the field's speed, but no faster than max_turn round the
+    // centre (harmonic whirls spin fast at their cores).
+    const double dt =
+        o.step / std::min(norm(um), std::max(1e-3, o.max_turn * distance(mid, region.centre)));
     if (std::abs(winding) >= 2 * M_PI) {
       // Back round: closed when the loop meets its start.
       const double gap = distance(q, start);

@@ -20,6 +20,7 @@ struct WhirlTrackOptions {
   double closure = 0.15;     ///< a loop closes within this fraction of its radius of its start
   int max_steps = 40000;     ///< per particle
   double max_offset = 6.0;   ///< whirl strokes further (mean, px) from their track stay still
+  double max_turn = 0.05;    ///< strokes turn round the centre at most this fast, rad/frame
   nlohmann::json to_json() const;
 };
 
