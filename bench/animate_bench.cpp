@@ -55,6 +55,19 @@ struct BenchScene {
   }
 };
 
+/// A 1600 x 1000 headless GL context, bound; none (and the benchmark skipped
+/// with the reason) where EGL cannot make one.
+std::unique_ptr<inkflow::HeadlessGlContext> make_context(benchmark::State& state) {
+  try {
+    auto gl = std::make_unique<inkflow::HeadlessGlContext>(1600, 1000);
+    gl->bind();
+    return gl;
+  } catch (const inkflow::ProcessingError& e) {
+    state.SkipWithError(e.what());
+    return nullptr;
+  }
+}
+
 const BenchScene& scene() {
   static const BenchScene s;
   return s;
@@ -64,14 +77,8 @@ const BenchScene& scene() {
 void BM_AnimateFrame(benchmark::State& state) {
   using namespace inkflow;
   const BenchScene& sc = scene();
-  std::unique_ptr<HeadlessGlContext> gl;
-  try {
-    gl = std::make_unique<HeadlessGlContext>(1600, 1000);
-  } catch (const ProcessingError& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
-  gl->bind();
+  const auto gl = make_context(state);
+  if (!gl) return;
   const StrokeRenderer renderer(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
   double frame = 100;
   std::size_t drawn = 0;
@@ -104,14 +111,8 @@ BENCHMARK(BM_AnimateTimeline)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_AnimateDraw(benchmark::State& state) {
   using namespace inkflow;
   const BenchScene& sc = scene();
-  std::unique_ptr<HeadlessGlContext> gl;
-  try {
-    gl = std::make_unique<HeadlessGlContext>(1600, 1000);
-  } catch (const ProcessingError& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
-  gl->bind();
+  const auto gl = make_context(state);
+  if (!gl) return;
   const StrokeRenderer renderer(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
   const auto meshes = sc.meshes(100);
   double triangles = 0, area = 0;
@@ -134,14 +135,8 @@ BENCHMARK(BM_AnimateDraw)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_AnimateDrawBackground(benchmark::State& state) {
   using namespace inkflow;
   const BenchScene& sc = scene();
-  std::unique_ptr<HeadlessGlContext> gl;
-  try {
-    gl = std::make_unique<HeadlessGlContext>(1600, 1000);
-  } catch (const ProcessingError& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
-  gl->bind();
+  const auto gl = make_context(state);
+  if (!gl) return;
   const StrokeRenderer renderer(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
   for (auto _ : state) {
     renderer.draw({}, {0, 0, 1600, 1000});
@@ -153,14 +148,8 @@ BENCHMARK(BM_AnimateDrawBackground)->Unit(benchmark::kMillisecond)->UseRealTime(
 /// ... and the read-back of a finished frame.
 void BM_AnimateReadBack(benchmark::State& state) {
   using namespace inkflow;
-  std::unique_ptr<HeadlessGlContext> gl;
-  try {
-    gl = std::make_unique<HeadlessGlContext>(1600, 1000);
-  } catch (const ProcessingError& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
-  gl->bind();
+  const auto gl = make_context(state);
+  if (!gl) return;
   for (auto _ : state) {
     const cv::Mat img = gl->read_pixels();
     benchmark::DoNotOptimize(img.data);

@@ -28,15 +28,6 @@ Vec2 DestinedRegion::flow_in() const {
 
 namespace {
 
-bool blocked_cell(const Vec2& p, const FlowGrid& f, const std::vector<unsigned char>& blocked) {
-  if (!f.region.contains(p)) return true;
-  if (blocked.empty()) return false;
-  const Vec2 g = f.to_grid(p);
-  const int i = std::clamp(static_cast<int>(std::lround(g.x)), 0, f.nx - 1);
-  const int j = std::clamp(static_cast<int>(std::lround(g.y)), 0, f.ny - 1);
-  return blocked[f.index(i, j)] != 0;
-}
-
 /// Region b lies downstream of a (rather than beside it): it runs the same way
 /// and its flow-in valve is past a's middle.
 bool downstream(const DestinedRegion& a, const DestinedRegion& b) {
@@ -78,7 +69,7 @@ std::vector<DestinedRegion> destined_regions(const std::vector<SkeletalStroke>& 
   for (std::size_t g = 0; g < out.size(); ++g) {
     Vec2 p = out[g].flow_out();
     for (double travelled = 0; travelled < o.valve_reach; travelled += step) {
-      if (blocked_cell(p, field, blocked)) break;
+      if (field.blocked(p, blocked)) break;
       bool found = false;
       for (std::size_t h = 0; h < out.size() && !found; ++h)
         if (h != g && out[h].contains(p) && downstream(out[g], out[h])) {

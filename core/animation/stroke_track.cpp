@@ -7,19 +7,6 @@
 
 namespace inkflow {
 
-namespace {
-
-bool blocked_at(const Vec2& p, const FlowGrid& f, const std::vector<unsigned char>& blocked) {
-  if (!f.region.contains(p)) return true;
-  if (blocked.empty()) return false;
-  const Vec2 g = f.to_grid(p);
-  const int i = std::clamp(static_cast<int>(std::lround(g.x)), 0, f.nx - 1);
-  const int j = std::clamp(static_cast<int>(std::lround(g.y)), 0, f.ny - 1);
-  return blocked[f.index(i, j)] != 0;
-}
-
-}  // namespace
-
 Polyline StrokeTrack::at(double t) const {
   INKFLOW_CHECK(!steps.empty());
   if (t <= times.front()) return steps.front();
@@ -37,7 +24,7 @@ StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& f,
                                const std::vector<unsigned char>& blocked,
                                const StrokeTrackOptions& o,
                                const std::function<bool(const Vec2&)>& inside) {
-  auto stop = [&](const Vec2& p) { return blocked_at(p, f, blocked) || (inside && !inside(p)); };
+  auto stop = [&](const Vec2& p) { return f.blocked(p, blocked) || (inside && !inside(p)); };
   INKFLOW_CHECK_GE(control.size(), 2u);
   const double spacing = std::max(1.0, polyline_length(control) / (control.size() - 1));
   // Forward: the head moves along the field, the others take their successor's place.

@@ -46,22 +46,29 @@ Vec2 ClosedTrack::at_arc(double s) const {
   return points[k] + (points[n] - points[k]) * u;
 }
 
+namespace {
+
+/// Round a closed loop: maps x in [0, x_total) on the increasing values xs
+/// (xs[0] = 0) to the matching value on ys (ys[0] = 0, y_total at the end),
+/// linearly between loop points.
+double map_round(const std::vector<double>& xs, double x_total, const std::vector<double>& ys,
+                 double y_total, double x) {
+  x = wrap(x, x_total);
+  const std::size_t k = segment_of(xs, x);
+  const double x1 = k + 1 < xs.size() ? xs[k + 1] : x_total;
+  const double y1 = k + 1 < ys.size() ? ys[k + 1] : y_total;
+  const double u = x1 > xs[k] ? (x - xs[k]) / (x1 - xs[k]) : 0.0;
+  return ys[k] + (y1 - ys[k]) * u;
+}
+
+}  // namespace
+
 double ClosedTrack::arc_at_time(double t) const {
-  t = wrap(t, period);
-  const std::size_t k = segment_of(time, t);
-  const double t1 = k + 1 < time.size() ? time[k + 1] : period;
-  const double s1 = k + 1 < arc.size() ? arc[k + 1] : length;
-  const double u = t1 > time[k] ? (t - time[k]) / (t1 - time[k]) : 0.0;
-  return arc[k] + (s1 - arc[k]) * u;
+  return map_round(time, period, arc, length, t);
 }
 
 double ClosedTrack::time_at_arc(double s) const {
-  s = wrap(s, length);
-  const std::size_t k = segment_of(arc, s);
-  const double t1 = k + 1 < time.size() ? time[k + 1] : period;
-  const double s1 = k + 1 < arc.size() ? arc[k + 1] : length;
-  const double u = s1 > arc[k] ? (s - arc[k]) / (s1 - arc[k]) : 0.0;
-  return time[k] + (t1 - time[k]) * u;
+  return map_round(arc, length, time, period, s);
 }
 
 double ClosedTrack::project(const Vec2& p) const {

@@ -61,4 +61,13 @@ double angle_between_deg(const Vec2& a, const Vec2& b) {
   return std::acos(c) * 180.0 / 3.14159265358979323846;
 }
 
+bool FlowGrid::blocked(const Vec2& p, const std::vector<unsigned char>& cells) const {
+  if (!region.contains(p)) return true;
+  if (cells.empty()) return false;
+  const Vec2 g = to_grid(p);
+  const int i = std::clamp(static_cast<int>(std::lround(g.x)), 0, nx - 1);
+  const int j = std::clamp(static_cast<int>(std::lround(g.y)), 0, ny - 1);
+  return cells[index(i, j)] != 0;
+}
+
 }  // namespace inkflow

@@ -42,6 +42,9 @@ struct FlowGrid {
   }
   /// Bilinear velocity at a painting point (clamped to the grid).
   Vec2 sample(const Vec2& p) const;
+  /// True when p (painting pixels) is off the grid's region or in a cell
+  /// marked non-zero in blocked (nx * ny, row-major; empty = none blocked).
+  bool blocked(const Vec2& p, const std::vector<unsigned char>& blocked) const;
 };
 
 /// Cell mask (nx * ny bytes, 1 = solid) from a painting-sized obstacle mask

@@ -168,6 +168,15 @@ TEST(DestinedRegions, StrokesStayInTheirRegionAndPassThroughPairedValves) {
     EXPECT_GE(tl.track(k).steps.front().front().x, regions[k].flow_in().x - 1.0);
 }
 
+/// A 100 x 75 field over 800 x 600 px, f(offset from c) at each cell centre.
+template <class F>
+FlowGrid centred_field(const Vec2& c, F f) {
+  FlowGrid field(100, 75, {0, 0, 800, 600});
+  for (int j = 0; j < field.ny; ++j)
+    for (int i = 0; i < field.nx; ++i) field.set(i, j, f(field.cell_centre(i, j) - c));
+  return field;
+}
+
 /// A whirl: rigid rotation round (400, 300) at 0.012 rad/frame.
 struct WhirlScene {
   Vec2 c{400, 300};
@@ -176,12 +185,7 @@ struct WhirlScene {
   std::vector<CirculatingRegion> regions;
   FlowGrid field;
   WhirlScene() {
-    field = FlowGrid(100, 75, {0, 0, 800, 600});
-    for (int j = 0; j < field.ny; ++j)
-      for (int i = 0; i < field.nx; ++i) {
-        const Vec2 d = field.cell_centre(i, j) - c;
-        field.set(i, j, Vec2{-d.y, d.x} * 0.012);
-      }
+    field = centred_field(c, [](const Vec2& d) { return Vec2{-d.y, d.x} * 0.012; });
     strokes = {arc_stroke(0, c, 40, 0.0, 0.9), arc_stroke(1, c, 75, 2.0, 2.6)};
     CirculatingRegion r;
     r.centre = c, r.radius = 100, r.strokes = {0, 1};
@@ -248,12 +252,7 @@ struct RippleScene {
   std::vector<CirculatingRegion> regions;
   FlowGrid field;
   RippleScene() {
-    field = FlowGrid(100, 75, {0, 0, 800, 600});
-    for (int j = 0; j < field.ny; ++j)
-      for (int i = 0; i < field.nx; ++i) {
-        const Vec2 d = field.cell_centre(i, j) - c;
-        field.set(i, j, norm(d) > 1e-9 ? normalized(d) * 0.5 : Vec2{0, 0});
-      }
+    field = centred_field(c, [](const Vec2& d) { return normalized(d) * 0.5; });
     strokes = {arc_stroke(0, c, 20, -0.6, 0.6), arc_stroke(1, c, 45, -0.6, 0.6),
                arc_stroke(2, c, 70, -0.6, 0.6)};
     CirculatingRegion r;
