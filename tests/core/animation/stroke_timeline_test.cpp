@@ -207,7 +207,9 @@ TEST(StrokeTimeline, WhirlStrokesCirculateOnClosedTracks) {
     // Closed circles round the centre, one round in 2 pi / 0.012 frames.
     for (const Vec2& p : tracks[j].points) EXPECT_NEAR(distance(p, sc.c), tracks[j].radius, 1.0);
     EXPECT_NEAR(tracks[j].period, 2 * M_PI / 0.012, 0.03 * 2 * M_PI / 0.012);
-    if (j > 0) EXPECT_GE(tracks[j].radius - tracks[j - 1].radius, o.whirl.min_spacing - 1e-9);
+    if (j > 0) {
+      EXPECT_GE(tracks[j].radius - tracks[j - 1].radius, o.whirl.min_spacing - 1e-9);
+    }
   }
   EXPECT_EQ(tl.motion(0), StrokeMotion::kWhirl);
   EXPECT_EQ(tl.motion(1), StrokeMotion::kWhirl);
@@ -277,7 +279,9 @@ TEST(StrokeTimeline, RipplesSpreadFromTheCentreAndFadeAtTheBoundary) {
         max_r_inner = std::max(max_r_inner, r);
         if (r < 10) ++seen_inner_small;  // waves start at the centre
       }
-      if (r > 95) EXPECT_LE(in.alpha[0], 0.25) << "frame " << t << " radius " << r;
+      if (r > 95) {
+        EXPECT_LE(in.alpha[0], 0.25) << "frame " << t << " radius " << r;
+      }
     }
   EXPECT_GT(seen_inner_small, 0);
   EXPECT_LT(max_r_inner, 45.0 + 1e-6);  // the innermost stroke hands over at the next radius
