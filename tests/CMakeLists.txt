@@ -17,7 +17,7 @@ inkflow_add_test(stroke_extraction_tests
   DEPS inkflow::stroke_extraction opencv_imgproc)
 
 inkflow_add_test(walkthrough_tests
-  SOURCES walkthrough/headless_gl_test.cpp walkthrough/stroke_renderer_test.cpp
+  SOURCES walkthrough/headless_gl_test.cpp walkthrough/stroke_renderer_test.cpp walkthrough/object_mesh_test.cpp
   DEPS inkflow::walkthrough OpenGL::OpenGL opencv_imgproc)
 
 # The command line, run as a user would: exit codes, messages, no partial output.
