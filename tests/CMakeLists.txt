@@ -18,7 +18,8 @@ inkflow_add_test(stroke_extraction_tests
 
 inkflow_add_test(walkthrough_tests
   SOURCES walkthrough/headless_gl_test.cpp walkthrough/stroke_renderer_test.cpp walkthrough/object_mesh_test.cpp
-  DEPS inkflow::walkthrough OpenGL::OpenGL opencv_imgproc)
+          walkthrough/gltf_export_test.cpp
+  DEPS inkflow::walkthrough OpenGL::OpenGL opencv_imgproc TinyGLTF::TinyGLTF)
 
 # The command line, run as a user would: exit codes, messages, no partial output.
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:inkflow>
@@ -42,3 +43,12 @@ target_link_libraries(field_score PRIVATE inkflow::core)
 inkflow_add_test(app_tests
   SOURCES app/animate_test.cpp
   DEPS inkflow::app opencv_imgproc opencv_video opencv_imgcodecs)
+
+# glTF: the Khronos validator (npm, tools/gltf_validator) must report 0 errors, 0 warnings.
+add_executable(write_test_glb walkthrough/write_test_glb.cpp)
+target_link_libraries(write_test_glb PRIVATE inkflow::walkthrough opencv_imgproc)
+find_program(NODE node)
+if(NODE)
+  add_test(NAME gltf.validator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough/validate_glb.sh
+           $<TARGET_FILE:write_test_glb> ${PROJECT_SOURCE_DIR})
+endif()

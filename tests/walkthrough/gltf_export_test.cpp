@@ -1,0 +1,70 @@
+// glTF round trip (issue 5): what inkflow writes, tinygltf reads back with the
+// same meshes, textures with alpha, materials, camera and extras.
+#include "walkthrough/gltf_export.h"
+
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include <cstring>
+
+#include "tests/walkthrough/gltf_test_scene.h"
+
+namespace inkflow {
+namespace {
+
+TEST(GltfExport, RoundTripsThroughTinygltf) {
+  const auto layers = test::gltf_test_layers();
+  GltfCamera cam;
+  cam.position = {2, -1.5, 6};
+  cam.target = {2, -1.5, 0};
+  const std::string bytes = glb_bytes(layers, cam, {{"units_per_pixel", 0.01}});
+  tinygltf::Model m;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromMemory(&m, &err, &warn,
+                                          reinterpret_cast<const unsigned char*>(bytes.data()),
+                                          static_cast<unsigned int>(bytes.size())))
+      << err;
+  EXPECT_TRUE(warn.empty()) << warn;
+  ASSERT_EQ(m.meshes.size(), layers.size());
+  ASSERT_EQ(m.nodes.size(), layers.size() + 1);  // + the camera
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const auto& l = layers[i];
+    EXPECT_EQ(m.nodes[i].name, l.name);
+    const auto& prim = m.meshes[m.nodes[i].mesh].primitives.at(0);
+    const auto& pa = m.accessors[prim.attributes.at("POSITION")];
+    ASSERT_EQ(pa.count, l.positions.size());
+    const auto& pv = m.bufferViews[pa.bufferView];
+    const float* p = reinterpret_cast<const float*>(m.buffers[pv.buffer].data.data() +
+                                                    pv.byteOffset + pa.byteOffset);
+    for (std::size_t k = 0; k < l.positions.size(); ++k)
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[3 * k + c], l.positions[k][c], 1e-6);
+    const auto& ia = m.accessors[prim.indices];
+    ASSERT_EQ(ia.count, 3 * l.triangles.size());
+    const auto& iv = m.bufferViews[ia.bufferView];
+    const std::uint32_t* idx = reinterpret_cast<const std::uint32_t*>(
+        m.buffers[iv.buffer].data.data() + iv.byteOffset + ia.byteOffset);
+    for (std::size_t t = 0; t < l.triangles.size(); ++t)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(static_cast<int>(idx[3 * t + c]), l.triangles[t][c]);
+    // The texture decodes to the layer's image, alpha included.
+    const auto& mat = m.materials[prim.material];
+    EXPECT_EQ(mat.alphaMode, l.blend ? "BLEND" : "OPAQUE");
+    const auto& img = m.images[m.textures[mat.pbrMetallicRoughness.baseColorTexture.index].source];
+    ASSERT_EQ(img.width, l.texture.cols);
+    ASSERT_EQ(img.component, 4);
+    const int x = 200, y = 150, xo = 5, yo = 5;  // inside the rock / outside it
+    const unsigned char* in = &img.image[4 * (y * img.width + x)];
+    const unsigned char* out = &img.image[4 * (yo * img.width + xo)];
+    const int want_alpha_out = l.texture.channels() == 4 ? 0 : 255;
+    EXPECT_EQ(in[3], 255);
+    EXPECT_EQ(out[3], want_alpha_out) << l.name;
+    EXPECT_EQ(in[0], l.texture.ptr<uchar>(y)[x * l.texture.channels() + 2]);  // R (BGR source)
+  }
+  EXPECT_EQ(m.nodes.back().camera, 0);
+  EXPECT_EQ(m.cameras[0].type, "perspective");
+  EXPECT_TRUE(m.scenes[0].extras.Has("units_per_pixel"));
+  EXPECT_TRUE(m.nodes[2].extras.Has("depth"));
+}
+
+}  // namespace
+}  // namespace inkflow

@@ -1,0 +1,200 @@
+#include "walkthrough/gltf_export.h"
+
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace inkflow {
+
+namespace {
+
+/// Appends bytes to the one buffer, 4-byte aligned; returns the new view's index.
+int add_view(tinygltf::Model& m, const void* data, std::size_t size, int target) {
+  auto& buf = m.buffers[0].data;
+  while (buf.size() % 4) buf.push_back(0);
+  const std::size_t offset = buf.size();
+  buf.resize(offset + size);
+  std::memcpy(buf.data() + offset, data, size);
+  tinygltf::BufferView v;
+  v.buffer = 0;
+  v.byteOffset = offset;
+  v.byteLength = size;
+  if (target) v.target = target;
+  m.bufferViews.push_back(v);
+  return static_cast<int>(m.bufferViews.size()) - 1;
+}
+
+tinygltf::Value to_value(const nlohmann::json& j) {
+  if (j.is_object()) {
+    tinygltf::Value::Object o;
+    for (auto it = j.begin(); it != j.end(); ++it) o[it.key()] = to_value(it.value());
+    return tinygltf::Value(o);
+  }
+  if (j.is_array()) {
+    tinygltf::Value::Array a;
+    for (const auto& v : j) a.push_back(to_value(v));
+    return tinygltf::Value(a);
+  }
+  if (j.is_boolean()) return tinygltf::Value(j.get<bool>());
+  if (j.is_number_integer()) return tinygltf::Value(j.get<int>());
+  if (j.is_number()) return tinygltf::Value(j.get<double>());
+  if (j.is_string()) return tinygltf::Value(j.get<std::string>());
+  return tinygltf::Value();
+}
+
+int add_layer(tinygltf::Model& m, const GltfLayer& l) {
+  INKFLOW_CHECK(!l.positions.empty() && l.positions.size() == l.uv.size());
+  INKFLOW_CHECK(!l.triangles.empty());
+  // Positions (with their bounds, which glTF requires), texture coordinates, indices.
+  std::vector<float> pos, uv;
+  std::vector<double> lo(3, 1e300), hi(3, -1e300);
+  for (const auto& p : l.positions)
+    for (int k = 0; k < 3; ++k) {
+      pos.push_back(static_cast<float>(p[k]));
+      lo[k] = std::min(lo[k], static_cast<double>(static_cast<float>(p[k])));
+      hi[k] = std::max(hi[k], static_cast<double>(static_cast<float>(p[k])));
+    }
+  for (const auto& t : l.uv)
+    uv.push_back(static_cast<float>(t.x)), uv.push_back(static_cast<float>(t.y));
+  std::vector<std::uint32_t> idx;
+  for (const auto& t : l.triangles)
+    for (int k : t) {
+      INKFLOW_CHECK(k >= 0 && k < static_cast<int>(l.positions.size()));
+      idx.push_back(static_cast<std::uint32_t>(k));
+    }
+  auto accessor = [&](int view, int component, int type, std::size_t count) {
+    tinygltf::Accessor a;
+    a.bufferView = view;
+    a.componentType = component;
+    a.type = type;
+    a.count = count;
+    m.accessors.push_back(a);
+    return static_cast<int>(m.accessors.size()) - 1;
+  };
+  const int a_pos = accessor(add_view(m, pos.data(), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
+                             TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, l.positions.size());
+  m.accessors[a_pos].minValues = lo;
+  m.accessors[a_pos].maxValues = hi;
+  const int a_uv = accessor(add_view(m, uv.data(), uv.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
+                            TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, l.uv.size());
+  const int a_idx =
+      accessor(add_view(m, idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, idx.size());
+  // The texture: a PNG in a buffer view.
+  cv::Mat rgba;
+  if (l.texture.channels() == 4)
+    rgba = l.texture;
+  else
+    cv::cvtColor(l.texture, rgba, cv::COLOR_BGR2BGRA);
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", rgba, png)) throw ProcessingError(l.name + ": PNG encoding failed");
+  tinygltf::Image img;
+  img.name = l.name;
+  img.mimeType = "image/png";
+  img.bufferView = add_view(m, png.data(), png.size(), 0);
+  m.images.push_back(img);
+  tinygltf::Texture tex;
+  tex.source = static_cast<int>(m.images.size()) - 1;
+  tex.sampler = 0;
+  m.textures.push_back(tex);
+  tinygltf::Material mat;
+  mat.name = l.name;
+  mat.pbrMetallicRoughness.baseColorTexture.index = static_cast<int>(m.textures.size()) - 1;
+  mat.pbrMetallicRoughness.metallicFactor = 0.0;
+  mat.pbrMetallicRoughness.roughnessFactor = 1.0;
+  mat.alphaMode = l.blend ? "BLEND" : "OPAQUE";
+  mat.doubleSided = true;
+  m.materials.push_back(mat);
+  tinygltf::Primitive prim;
+  prim.attributes["POSITION"] = a_pos;
+  prim.attributes["TEXCOORD_0"] = a_uv;
+  prim.indices = a_idx;
+  prim.material = static_cast<int>(m.materials.size()) - 1;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  tinygltf::Mesh mesh;
+  mesh.name = l.name;
+  mesh.primitives.push_back(prim);
+  m.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.name = l.name;
+  node.mesh = static_cast<int>(m.meshes.size()) - 1;
+  if (!l.extras.empty()) node.extras = to_value(l.extras);
+  m.nodes.push_back(node);
+  return static_cast<int>(m.nodes.size()) - 1;
+}
+
+/// A unit quaternion (x, y, z, w) turning the camera's -z axis towards target.
+std::vector<double> look_at(const Vec3& eye, const Vec3& target) {
+  double f[3] = {target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]};
+  const double n = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+  if (n < 1e-12) return {0, 0, 0, 1};
+  for (double& v : f) v /= n;
+  // Yaw round y, then pitch round x: -z -> f.
+  const double yaw = std::atan2(-f[0], -f[2]), pitch = std::asin(std::clamp(f[1], -1.0, 1.0));
+  const double cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
+  const double cp = std::cos(pitch / 2), sp = std::sin(pitch / 2);
+  // q = q_yaw * q_pitch
+  return {cy * sp, sy * cp, -sy * sp, cy * cp};
+}
+
+}  // namespace
+
+std::string glb_bytes(const std::vector<GltfLayer>& layers, const GltfCamera& cam,
+                      const nlohmann::json& extras) {
+  tinygltf::Model m;
+  m.asset.version = "2.0";
+  m.asset.generator = "inkflow";
+  m.buffers.resize(1);
+  tinygltf::Sampler s;
+  s.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+  s.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+  s.wrapS = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+  s.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+  m.samplers.push_back(s);
+  tinygltf::Scene scene;
+  scene.name = "inkflow scene";
+  for (const auto& l : layers) scene.nodes.push_back(add_layer(m, l));
+  tinygltf::Camera c;
+  c.type = "perspective";
+  c.name = "default";
+  c.perspective.yfov = cam.yfov_deg * M_PI / 180.0;
+  c.perspective.aspectRatio = cam.aspect;
+  c.perspective.znear = cam.znear;
+  c.perspective.zfar = cam.zfar;
+  m.cameras.push_back(c);
+  tinygltf::Node cn;
+  cn.name = "default camera";
+  cn.camera = 0;
+  cn.translation = {cam.position[0], cam.position[1], cam.position[2]};
+  cn.rotation = look_at(cam.position, cam.target);
+  m.nodes.push_back(cn);
+  scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
+  if (!extras.empty()) scene.extras = to_value(extras);
+  m.scenes.push_back(scene);
+  m.defaultScene = 0;
+  tinygltf::TinyGLTF writer;
+  std::ostringstream out;
+  if (!writer.WriteGltfSceneToStream(&m, out, false, true))
+    throw ProcessingError("glTF: the scene could not be serialised");
+  return out.str();
+}
+
+void write_glb(const std::string& path, const std::vector<GltfLayer>& layers,
+               const GltfCamera& camera, const nlohmann::json& extras) {
+  const std::string bytes = glb_bytes(layers, camera, extras);
+  write_atomically(path, [&](const std::string& tmp) {
+    std::ofstream f(tmp, std::ios::binary);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!f) throw InputError(path, "cannot be written");
+  });
+}
+
+}  // namespace inkflow
