@@ -26,6 +26,17 @@ nlohmann::json object_json(const ProjectObject& o) {
           {"radius", o.radius}, {"loop", o.loop}};
 }
 
+nlohmann::json scene_object_json(const SceneObjectSpec& o) {
+  nlohmann::json h = nlohmann::json::array();
+  for (const auto& s : o.heights)
+    h.push_back({{"path", points_to_json(s.path)}, {"height", s.height}});
+  return {{"name", o.name},
+          {"polygon", points_to_json(o.polygon)},
+          {"scribble", points_to_json(o.scribble)},
+          {"depth", o.depth},
+          {"heights", h}};
+}
+
 nlohmann::json scribble_json(const Scribble& s) {
   return {{"path", points_to_json(s.path)}, {"speed", s.speed}, {"radius", s.radius}};
 }
@@ -40,6 +51,12 @@ nlohmann::json project_schema(const nlohmann::json& extraction, const nlohmann::
   j["obstacles"]["polygons"] = j["polygons"];
   j["objects"] = nlohmann::json::array({object_json(ProjectObject{})});
   j["scribbles"] = nlohmann::json::array({scribble_json(Scribble{})});
+  SceneObjectSpec example;
+  example.heights.push_back({});
+  j["scene"]["objects"] = nlohmann::json::array({scene_object_json(example)});
+  j["scene"]["objects"][0]["polygon"] = j["polygons"][0];
+  j["scene"]["objects"][0]["scribble"] = j["polygons"][0];
+  j["scene"]["objects"][0]["heights"][0]["path"] = j["polygons"][0];
   j["extraction"] = extraction.empty() ? nlohmann::json() : extraction;
   j["animation"] = animation.empty() ? nlohmann::json() : animation;
   return j;
@@ -66,6 +83,8 @@ nlohmann::json Project::to_json() const {
   j["scribbles"] = nlohmann::json::array();
   for (const auto& s : scribbles) j["scribbles"].push_back(scribble_json(s));
   j["strokes"] = strokes;
+  j["scene"] = {{"objects", nlohmann::json::array()}, {"water_depth", water_depth}};
+  for (const auto& o : scene_objects) j["scene"]["objects"].push_back(scene_object_json(o));
   j["extraction"] = extraction;
   nlohmann::json f = field.to_json();
   f.erase("direction");  // the project's own keys
@@ -156,6 +175,42 @@ Project read_project(const std::string& path, const nlohmann::json& extraction_s
       p.scribbles.push_back(std::move(s));
     }
   if (j.contains("strokes")) p.strokes = j["strokes"].get<std::string>();
+  if (j.contains("scene")) {
+    const auto& sc = j["scene"];
+    if (sc.contains("water_depth")) p.water_depth = sc["water_depth"].get<double>();
+    if (sc.contains("objects"))
+      for (std::size_t k = 0; k < sc["objects"].size(); ++k) {
+        const auto& v = sc["objects"][k];
+        const std::string ptr = "/scene/objects/" + std::to_string(k);
+        SceneObjectSpec o;
+        if (v.contains("name")) o.name = v["name"].get<std::string>();
+        if (v.contains("polygon")) o.polygon = points(v["polygon"], ptr + "/polygon");
+        if (v.contains("scribble")) o.scribble = points(v["scribble"], ptr + "/scribble");
+        if (o.polygon.empty() == o.scribble.empty())
+          throw InputError(doc.where(ptr), "give either a \"polygon\" or a \"scribble\"");
+        if (!o.polygon.empty() && o.polygon.size() < 3)
+          throw InputError(doc.where(ptr + "/polygon"), "needs at least 3 points");
+        if (!o.scribble.empty() && o.scribble.size() < 3)
+          throw InputError(doc.where(ptr + "/scribble"),
+                           "needs at least 3 points round the object");
+        if (v.contains("depth")) o.depth = v["depth"].get<double>();
+        if (!std::isfinite(o.depth) || o.depth < 0)
+          throw InputError(doc.where(ptr + "/depth"), "must be >= 0");
+        if (v.contains("heights"))
+          for (std::size_t h = 0; h < v["heights"].size(); ++h) {
+            const auto& hv = v["heights"][h];
+            const std::string hp = ptr + "/heights/" + std::to_string(h);
+            HeightScribble hs;
+            if (!hv.contains("path")) throw InputError(doc.where(hp), "needs a \"path\"");
+            hs.path = points(hv["path"], hp + "/path");
+            if (hv.contains("height")) hs.height = hv["height"].get<double>();
+            if (!std::isfinite(hs.height))
+              throw InputError(doc.where(hp + "/height"), "must be finite");
+            o.heights.push_back(std::move(hs));
+          }
+        p.scene_objects.push_back(std::move(o));
+      }
+  }
   if (j.contains("extraction")) p.extraction = j["extraction"];
   if (j.contains("animation")) p.animation = j["animation"];
   return p;

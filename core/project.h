@@ -24,6 +24,24 @@ struct ProjectObject {
   bool loop = true;        ///< start again at the beginning of the path
 };
 
+/// A height scribble: a polyline on an object whose points stand height
+/// painting pixels out of the object's plane (Sec. 4.1).
+struct HeightScribble {
+  Polyline path;       ///< painting pixels
+  double height = 20;  ///< painting pixels
+};
+
+/// An object of the 2.5D scene (Sec. 4.1): an outline given as a polygon, or
+/// a few points round it that Intelligent Scissors join along the painting's
+/// edges; its depth in front of the background; its height scribbles.
+struct SceneObjectSpec {
+  std::string name = "object";
+  Polyline polygon;    ///< the outline, painting pixels (or empty)
+  Polyline scribble;   ///< points round the object (or empty), painting pixels
+  double depth = 100;  ///< painting pixels in front of the background
+  std::vector<HeightScribble> heights;
+};
+
 struct Project {
   static constexpr int kVersion = 1;
   std::string file;      ///< where it was read from / will be written (for relative paths)
@@ -35,7 +53,9 @@ struct Project {
   bool extracted_obstacles = true;          ///< also use the ink masses extraction finds
   std::vector<ProjectObject> objects;
   std::vector<Scribble> scribbles;
-  std::string strokes;  ///< cached strokes.json ("" = extract at run time)
+  std::string strokes;                         ///< cached strokes.json ("" = extract at run time)
+  std::vector<SceneObjectSpec> scene_objects;  ///< the 2.5D scene's objects
+  double water_depth = 0;                      ///< the flow plane's depth, painting pixels
   /// Stage parameters. extraction is checked by the app against
   /// ExtractOptions (core does not know it); field is FieldOptions (its
   /// direction and relation are the project's global direction and relation);

@@ -153,8 +153,8 @@ std::vector<std::array<Vec2, 2>> edge_constraints(const cv::Mat& painting, const
 ObjectMesh mesh_object(const cv::Mat& painting, const Polyline& outline, const ObjectMeshOptions& o,
                        const std::string& name) {
   if (outline.size() < 3) throw InputError(name, "an outline needs at least 3 points");
-  if (std::abs(polygon_area(outline)) < 1.0) throw InputError(name, "the outline has no area");
   if (polygon_self_intersects(outline)) throw InputError(name, "the outline crosses itself");
+  if (std::abs(polygon_area(outline)) < 1.0) throw InputError(name, "the outline has no area");
   ObjectMesh m;
   m.outline = chamfer_sharp_corners(outline);
   m.constraints = edge_constraints(painting, m.outline, o);

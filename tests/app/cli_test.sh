@@ -179,5 +179,27 @@ expect 2 "animate: wrong type in the project" -- "$bin" animate "$tmp/badtype.js
 expect_msg "line 4"
 expect_absent "$tmp/out/g.mp4"
 
+# inkflow scene
+scene_proj() {  # $1: file, $2: the scene objects JSON
+  printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "regions": [[0, 120, 320, 120]],\n "scene": {"water_depth": 4, "objects": %s}\n}\n' "$2" >"$1"
+}
+scene_proj "$tmp/scene.json" '[{"name": "rock", "polygon": [[100, 40], [180, 40], [190, 100], [110, 110]], "depth": 50, "heights": [{"path": [[140, 70], [150, 75]], "height": 20}]}, {"name": "isle", "scribble": [[220, 60], [280, 60], [280, 110], [220, 110]], "depth": 30}]'
+expect 0 "scene" -- "$bin" scene "$tmp/scene.json" -o "$tmp/out/scene.glb"
+[ "$(head -c 4 "$tmp/out/scene.glb")" = "glTF" ] || { echo "FAIL: scene wrote no GLB"; fails=$((fails + 1)); }
+scene_proj "$tmp/scene_off.json" '[{"name": "rock", "scribble": [[100, 40], [900, 40], [190, 100]]}]'
+expect 2 "scene: scribble off the painting" -- "$bin" scene "$tmp/scene_off.json" -o "$tmp/out/s1.glb"
+expect_msg "scene object 0 (rock)"
+expect_absent "$tmp/out/s1.glb"
+scene_proj "$tmp/scene_bow.json" '[{"name": "bow", "polygon": [[10, 10], [100, 100], [100, 10], [10, 100]]}]'
+expect 2 "scene: self-intersecting polygon" -- "$bin" scene "$tmp/scene_bow.json" -o "$tmp/out/s2.glb"
+expect_msg "crosses itself"
+expect_absent "$tmp/out/s2.glb"
+scene_proj "$tmp/scene_flat.json" '[{"name": "flat", "polygon": [[10, 10], [50, 10], [90, 10]]}]'
+expect 2 "scene: an object with no area" -- "$bin" scene "$tmp/scene_flat.json" -o "$tmp/out/s3.glb"
+expect_msg "no area"
+expect_absent "$tmp/out/s3.glb"
+expect 2 "scene: unwritable GLB" -- "$bin" scene "$tmp/scene.json" -o "$tmp/missing_dir/s.glb"
+expect_msg "missing_dir"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -1,0 +1,64 @@
+// inkflow scene: the 2.5D scene of a project (TVCG 2016 Sec. 4.1) as glTF 2.0 binary.
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/project.h"
+#include "stroke_extraction/extract_strokes.h"
+#include "walkthrough/gltf_export.h"
+#include "walkthrough/scene_builder.h"
+
+namespace inkflow::app {
+
+namespace fs = std::filesystem;
+
+Command add_scene_command(CLI::App& app) {
+  auto* cmd =
+      app.add_subcommand("scene", "Build a project's 2.5D scene and write it as glTF (.glb)");
+  struct Args {
+    std::string project, out;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("project", a->project, "project.json (its \"scene\" section)")->required();
+  cmd->add_option("-o,--output", a->out, "scene.glb to write")->required();
+  return [a]() {
+    check_output_path(a->out);
+    if (fs::path(a->out).extension() != ".glb") throw InputError(a->out, "must end in .glb");
+    const Project p = read_project(a->project, ExtractOptions().to_json(), nlohmann::json());
+    if (p.scene_objects.empty())
+      throw InputError(a->project, "scene.objects is empty: give the objects to lift");
+    const cv::Mat painting = read_image_bgr(p.resolve(p.painting));
+    const FlowRegions regions{p.regions, p.polygons};
+    validate_regions(regions, painting.cols, painting.rows, a->project + ": regions",
+                     a->project + ": polygons");
+    cv::Mat water;
+    if (!p.regions.empty() || !p.polygons.empty())
+      water = region_mask(regions, painting.cols, painting.rows);
+    const SceneOptions so;
+    const Scene scene =
+        build_scene(painting, p.scene_objects, water, p.water_depth, so, a->project);
+    const GltfCamera camera = default_camera(scene, so);
+    nlohmann::json extras = {{"project", a->project},
+                             {"painting", p.painting},
+                             {"painting_size", {painting.cols, painting.rows}},
+                             {"water_depth", p.water_depth},
+                             {"options", so.to_json()}};
+    write_glb(a->out, scene_layers(scene, so), camera, extras);
+    std::size_t triangles = 0;
+    double min_angle = 180;
+    for (const auto& ob : scene.objects) {
+      triangles += ob.mesh.triangles.size();
+      min_angle = std::min(min_angle, ob.mesh.min_angle_deg());
+    }
+    std::cout << "scene: " << scene.objects.size() << " objects (" << triangles
+              << " triangles, smallest angle " << min_angle << " deg)"
+              << (water.empty() ? "" : ", a flow plane") << ", the background -> " << a->out
+              << "\n";
+    return 0;
+  };
+}
+
+}  // namespace inkflow::app

@@ -1,0 +1,72 @@
+// The 2.5D scene (TVCG 2016 Sec. 4.1): objects cut out of the painting along
+// their outlines (polygons, or scribbled points joined along the painting's
+// edges by Intelligent Scissors), meshed with their edges, lifted by height
+// scribbles (inverse distance weighting, the outline at height 0) and set at
+// their own depths in front of the background, which has them inpainted away;
+// the water is a flow plane at its own depth.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/project.h"
+#include "walkthrough/gltf_export.h"
+#include "walkthrough/object_mesh.h"
+
+namespace inkflow {
+
+struct SceneOptions {
+  ObjectMeshOptions mesh;
+  double idw_power = 2.0;         ///< inverse distance weighting exponent
+  double units_per_pixel = 0.01;  ///< scene units per painting pixel (glTF)
+  double inpaint_radius = 5.0;    ///< cv::inpaint (Telea) for the background, px
+  double outline_epsilon = 1.0;   ///< simplification of scissors outlines, px
+  nlohmann::json to_json() const;
+};
+
+struct SceneObject {
+  std::string name;
+  Polyline outline;  ///< painting pixels
+  ObjectMesh mesh;
+  std::vector<double> heights;  ///< per mesh vertex, painting pixels
+  double depth = 0;             ///< painting pixels in front of the background
+  cv::Mat texture;              ///< CV_8UC4: the painting, alpha = inside the outline
+};
+
+struct Scene {
+  cv::Mat painting;    ///< CV_8UC3
+  cv::Mat background;  ///< the painting with the objects inpainted away
+  std::vector<SceneObject> objects;
+  cv::Mat water;  ///< CV_8UC1 flow-region mask (255 inside; may be empty)
+  double water_depth = 0;
+};
+
+/// Joins points round an object (painting pixels, >= 3, in order) into a
+/// closed outline along the painting's edges with Intelligent Scissors
+/// (cv::segmentation::IntelligentScissorsMB), simplified by epsilon px.
+/// Throws InputError naming `name` for a point off the painting.
+Polyline scissors_outline(const cv::Mat& painting, const Polyline& points, double epsilon,
+                          const std::string& name);
+
+/// Heights at points by inverse distance weighting of the height scribbles'
+/// points (resampled every 2 px) and of the outline's points at height 0:
+/// h(p) = sum w_i h_i / sum w_i, w_i = 1 / d_i^power (exact at a sample).
+std::vector<double> idw_heights(const std::vector<Vec2>& points, const Polyline& outline,
+                                const std::vector<HeightScribble>& scribbles, double power);
+
+/// Builds the scene. water: the flow-region mask (may be empty); source names
+/// the project in messages. Throws InputError for a bad object.
+Scene build_scene(const cv::Mat& painting, const std::vector<SceneObjectSpec>& objects,
+                  const cv::Mat& water, double water_depth, const SceneOptions& options,
+                  const std::string& source);
+
+/// The scene as glTF layers: background (z = 0), flow plane, objects;
+/// x = px * u, y = -py * u, z = (depth + height) * u with u = units_per_pixel.
+std::vector<GltfLayer> scene_layers(const Scene& scene, const SceneOptions& options);
+
+/// A default camera: in front of the painting's centre, seeing all of it.
+GltfCamera default_camera(const Scene& scene, const SceneOptions& options);
+
+}  // namespace inkflow
