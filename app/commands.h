@@ -16,5 +16,6 @@ Command add_init_command(CLI::App& app);
 Command add_groups_command(CLI::App& app);
 Command add_animate_command(CLI::App& app);
 Command add_scene_command(CLI::App& app);
+Command add_shot_command(CLI::App& app);
 
 }  // namespace inkflow::app

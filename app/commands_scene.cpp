@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/scene_pipeline.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -28,18 +29,9 @@ Command add_scene_command(CLI::App& app) {
     check_output_path(a->out);
     if (fs::path(a->out).extension() != ".glb") throw InputError(a->out, "must end in .glb");
     const Project p = read_project(a->project, ExtractOptions().to_json(), nlohmann::json());
-    if (p.scene_objects.empty())
-      throw InputError(a->project, "scene.objects is empty: give the objects to lift");
-    const cv::Mat painting = read_image_bgr(p.resolve(p.painting));
-    const FlowRegions regions{p.regions, p.polygons};
-    validate_regions(regions, painting.cols, painting.rows, a->project + ": regions",
-                     a->project + ": polygons");
-    cv::Mat water;
-    if (!p.regions.empty() || !p.polygons.empty())
-      water = region_mask(regions, painting.cols, painting.rows);
     const SceneOptions so;
-    const Scene scene =
-        build_scene(painting, p.scene_objects, water, p.water_depth, so, a->project);
+    const Scene scene = project_scene(p, a->project, so);
+    const cv::Mat& painting = scene.painting;
     const GltfCamera camera = default_camera(scene, so);
     nlohmann::json extras = {{"project", a->project},
                              {"painting", p.painting},
@@ -55,7 +47,7 @@ Command add_scene_command(CLI::App& app) {
     }
     std::cout << "scene: " << scene.objects.size() << " objects (" << triangles
               << " triangles, smallest angle " << min_angle << " deg)"
-              << (water.empty() ? "" : ", a flow plane") << ", the background -> " << a->out
+              << (scene.water.empty() ? "" : ", a flow plane") << ", the background -> " << a->out
               << "\n";
     return 0;
   };

@@ -201,5 +201,17 @@ expect_absent "$tmp/out/s3.glb"
 expect 2 "scene: unwritable GLB" -- "$bin" scene "$tmp/scene.json" -o "$tmp/missing_dir/s.glb"
 expect_msg "missing_dir"
 
+# inkflow shot
+expect 0 "shot" -- "$bin" shot "$tmp/scene.json" -o "$tmp/out/shot.png" --size 320x240 --time 0.5
+[ -s "$tmp/out/shot.png" ] || { echo "FAIL: shot wrote no PNG"; fails=$((fails + 1)); }
+expect 2 "shot: a bad camera" -- "$bin" shot "$tmp/scene.json" -o "$tmp/out/shot2.png" --camera 1,2,3
+expect_msg "--camera"
+expect_absent "$tmp/out/shot2.png"
+expect 2 "shot: the camera on its target" -- "$bin" shot "$tmp/scene.json" -o "$tmp/out/shot3.png" --camera 1,1,1,1,1,1
+expect_absent "$tmp/out/shot3.png"
+expect 2 "shot: no scene objects" -- "$bin" shot "$tmp/out/proj.json" -o "$tmp/out/shot4.png"
+expect_msg "scene.objects"
+expect_absent "$tmp/out/shot4.png"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

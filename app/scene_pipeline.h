@@ -1,0 +1,29 @@
+// The 2.5D scene of a project and its shots (issue 5), shared by `inkflow
+// scene`, `inkflow shot`, the viewer and the tests.
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+
+#include "app/animation_pipeline.h"
+#include "core/project.h"
+#include "walkthrough/scene_builder.h"
+#include "walkthrough/scene_renderer.h"
+
+namespace inkflow::app {
+
+/// The project's scene: objects, background, and the water (the flow regions
+/// less the objects' outlines). Throws InputError for bad input.
+Scene project_scene(const Project& project, const std::string& project_path,
+                    const SceneOptions& options);
+
+/// Renders the scene from camera at frame `frame` of the animation (the
+/// water plane carries the animated strokes) into a width x height BGR image,
+/// headless. animation may be null (the still painting on the water).
+cv::Mat render_shot(const Scene& scene, const AnimationScene* animation,
+                    const SceneOptions& options, const SceneCamera& camera, double frame, int width,
+                    int height);
+
+}  // namespace inkflow::app

@@ -1,0 +1,190 @@
+#include "walkthrough/scene_renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "walkthrough/shaders.h"
+#include "walkthrough/stroke_renderer.h"
+
+namespace inkflow {
+
+SceneCamera camera_from(const GltfCamera& c) {
+  SceneCamera s;
+  s.position = c.position;
+  s.target = c.target;
+  s.fov_deg = c.yfov_deg;
+  s.znear = c.znear;
+  s.zfar = c.zfar;
+  return s;
+}
+
+WaterTexture::WaterTexture(int width, int height) : width_(width), height_(height) {
+  GLint previous = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+  glGenTextures(1, &texture_);
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw ProcessingError("water texture: framebuffer incomplete");
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+}
+
+WaterTexture::~WaterTexture() {
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteTextures(1, &texture_);
+}
+
+void WaterTexture::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width_, height_);
+}
+
+namespace {
+
+GLuint upload_rgba(const cv::Mat& image) {
+  cv::Mat rgba;
+  if (image.channels() == 4)
+    cv::cvtColor(image, rgba, cv::COLOR_BGRA2RGBA);
+  else if (image.channels() == 3)
+    cv::cvtColor(image, rgba, cv::COLOR_BGR2RGBA);
+  else
+    cv::cvtColor(image, rgba, cv::COLOR_GRAY2RGBA);
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.cols, rgba.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               rgba.data);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+}  // namespace
+
+struct SceneRenderer::Impl {
+  struct Layer {
+    GLuint vao = 0, vbo = 0, ibo = 0, texture = 0;
+    GLsizei indices = 0;
+    bool water = false, blend = true;
+    double depth = 0;
+  };
+  GLuint program = 0, mask = 0;
+  GLint u_vp = -1, u_image = -1, u_mask = -1, u_use_mask = -1;
+  std::vector<Layer> layers;  ///< drawing order: background, water, objects far to near
+};
+
+SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.program = compile_gl_program(shaders::kSceneVert, shaders::kSceneFrag, "scene shader");
+  m.u_vp = glGetUniformLocation(m.program, "view_projection");
+  m.u_image = glGetUniformLocation(m.program, "image");
+  m.u_mask = glGetUniformLocation(m.program, "mask");
+  m.u_use_mask = glGetUniformLocation(m.program, "use_mask");
+  if (!scene.water.empty()) m.mask = upload_rgba(scene.water);
+  for (const GltfLayer& l : scene_layers(scene, options)) {
+    Impl::Layer g;
+    const std::string kind = l.extras.value("kind", std::string());
+    g.water = kind == "flow plane";
+    g.blend = l.blend;
+    g.depth = l.extras.value("depth", 0.0);
+    std::vector<float> v;
+    for (std::size_t k = 0; k < l.positions.size(); ++k) {
+      for (int c = 0; c < 3; ++c) v.push_back(static_cast<float>(l.positions[k][c]));
+      v.push_back(static_cast<float>(l.uv[k].x));
+      v.push_back(static_cast<float>(l.uv[k].y));
+    }
+    std::vector<GLuint> idx;
+    for (const auto& t : l.triangles)
+      for (int k : t) idx.push_back(static_cast<GLuint>(k));
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(1, &g.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, v.size() * sizeof(float), v.data(), GL_STATIC_DRAW);
+    glGenBuffers(1, &g.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, idx.size() * sizeof(GLuint), idx.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(0);
+    glEnableVertexAttribArray(1);
+    glBindVertexArray(0);
+    g.indices = static_cast<GLsizei>(idx.size());
+    g.texture = upload_rgba(l.texture);
+    m.layers.push_back(g);
+  }
+  // Far to near: the background (depth 0) first, then by depth.
+  std::stable_sort(m.layers.begin(), m.layers.end(),
+                   [](const Impl::Layer& a, const Impl::Layer& b) { return a.depth < b.depth; });
+}
+
+SceneRenderer::~SceneRenderer() {
+  for (auto& g : impl_->layers) {
+    glDeleteVertexArrays(1, &g.vao);
+    glDeleteBuffers(1, &g.vbo);
+    glDeleteBuffers(1, &g.ibo);
+    glDeleteTextures(1, &g.texture);
+  }
+  if (impl_->mask) glDeleteTextures(1, &impl_->mask);
+  glDeleteProgram(impl_->program);
+}
+
+void SceneRenderer::draw(const SceneCamera& c, int width, int height, unsigned int water) const {
+  const Impl& m = *impl_;
+  const glm::vec3 eye(c.position[0], c.position[1], c.position[2]);
+  const glm::vec3 at(c.target[0], c.target[1], c.target[2]);
+  const glm::mat4 vp = glm::perspective(glm::radians(static_cast<float>(c.fov_deg)),
+                                        static_cast<float>(width) / std::max(1, height),
+                                        static_cast<float>(c.znear), static_cast<float>(c.zfar)) *
+                       glm::lookAt(eye, at, glm::vec3(0, 1, 0));
+  glClearColor(0.f, 0.f, 0.f, 1.f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glUseProgram(m.program);
+  glUniformMatrix4fv(m.u_vp, 1, GL_FALSE, glm::value_ptr(vp));
+  glUniform1i(m.u_image, 0);
+  glUniform1i(m.u_mask, 1);
+  for (const auto& g : m.layers) {
+    const bool animated = g.water && water != 0 && m.mask != 0;
+    glUniform1i(m.u_use_mask, animated ? 1 : 0);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, m.mask);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, animated ? water : g.texture);
+    if (g.blend) {
+      glEnable(GL_BLEND);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    } else {
+      glDisable(GL_BLEND);
+    }
+    glBindVertexArray(g.vao);
+    glDrawElements(GL_TRIANGLES, g.indices, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+}
+
+}  // namespace inkflow

@@ -1,0 +1,18 @@
+#version 330 core
+// A layer's texture with its alpha (the object's cut-out, the water's mask);
+// fully transparent fragments are dropped so they leave the depth buffer alone.
+in vec2 v_uv;
+uniform sampler2D image;  // the layer's texture (top row first)
+uniform sampler2D mask;   // the water plane: alpha, while image is the animated water
+uniform int use_mask;     // 1: image is a framebuffer (bottom row first), alpha from mask
+out vec4 colour;
+void main() {
+  vec4 c;
+  if (use_mask == 1) {
+    c = vec4(texture(image, vec2(v_uv.x, 1.0 - v_uv.y)).rgb, texture(mask, v_uv).r);
+  } else {
+    c = texture(image, v_uv);
+  }
+  if (c.a < 0.01) discard;
+  colour = c;
+}
