@@ -4,7 +4,7 @@ inkflow_add_library(app
   PUBLIC_DEPS inkflow::core inkflow::stroke_extraction inkflow::walkthrough
   PRIVATE_DEPS opencv_imgproc)
 
-add_executable(inkflow main.cpp commands_synth.cpp commands_extract.cpp commands_field.cpp commands_init.cpp commands_groups.cpp commands_animate.cpp commands_scene.cpp commands_shot.cpp)
+add_executable(inkflow main.cpp commands_synth.cpp commands_extract.cpp commands_field.cpp commands_init.cpp commands_groups.cpp commands_animate.cpp commands_scene.cpp commands_shot.cpp commands_view.cpp)
 target_link_libraries(inkflow PRIVATE inkflow::app inkflow::core inkflow::stroke_extraction inkflow::walkthrough
                                       opencv_videoio opencv_imgproc opencv_imgcodecs CLI11::CLI11)
 target_compile_definitions(inkflow PRIVATE INKFLOW_VERSION="${PROJECT_VERSION}")

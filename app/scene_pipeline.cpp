@@ -39,7 +39,8 @@ cv::Mat render_shot(const Scene& scene, const AnimationScene* animation,
   std::unique_ptr<WaterTexture> water;
   if (animation && !scene.water.empty()) {
     const cv::Mat& p = animation->painting;
-    water = std::make_unique<WaterTexture>(p.cols, p.rows);
+    const cv::Size ws = water_texture_size(scene, width, height);
+    water = std::make_unique<WaterTexture>(ws.width, ws.height);
     const StrokeRenderer strokes(p, animation->background, animation->obstacles);
     water->bind();
     strokes.draw(animation->meshes(frame), {0, 0, p.cols, p.rows});

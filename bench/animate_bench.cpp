@@ -15,6 +15,8 @@
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/headless_gl.h"
+#include "walkthrough/scene_builder.h"
+#include "walkthrough/scene_renderer.h"
 #include "walkthrough/stroke_renderer.h"
 
 namespace {
@@ -156,5 +158,53 @@ void BM_AnimateReadBack(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AnimateReadBack)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// One viewer frame (issue 5): the 300-stroke water drawn into the flow
+/// plane's texture, then the whole scene (background, flow plane, two lifted
+/// rocks) at 1280x720 from an oblique camera, finished (what the viewer's
+/// loop does per frame, without the window's buffer swap).
+void BM_ViewerFrame(benchmark::State& state) {
+  using namespace inkflow;
+  const BenchScene& sc = scene();
+  std::unique_ptr<HeadlessGlContext> gl;
+  try {
+    gl = std::make_unique<HeadlessGlContext>(1280, 720);
+  } catch (const ProcessingError& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  gl->bind();
+  std::vector<SceneObjectSpec> objects(2);
+  for (int k = 0; k < 24; ++k) {
+    const double a = 2 * M_PI * k / 24;
+    objects[0].polygon.push_back({500 + 120 * std::cos(a), 400 + 90 * std::sin(a)});
+    objects[1].polygon.push_back({1150 + 90 * std::cos(a), 650 + 70 * std::sin(a)});
+  }
+  objects[0].heights = {{{{480, 400}, {520, 400}}, 40.0}};
+  cv::Mat water = cv::Mat::zeros(sc.p.image.size(), CV_8U);
+  water(cv::Rect(sc.p.truth.flow_region.x, sc.p.truth.flow_region.y, sc.p.truth.flow_region.width,
+                 sc.p.truth.flow_region.height))
+      .setTo(255);
+  const SceneOptions so;
+  const Scene scene3d = build_scene(sc.p.image, objects, water, 0, so, "bench");
+  const SceneRenderer renderer(scene3d, so);
+  const cv::Size ws = water_texture_size(scene3d, 1280, 720);  // 1097 x 686
+  WaterTexture tex(ws.width, ws.height);
+  const StrokeRenderer strokes(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
+  SceneCamera cam = camera_from(default_camera(scene3d, so));
+  cam.position[0] += 3, cam.position[1] += 2, cam.position[2] -= 4;
+  double frame = 100;
+  for (auto _ : state) {
+    tex.bind();
+    strokes.draw(sc.meshes(frame), {0, 0, 1600, 1000});
+    gl->bind();
+    renderer.draw(cam, 1280, 720, tex.texture());
+    gl->finish();
+    frame += 1;
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ViewerFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

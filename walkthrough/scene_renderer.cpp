@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <opencv2/imgproc.hpp>
@@ -23,6 +24,15 @@ SceneCamera camera_from(const GltfCamera& c) {
   s.znear = c.znear;
   s.zfar = c.zfar;
   return s;
+}
+
+cv::Size water_texture_size(const Scene& scene, int width, int height) {
+  (void)width;
+  // default_camera fits the painting's height, with a 5% margin, into the view.
+  const double pw = scene.painting.cols, ph = scene.painting.rows;
+  const double s = std::min(1.0, height / (1.05 * ph));
+  return {std::max(16, static_cast<int>(std::lround(pw * s))),
+          std::max(16, static_cast<int>(std::lround(ph * s)))};
 }
 
 WaterTexture::WaterTexture(int width, int height) : width_(width), height_(height) {
@@ -82,7 +92,7 @@ struct SceneRenderer::Impl {
   struct Layer {
     GLuint vao = 0, vbo = 0, ibo = 0, texture = 0;
     GLsizei indices = 0;
-    bool water = false, blend = true;
+    bool water = false;
     double depth = 0;
   };
   GLuint program = 0, mask = 0;
@@ -103,7 +113,6 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
     Impl::Layer g;
     const std::string kind = l.extras.value("kind", std::string());
     g.water = kind == "flow plane";
-    g.blend = l.blend;
     g.depth = l.extras.value("depth", 0.0);
     std::vector<float> v;
     for (std::size_t k = 0; k < l.positions.size(); ++k) {
@@ -132,9 +141,15 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
     g.texture = upload_rgba(l.texture);
     m.layers.push_back(g);
   }
-  // Far to near: the background (depth 0) first, then by depth.
+  // Near to far: every layer's alpha is a cut-out (0 or 1), so layers are
+  // drawn opaque with the transparent part discarded, nearest first, and the
+  // depth test rejects what they hide before it is shaded (overdraw is the
+  // budget on CPU GL).
+  // At equal depth the later layer (objects after the flow plane after the
+  // background) lies on top, so it goes first.
+  std::reverse(m.layers.begin(), m.layers.end());
   std::stable_sort(m.layers.begin(), m.layers.end(),
-                   [](const Impl::Layer& a, const Impl::Layer& b) { return a.depth < b.depth; });
+                   [](const Impl::Layer& a, const Impl::Layer& b) { return a.depth > b.depth; });
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -160,7 +175,8 @@ void SceneRenderer::draw(const SceneCamera& c, int width, int height, unsigned i
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   glUseProgram(m.program);
   glUniformMatrix4fv(m.u_vp, 1, GL_FALSE, glm::value_ptr(vp));
@@ -173,12 +189,6 @@ void SceneRenderer::draw(const SceneCamera& c, int width, int height, unsigned i
     glBindTexture(GL_TEXTURE_2D, m.mask);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, animated ? water : g.texture);
-    if (g.blend) {
-      glEnable(GL_BLEND);
-      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    } else {
-      glDisable(GL_BLEND);
-    }
     glBindVertexArray(g.vao);
     glDrawElements(GL_TRIANGLES, g.indices, GL_UNSIGNED_INT, nullptr);
   }

@@ -37,6 +37,11 @@ class WaterTexture {
   int width_ = 0, height_ = 0;
 };
 
+/// The water texture's size for a width x height view: one texel per screen
+/// pixel where the default camera shows the painting (it fits the painting's
+/// height), never above the painting's own size.
+cv::Size water_texture_size(const Scene& scene, int width, int height);
+
 class SceneRenderer {
  public:
   /// Uploads the scene's layers (needs a current GL 3.3 context).

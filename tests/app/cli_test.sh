@@ -213,5 +213,12 @@ expect 2 "shot: no scene objects" -- "$bin" shot "$tmp/out/proj.json" -o "$tmp/o
 expect_msg "scene.objects"
 expect_absent "$tmp/out/shot4.png"
 
+# inkflow view, under a virtual display when there is one
+if command -v xvfb-run >/dev/null 2>&1; then
+  expect 0 "view (xvfb)" -- xvfb-run -a -s "-screen 0 640x480x24" "$bin" view "$tmp/scene.json" --size 320x240 --frames 5 --screenshot "$tmp/out/view.png"
+  [ -s "$tmp/out/view.png" ] || { echo "FAIL: view saved no screenshot"; fails=$((fails + 1)); }
+fi
+expect 2 "view: a bad size" -- "$bin" view "$tmp/scene.json" --size 10x10
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -1,6 +1,7 @@
 #version 330 core
-// A layer's texture with its alpha (the object's cut-out, the water's mask);
-// fully transparent fragments are dropped so they leave the depth buffer alone.
+// A layer's texture with its alpha (the object's cut-out, the water's mask).
+// Layers are cut-outs drawn nearest first: the transparent part is discarded
+// so it leaves the depth buffer to the layers behind.
 in vec2 v_uv;
 uniform sampler2D image;  // the layer's texture (top row first)
 uniform sampler2D mask;   // the water plane: alpha, while image is the animated water
@@ -13,6 +14,6 @@ void main() {
   } else {
     c = texture(image, v_uv);
   }
-  if (c.a < 0.01) discard;
-  colour = c;
+  if (c.a < 0.5) discard;
+  colour = vec4(c.rgb, 1.0);
 }

@@ -1,0 +1,77 @@
+// inkflow view: the walk-through viewer of a project's 2.5D scene (issue 5).
+#include <iostream>
+#include <sstream>
+
+#include "app/animation_pipeline.h"
+#include "app/commands.h"
+#include "app/scene_pipeline.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/progress.h"
+#include "stroke_extraction/extract_strokes.h"
+#include "walkthrough/viewer.h"
+
+namespace inkflow::app {
+
+Command add_view_command(CLI::App& app) {
+  auto* cmd =
+      app.add_subcommand("view", "Walk through a project's 2.5D scene while its water flows");
+  struct Args {
+    std::string project, size = "1280x720", screenshot = "inkflow_shot.png";
+    bool kiosk = false;
+    int frames = 0;
+    double fps = 30, loop_seconds = 60;
+    std::uint64_t seed = 1;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("project", a->project, "project.json (its \"scene\" section)")->required();
+  cmd->add_option("--size", a->size, "window WxH (default 1280x720)");
+  cmd->add_flag("--kiosk", a->kiosk, "full screen, no HUD, loops forever (Esc ignored)");
+  cmd->add_option("--frames", a->frames, "close after this many frames (0: when closed)");
+  cmd->add_option("--screenshot", a->screenshot,
+                  "where P (and closing after --frames) saves the view (default inkflow_shot.png)");
+  cmd->add_option("--fps", a->fps, "animation frames per second (default 30)");
+  cmd->add_option("--loop-seconds", a->loop_seconds, "the animation loops after this (default 60)");
+  cmd->add_option("--seed", a->seed, "random seed of the animation (default 1)");
+  return [a]() {
+    ViewerOptions vo;
+    {
+      char x = 0;
+      std::istringstream s(a->size);
+      if (!(s >> vo.width >> x >> vo.height) || x != 'x' || vo.width < 16 || vo.height < 16 ||
+          vo.width > 7680 || vo.height > 4320)
+        throw InputError("--size " + a->size, "expected WxH between 16x16 and 7680x4320");
+    }
+    if (a->frames < 0) throw InputError("--frames", "must be >= 0");
+    if (!(a->fps > 0 && a->fps <= 240)) throw InputError("--fps", "must lie in (0, 240]");
+    if (!(a->loop_seconds > 0 && a->loop_seconds <= 3600))
+      throw InputError("--loop-seconds", "must lie in (0, 3600]");
+    if (!a->screenshot.empty()) check_output_path(a->screenshot);
+    const Project p = read_project(a->project, ExtractOptions().to_json(), animation_schema());
+    const SceneOptions so;
+    const Scene scene = project_scene(p, a->project, so);
+    vo.kiosk = a->kiosk;
+    vo.fps = a->fps;
+    vo.max_frames = a->frames;
+    vo.screenshot = a->screenshot;
+    vo.loop_frames = static_cast<int>(std::lround(a->loop_seconds * a->fps));
+    vo.title = "inkflow - " + a->project;
+    std::unique_ptr<AnimationScene> animation;
+    WaterSource water;
+    if (!scene.water.empty()) {
+      StderrProgress progress;
+      animation = prepare_animation(p, a->project, vo.loop_frames, a->seed, progress);
+      water.painting = animation->painting;
+      water.background = animation->background;
+      water.obstacles = animation->obstacles;
+      const AnimationScene* an = animation.get();
+      water.meshes = [an](double frame) { return an->meshes(frame); };
+    }
+    const ViewerStats st = run_viewer(scene, so, animation ? &water : nullptr, vo);
+    std::cout << "view: " << st.frames << " frames in " << st.seconds << " s (" << st.fps()
+              << " fps)\n";
+    return 0;
+  };
+}
+
+}  // namespace inkflow::app

@@ -1,0 +1,220 @@
+#define GL_GLEXT_PROTOTYPES 1
+#define GLFW_INCLUDE_GLCOREARB
+#include "walkthrough/viewer.h"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "walkthrough/stroke_renderer.h"
+
+namespace inkflow {
+
+namespace {
+
+/// The walk-through camera: a position, a yaw and pitch (radians), and the
+/// field of view; orbiting turns the position round the target point.
+struct WalkCamera {
+  Vec3 home_position, home_target;
+  double home_fov = 45;
+  Vec3 position;
+  double yaw = 0, pitch = 0, fov = 45, orbit_distance = 1;
+
+  void reset() {
+    position = home_position;
+    const double dx = home_target[0] - position[0], dy = home_target[1] - position[1],
+                 dz = home_target[2] - position[2];
+    orbit_distance = std::sqrt(dx * dx + dy * dy + dz * dz);
+    yaw = std::atan2(dx, -dz);
+    pitch = std::asin(std::clamp(dy / std::max(1e-9, orbit_distance), -1.0, 1.0));
+    fov = home_fov;
+  }
+  Vec3 forward() const {
+    return {std::sin(yaw) * std::cos(pitch), std::sin(pitch), -std::cos(yaw) * std::cos(pitch)};
+  }
+  Vec3 target() const {
+    const Vec3 f = forward();
+    return {position[0] + f[0] * orbit_distance, position[1] + f[1] * orbit_distance,
+            position[2] + f[2] * orbit_distance};
+  }
+  SceneCamera scene_camera(const SceneCamera& base) const {
+    SceneCamera c = base;
+    c.position = position;
+    c.target = target();
+    c.fov_deg = fov;
+    return c;
+  }
+};
+
+cv::Mat read_window(int w, int h) {
+  cv::Mat rgba(h, w, CV_8UC4), bgr;
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+  cv::flip(rgba, rgba, 0);
+  cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+  return bgr;
+}
+
+}  // namespace
+
+ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSource* water,
+                       const ViewerOptions& o) {
+  if (!glfwInit()) throw ProcessingError("viewer: GLFW cannot start (no display? try xvfb-run)");
+  struct Terminate {
+    ~Terminate() { glfwTerminate(); }
+  } terminate;
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWmonitor* monitor = o.kiosk ? glfwGetPrimaryMonitor() : nullptr;
+  int W = o.width, H = o.height;
+  if (monitor) {
+    const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+    W = mode->width, H = mode->height;
+  }
+  GLFWwindow* win = glfwCreateWindow(W, H, o.title.c_str(), monitor, nullptr);
+  if (!win) throw ProcessingError("viewer: no OpenGL 3.3 core window (no display? try xvfb-run)");
+  glfwMakeContextCurrent(win);
+  glfwSwapInterval(0);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui_ImplGlfw_InitForOpenGL(win, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  ViewerStats stats;
+  {
+    const SceneRenderer renderer(scene, so);
+    std::unique_ptr<WaterTexture> water_tex;
+    std::unique_ptr<StrokeRenderer> strokes;
+    if (water && !scene.water.empty()) {
+      const cv::Size ws = water_texture_size(scene, W, H);
+      water_tex = std::make_unique<WaterTexture>(ws.width, ws.height);
+      strokes =
+          std::make_unique<StrokeRenderer>(water->painting, water->background, water->obstacles);
+    }
+    const SceneCamera base = camera_from(default_camera(scene, so));
+    WalkCamera cam;
+    cam.home_position = base.position, cam.home_target = base.target, cam.home_fov = base.fov_deg;
+    cam.reset();
+    double last_x = 0, last_y = 0;
+    glfwGetCursorPos(win, &last_x, &last_y);
+    const auto start = std::chrono::steady_clock::now();
+    auto previous = start;
+    double fps_shown = 0;
+    int fps_frames = 0;
+    auto fps_since = start;
+    bool full = monitor != nullptr, f11_was = false, p_was = false;
+    const double speed = 0.02 * std::max(scene.painting.cols, scene.painting.rows) *
+                         so.units_per_pixel;  // scene units a second, per key
+    while (!glfwWindowShouldClose(win)) {
+      glfwPollEvents();
+      const auto now = std::chrono::steady_clock::now();
+      const double dt = std::chrono::duration<double>(now - previous).count();
+      previous = now;
+      const double t = std::chrono::duration<double>(now - start).count();
+      ImGuiIO& io = ImGui::GetIO();
+      // Camera controls.
+      double mx = 0, my = 0;
+      glfwGetCursorPos(win, &mx, &my);
+      const double ddx = mx - last_x, ddy = my - last_y;
+      last_x = mx, last_y = my;
+      if (!io.WantCaptureMouse) {
+        if (glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+          cam.yaw += ddx * 0.004;
+          cam.pitch = std::clamp(cam.pitch - ddy * 0.004, -1.5, 1.5);
+        } else if (glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
+          // Orbit round the point ahead: turn, then step back from it.
+          const Vec3 target = cam.target();
+          cam.yaw += ddx * 0.004;
+          cam.pitch = std::clamp(cam.pitch - ddy * 0.004, -1.5, 1.5);
+          const Vec3 f = cam.forward();
+          for (int k = 0; k < 3; ++k) cam.position[k] = target[k] - f[k] * cam.orbit_distance;
+        }
+        cam.fov = std::clamp(cam.fov - io.MouseWheel * 2.0, 10.0, 100.0);
+      }
+      if (!io.WantCaptureKeyboard) {
+        const Vec3 f = cam.forward();
+        const Vec3 r{std::cos(cam.yaw), 0, std::sin(cam.yaw)};
+        auto move = [&](const Vec3& d, double s) {
+          for (int k = 0; k < 3; ++k) cam.position[k] += d[k] * s * speed * dt;
+        };
+        if (glfwGetKey(win, GLFW_KEY_W) == GLFW_PRESS) move(f, 1);
+        if (glfwGetKey(win, GLFW_KEY_S) == GLFW_PRESS) move(f, -1);
+        if (glfwGetKey(win, GLFW_KEY_D) == GLFW_PRESS) move(r, 1);
+        if (glfwGetKey(win, GLFW_KEY_A) == GLFW_PRESS) move(r, -1);
+        if (glfwGetKey(win, GLFW_KEY_E) == GLFW_PRESS) move({0, 1, 0}, 1);
+        if (glfwGetKey(win, GLFW_KEY_Q) == GLFW_PRESS) move({0, 1, 0}, -1);
+        if (glfwGetKey(win, GLFW_KEY_R) == GLFW_PRESS) cam.reset();
+        if (glfwGetKey(win, GLFW_KEY_ESCAPE) == GLFW_PRESS && !o.kiosk)
+          glfwSetWindowShouldClose(win, GLFW_TRUE);
+        const bool f11 = glfwGetKey(win, GLFW_KEY_F11) == GLFW_PRESS;
+        if (f11 && !f11_was) {
+          full = !full;
+          GLFWmonitor* m = glfwGetPrimaryMonitor();
+          const GLFWvidmode* mode = m ? glfwGetVideoMode(m) : nullptr;
+          if (full && mode)
+            glfwSetWindowMonitor(win, m, 0, 0, mode->width, mode->height, mode->refreshRate);
+          else
+            glfwSetWindowMonitor(win, nullptr, 40, 40, o.width, o.height, 0);
+        }
+        f11_was = f11;
+      }
+      // The water at this moment, then the scene.
+      double frame = t * o.fps;
+      if (o.loop_frames > 0) frame = std::fmod(frame, static_cast<double>(o.loop_frames));
+      if (o.max_frames > 0) frame = stats.frames;  // tests: one animation frame per drawn frame
+      if (water_tex) {
+        water_tex->bind();
+        strokes->draw(water->meshes(frame), {0, 0, water->painting.cols, water->painting.rows});
+      }
+      int fw = 0, fh = 0;
+      glfwGetFramebufferSize(win, &fw, &fh);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, fw, fh);
+      renderer.draw(cam.scene_camera(base), fw, fh, water_tex ? water_tex->texture() : 0);
+      // HUD.
+      ++fps_frames;
+      const double since = std::chrono::duration<double>(now - fps_since).count();
+      if (since >= 0.5) fps_shown = fps_frames / since, fps_frames = 0, fps_since = now;
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      if (!o.kiosk) {
+        ImGui::SetNextWindowPos(ImVec2(8, 8));
+        ImGui::Begin("inkflow", nullptr,
+                     ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                         ImGuiWindowFlags_NoBackground);
+        ImGui::Text("%.0f fps  frame %.0f  fov %.0f", fps_shown, frame, cam.fov);
+        ImGui::Text("WASD/QE move, drag look, right-drag orbit, R reset, P shot");
+        ImGui::End();
+      }
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      const bool p = glfwGetKey(win, GLFW_KEY_P) == GLFW_PRESS;
+      if (p && !p_was && !o.screenshot.empty()) cv::imwrite(o.screenshot, read_window(fw, fh));
+      p_was = p;
+      ++stats.frames;
+      if (o.max_frames > 0 && stats.frames >= o.max_frames) {
+        if (!o.screenshot.empty()) cv::imwrite(o.screenshot, read_window(fw, fh));
+        glfwSetWindowShouldClose(win, GLFW_TRUE);
+      }
+      glfwSwapBuffers(win);
+    }
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(win);
+  return stats;
+}
+
+}  // namespace inkflow

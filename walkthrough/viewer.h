@@ -1,0 +1,51 @@
+// The walk-through viewer (issue 5): a GLFW window (OpenGL 3.3 core) showing
+// the 2.5D scene with the water animated by the shared stroke renderer, a
+// walk-through camera (W/A/S/D and Q/E to move, mouse drag to look, right
+// drag to orbit, scroll for the field of view, R to reset), F11 or --kiosk
+// for full screen, P for a screenshot, and an fps counter in a small HUD
+// (Dear ImGui). Esc closes it (not in kiosk mode, which loops forever).
+#pragma once
+
+#include <functional>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/animation/stroke_mesh.h"
+#include "walkthrough/scene_builder.h"
+#include "walkthrough/scene_renderer.h"
+
+namespace inkflow {
+
+struct ViewerOptions {
+  int width = 1280, height = 720;
+  bool kiosk = false;             ///< full screen, no HUD, Esc ignored, loops forever
+  double fps = 30;                ///< animation frames per second
+  int loop_frames = 0;            ///< > 0: the animation's frame count wraps at this
+  int max_frames = 0;             ///< > 0: close after this many frames drawn (tests)
+  std::string screenshot;         ///< written when P is pressed, and when the viewer closes
+  std::string title = "inkflow";  ///< window title
+};
+
+/// What animates the water: the painting, its background and obstacles as
+/// the StrokeRenderer wants them, and the stroke meshes at a frame.
+struct WaterSource {
+  cv::Mat painting, background, obstacles;
+  std::function<std::vector<StrokeMesh>(double frame)> meshes;
+};
+
+/// The frame rate a viewer reached, for reports.
+struct ViewerStats {
+  int frames = 0;
+  double seconds = 0;
+  double fps() const { return seconds > 0 ? frames / seconds : 0; }
+};
+
+/// Opens the window and runs until it is closed (or max_frames). water may be
+/// null (the still painting on the water). Throws ProcessingError when no
+/// window or GL 3.3 context can be made (no display: use `inkflow shot`, or
+/// xvfb-run).
+ViewerStats run_viewer(const Scene& scene, const SceneOptions& scene_options,
+                       const WaterSource* water, const ViewerOptions& options);
+
+}  // namespace inkflow
