@@ -75,10 +75,8 @@ Command add_animate_command(CLI::App& app) {
     // Output size.
     int W = painting.cols, H = painting.rows;
     if (!a->size.empty()) {
-      char x = 0;
-      std::istringstream s(a->size);
-      if (!(s >> W >> x >> H) || x != 'x' || W < 16 || H < 16 || W > 7680 || H > 4320)
-        throw InputError("--size " + a->size, "expected WxH between 16x16 and 7680x4320");
+      const cv::Size sz = parse_size(a->size, "--size");
+      W = sz.width, H = sz.height;
     } else if (W > 1920) {
       H = static_cast<int>(std::lround(H * 1920.0 / W)), W = 1920;
     }

@@ -7,6 +7,7 @@
 
 #include "app/animation_pipeline.h"
 #include "app/commands.h"
+#include "app/input_checks.h"
 #include "app/scene_pipeline.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -60,13 +61,8 @@ Command add_shot_command(CLI::App& app) {
     if (!(a->time >= 0 && a->time <= 3600)) throw InputError("--time", "must lie in [0, 3600]");
     if (!(a->fov > 1 && a->fov < 170)) throw InputError("--fov", "must lie in (1, 170) degrees");
     if (!(a->fps > 0 && a->fps <= 240)) throw InputError("--fps", "must lie in (0, 240]");
-    int W = 0, H = 0;
-    {
-      char x = 0;
-      std::istringstream s(a->size);
-      if (!(s >> W >> x >> H) || x != 'x' || W < 16 || H < 16 || W > 7680 || H > 4320)
-        throw InputError("--size " + a->size, "expected WxH between 16x16 and 7680x4320");
-    }
+    const cv::Size size = parse_size(a->size, "--size");
+    const int W = size.width, H = size.height;
     const Project p = read_project(a->project, ExtractOptions().to_json(), animation_schema());
     const SceneOptions so;
     const Scene scene = project_scene(p, a->project, so);

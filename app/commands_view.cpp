@@ -4,6 +4,7 @@
 
 #include "app/animation_pipeline.h"
 #include "app/commands.h"
+#include "app/input_checks.h"
 #include "app/scene_pipeline.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -35,13 +36,8 @@ Command add_view_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "random seed of the animation (default 1)");
   return [a]() {
     ViewerOptions vo;
-    {
-      char x = 0;
-      std::istringstream s(a->size);
-      if (!(s >> vo.width >> x >> vo.height) || x != 'x' || vo.width < 16 || vo.height < 16 ||
-          vo.width > 7680 || vo.height > 4320)
-        throw InputError("--size " + a->size, "expected WxH between 16x16 and 7680x4320");
-    }
+    const cv::Size size = parse_size(a->size, "--size");
+    vo.width = size.width, vo.height = size.height;
     if (a->frames < 0) throw InputError("--frames", "must be >= 0");
     if (!(a->fps > 0 && a->fps <= 240)) throw InputError("--fps", "must lie in (0, 240]");
     if (!(a->loop_seconds > 0 && a->loop_seconds <= 3600))

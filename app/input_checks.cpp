@@ -1,5 +1,7 @@
 #include "app/input_checks.h"
 
+#include <sstream>
+
 #include <cmath>
 
 #include "core/error.h"
@@ -30,6 +32,16 @@ Vec2 parse_direction(const std::string& text) {
   if (!dir || !std::isfinite(dir->x) || !std::isfinite(dir->y) || norm(*dir) == 0)
     throw InputError("--direction " + text, "expected a non-zero dx,dy");
   return normalized(*dir);
+}
+
+cv::Size parse_size(const std::string& text, const std::string& option) {
+  int w = 0, h = 0;
+  char x = 0;
+  std::istringstream s(text);
+  std::string rest;
+  if (!(s >> w >> x >> h) || x != 'x' || (s >> rest) || w < 16 || h < 16 || w > 7680 || h > 4320)
+    throw InputError(option + " " + text, "expected WxH between 16x16 and 7680x4320");
+  return {w, h};
 }
 
 }  // namespace inkflow::app

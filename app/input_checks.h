@@ -19,4 +19,7 @@ void check_strokes_fit(const StrokeSet& strokes, const cv::Mat& painting, const 
 /// throws InputError("--direction <text>", ...) unless it is finite and non-zero.
 Vec2 parse_direction(const std::string& text);
 
+/// "WxH" between 16x16 and 7680x4320; InputError naming option otherwise.
+cv::Size parse_size(const std::string& text, const std::string& option);
+
 }  // namespace inkflow::app

@@ -57,11 +57,12 @@ struct BenchScene {
   }
 };
 
-/// A 1600 x 1000 headless GL context, bound; none (and the benchmark skipped
+/// A headless GL context (1600 x 1000 unless told), bound; none (and the benchmark skipped
 /// with the reason) where EGL cannot make one.
-std::unique_ptr<inkflow::HeadlessGlContext> make_context(benchmark::State& state) {
+std::unique_ptr<inkflow::HeadlessGlContext> make_context(benchmark::State& state, int width = 1600,
+                                                         int height = 1000) {
   try {
-    auto gl = std::make_unique<inkflow::HeadlessGlContext>(1600, 1000);
+    auto gl = std::make_unique<inkflow::HeadlessGlContext>(width, height);
     gl->bind();
     return gl;
   } catch (const inkflow::ProcessingError& e) {
@@ -166,14 +167,8 @@ BENCHMARK(BM_AnimateReadBack)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_ViewerFrame(benchmark::State& state) {
   using namespace inkflow;
   const BenchScene& sc = scene();
-  std::unique_ptr<HeadlessGlContext> gl;
-  try {
-    gl = std::make_unique<HeadlessGlContext>(1280, 720);
-  } catch (const ProcessingError& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
-  gl->bind();
+  const auto gl = make_context(state, 1280, 720);
+  if (!gl) return;
   std::vector<SceneObjectSpec> objects(2);
   for (int k = 0; k < 24; ++k) {
     const double a = 2 * M_PI * k / 24;

@@ -63,31 +63,6 @@ void WaterTexture::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
-namespace {
-
-GLuint upload_rgba(const cv::Mat& image) {
-  cv::Mat rgba;
-  if (image.channels() == 4)
-    cv::cvtColor(image, rgba, cv::COLOR_BGRA2RGBA);
-  else if (image.channels() == 3)
-    cv::cvtColor(image, rgba, cv::COLOR_BGR2RGBA);
-  else
-    cv::cvtColor(image, rgba, cv::COLOR_GRAY2RGBA);
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_2D, t);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.cols, rgba.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-               rgba.data);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return t;
-}
-
-}  // namespace
-
 struct SceneRenderer::Impl {
   struct Layer {
     GLuint vao = 0, vbo = 0, ibo = 0, texture = 0;
@@ -108,7 +83,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
   m.u_image = glGetUniformLocation(m.program, "image");
   m.u_mask = glGetUniformLocation(m.program, "mask");
   m.u_use_mask = glGetUniformLocation(m.program, "use_mask");
-  if (!scene.water.empty()) m.mask = upload_rgba(scene.water);
+  if (!scene.water.empty()) m.mask = upload_gl_texture(scene.water, true);
   for (const GltfLayer& l : scene_layers(scene, options)) {
     Impl::Layer g;
     const std::string kind = l.extras.value("kind", std::string());
@@ -138,7 +113,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
     glEnableVertexAttribArray(1);
     glBindVertexArray(0);
     g.indices = static_cast<GLsizei>(idx.size());
-    g.texture = upload_rgba(l.texture);
+    g.texture = upload_gl_texture(l.texture, true);
     m.layers.push_back(g);
   }
   // Near to far: every layer's alpha is a cut-out (0 or 1), so layers are

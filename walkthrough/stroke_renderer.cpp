@@ -33,25 +33,29 @@ GLuint compile(GLenum type, const std::string& src, const std::string& name) {
   return s;
 }
 
-/// Uploads BGR (CV_8UC3) as RGB, or BGRA (CV_8UC4) as RGBA.
-GLuint upload_texture(const cv::Mat& bgr, GLint filter) {
-  const bool rgba = bgr.channels() == 4;
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, rgba ? cv::COLOR_BGRA2RGBA : cv::COLOR_BGR2RGB);
+}  // namespace
+
+unsigned int upload_gl_texture(const cv::Mat& image, bool linear) {
+  cv::Mat rgba;
+  if (image.channels() == 4)
+    cv::cvtColor(image, rgba, cv::COLOR_BGRA2RGBA);
+  else if (image.channels() == 3)
+    cv::cvtColor(image, rgba, cv::COLOR_BGR2RGBA);
+  else
+    cv::cvtColor(image, rgba, cv::COLOR_GRAY2RGBA);
   GLuint t = 0;
   glGenTextures(1, &t);
   glBindTexture(GL_TEXTURE_2D, t);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, rgba ? GL_RGBA8 : GL_RGB8, rgb.cols, rgb.rows, 0,
-               rgba ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, rgb.data);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.cols, rgba.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               rgba.data);
+  const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   return t;
 }
-
-}  // namespace
 
 unsigned int compile_gl_program(const std::string& vs, const std::string& fs,
                                 const std::string& name) {
@@ -140,15 +144,15 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   // background is drawn 1:1 (nearest) unless the view is scaled.
   cv::Mat r8a;
   cv::cvtColor(r8, r8a, cv::COLOR_BGR2BGRA);  // four bytes a texel: the rasterizer's own layout
-  m.ratio = upload_texture(r8a, GL_LINEAR);
-  m.background = upload_texture(background, GL_NEAREST);
+  m.ratio = upload_gl_texture(r8a, true);
+  m.background = upload_gl_texture(background, false);
   {
     // The same, bottom row first and RGBA like the framebuffer, so a 1:1 view
     // is a plain copy (glBlitFramebuffer) instead of a textured quad.
     cv::Mat flipped, bgra;
     cv::flip(background, flipped, 0);
     cv::cvtColor(flipped, bgra, cv::COLOR_BGR2BGRA);
-    m.blit_texture = upload_texture(bgra, GL_NEAREST);
+    m.blit_texture = upload_gl_texture(bgra, false);
     GLint previous = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
     glGenFramebuffers(1, &m.blit_fbo);

@@ -25,6 +25,11 @@ namespace inkflow {
 unsigned int compile_gl_program(const std::string& vertex_source,
                                 const std::string& fragment_source, const std::string& name);
 
+/// Uploads an image (CV_8UC1 grey, CV_8UC3 BGR or CV_8UC4 BGRA, top row
+/// first) as an RGBA8 texture, clamped at the edges, linear or nearest
+/// filtering; returns the GL texture name. Needs a current GL context.
+unsigned int upload_gl_texture(const cv::Mat& image, bool linear);
+
 class StrokeRenderer {
  public:
   /// painting and background: CV_8UC3 BGR of the same size; keep_out:
