@@ -28,7 +28,7 @@ struct BenchScene {
   inkflow::FieldResult field;
   inkflow::PatternGroups groups;
   std::unique_ptr<inkflow::StrokeTimeline> timeline;
-  cv::Mat background;
+  cv::Mat background, obstacles;
   std::vector<inkflow::StrokeFlesh> ribbons;
   BenchScene() {
     using namespace inkflow;
@@ -45,6 +45,7 @@ struct BenchScene {
     timeline = std::make_unique<StrokeTimeline>(set.strokes, groups, field.field, field.solid,
                                                 field.regions);
     background = inpaint_strokes(p.image, set.strokes);
+    obstacles = obstacle_mask_from_strokes(set);
     for (const auto& s : set.strokes) ribbons.push_back(ribbon_flesh(s, 1600, 1000));
   }
   std::vector<inkflow::StrokeMesh> meshes(double frame) const {
@@ -82,7 +83,7 @@ void BM_AnimateFrame(benchmark::State& state) {
   const BenchScene& sc = scene();
   const auto gl = make_context(state);
   if (!gl) return;
-  const StrokeRenderer renderer(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
+  const StrokeRenderer renderer(sc.p.image, sc.background, sc.obstacles);
   double frame = 100;
   std::size_t drawn = 0;
   for (auto _ : state) {
@@ -116,7 +117,7 @@ void BM_AnimateDraw(benchmark::State& state) {
   const BenchScene& sc = scene();
   const auto gl = make_context(state);
   if (!gl) return;
-  const StrokeRenderer renderer(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
+  const StrokeRenderer renderer(sc.p.image, sc.background, sc.obstacles);
   const auto meshes = sc.meshes(100);
   double triangles = 0, area = 0;
   for (const auto& m : meshes)
@@ -134,13 +135,13 @@ void BM_AnimateDraw(benchmark::State& state) {
 }
 BENCHMARK(BM_AnimateDraw)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// ... of which the background and keep-out passes (no strokes) ...
+/// ... of which the background pass (with no strokes the keep-out overdraw is skipped) ...
 void BM_AnimateDrawBackground(benchmark::State& state) {
   using namespace inkflow;
   const BenchScene& sc = scene();
   const auto gl = make_context(state);
   if (!gl) return;
-  const StrokeRenderer renderer(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
+  const StrokeRenderer renderer(sc.p.image, sc.background, sc.obstacles);
   for (auto _ : state) {
     renderer.draw({}, {0, 0, 1600, 1000});
     gl->finish();
@@ -185,7 +186,7 @@ void BM_ViewerFrame(benchmark::State& state) {
   const SceneRenderer renderer(scene3d, so);
   const cv::Size ws = water_texture_size(scene3d, 1280, 720);  // 1097 x 686
   WaterTexture tex(ws.width, ws.height);
-  const StrokeRenderer strokes(sc.p.image, sc.background, obstacle_mask_from_strokes(sc.set));
+  const StrokeRenderer strokes(sc.p.image, sc.background, sc.obstacles);
   SceneCamera cam = camera_from(default_camera(scene3d, so));
   cam.position[0] += 3, cam.position[1] += 2, cam.position[2] -= 4;
   double frame = 100;
