@@ -5,7 +5,7 @@ inkflow_add_test(core_tests
   SOURCES core/geometry_test.cpp core/bspline_test.cpp core/stroke_io_test.cpp core/synthetic_painting_test.cpp
           core/atomic_file_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp core/project_test.cpp
           core/animation/pattern_groups_test.cpp core/animation/ink_fading_test.cpp
-          core/animation/stroke_timeline_test.cpp
+          core/animation/stroke_timeline_test.cpp core/animation/boat_wake_test.cpp
   DEPS inkflow::core opencv_imgproc)
 
 inkflow_add_test(stroke_extraction_tests

@@ -1,0 +1,232 @@
+#include "core/animation/boat_wake.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace inkflow {
+
+nlohmann::json BoatWakeOptions::to_json() const {
+  return {{"strength", strength},
+          {"drive_rate", drive_rate},
+          {"vorticity_epsilon", vorticity_epsilon},
+          {"return_frames", return_frames},
+          {"fade_frames", fade_frames},
+          {"radius_scale", radius_scale},
+          {"max_cells", max_cells},
+          {"warmup_relaxations", warmup_relaxations}};
+}
+
+namespace {
+
+double smooth(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * (3 - 2 * u);
+}
+
+/// Bilinear value of a grid at continuous grid coordinates (cell centres at
+/// integers), clamped to the grid.
+Vec2 bilinear(const FlowGrid& f, double x, double y) {
+  x = std::clamp(x, 0.0, f.nx - 1.0);
+  y = std::clamp(y, 0.0, f.ny - 1.0);
+  const int i0 = std::min(static_cast<int>(x), f.nx - 2), j0 = std::min(static_cast<int>(y), f.ny - 2);
+  const double fx = x - i0, fy = y - j0;
+  const int a = f.index(i0, j0), b = a + 1, c = a + f.nx, d = c + 1;
+  const double wa = (1 - fx) * (1 - fy), wb = fx * (1 - fy), wc = (1 - fx) * fy, wd = fx * fy;
+  return {wa * f.u[a] + wb * f.u[b] + wc * f.u[c] + wd * f.u[d],
+          wa * f.v[a] + wb * f.v[b] + wc * f.v[c] + wd * f.v[d]};
+}
+
+}  // namespace
+
+BoatMotion::BoatMotion(const Boat& boat, int loop_frames, double fade_frames) : boat_(boat) {
+  INKFLOW_CHECK(boat.path.size() >= 2);
+  INKFLOW_CHECK(boat.speed > 0);
+  path_ = boat.path;
+  arc_ = cumulative_arc_length(path_);
+  length_ = arc_.back();
+  INKFLOW_CHECK(length_ > 0);
+  closed_ = distance(path_.front(), path_.back()) <= 2.0;
+  speed_ = boat.speed;
+  if (loop_frames > 0) {
+    const double trips = std::max(1.0, std::round(loop_frames / (length_ / speed_)));
+    speed_ = trips * length_ / loop_frames;
+  }
+  start_ = project_onto_polyline(boat.painted_centre, path_, arc_).arc_length;
+  fade_ = std::min(length_ / 4, fade_frames * speed_);
+  shift_ = Vec2{};
+  shift_ = boat.painted_centre - at(0).centre;
+}
+
+BoatPose BoatMotion::at(double frame) const {
+  double s = std::fmod(start_ + speed_ * frame, length_);
+  if (s < 0) s += length_;
+  const auto seg = static_cast<std::size_t>(
+      std::clamp<std::ptrdiff_t>(std::upper_bound(arc_.begin(), arc_.end(), s) - arc_.begin() - 1,
+                                 0, static_cast<std::ptrdiff_t>(path_.size()) - 2));
+  const double len = arc_[seg + 1] - arc_[seg];
+  const double t = len > 0 ? (s - arc_[seg]) / len : 0;
+  BoatPose p;
+  p.centre = path_[seg] * (1 - t) + path_[seg + 1] * t + shift_;
+  p.velocity = normalized(path_[seg + 1] - path_[seg]) * speed_;
+  p.opacity = closed_ || fade_ <= 0 ? 1.0 : smooth(std::min(s, length_ - s) / fade_);
+  p.offset = p.centre - boat_.painted_centre;
+  return p;
+}
+
+BoatWake::BoatWake(const FlowGrid& field, const std::vector<unsigned char>& solid,
+                   std::vector<Boat> boats, int loop_frames, const BoatWakeOptions& options)
+    : steady_(field), o_(options), loop_(std::max(0, loop_frames)) {
+  INKFLOW_CHECK(!boats.empty());
+  INKFLOW_CHECK(field.nx > 0 && field.ny > 0);
+  INKFLOW_CHECK(solid.empty() || solid.size() == field.size());
+  INKFLOW_CHECK(o_.max_cells >= 8);
+  for (const Boat& b : boats) motion_.emplace_back(b, loop_, o_.fade_frames);
+  const Rect& r = field.region;
+  const double cell = static_cast<double>(std::max(r.width, r.height)) / o_.max_cells;
+  const int nx = std::clamp(static_cast<int>(std::ceil(r.width / cell)), 4, o_.max_cells);
+  const int ny = std::clamp(static_cast<int>(std::ceil(r.height / cell)), 4, o_.max_cells);
+  grid_ = FlowGrid(nx, ny, r);
+  solid_.assign(grid_.size(), 0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Vec2 c = grid_.cell_centre(i, j);
+      const Vec2 g = field.to_grid(c);
+      const int fi = std::clamp(static_cast<int>(std::lround(g.x)), 0, field.nx - 1);
+      const int fj = std::clamp(static_cast<int>(std::lround(g.y)), 0, field.ny - 1);
+      solid_[grid_.index(i, j)] = solid.empty() ? 0 : solid[field.index(fi, fj)];
+    }
+  if (loop_ > 0 && o_.warmup_relaxations > 0)
+    warmup_ = loop_ * static_cast<int>(std::ceil(o_.warmup_relaxations * o_.return_frames / loop_));
+  reset();
+}
+
+BoatWake::~BoatWake() = default;
+
+void BoatWake::reset() {
+  FluidOptions f;
+  f.dt = 1;
+  f.viscosity = 0;
+  f.vorticity_epsilon = o_.vorticity_epsilon;
+  f.drive_rate = o_.drive_rate;
+  f.scribble_rate = 0;
+  f.dynamic_strength = o_.strength;
+  OpenSides open;
+  open.left = open.right = open.top = open.bottom = true;
+  FlowGrid drive(grid_.nx, grid_.ny, grid_.region);
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i)
+      drive.set(i, j, solid_[grid_.index(i, j)] ? Vec2{} : steady_.sample(grid_.cell_centre(i, j)));
+  for (auto* s : {&with_, &without_}) {
+    *s = std::make_unique<FluidSolver>(grid_.nx, grid_.ny, grid_.region, solid_, open, f);
+    (*s)->set_drive(drive);
+    (*s)->set_velocity(drive);
+  }
+  steady_w_ = drive;
+  disp_ = FlowGrid(grid_.nx, grid_.ny, grid_.region);
+  delta_ = disp_;
+  scratch_ = disp_;
+  carried_ = disp_;
+  t_ = -warmup_;
+  while (t_ < 0) step();
+}
+
+void BoatWake::step() {
+  std::vector<MovingObject> objects;
+  for (const BoatMotion& m : motion_) {
+    const BoatPose p = m.at(static_cast<double>(t_));
+    if (p.opacity <= 0) continue;
+    objects.push_back({p.centre, p.velocity, m.boat().radius * p.opacity});
+  }
+  with_->set_moving_objects(objects);
+  with_->step();
+  without_->step();
+  const FlowGrid a = with_->velocity(), b = without_->velocity();
+  for (std::size_t k = 0; k < delta_.size(); ++k) {
+    delta_.u[k] = a.u[k] - b.u[k];
+    delta_.v[k] = a.v[k] - b.v[k];
+  }
+  // dD/dt along the steady flow = u_steady(x + D) + delta(x + D) - u_steady(x),
+  // semi-Lagrangian on the wake's grid, relaxing with return_frames.
+  const double decay = o_.return_frames > 0 ? std::exp(-1.0 / o_.return_frames) : 0.0;
+  const double cw = grid_.cell_width(), ch = grid_.cell_height();
+  for (std::size_t k = 0; k < carried_.size(); ++k) {
+    carried_.u[k] = steady_w_.u[k] + delta_.u[k];
+    carried_.v[k] = steady_w_.v[k] + delta_.v[k];
+  }
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i) {
+      const int k = grid_.index(i, j);
+      if (solid_[k]) {
+        scratch_.u[k] = scratch_.v[k] = 0;
+        continue;
+      }
+      const Vec2 us{steady_w_.u[k], steady_w_.v[k]};
+      const Vec2 d = bilinear(disp_, i - us.x / cw, j - us.y / ch);
+      const double gx = i + d.x / cw, gy = j + d.y / ch;
+      scratch_.set(i, j, (d + bilinear(carried_, gx, gy) - us) * decay);
+    }
+  // The water under a boat is the boat: there the water's motion is the push
+  // out of the footprint (radially, at the boat's speed) instead of being
+  // carried along, so the strokes part instead of riding with it.
+  for (const auto& ob : objects) {
+    const double r = ob.radius;
+    const int i0 = std::max(0, static_cast<int>((ob.centre.x - 2 * r - grid_.region.x) / cw));
+    const int i1 = std::min(grid_.nx - 1, static_cast<int>((ob.centre.x + 2 * r - grid_.region.x) / cw));
+    const int j0 = std::max(0, static_cast<int>((ob.centre.y - 2 * r - grid_.region.y) / ch));
+    const int j1 = std::min(grid_.ny - 1, static_cast<int>((ob.centre.y + 2 * r - grid_.region.y) / ch));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const int k = grid_.index(i, j);
+        if (solid_[k]) continue;
+        const Vec2 us{steady_w_.u[k], steady_w_.v[k]};
+        const Vec2 d = bilinear(disp_, i - us.x / cw, j - us.y / ch);
+        const Vec2 xa = grid_.cell_centre(i, j) + d;
+        const Vec2 rel = xa - ob.centre;
+        const double w = std::min(1.0, 1.0 - dot(rel, rel) / (r * r));
+        if (w <= 0) continue;
+        const double gx = i + d.x / cw, gy = j + d.y / ch;
+        const Vec2 push = normalized(rel) * (w * norm(ob.velocity));
+        const Vec2 n = d + bilinear(steady_w_, gx, gy) - us + bilinear(delta_, gx, gy) * (1 - w) + push;
+        scratch_.set(i, j, n * decay);
+      }
+  }
+  std::swap(disp_, scratch_);
+  ++t_;
+}
+
+void BoatWake::advance_to(double frame) {
+  const long long target = static_cast<long long>(std::floor(frame));
+  if (loop_ > 0) {
+    long long k = (target - t_) % loop_;
+    if (k < 0) k += loop_;
+    for (; k > 0; --k) step();
+    return;
+  }
+  if (target < t_) reset();
+  while (t_ < target) step();
+}
+
+int BoatWake::frame() const {
+  if (loop_ <= 0) return static_cast<int>(t_);
+  return static_cast<int>(((t_ % loop_) + loop_) % loop_);
+}
+
+Vec2 BoatWake::displacement(const Vec2& p) const {
+  const Rect& r = grid_.region;
+  if (p.x < r.x || p.y < r.y || p.x > r.x + r.width || p.y > r.y + r.height) return {};
+  const Vec2 g = grid_.to_grid(p);
+  return bilinear(disp_, g.x, g.y);
+}
+
+void BoatWake::displace(std::vector<StrokeInstance>& instances) const {
+  for (auto& in : instances)
+    for (Vec2& p : in.skeleton) p += displacement(p);
+}
+
+FlowGrid BoatWake::velocity() const {
+  return with_->velocity();
+}
+
+}  // namespace inkflow
