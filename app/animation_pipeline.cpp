@@ -1,6 +1,7 @@
 #include "app/animation_pipeline.h"
 
 #include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
 
 #include "app/input_checks.h"
 #include "core/animation/background.h"
@@ -9,11 +10,14 @@
 #include "core/json_io.h"
 #include "core/stroke_io.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "walkthrough/scene_builder.h"
 
 namespace inkflow::app {
 
 nlohmann::json animation_schema() {
-  return {{"groups", PatternGroupOptions().to_json()}, {"timeline", TimelineOptions().to_json()}};
+  return {{"groups", PatternGroupOptions().to_json()},
+          {"timeline", TimelineOptions().to_json()},
+          {"boats", BoatWakeOptions().to_json()}};
 }
 
 namespace {
@@ -23,7 +27,18 @@ void take(const nlohmann::json& o, const char* key, T& target) {
   json_take(o, key, target);
 }
 
-void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOptions& t) {
+void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOptions& t,
+                    BoatWakeOptions& b) {
+  if (j.contains("boats")) {
+    const auto& o = j["boats"];
+    take(o, "strength", b.strength);
+    take(o, "drive_rate", b.drive_rate);
+    take(o, "vorticity_epsilon", b.vorticity_epsilon);
+    take(o, "return_frames", b.return_frames);
+    take(o, "fade_frames", b.fade_frames);
+    take(o, "max_cells", b.max_cells);
+    take(o, "warmup_relaxations", b.warmup_relaxations);
+  }
   if (j.contains("groups")) {
     const auto& o = j["groups"];
     take(o, "t_main", g.t_main);
@@ -77,7 +92,7 @@ void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOpt
 
 /// Nonsense values in the animation section: InputError naming the key.
 void check_animation(const PatternGroupOptions& g, const TimelineOptions& t,
-                     const std::string& source) {
+                     const BoatWakeOptions& b, const std::string& source) {
   auto require = [&](bool ok, const std::string& key, const std::string& what) {
     if (!ok) throw InputError(source, "animation." + key + " " + what);
   };
@@ -106,7 +121,87 @@ void check_animation(const PatternGroupOptions& g, const TimelineOptions& t,
           "must lie in [1, 100]");
   require(t.whirl.step > 0.05, "timeline.whirl.step", "must be > 0.05");
   require(t.whirl.max_turn > 0, "timeline.whirl.max_turn", "must be > 0");
+  require(b.strength >= 0 && b.strength <= 1, "boats.strength", "must lie in [0, 1]");
+  require(b.drive_rate >= 0 && b.drive_rate <= 1, "boats.drive_rate", "must lie in [0, 1]");
+  require(b.vorticity_epsilon >= 0 && b.vorticity_epsilon <= 2, "boats.vorticity_epsilon",
+          "must lie in [0, 2]");
+  require(b.return_frames > 0, "boats.return_frames", "must be > 0");
+  require(b.fade_frames >= 0, "boats.fade_frames", "must be >= 0");
+  require(b.max_cells >= 16 && b.max_cells <= 1024, "boats.max_cells", "must lie in [16, 1024]");
+  require(b.warmup_relaxations >= 0 && b.warmup_relaxations <= 20, "boats.warmup_relaxations",
+          "must lie in [0, 20]");
 }
+
+cv::Mat outline_mask(const Polyline& outline, cv::Size size) {
+  cv::Mat m = cv::Mat::zeros(size, CV_8U);
+  std::vector<std::vector<cv::Point>> pts(1);
+  for (const Vec2& v : outline) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
+  cv::fillPoly(m, pts, cv::Scalar(255));
+  return m;
+}
+
+}  // namespace
+
+ProjectBoats project_boats(const Project& p, const std::string& path, const cv::Mat& painting,
+                           double fps) {
+  ProjectBoats out;
+  auto& boats = out.boats;
+  auto& sprites = out.sprites;
+  cv::Mat& cover = out.cover;
+  cover = cv::Mat::zeros(painting.size(), CV_8U);
+  for (std::size_t k = 0; k < p.objects.size(); ++k) {
+    const ProjectObject& ob = p.objects[k];
+    const std::string name = path + ": objects " + std::to_string(k) + " (" + ob.name + ")";
+    for (const Vec2& v : ob.path)
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || std::abs(v.x) > 1e6 || std::abs(v.y) > 1e6)
+        throw InputError(name, "path point is not a finite painting position");
+    const double length = polyline_length(ob.path);
+    if (!(length > 0)) throw InputError(name, "path has no length");
+    if (!(ob.start >= 0)) throw InputError(name, "start must be >= 0 seconds");
+    Boat b;
+    b.path = ob.path;
+    b.speed = length / (ob.duration * fps);
+    b.start = ob.start * fps;
+    b.loop = ob.loop;
+    b.radius = ob.radius;
+    b.painted_centre = ob.path.front();
+    BoatSprite sp;
+    sp.name = ob.name;
+    for (std::size_t s = 0; s < p.scene_objects.size(); ++s)
+      if (p.scene_objects[s].name == ob.name) sp.scene_object = static_cast<int>(s);
+    if (sp.scene_object >= 0) {
+      const SceneObjectSpec& so = p.scene_objects[sp.scene_object];
+      const std::string sname = path + ": scene object " + std::to_string(sp.scene_object) + " (" +
+                                so.name + ")";
+      Polyline outline = so.polygon;
+      if (outline.empty()) {
+        outline = scissors_outline(painting, so.scribble, SceneOptions().outline_epsilon, sname);
+      } else {
+        for (const Vec2& v : outline)
+          if (!(v.x >= 0 && v.y >= 0 && v.x <= painting.cols - 1 && v.y <= painting.rows - 1))
+            throw InputError(sname, "polygon point (" + std::to_string(v.x) + ", " +
+                                        std::to_string(v.y) + ") lies off the painting");
+      }
+      const cv::Mat m = outline_mask(outline, painting.size());
+      const cv::Moments mo = cv::moments(m, true);
+      if (mo.m00 < 1) throw InputError(sname, "outline encloses no area");
+      b.painted_centre = {mo.m10 / mo.m00, mo.m01 / mo.m00};
+      sp.box = cv::boundingRect(m) & cv::Rect(0, 0, painting.cols, painting.rows);
+      cv::Mat bgra;
+      cv::cvtColor(painting(sp.box), bgra, cv::COLOR_BGR2BGRA);
+      cv::Mat alpha;
+      cv::GaussianBlur(m(sp.box), alpha, {3, 3}, 0);  // a soft 1 px edge
+      cv::insertChannel(alpha, bgra, 3);
+      sp.texture = bgra;
+      cover |= m;
+    }
+    boats.push_back(b);
+    sprites.push_back(std::move(sp));
+  }
+  return out;
+}
+
+namespace {
 
 }  // namespace
 
@@ -116,13 +211,26 @@ std::vector<StrokeMesh> AnimationScene::meshes(double frame) const {
   for (std::size_t k = 0; k < s.size(); ++k)
     if (!timeline->animated(static_cast<int>(k)) && !ribbons[k].triangles.empty())
       out.push_back(painted_mesh(ribbons[k]));
-  for (const auto& in : timeline->at(frame))
-    out.push_back(instance_mesh(s[in.stroke], ribbons[in.stroke], in));
+  std::vector<StrokeInstance> instances = timeline->at(frame);
+  if (wake) {
+    wake->advance_to(frame);
+    wake->displace(instances);
+  }
+  for (const auto& in : instances) out.push_back(instance_mesh(s[in.stroke], ribbons[in.stroke], in));
+  return out;
+}
+
+std::vector<BoatPose> AnimationScene::boat_poses(double frame) const {
+  std::vector<BoatPose> out;
+  if (wake)
+    for (std::size_t k = 0; k < boats.size(); ++k) out.push_back(wake->pose(static_cast<int>(k), frame));
   return out;
 }
 
 nlohmann::json AnimationScene::options_json() const {
-  return {{"groups", group_options.to_json()}, {"timeline", timeline_options.to_json()}};
+  return {{"groups", group_options.to_json()},
+          {"timeline", timeline_options.to_json()},
+          {"boats", boat_options.to_json()}};
 }
 
 std::size_t AnimationScene::animated_count() const {
@@ -135,10 +243,11 @@ std::size_t AnimationScene::animated_count() const {
 std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::string& path,
                                                   std::optional<int> loop_frames,
                                                   std::optional<std::uint64_t> seed,
-                                                  ProgressSink& progress) {
+                                                  ProgressSink& progress, double fps) {
+  INKFLOW_CHECK(fps > 0);
   auto sc = std::make_unique<AnimationScene>();
-  read_animation(p.animation, sc->group_options, sc->timeline_options);
-  check_animation(sc->group_options, sc->timeline_options, path);
+  read_animation(p.animation, sc->group_options, sc->timeline_options, sc->boat_options);
+  check_animation(sc->group_options, sc->timeline_options, sc->boat_options, path);
   if (loop_frames) sc->timeline_options.loop_frames = *loop_frames;
   if (seed) sc->timeline_options.seed = *seed;
   sc->painting = read_image_bgr(p.resolve(p.painting));
@@ -165,7 +274,28 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     for (const auto& v : poly) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
     cv::fillPoly(mask, pts, cv::Scalar(255));
   }
+  // The boats: their painted places are water they leave (no obstacle, no strokes).
+  ProjectBoats pb = project_boats(p, path, painting, fps);
+  const std::vector<Boat>& boats = pb.boats;
+  sc->boats = pb.sprites;
+  cv::Mat boat_cover = pb.cover;
+  if (!boats.empty() && cv::countNonZero(boat_cover) > 0) {
+    cv::dilate(boat_cover, boat_cover, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+    auto& st = sc->strokes.strokes;
+    st.erase(std::remove_if(st.begin(), st.end(),
+                            [&](const SkeletalStroke& s) {
+                              int in = 0;
+                              for (const Vec2& v : s.skeleton) {
+                                const int x = std::clamp(cvRound(v.x), 0, painting.cols - 1);
+                                const int y = std::clamp(cvRound(v.y), 0, painting.rows - 1);
+                                in += boat_cover.at<uchar>(y, x) != 0;
+                              }
+                              return 2 * in > static_cast<int>(s.skeleton.size());
+                            }),
+             st.end());
+  }
   if (p.extracted_obstacles) mask |= obstacle_mask_from_strokes(sc->strokes);
+  if (!boat_cover.empty()) mask.setTo(0, boat_cover);
   sc->obstacles = mask;
   sc->region = region_mask(regions, painting.cols, painting.rows);
   const cv::Rect rb = cv::boundingRect(sc->region);
@@ -195,6 +325,14 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   for (std::size_t k = 0; k < strokes.size(); ++k)
     if (sc->timeline->animated(static_cast<int>(k))) moving.push_back(strokes[k]);
   sc->background = inpaint_strokes(painting, moving, {}, sc->obstacles);
+  if (!boat_cover.empty() && cv::countNonZero(boat_cover) > 0) {
+    cv::Mat b;
+    cv::inpaint(sc->background, boat_cover, b, SceneOptions().inpaint_radius, cv::INPAINT_TELEA);
+    sc->background = b;
+  }
+  if (!boats.empty())
+    sc->wake = std::make_unique<BoatWake>(f, sc->field.solid, boats,
+                                          sc->timeline_options.loop_frames, sc->boat_options);
   for (const auto& s : strokes)
     sc->ribbons.push_back(ribbon_flesh(s, painting.cols, painting.rows));
   return sc;
@@ -208,11 +346,44 @@ FrameRenderer::FrameRenderer(const AnimationScene& scene, int width, int height)
   cv::resize(scene.region, inside_, cv::Size(width, height), 0, 0, cv::INTER_NEAREST);
 }
 
+void composite_boats(const AnimationScene& scene, double frame, cv::Mat& img) {
+  const std::vector<BoatPose> poses = scene.boat_poses(frame);
+  const double sx = static_cast<double>(img.cols) / scene.painting.cols;
+  const double sy = static_cast<double>(img.rows) / scene.painting.rows;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const BoatSprite& b = scene.boats[k];
+    if (b.texture.empty() || poses[k].opacity <= 0) continue;
+    // Sprite pixel (c, r) lands at ((box.x + offset.x + c) sx, (box.y + offset.y + r) sy).
+    const double x0 = (b.box.x + poses[k].offset.x) * sx, y0 = (b.box.y + poses[k].offset.y) * sy;
+    const cv::Rect dst =
+        cv::Rect(static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0)),
+                 static_cast<int>(std::ceil(b.box.width * sx)) + 2,
+                 static_cast<int>(std::ceil(b.box.height * sy)) + 2) &
+        cv::Rect(0, 0, img.cols, img.rows);
+    if (dst.empty()) continue;
+    const cv::Matx23d m(sx, 0, x0 - dst.x, 0, sy, y0 - dst.y);
+    cv::Mat patch;
+    cv::warpAffine(b.texture, patch, m, dst.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                   cv::Scalar(0, 0, 0, 0));
+    cv::Mat roi = img(dst);
+    for (int r = 0; r < roi.rows; ++r)
+      for (int c = 0; c < roi.cols; ++c) {
+        const cv::Vec4b s = patch.at<cv::Vec4b>(r, c);
+        const double a = s[3] / 255.0 * poses[k].opacity;
+        if (a <= 0) continue;
+        cv::Vec3b& d = roi.at<cv::Vec3b>(r, c);
+        for (int ch = 0; ch < 3; ++ch)
+          d[ch] = cv::saturate_cast<uchar>(d[ch] * (1 - a) + s[ch] * a);
+      }
+  }
+}
+
 cv::Mat FrameRenderer::render(double frame) {
   gl_.bind();
   renderer_->draw(scene_.meshes(frame), {0, 0, scene_.painting.cols, scene_.painting.rows});
   cv::Mat img = gl_.read_pixels();
   outside_.copyTo(img, inside_ == 0);
+  composite_boats(scene_, frame, img);
   return img;
 }
 

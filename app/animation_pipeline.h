@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/animation/boat_wake.h"
 #include "core/animation/pattern_groups.h"
 #include "core/animation/stroke_mesh.h"
 #include "core/animation/stroke_timeline.h"
@@ -24,8 +25,30 @@
 namespace inkflow::app {
 
 /// The project file's "animation" section: {"groups": PatternGroupOptions,
-/// "timeline": TimelineOptions}, defaults filled in.
+/// "timeline": TimelineOptions, "boats": BoatWakeOptions}, defaults filled in.
 nlohmann::json animation_schema();
+
+/// A boat of the project (its "objects" entry) and the scene object of the
+/// same name that shows it (when there is one).
+struct BoatSprite {
+  std::string name;
+  int scene_object = -1;  ///< index into the project's scene objects, -1 = none (it only pushes)
+  cv::Mat texture;        ///< CV_8UC4 BGRA: the painting inside its outline (box-sized)
+  cv::Rect box;           ///< where the painting shows it, painting pixels
+};
+
+/// The project's moving objects ("objects") as boats: seconds turned into
+/// frames by fps; a boat whose name is a scene object's has that object's
+/// outline (polygon or scissors) as its sprite and its centroid as its
+/// painted centre (else its path's first point). cover: CV_8UC1, 255 inside
+/// the sprites' outlines. Throws InputError naming the object.
+struct ProjectBoats {
+  std::vector<Boat> boats;
+  std::vector<BoatSprite> sprites;
+  cv::Mat cover;
+};
+ProjectBoats project_boats(const Project& project, const std::string& project_path,
+                           const cv::Mat& painting, double fps);
 
 /// Everything the frames of one project need.
 struct AnimationScene {
@@ -40,8 +63,15 @@ struct AnimationScene {
   TimelineOptions timeline_options;
   std::unique_ptr<StrokeTimeline> timeline;  ///< refers to strokes.strokes
   std::vector<StrokeFlesh> ribbons;          ///< render mesh per stroke (ribbon_flesh)
-  /// Meshes to draw at a frame: the still strokes in place, the instances.
+  BoatWakeOptions boat_options;
+  std::vector<BoatSprite> boats;    ///< the moving objects, in the project's order
+  std::unique_ptr<BoatWake> wake;   ///< their wake (null without boats)
+  /// Meshes to draw at a frame: the still strokes in place, the instances
+  /// (moved by the boats' wake). With boats this runs the wake to the frame:
+  /// frames are cheapest in increasing order (not thread-safe).
   std::vector<StrokeMesh> meshes(double frame) const;
+  /// The boats at a frame (in boats' order).
+  std::vector<BoatPose> boat_poses(double frame) const;
   /// Strokes that move (and were inpainted away).
   std::size_t animated_count() const;
   /// The options in force, as the project's "animation" section.
@@ -51,15 +81,24 @@ struct AnimationScene {
 /// Builds the scene from a project file (already read). loop_frames (> 0:
 /// the animation repeats after that many frames; 0: no loop) and seed, when
 /// given, override the project's animation.timeline values. project_path
-/// names the file in messages. Throws InputError for bad input.
+/// names the file in messages. fps (frames per second) turns the moving
+/// objects' seconds into frames. The moving objects' outlines (the scene
+/// objects of their names) are no obstacles, their strokes are dropped and
+/// their place is inpainted: the water flows there once they have left.
+/// Throws InputError for bad input.
 std::unique_ptr<AnimationScene> prepare_animation(const Project& project,
                                                   const std::string& project_path,
                                                   std::optional<int> loop_frames,
                                                   std::optional<std::uint64_t> seed,
-                                                  ProgressSink& progress);
+                                                  ProgressSink& progress, double fps = 30);
+
+/// Draws the boats' sprites at their poses over a frame of the painting
+/// (img: CV_8UC3, any size; the painting is scaled to it).
+void composite_boats(const AnimationScene& scene, double frame, cv::Mat& img);
 
 /// Renders frames of a scene at W x H through headless GL; pixels outside the
-/// flow regions are the painting's (resized) and never change.
+/// flow regions are the painting's (resized) and never change, except where
+/// a boat is drawn over them.
 class FrameRenderer {
  public:
   FrameRenderer(const AnimationScene& scene, int width, int height);

@@ -70,7 +70,7 @@ Command add_animate_command(CLI::App& app) {
     if (a->loop) loop = frames;
     std::optional<std::uint64_t> seed;
     if (seed_opt->count() > 0) seed = a->seed;
-    const auto scene = prepare_animation(p, a->project, loop, seed, progress);
+    const auto scene = prepare_animation(p, a->project, loop, seed, progress, a->fps);
     const cv::Mat& painting = scene->painting;
     // Output size.
     int W = painting.cols, H = painting.rows;

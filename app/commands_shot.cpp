@@ -79,7 +79,7 @@ Command add_shot_command(CLI::App& app) {
     std::unique_ptr<AnimationScene> animation;
     if (!scene.water.empty()) {
       StderrProgress progress;
-      animation = prepare_animation(p, a->project, std::nullopt, a->seed, progress);
+      animation = prepare_animation(p, a->project, std::nullopt, a->seed, progress, a->fps);
     }
     const cv::Mat shot = render_shot(scene, animation.get(), so, camera, a->time * a->fps, W, H);
     write_image(a->out, shot);

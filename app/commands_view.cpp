@@ -56,12 +56,14 @@ Command add_view_command(CLI::App& app) {
     WaterSource water;
     if (!scene.water.empty()) {
       StderrProgress progress;
-      animation = prepare_animation(p, a->project, vo.loop_frames, a->seed, progress);
+      animation = prepare_animation(p, a->project, vo.loop_frames, a->seed, progress, a->fps);
       water.painting = animation->painting;
       water.background = animation->background;
       water.obstacles = animation->obstacles;
       const AnimationScene* an = animation.get();
       water.meshes = [an](double frame) { return an->meshes(frame); };
+      const Scene* sc = &scene;
+      water.poses = [an, sc](double frame) { return moving_poses(*sc, an, frame); };
     }
     const ViewerStats st = run_viewer(scene, so, animation ? &water : nullptr, vo);
     std::cout << "view: " << st.frames << " frames in " << st.seconds << " s (" << st.fps()

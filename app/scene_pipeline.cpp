@@ -20,14 +20,33 @@ Scene project_scene(const Project& p, const std::string& path, const SceneOption
   if (!p.regions.empty() || !p.polygons.empty())
     water = region_mask(regions, painting.cols, painting.rows);
   Scene scene = build_scene(painting, p.scene_objects, water, p.water_depth, options, path);
-  // The objects stand on the water: the flow plane leaves their outlines out.
+  for (auto& ob : scene.objects)
+    for (const auto& m : p.objects) ob.moving = ob.moving || m.name == ob.name;
+  // The still objects stand on the water: the flow plane leaves their outlines out.
   if (!scene.water.empty())
     for (const auto& ob : scene.objects) {
+      if (ob.moving) continue;
       std::vector<std::vector<cv::Point>> poly(1);
       for (const Vec2& v : ob.mesh.outline) poly[0].emplace_back(cvRound(v.x), cvRound(v.y));
       cv::fillPoly(scene.water, poly, cv::Scalar(0));
     }
   return scene;
+}
+
+std::vector<ObjectPose> moving_poses(const Scene& scene, const AnimationScene* animation,
+                                     double frame) {
+  std::vector<ObjectPose> out;
+  const std::vector<BoatPose> boats =
+      animation ? animation->boat_poses(frame) : std::vector<BoatPose>{};
+  for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+    if (!scene.objects[k].moving) continue;
+    ObjectPose pose;
+    for (std::size_t b = 0; b < boats.size(); ++b)
+      if (animation->boats[b].scene_object == static_cast<int>(k))
+        pose = {boats[b].offset, boats[b].opacity};
+    out.push_back(pose);
+  }
+  return out;
 }
 
 cv::Mat render_shot(const Scene& scene, const AnimationScene* animation,
@@ -46,7 +65,8 @@ cv::Mat render_shot(const Scene& scene, const AnimationScene* animation,
     strokes.draw(animation->meshes(frame), {0, 0, p.cols, p.rows});
     gl.bind();
   }
-  renderer.draw(camera, width, height, water ? water->texture() : 0);
+  renderer.draw(camera, width, height, water ? water->texture() : 0,
+                moving_poses(scene, animation, frame));
   return gl.read_pixels();
 }
 

@@ -15,9 +15,16 @@
 namespace inkflow::app {
 
 /// The project's scene: objects, background, and the water (the flow regions
-/// less the objects' outlines). Throws InputError for bad input.
+/// less the still objects' outlines). Scene objects named like a moving
+/// object of the project ("objects") are moving: boats on the water.
+/// Throws InputError for bad input.
 Scene project_scene(const Project& project, const std::string& project_path,
                     const SceneOptions& options);
+
+/// The scene's moving objects at a frame (in the scene's order), from the
+/// animation's boats (none without an animation).
+std::vector<ObjectPose> moving_poses(const Scene& scene, const AnimationScene* animation,
+                                     double frame);
 
 /// Renders the scene from camera at frame `frame` of the animation (the
 /// water plane carries the animated strokes) into a width x height BGR image,

@@ -161,7 +161,45 @@ std::string glb_bytes(const std::vector<GltfLayer>& layers, const GltfCamera& ca
   m.samplers.push_back(s);
   tinygltf::Scene scene;
   scene.name = "inkflow scene";
-  for (const auto& l : layers) scene.nodes.push_back(add_layer(m, l));
+  tinygltf::Animation anim;
+  anim.name = "moving objects";
+  for (const auto& l : layers) {
+    const int node = add_layer(m, l);
+    scene.nodes.push_back(node);
+    if (l.key_times.empty()) continue;
+    INKFLOW_CHECK_EQ(l.key_times.size(), l.key_translations.size());
+    std::vector<float> t, xyz;
+    for (std::size_t k = 0; k < l.key_times.size(); ++k) {
+      INKFLOW_CHECK(k == 0 || l.key_times[k] > l.key_times[k - 1]);
+      t.push_back(static_cast<float>(l.key_times[k]));
+      for (int c = 0; c < 3; ++c) xyz.push_back(static_cast<float>(l.key_translations[k][c]));
+    }
+    tinygltf::Accessor in;
+    in.bufferView = add_view(m, t.data(), t.size() * 4, 0);
+    in.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    in.type = TINYGLTF_TYPE_SCALAR;
+    in.count = t.size();
+    in.minValues = {t.front()};
+    in.maxValues = {t.back()};
+    m.accessors.push_back(in);
+    tinygltf::Accessor out;
+    out.bufferView = add_view(m, xyz.data(), xyz.size() * 4, 0);
+    out.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    out.type = TINYGLTF_TYPE_VEC3;
+    out.count = l.key_translations.size();
+    m.accessors.push_back(out);
+    tinygltf::AnimationSampler smp;
+    smp.input = static_cast<int>(m.accessors.size()) - 2;
+    smp.output = static_cast<int>(m.accessors.size()) - 1;
+    smp.interpolation = "LINEAR";
+    anim.samplers.push_back(smp);
+    tinygltf::AnimationChannel ch;
+    ch.sampler = static_cast<int>(anim.samplers.size()) - 1;
+    ch.target_node = node;
+    ch.target_path = "translation";
+    anim.channels.push_back(ch);
+  }
+  if (!anim.channels.empty()) m.animations.push_back(anim);
   tinygltf::Camera c;
   c.type = "perspective";
   c.name = "default";

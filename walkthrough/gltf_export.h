@@ -2,7 +2,8 @@
 // layer (objects, the flow plane, the background), each a textured mesh with
 // its PNG embedded in a buffer view (no data URIs, which the Khronos
 // validator warns about in a GLB), alpha-blended materials, a default
-// perspective camera and the scene's parameters in `extras`.
+// perspective camera, the scene's parameters in `extras`, and an animation
+// that carries the moving objects (boats) along their paths.
 #pragma once
 
 #include <array>
@@ -28,6 +29,11 @@ struct GltfLayer {
   cv::Mat texture;                            ///< CV_8UC4 BGRA (alpha: the cut-out) or CV_8UC3
   bool blend = true;                          ///< alphaMode BLEND (else OPAQUE)
   nlohmann::json extras = nlohmann::json::object();  ///< e.g. the object's depth and outline
+  /// A moving object's path: the node's translation (scene units) at times
+  /// (seconds, increasing), one glTF animation channel with LINEAR
+  /// interpolation. Empty: the layer stands still.
+  std::vector<double> key_times;
+  std::vector<Vec3> key_translations;
 };
 
 struct GltfCamera {

@@ -33,6 +33,7 @@ struct SceneObject {
   std::vector<double> heights;  ///< per mesh vertex, painting pixels
   double depth = 0;             ///< painting pixels in front of the background
   cv::Mat texture;              ///< CV_8UC4: the painting, alpha = inside the outline
+  bool moving = false;          ///< a boat: it moves over the water (see ObjectPose)
 };
 
 struct Scene {
@@ -64,6 +65,7 @@ Scene build_scene(const cv::Mat& painting, const std::vector<SceneObjectSpec>& o
 
 /// The scene as glTF layers: background (z = 0), flow plane, objects;
 /// x = px * u, y = -py * u, z = (depth + height) * u with u = units_per_pixel.
+/// Moving objects are at their painted places, marked "moving" in extras.
 std::vector<GltfLayer> scene_layers(const Scene& scene, const SceneOptions& options);
 
 /// A default camera: in front of the painting's centre, seeing all of it.

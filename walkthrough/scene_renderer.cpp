@@ -71,8 +71,11 @@ struct SceneRenderer::Impl {
     double depth = 0;
   };
   GLuint program = 0, mask = 0;
-  GLint u_vp = -1, u_image = -1, u_mask = -1, u_use_mask = -1;
-  std::vector<Layer> layers;  ///< drawing order: background, water, objects far to near
+  GLint u_vp = -1, u_image = -1, u_mask = -1, u_use_mask = -1, u_offset = -1, u_opacity = -1,
+        u_blend = -1;
+  double units = 0.01;
+  std::vector<Layer> layers;  ///< the still layers, nearest first
+  std::vector<Layer> moving;  ///< the moving objects in the scene's order
 };
 
 SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
@@ -83,6 +86,10 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
   m.u_image = glGetUniformLocation(m.program, "image");
   m.u_mask = glGetUniformLocation(m.program, "mask");
   m.u_use_mask = glGetUniformLocation(m.program, "use_mask");
+  m.u_offset = glGetUniformLocation(m.program, "offset");
+  m.u_opacity = glGetUniformLocation(m.program, "opacity");
+  m.u_blend = glGetUniformLocation(m.program, "blend");
+  m.units = options.units_per_pixel;
   if (!scene.water.empty()) m.mask = upload_gl_texture(scene.water, true);
   for (const GltfLayer& l : scene_layers(scene, options)) {
     Impl::Layer g;
@@ -114,7 +121,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
     glBindVertexArray(0);
     g.indices = static_cast<GLsizei>(idx.size());
     g.texture = upload_gl_texture(l.texture, true);
-    m.layers.push_back(g);
+    (l.extras.value("moving", false) ? m.moving : m.layers).push_back(g);
   }
   // Near to far: every layer's alpha is a cut-out (0 or 1), so layers are
   // drawn opaque with the transparent part discarded, nearest first, and the
@@ -128,7 +135,9 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
 }
 
 SceneRenderer::~SceneRenderer() {
-  for (auto& g : impl_->layers) {
+  auto all = impl_->layers;
+  all.insert(all.end(), impl_->moving.begin(), impl_->moving.end());
+  for (auto& g : all) {
     glDeleteVertexArrays(1, &g.vao);
     glDeleteBuffers(1, &g.vbo);
     glDeleteBuffers(1, &g.ibo);
@@ -138,7 +147,8 @@ SceneRenderer::~SceneRenderer() {
   glDeleteProgram(impl_->program);
 }
 
-void SceneRenderer::draw(const SceneCamera& c, int width, int height, unsigned int water) const {
+void SceneRenderer::draw(const SceneCamera& c, int width, int height, unsigned int water,
+                         const std::vector<ObjectPose>& poses) const {
   const Impl& m = *impl_;
   const glm::vec3 eye(c.position[0], c.position[1], c.position[2]);
   const glm::vec3 at(c.target[0], c.target[1], c.target[2]);
@@ -157,6 +167,9 @@ void SceneRenderer::draw(const SceneCamera& c, int width, int height, unsigned i
   glUniformMatrix4fv(m.u_vp, 1, GL_FALSE, glm::value_ptr(vp));
   glUniform1i(m.u_image, 0);
   glUniform1i(m.u_mask, 1);
+  glUniform3f(m.u_offset, 0.f, 0.f, 0.f);
+  glUniform1f(m.u_opacity, 1.f);
+  glUniform1i(m.u_blend, 0);
   for (const auto& g : m.layers) {
     const bool animated = g.water && water != 0 && m.mask != 0;
     glUniform1i(m.u_use_mask, animated ? 1 : 0);
@@ -166,6 +179,27 @@ void SceneRenderer::draw(const SceneCamera& c, int width, int height, unsigned i
     glBindTexture(GL_TEXTURE_2D, animated ? water : g.texture);
     glBindVertexArray(g.vao);
     glDrawElements(GL_TRIANGLES, g.indices, GL_UNSIGNED_INT, nullptr);
+  }
+  // The moving objects over what is drawn, blended (they fade in and out),
+  // hidden by nearer layers through the depth test.
+  if (!m.moving.empty()) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glUniform1i(m.u_use_mask, 0);
+    glUniform1i(m.u_blend, 1);
+    glActiveTexture(GL_TEXTURE0);
+    for (std::size_t k = 0; k < m.moving.size(); ++k) {
+      const ObjectPose pose = k < poses.size() ? poses[k] : ObjectPose{};
+      if (pose.opacity <= 0) continue;
+      glUniform3f(m.u_offset, static_cast<float>(pose.offset.x * m.units),
+                  static_cast<float>(-pose.offset.y * m.units), 0.f);
+      glUniform1f(m.u_opacity, static_cast<float>(std::min(1.0, pose.opacity)));
+      glBindTexture(GL_TEXTURE_2D, m.moving[k].texture);
+      glBindVertexArray(m.moving[k].vao);
+      glDrawElements(GL_TRIANGLES, m.moving[k].indices, GL_UNSIGNED_INT, nullptr);
+    }
+    glDepthMask(GL_TRUE);
   }
   glBindVertexArray(0);
   glDisable(GL_BLEND);

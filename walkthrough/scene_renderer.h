@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "walkthrough/gltf_export.h"
 #include "walkthrough/scene_builder.h"
@@ -42,6 +43,13 @@ class WaterTexture {
 /// height), never above the painting's own size.
 cv::Size water_texture_size(const Scene& scene, int width, int height);
 
+/// Where a moving object is drawn: its translation from its painted place
+/// (painting pixels) and its opacity in [0, 1].
+struct ObjectPose {
+  Vec2 offset;
+  double opacity = 1;
+};
+
 class SceneRenderer {
  public:
   /// Uploads the scene's layers (needs a current GL 3.3 context).
@@ -52,8 +60,11 @@ class SceneRenderer {
 
   /// Draws into the bound framebuffer, whose viewport is width x height:
   /// the background, the flow plane (textured by water, a WaterTexture's
-  /// texture, or by the still painting when 0) and the objects back to front.
-  void draw(const SceneCamera& camera, int width, int height, unsigned int water = 0) const;
+  /// texture, or by the still painting when 0) and the objects; then the
+  /// moving objects, blended, at moving[k] (one per moving object in the
+  /// scene's order; missing ones at their painted places).
+  void draw(const SceneCamera& camera, int width, int height, unsigned int water = 0,
+            const std::vector<ObjectPose>& moving = {}) const;
 
  private:
   struct Impl;

@@ -179,7 +179,9 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
       glfwGetFramebufferSize(win, &fw, &fh);
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fw, fh);
-      renderer.draw(cam.scene_camera(base), fw, fh, water_tex ? water_tex->texture() : 0);
+      const std::vector<ObjectPose> poses =
+          water && water->poses ? water->poses(frame) : std::vector<ObjectPose>{};
+      renderer.draw(cam.scene_camera(base), fw, fh, water_tex ? water_tex->texture() : 0, poses);
       // HUD.
       ++fps_frames;
       const double since = std::chrono::duration<double>(now - fps_since).count();

@@ -28,10 +28,12 @@ struct ViewerOptions {
 };
 
 /// What animates the water: the painting, its background and obstacles as
-/// the StrokeRenderer wants them, and the stroke meshes at a frame.
+/// the StrokeRenderer wants them, the stroke meshes at a frame, and where the
+/// scene's moving objects are at a frame (may be empty: at their places).
 struct WaterSource {
   cv::Mat painting, background, obstacles;
   std::function<std::vector<StrokeMesh>(double frame)> meshes;
+  std::function<std::vector<ObjectPose>(double frame)> poses;
 };
 
 /// The frame rate a viewer reached, for reports.

@@ -13,7 +13,6 @@ nlohmann::json BoatWakeOptions::to_json() const {
           {"vorticity_epsilon", vorticity_epsilon},
           {"return_frames", return_frames},
           {"fade_frames", fade_frames},
-          {"radius_scale", radius_scale},
           {"max_cells", max_cells},
           {"warmup_relaxations", warmup_relaxations}};
 }
@@ -49,7 +48,12 @@ BoatMotion::BoatMotion(const Boat& boat, int loop_frames, double fade_frames) : 
   INKFLOW_CHECK(length_ > 0);
   closed_ = distance(path_.front(), path_.back()) <= 2.0;
   speed_ = boat.speed;
-  if (loop_frames > 0) {
+  wait_ = std::max(0.0, boat.start);
+  loop_ = boat.loop;
+  periodic_ = loop_frames > 0;
+  if (periodic_) {
+    wait_ = 0;
+    loop_ = true;
     const double trips = std::max(1.0, std::round(loop_frames / (length_ / speed_)));
     speed_ = trips * length_ / loop_frames;
   }
@@ -60,8 +64,18 @@ BoatMotion::BoatMotion(const Boat& boat, int loop_frames, double fade_frames) : 
 }
 
 BoatPose BoatMotion::at(double frame) const {
-  double s = std::fmod(start_ + speed_ * frame, length_);
-  if (s < 0) s += length_;
+  // Periodic (the animation loops): frames before 0 (the wake's warm-up) are
+  // the previous loop's.
+  const double moved = periodic_ ? frame : std::max(0.0, frame - wait_);
+  double s = start_ + speed_ * moved;
+  bool still = !periodic_ && frame < wait_;
+  if (loop_) {
+    s = std::fmod(s, length_);
+    if (s < 0) s += length_;
+  } else {
+    still = still || s >= length_;
+    s = std::min(s, length_);
+  }
   const auto seg = static_cast<std::size_t>(
       std::clamp<std::ptrdiff_t>(std::upper_bound(arc_.begin(), arc_.end(), s) - arc_.begin() - 1,
                                  0, static_cast<std::ptrdiff_t>(path_.size()) - 2));
@@ -69,8 +83,11 @@ BoatPose BoatMotion::at(double frame) const {
   const double t = len > 0 ? (s - arc_[seg]) / len : 0;
   BoatPose p;
   p.centre = path_[seg] * (1 - t) + path_[seg + 1] * t + shift_;
-  p.velocity = normalized(path_[seg + 1] - path_[seg]) * speed_;
-  p.opacity = closed_ || fade_ <= 0 ? 1.0 : smooth(std::min(s, length_ - s) / fade_);
+  p.velocity = still ? Vec2{} : normalized(path_[seg + 1] - path_[seg]) * speed_;
+  // Fades: at an open path's ends where the boat wraps (loop) or leaves (no loop).
+  double to_edge = length_ - s;
+  if (loop_) to_edge = std::min(to_edge, s);
+  p.opacity = closed_ || fade_ <= 0 ? 1.0 : smooth(to_edge / fade_);
   p.offset = p.centre - boat_.painted_centre;
   return p;
 }

@@ -26,6 +26,8 @@ struct Boat {
   double speed = 1.0;    ///< painting pixels per frame along the path (> 0)
   double radius = 20;    ///< where it pushes the water, painting pixels
   Vec2 painted_centre;   ///< where the painting shows it (its outline's centroid)
+  double start = 0;      ///< frames: it waits at its painted place until then
+  bool loop = true;      ///< wrap to the path's start at its end (else stop at the end)
 };
 
 /// Where a boat is at a frame.
@@ -38,12 +40,14 @@ struct BoatPose {
 };
 
 /// The kinematics of one boat: at frame 0 it is at its painted place (its
-/// painted centre's foot on the path, the path shifted to pass through it)
-/// and it moves downstream along the path at its speed. An open path wraps
-/// from its end to its start, the boat fading out and in over fade_frames
-/// there; a closed path (ends within 2 px) wraps without fading. With
-/// loop_frames > 0 the speed is adjusted so a whole number of trips fits the
-/// loop exactly (at least one).
+/// painted centre's foot on the path, the path shifted to pass through it);
+/// from its start frame on it moves along the path at its speed. With loop,
+/// an open path wraps from its end to its start, the boat fading out and in
+/// over fade_frames there, and a closed path (ends within 2 px) wraps without
+/// fading; without, it stops at the end (an open path's end fades it out).
+/// With loop_frames > 0 (the animation loops) the boat loops from frame 0
+/// (start is ignored) and its speed is adjusted so a whole number of trips
+/// fits the loop exactly (at least one).
 class BoatMotion {
  public:
   BoatMotion(const Boat& boat, int loop_frames, double fade_frames);
@@ -58,8 +62,8 @@ class BoatMotion {
   Boat boat_;
   Polyline path_;
   std::vector<double> arc_;
-  double length_ = 0, speed_ = 1, start_ = 0, fade_ = 0;
-  bool closed_ = false;
+  double length_ = 0, speed_ = 1, start_ = 0, fade_ = 0, wait_ = 0;
+  bool closed_ = false, loop_ = true, periodic_ = false;
   Vec2 shift_;
 };
 
@@ -69,9 +73,6 @@ struct BoatWakeOptions {
   double vorticity_epsilon = 0.2;  ///< vorticity confinement in the wake (Fedkiw et al.)
   double return_frames = 60;  ///< displacements relax with this time constant, frames
   double fade_frames = 24;    ///< open paths: the boat fades in and out over this, frames
-  /// The footprint's radius is this times the radius of a disc of the boat's
-  /// outline's area (used by the callers that make Boats from outlines).
-  double radius_scale = 1.25;
   int max_cells = 192;  ///< the wake's grid: at most this many cells along the region's longer side
   /// With a loop, the wake is run for whole loops before frame 0 until this
   /// many relaxation times have passed, so the last frame leads into frame 0.

@@ -64,6 +64,29 @@ TEST(GltfExport, RoundTripsThroughTinygltf) {
   EXPECT_EQ(m.cameras[0].type, "perspective");
   EXPECT_TRUE(m.scenes[0].extras.Has("units_per_pixel"));
   EXPECT_TRUE(m.nodes[2].extras.Has("depth"));
+  // The boat's path: one channel on its node's translation, the keys read back.
+  ASSERT_EQ(m.animations.size(), 1u);
+  const auto& an = m.animations[0];
+  ASSERT_EQ(an.channels.size(), 1u);
+  EXPECT_EQ(an.channels[0].target_node, 3);
+  EXPECT_EQ(an.channels[0].target_path, "translation");
+  const auto& smp = an.samplers[an.channels[0].sampler];
+  EXPECT_EQ(smp.interpolation, "LINEAR");
+  auto floats = [&](int accessor) {
+    const auto& a = m.accessors[accessor];
+    const auto& v = m.bufferViews[a.bufferView];
+    const float* f =
+        reinterpret_cast<const float*>(m.buffers[v.buffer].data.data() + v.byteOffset + a.byteOffset);
+    const int n = a.type == TINYGLTF_TYPE_VEC3 ? 3 : 1;
+    return std::vector<float>(f, f + n * a.count);
+  };
+  const auto& boat = layers[3];
+  const std::vector<float> t = floats(smp.input), xyz = floats(smp.output);
+  ASSERT_EQ(t.size(), boat.key_times.size());
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_NEAR(t[k], boat.key_times[k], 1e-6);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(xyz[3 * k + c], boat.key_translations[k][c], 1e-6);
+  }
 }
 
 }  // namespace

@@ -48,7 +48,19 @@ inline std::vector<GltfLayer> gltf_test_layers() {
   cv::insertChannel(alpha, bgra, 3);
   obj.texture = bgra;
   obj.extras = {{"depth", 1.0}, {"kind", "object"}};
-  return {quad("background", 0.0, false), quad("flow plane", 0.01, true), obj};
+  // A boat: a small cut-out that moves along a path (a translation animation).
+  GltfLayer boat = quad("boat", 0.02, true);
+  for (auto& p : boat.positions) p = {0.5 + p[0] / 8, -1.0 + p[1] / 8, p[2]};
+  cv::Mat boat_tex;
+  cv::cvtColor(img, boat_tex, cv::COLOR_BGR2BGRA);
+  cv::Mat boat_alpha = cv::Mat::zeros(img.size(), CV_8U);
+  cv::ellipse(boat_alpha, {200, 150}, {180, 60}, 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  cv::insertChannel(boat_alpha, boat_tex, 3);
+  boat.texture = boat_tex;
+  boat.extras = {{"depth", 2.0}, {"kind", "object"}, {"moving", true}};
+  boat.key_times = {0.0, 1.0, 2.5};
+  boat.key_translations = {{0, 0, 0}, {1.0, 0.2, 0}, {2.5, 0.0, 0}};
+  return {quad("background", 0.0, false), quad("flow plane", 0.01, true), obj, boat};
 }
 
 }  // namespace inkflow::test

@@ -46,6 +46,27 @@ TEST(BoatMotion, StartsAtItsPaintedPlaceAndMovesAlongThePath) {
   EXPECT_NEAR(m.trip_frames(), 150, 1e-9);
 }
 
+TEST(BoatMotion, WaitsForItsStartAndStopsAtTheEndWithoutLoop) {
+  Boat b;
+  b.path = {{0, 0}, {100, 0}};
+  b.speed = 1;
+  b.painted_centre = {20, 0};
+  b.start = 30;
+  b.loop = false;
+  const BoatMotion m(b, 0, 10);
+  EXPECT_NEAR(m.at(29).centre.x, 20, 1e-9);
+  EXPECT_NEAR(norm(m.at(29).velocity), 0, 1e-9);
+  EXPECT_NEAR(m.at(40).centre.x, 30, 1e-9);
+  EXPECT_NEAR(m.at(40).velocity.x, 1, 1e-9);
+  EXPECT_NEAR(m.at(500).centre.x, 100, 1e-9);  // stopped at the end...
+  EXPECT_NEAR(norm(m.at(500).velocity), 0, 1e-9);
+  EXPECT_LT(m.at(500).opacity, 1e-9);  // ... where the open path fades it out
+  // In a looping animation it loops from frame 0, before it as well.
+  const BoatMotion looped(b, 200, 10);
+  EXPECT_NEAR(looped.at(10).centre.x, 20 + 10 * looped.speed(), 1e-9);
+  EXPECT_NEAR(looped.at(-10).centre.x, looped.at(190).centre.x, 1e-9);
+}
+
 TEST(BoatMotion, ALoopHoldsAWholeNumberOfTrips) {
   Boat b;
   b.path = {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}};  // closed: no fading
