@@ -37,6 +37,8 @@ void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOpt
     take(o, "return_frames", b.return_frames);
     take(o, "fade_frames", b.fade_frames);
     take(o, "max_cells", b.max_cells);
+    take(o, "reach_inner", b.reach_inner);
+    take(o, "reach_outer", b.reach_outer);
     take(o, "warmup_relaxations", b.warmup_relaxations);
   }
   if (j.contains("groups")) {
@@ -127,6 +129,8 @@ void check_animation(const PatternGroupOptions& g, const TimelineOptions& t,
           "must lie in [0, 2]");
   require(b.return_frames > 0, "boats.return_frames", "must be > 0");
   require(b.fade_frames >= 0, "boats.fade_frames", "must be >= 0");
+  require(b.reach_inner >= 1 && b.reach_outer > b.reach_inner, "boats.reach_inner",
+          "must be >= 1 and below reach_outer");
   require(b.max_cells >= 16 && b.max_cells <= 1024, "boats.max_cells", "must lie in [16, 1024]");
   require(b.warmup_relaxations >= 0 && b.warmup_relaxations <= 20, "boats.warmup_relaxations",
           "must lie in [0, 20]");
@@ -171,8 +175,8 @@ ProjectBoats project_boats(const Project& p, const std::string& path, const cv::
       if (p.scene_objects[s].name == ob.name) sp.scene_object = static_cast<int>(s);
     if (sp.scene_object >= 0) {
       const SceneObjectSpec& so = p.scene_objects[sp.scene_object];
-      const std::string sname = path + ": scene object " + std::to_string(sp.scene_object) + " (" +
-                                so.name + ")";
+      const std::string sname =
+          path + ": scene object " + std::to_string(sp.scene_object) + " (" + so.name + ")";
       Polyline outline = so.polygon;
       if (outline.empty()) {
         outline = scissors_outline(painting, so.scribble, SceneOptions().outline_epsilon, sname);
@@ -186,6 +190,7 @@ ProjectBoats project_boats(const Project& p, const std::string& path, const cv::
       const cv::Moments mo = cv::moments(m, true);
       if (mo.m00 < 1) throw InputError(sname, "outline encloses no area");
       b.painted_centre = {mo.m10 / mo.m00, mo.m01 / mo.m00};
+      b.outline = outline;
       sp.box = cv::boundingRect(m) & cv::Rect(0, 0, painting.cols, painting.rows);
       cv::Mat bgra;
       cv::cvtColor(painting(sp.box), bgra, cv::COLOR_BGR2BGRA);
@@ -201,9 +206,7 @@ ProjectBoats project_boats(const Project& p, const std::string& path, const cv::
   return out;
 }
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 std::vector<StrokeMesh> AnimationScene::meshes(double frame) const {
   std::vector<StrokeMesh> out;
@@ -216,14 +219,16 @@ std::vector<StrokeMesh> AnimationScene::meshes(double frame) const {
     wake->advance_to(frame);
     wake->displace(instances);
   }
-  for (const auto& in : instances) out.push_back(instance_mesh(s[in.stroke], ribbons[in.stroke], in));
+  for (const auto& in : instances)
+    out.push_back(instance_mesh(s[in.stroke], ribbons[in.stroke], in));
   return out;
 }
 
 std::vector<BoatPose> AnimationScene::boat_poses(double frame) const {
   std::vector<BoatPose> out;
   if (wake)
-    for (std::size_t k = 0; k < boats.size(); ++k) out.push_back(wake->pose(static_cast<int>(k), frame));
+    for (std::size_t k = 0; k < boats.size(); ++k)
+      out.push_back(wake->pose(static_cast<int>(k), frame));
   return out;
 }
 

@@ -64,8 +64,8 @@ struct AnimationScene {
   std::unique_ptr<StrokeTimeline> timeline;  ///< refers to strokes.strokes
   std::vector<StrokeFlesh> ribbons;          ///< render mesh per stroke (ribbon_flesh)
   BoatWakeOptions boat_options;
-  std::vector<BoatSprite> boats;    ///< the moving objects, in the project's order
-  std::unique_ptr<BoatWake> wake;   ///< their wake (null without boats)
+  std::vector<BoatSprite> boats;   ///< the moving objects, in the project's order
+  std::unique_ptr<BoatWake> wake;  ///< their wake (null without boats)
   /// Meshes to draw at a frame: the still strokes in place, the instances
   /// (moved by the boats' wake). With boats this runs the wake to the frame:
   /// frames are cheapest in increasing order (not thread-safe).

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/animation/background.h"
+#include "core/animation/boat_wake.h"
 #include "core/animation/pattern_groups.h"
 #include "core/animation/stroke_mesh.h"
 #include "core/animation/stroke_timeline.h"
@@ -161,16 +162,46 @@ void BM_AnimateReadBack(benchmark::State& state) {
 }
 BENCHMARK(BM_AnimateReadBack)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// One viewer frame (issue 5): the 300-stroke water drawn into the flow
-/// plane's texture, then the whole scene (background, flow plane, two lifted
-/// rocks) at 1280x720 from an oblique camera, finished (what the viewer's
-/// loop does per frame, without the window's buffer swap).
+/// A boat crossing the bench scene's stream (its outline a 60 x 24 px ellipse).
+inkflow::Boat bench_boat() {
+  inkflow::Boat b;
+  b.path = {{300, 700}, {800, 560}, {1300, 700}};
+  b.speed = 1.5;
+  b.radius = 30;
+  b.painted_centre = {300, 700};
+  for (int k = 0; k < 20; ++k) {
+    const double a = 2 * M_PI * k / 20;
+    b.outline.push_back({300 + 30 * std::cos(a), 700 + 12 * std::sin(a)});
+  }
+  return b;
+}
+
+/// One frame of a boat's wake (issue 5, Sec. 5.1): both solvers' steps and
+/// the displacement field, on the bench scene's field.
+void BM_BoatWakeStep(benchmark::State& state) {
+  using namespace inkflow;
+  const BenchScene& sc = scene();
+  BoatWake wake(sc.field.field, sc.field.solid, {bench_boat()}, 1800);
+  double frame = 0;
+  for (auto _ : state) wake.advance_to(frame += 1);
+}
+BENCHMARK(BM_BoatWakeStep)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// One viewer frame (issue 5): the 300-stroke water, moved by a boat's wake,
+/// drawn into the flow plane's texture, then the whole scene (background,
+/// flow plane, two lifted rocks, the boat) at 1280x720 from an oblique
+/// camera, finished (what the viewer's loop does per frame, without the
+/// window's buffer swap).
 void BM_ViewerFrame(benchmark::State& state) {
   using namespace inkflow;
   const BenchScene& sc = scene();
   const auto gl = make_context(state, 1280, 720);
   if (!gl) return;
-  std::vector<SceneObjectSpec> objects(2);
+  std::vector<SceneObjectSpec> objects(3);
+  const Boat boat = bench_boat();
+  objects[2].name = "boat";
+  objects[2].polygon = boat.outline;
+  objects[2].depth = 2;
   for (int k = 0; k < 24; ++k) {
     const double a = 2 * M_PI * k / 24;
     objects[0].polygon.push_back({500 + 120 * std::cos(a), 400 + 90 * std::sin(a)});
@@ -182,7 +213,9 @@ void BM_ViewerFrame(benchmark::State& state) {
                  sc.p.truth.flow_region.height))
       .setTo(255);
   const SceneOptions so;
-  const Scene scene3d = build_scene(sc.p.image, objects, water, 0, so, "bench");
+  Scene scene3d = build_scene(sc.p.image, objects, water, 0, so, "bench");
+  scene3d.objects[2].moving = true;
+  BoatWake wake(sc.field.field, sc.field.solid, {boat}, 1800);
   const SceneRenderer renderer(scene3d, so);
   const cv::Size ws = water_texture_size(scene3d, 1280, 720);  // 1097 x 686
   WaterTexture tex(ws.width, ws.height);
@@ -190,11 +223,22 @@ void BM_ViewerFrame(benchmark::State& state) {
   SceneCamera cam = camera_from(default_camera(scene3d, so));
   cam.position[0] += 3, cam.position[1] += 2, cam.position[2] -= 4;
   double frame = 100;
+  wake.advance_to(frame);
   for (auto _ : state) {
     tex.bind();
-    strokes.draw(sc.meshes(frame), {0, 0, 1600, 1000});
+    std::vector<StrokeMesh> meshes;
+    for (std::size_t k = 0; k < sc.set.strokes.size(); ++k)
+      if (!sc.timeline->animated(static_cast<int>(k)))
+        meshes.push_back(painted_mesh(sc.ribbons[k]));
+    std::vector<StrokeInstance> instances = sc.timeline->at(frame);
+    wake.advance_to(frame);
+    wake.displace(instances);
+    for (const auto& in : instances)
+      meshes.push_back(instance_mesh(sc.set.strokes[in.stroke], sc.ribbons[in.stroke], in));
+    strokes.draw(meshes, {0, 0, 1600, 1000});
     gl->bind();
-    renderer.draw(cam, 1280, 720, tex.texture());
+    const BoatPose pose = wake.pose(0, frame);
+    renderer.draw(cam, 1280, 720, tex.texture(), {{pose.offset, pose.opacity}});
     gl->finish();
     frame += 1;
   }

@@ -199,7 +199,8 @@ std::vector<GltfLayer> scene_layers(const Scene& sc, const SceneOptions& o) {
     l.blend = true;
     nlohmann::json outline = nlohmann::json::array();
     for (const Vec2& p : ob.outline) outline.push_back({p.x, p.y});
-    l.extras = {{"kind", "object"}, {"depth", ob.depth}, {"outline", outline}, {"moving", ob.moving}};
+    l.extras = {
+        {"kind", "object"}, {"depth", ob.depth}, {"outline", outline}, {"moving", ob.moving}};
     layers.push_back(std::move(l));
   }
   return layers;

@@ -14,6 +14,8 @@ nlohmann::json BoatWakeOptions::to_json() const {
           {"return_frames", return_frames},
           {"fade_frames", fade_frames},
           {"max_cells", max_cells},
+          {"reach_inner", reach_inner},
+          {"reach_outer", reach_outer},
           {"warmup_relaxations", warmup_relaxations}};
 }
 
@@ -29,7 +31,8 @@ double smooth(double u) {
 Vec2 bilinear(const FlowGrid& f, double x, double y) {
   x = std::clamp(x, 0.0, f.nx - 1.0);
   y = std::clamp(y, 0.0, f.ny - 1.0);
-  const int i0 = std::min(static_cast<int>(x), f.nx - 2), j0 = std::min(static_cast<int>(y), f.ny - 2);
+  const int i0 = std::min(static_cast<int>(x), f.nx - 2),
+            j0 = std::min(static_cast<int>(y), f.ny - 2);
   const double fx = x - i0, fy = y - j0;
   const int a = f.index(i0, j0), b = a + 1, c = a + f.nx, d = c + 1;
   const double wa = (1 - fx) * (1 - fy), wb = fx * (1 - fy), wc = (1 - fx) * fy, wd = fx * fy;
@@ -92,6 +95,61 @@ BoatPose BoatMotion::at(double frame) const {
   return p;
 }
 
+std::vector<BoatWake::Footprint> BoatWake::footprints(long long frame) const {
+  std::vector<Footprint> out;
+  for (const BoatMotion& m : motion_) {
+    const BoatPose pose = m.at(static_cast<double>(frame));
+    if (pose.opacity <= 0) continue;
+    Footprint f;
+    f.centre = pose.centre;
+    f.radius = m.boat().radius * pose.opacity;
+    if (!m.boat().outline.empty() && pose.opacity >= 0.5) {
+      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+      for (const Vec2& v : m.boat().outline) {
+        f.outline.push_back(v + pose.offset);
+        x0 = std::min(x0, f.outline.back().x), x1 = std::max(x1, f.outline.back().x);
+        y0 = std::min(y0, f.outline.back().y), y1 = std::max(y1, f.outline.back().y);
+      }
+      f.outline.push_back(f.outline.front());  // closed, for the projection
+      f.box = {static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
+               static_cast<int>(std::ceil(x1 - x0)) + 3, static_cast<int>(std::ceil(y1 - y0)) + 3};
+    } else if (pose.opacity < 0.5) {
+      f.radius = 0;  // fading: it lets go of the strokes
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+bool BoatWake::push_out(const Footprint& f, Vec2& p) {
+  constexpr double kMargin = 3.0;  // px beyond the rim (about a stroke's half width)
+  if (!f.outline.empty()) {
+    const Rect& b = f.box;
+    if (p.x < b.x - kMargin || p.y < b.y - kMargin || p.x > b.x + b.width + kMargin ||
+        p.y > b.y + b.height + kMargin)
+      return false;
+    const std::vector<double> arc = cumulative_arc_length(f.outline);
+    const PolylineProjection pr = project_onto_polyline(p, f.outline, arc);
+    const bool inside = point_in_polygon(p, f.outline);
+    if (!inside && pr.distance >= kMargin) return false;
+    const Vec2& a = f.outline[pr.segment];
+    const Vec2& c = f.outline[pr.segment + 1];
+    const Vec2 foot = a + (c - a) * pr.t;
+    // Outward: away from the centre side of the rim.
+    Vec2 out = foot - f.centre;
+    const Vec2 n = perp(normalized(c - a));
+    const Vec2 nout = dot(n, out) >= 0 ? n : -n;
+    p = foot + nout * kMargin;
+    return true;
+  }
+  if (f.radius <= 0) return false;
+  const Vec2 at = p - f.centre;
+  const double dist = norm(at);
+  if (dist >= f.radius) return false;
+  p = f.centre + (dist > 1e-9 ? at / dist : Vec2{1, 0}) * f.radius;
+  return true;
+}
+
 BoatWake::BoatWake(const FlowGrid& field, const std::vector<unsigned char>& solid,
                    std::vector<Boat> boats, int loop_frames, const BoatWakeOptions& options)
     : steady_(field), o_(options), loop_(std::max(0, loop_frames)) {
@@ -114,8 +172,9 @@ BoatWake::BoatWake(const FlowGrid& field, const std::vector<unsigned char>& soli
       const int fj = std::clamp(static_cast<int>(std::lround(g.y)), 0, field.ny - 1);
       solid_[grid_.index(i, j)] = solid.empty() ? 0 : solid[field.index(fi, fj)];
     }
-  if (loop_ > 0 && o_.warmup_relaxations > 0)
-    warmup_ = loop_ * static_cast<int>(std::ceil(o_.warmup_relaxations * o_.return_frames / loop_));
+  // The boats' poses repeat with the loop, frames before 0 included, so a
+  // warm-up of a few relaxation times forgets the still start.
+  if (loop_ > 0) warmup_ = static_cast<int>(std::ceil(o_.warmup_relaxations * o_.return_frames));
   reset();
 }
 
@@ -144,8 +203,8 @@ void BoatWake::reset() {
   disp_ = FlowGrid(grid_.nx, grid_.ny, grid_.region);
   delta_ = disp_;
   scratch_ = disp_;
-  carried_ = disp_;
   t_ = -warmup_;
+  now_ = footprints(t_);
   while (t_ < 0) step();
 }
 
@@ -160,18 +219,27 @@ void BoatWake::step() {
   with_->step();
   without_->step();
   const FlowGrid a = with_->velocity(), b = without_->velocity();
-  for (std::size_t k = 0; k < delta_.size(); ++k) {
-    delta_.u[k] = a.u[k] - b.u[k];
-    delta_.v[k] = a.v[k] - b.v[k];
-  }
-  // dD/dt along the steady flow = u_steady(x + D) + delta(x + D) - u_steady(x),
-  // semi-Lagrangian on the wake's grid, relaxing with return_frames.
+  // The boats' effect, kept to their neighbourhood: the pressure spreads a
+  // push over the whole region at once, and where the water is slow its tail
+  // would carry strokes far over time.
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i) {
+      const int k = grid_.index(i, j);
+      double w = 0;
+      const Vec2 x = grid_.cell_centre(i, j);
+      for (const auto& ob : objects) {
+        const double r = std::max(ob.radius, 1.0);
+        const double d = distance(x, ob.centre) / r;
+        w = std::max(w, 1.0 - smooth((d - o_.reach_inner) / (o_.reach_outer - o_.reach_inner)));
+      }
+      delta_.u[k] = static_cast<float>((a.u[k] - b.u[k]) * w);
+      delta_.v[k] = static_cast<float>((a.v[k] - b.v[k]) * w);
+    }
+  // dD/dt along the steady flow = delta(x + D): the strokes keep their
+  // steady tracks and the boats' push is added on top (semi-Lagrangian on
+  // the wake's grid), relaxing with return_frames.
   const double decay = o_.return_frames > 0 ? std::exp(-1.0 / o_.return_frames) : 0.0;
   const double cw = grid_.cell_width(), ch = grid_.cell_height();
-  for (std::size_t k = 0; k < carried_.size(); ++k) {
-    carried_.u[k] = steady_w_.u[k] + delta_.u[k];
-    carried_.v[k] = steady_w_.v[k] + delta_.v[k];
-  }
   for (int j = 0; j < grid_.ny; ++j)
     for (int i = 0; i < grid_.nx; ++i) {
       const int k = grid_.index(i, j);
@@ -182,35 +250,53 @@ void BoatWake::step() {
       const Vec2 us{steady_w_.u[k], steady_w_.v[k]};
       const Vec2 d = bilinear(disp_, i - us.x / cw, j - us.y / ch);
       const double gx = i + d.x / cw, gy = j + d.y / ch;
-      scratch_.set(i, j, (d + bilinear(carried_, gx, gy) - us) * decay);
+      scratch_.set(i, j, (d + bilinear(delta_, gx, gy)) * decay);
     }
-  // The water under a boat is the boat: there the water's motion is the push
-  // out of the footprint (radially, at the boat's speed) instead of being
-  // carried along, so the strokes part instead of riding with it.
+  // The water under a boat is the boat: there the water is not carried along
+  // but pushed out of the footprint (radially, at the boat's speed), and no
+  // water is left inside it (a displaced point inside is moved to the rim),
+  // so the strokes part round the boat instead of riding with it.
   for (const auto& ob : objects) {
     const double r = ob.radius;
-    const int i0 = std::max(0, static_cast<int>((ob.centre.x - 2 * r - grid_.region.x) / cw));
-    const int i1 = std::min(grid_.nx - 1, static_cast<int>((ob.centre.x + 2 * r - grid_.region.x) / cw));
-    const int j0 = std::max(0, static_cast<int>((ob.centre.y - 2 * r - grid_.region.y) / ch));
-    const int j1 = std::min(grid_.ny - 1, static_cast<int>((ob.centre.y + 2 * r - grid_.region.y) / ch));
+    const double reach = 2 * r + norm(ob.velocity) + 2 * std::max(cw, ch);
+    const int i0 = std::max(0, static_cast<int>((ob.centre.x - reach - grid_.region.x) / cw));
+    const int i1 =
+        std::min(grid_.nx - 1, static_cast<int>((ob.centre.x + reach - grid_.region.x) / cw));
+    const int j0 = std::max(0, static_cast<int>((ob.centre.y - reach - grid_.region.y) / ch));
+    const int j1 =
+        std::min(grid_.ny - 1, static_cast<int>((ob.centre.y + reach - grid_.region.y) / ch));
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
         const int k = grid_.index(i, j);
         if (solid_[k]) continue;
+        const Vec2 x = grid_.cell_centre(i, j);
         const Vec2 us{steady_w_.u[k], steady_w_.v[k]};
         const Vec2 d = bilinear(disp_, i - us.x / cw, j - us.y / ch);
-        const Vec2 xa = grid_.cell_centre(i, j) + d;
-        const Vec2 rel = xa - ob.centre;
+        const Vec2 rel = x + d - ob.centre;
         const double w = std::min(1.0, 1.0 - dot(rel, rel) / (r * r));
-        if (w <= 0) continue;
-        const double gx = i + d.x / cw, gy = j + d.y / ch;
-        const Vec2 push = normalized(rel) * (w * norm(ob.velocity));
-        const Vec2 n = d + bilinear(steady_w_, gx, gy) - us + bilinear(delta_, gx, gy) * (1 - w) + push;
-        scratch_.set(i, j, n * decay);
+        Vec2 n{scratch_.u[k], scratch_.v[k]};
+        if (w > 0) {
+          const double gx = i + d.x / cw, gy = j + d.y / ch;
+          const Vec2 push = normalized(rel) * (w * norm(ob.velocity));
+          n = (d + bilinear(delta_, gx, gy) * (1 - w) + push) * decay;
+        }
+        scratch_.set(i, j, n);
       }
   }
+  // No water is left inside a boat: displaced points there go to its rim.
+  const std::vector<Footprint> next = footprints(t_ + 1);
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i) {
+      const int k = grid_.index(i, j);
+      const Vec2 x = grid_.cell_centre(i, j);
+      Vec2 p = x + Vec2{scratch_.u[k], scratch_.v[k]};
+      bool moved = false;
+      for (const Footprint& fp : next) moved = push_out(fp, p) || moved;
+      if (moved) scratch_.set(i, j, p - x);
+    }
   std::swap(disp_, scratch_);
   ++t_;
+  now_ = next;
 }
 
 void BoatWake::advance_to(double frame) {
@@ -234,7 +320,14 @@ Vec2 BoatWake::displacement(const Vec2& p) const {
   const Rect& r = grid_.region;
   if (p.x < r.x || p.y < r.y || p.x > r.x + r.width || p.y > r.y + r.height) return {};
   const Vec2 g = grid_.to_grid(p);
-  return bilinear(disp_, g.x, g.y);
+  Vec2 d = bilinear(disp_, g.x, g.y);
+  // Between the grid's cells D is interpolated: keep the point out of the
+  // boats' footprints exactly.
+  Vec2 q = p + d;
+  bool moved = false;
+  for (const Footprint& fp : now_) moved = push_out(fp, q) || moved;
+  if (moved) d = q - p;
+  return d;
 }
 
 void BoatWake::displace(std::vector<StrokeInstance>& instances) const {

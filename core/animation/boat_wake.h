@@ -22,12 +22,15 @@ namespace inkflow {
 
 /// A moving object of the scene.
 struct Boat {
-  Polyline path;         ///< the boat's centre follows it, painting pixels (>= 2 points)
-  double speed = 1.0;    ///< painting pixels per frame along the path (> 0)
-  double radius = 20;    ///< where it pushes the water, painting pixels
-  Vec2 painted_centre;   ///< where the painting shows it (its outline's centroid)
-  double start = 0;      ///< frames: it waits at its painted place until then
-  bool loop = true;      ///< wrap to the path's start at its end (else stop at the end)
+  Polyline path;       ///< the boat's centre follows it, painting pixels (>= 2 points)
+  double speed = 1.0;  ///< painting pixels per frame along the path (> 0)
+  double radius = 20;  ///< where it pushes the water (the solver's force), painting pixels
+  /// Its outline at its painted place (closed polygon, painting pixels): the
+  /// strokes part round it; empty = round the disc of radius.
+  Polyline outline;
+  Vec2 painted_centre;  ///< where the painting shows it (its outline's centroid)
+  double start = 0;     ///< frames: it waits at its painted place until then
+  bool loop = true;     ///< wrap to the path's start at its end (else stop at the end)
 };
 
 /// Where a boat is at a frame.
@@ -68,14 +71,19 @@ class BoatMotion {
 };
 
 struct BoatWakeOptions {
-  double strength = 1.0;  ///< S_dynamic per frame: 1 = the water under the boat's centre moves with it
-  double drive_rate = 0.1;  ///< the water's pull back to the steady field, per frame
-  double vorticity_epsilon = 0.2;  ///< vorticity confinement in the wake (Fedkiw et al.)
-  double return_frames = 60;  ///< displacements relax with this time constant, frames
-  double fade_frames = 24;    ///< open paths: the boat fades in and out over this, frames
-  int max_cells = 192;  ///< the wake's grid: at most this many cells along the region's longer side
-  /// With a loop, the wake is run for whole loops before frame 0 until this
-  /// many relaxation times have passed, so the last frame leads into frame 0.
+  double strength =
+      1.0;  ///< S_dynamic per frame: 1 = the water under the boat's centre moves with it
+  double drive_rate = 0.1;         ///< the water's pull back to the steady field, per frame
+  double vorticity_epsilon = 0.0;  ///< vorticity confinement in the wake (Fedkiw et al.)
+  double return_frames = 60;       ///< displacements relax with this time constant, frames
+  double fade_frames = 24;         ///< open paths: the boat fades in and out over this, frames
+  /// The boats move the strokes within reach_inner radii of their centres,
+  /// fading to nothing at reach_outer radii.
+  double reach_inner = 4, reach_outer = 8;
+  int max_cells = 128;  ///< the wake's grid: at most this many cells along the region's longer side
+  /// With a loop, the wake is run for this many relaxation times before
+  /// frame 0 (the boats moving as in the loop's end), so the last frame
+  /// leads into frame 0.
   double warmup_relaxations = 4;
   nlohmann::json to_json() const;
 };
@@ -124,7 +132,17 @@ class BoatWake {
   std::vector<unsigned char> solid_;
   std::unique_ptr<FluidSolver> with_, without_;
   FlowGrid steady_w_;  ///< the steady field on the wake's grid
-  FlowGrid disp_, delta_, scratch_, carried_;
+  FlowGrid disp_, delta_, scratch_;
+  struct Footprint {
+    Vec2 centre;
+    double radius = 0;  ///< the disc when there is no outline
+    Polyline outline;   ///< translated to the pose, empty = the disc
+    Rect box;           ///< the outline's bounding box (integer, grown by 1 px)
+  };
+  std::vector<Footprint> footprints(long long frame) const;
+  std::vector<Footprint> now_;  ///< at t_
+  /// Moves p (painting pixels) out of a footprint onto its rim; true when it was inside.
+  static bool push_out(const Footprint& f, Vec2& p);
   void reset();
   void step();
 };

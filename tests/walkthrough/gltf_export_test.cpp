@@ -75,8 +75,8 @@ TEST(GltfExport, RoundTripsThroughTinygltf) {
   auto floats = [&](int accessor) {
     const auto& a = m.accessors[accessor];
     const auto& v = m.bufferViews[a.bufferView];
-    const float* f =
-        reinterpret_cast<const float*>(m.buffers[v.buffer].data.data() + v.byteOffset + a.byteOffset);
+    const float* f = reinterpret_cast<const float*>(m.buffers[v.buffer].data.data() + v.byteOffset +
+                                                    a.byteOffset);
     const int n = a.type == TINYGLTF_TYPE_VEC3 ? 3 : 1;
     return std::vector<float>(f, f + n * a.count);
   };

@@ -70,7 +70,7 @@ TEST(BoatMotion, WaitsForItsStartAndStopsAtTheEndWithoutLoop) {
 TEST(BoatMotion, ALoopHoldsAWholeNumberOfTrips) {
   Boat b;
   b.path = {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}};  // closed: no fading
-  b.speed = 1.1;                                               // 364 frames a trip
+  b.speed = 1.1;                                              // 364 frames a trip
   b.painted_centre = {30, 0};
   const BoatMotion m(b, 300, 10);
   EXPECT_NEAR(m.speed(), 400.0 / 300, 1e-9);
@@ -104,8 +104,7 @@ TEST(BoatWake, StrokesPartAroundTheBoatAndCloseBehindIt) {
   // Inside the boat: the water was pushed out of its way.
   const int without = tracers_within(w, p.centre, 0.7 * 18, false);
   const int with = tracers_within(w, p.centre, 0.7 * 18, true);
-  std::printf("tracers within 0.7 R of the boat: %d without the wake, %d with it\n", without,
-              with);
+  std::printf("tracers within 0.7 R of the boat: %d without the wake, %d with it\n", without, with);
   EXPECT_LT(with, 0.35 * without);
   // Ahead of the boat the water is pushed forward and aside.
   const Vec2 ahead = w.displacement(p.centre + Vec2{0, 24});
@@ -119,8 +118,7 @@ TEST(BoatWake, StrokesPartAroundTheBoatAndCloseBehindIt) {
   // Far from the boat and its track the water is undisturbed.
   double far = 0;
   for (double y = 10; y < 310; y += 10)
-    for (double x : {20.0, 60.0, 440.0})
-      far = std::max(far, norm(w.displacement({x, y})));
+    for (double x : {20.0, 60.0, 440.0}) far = std::max(far, norm(w.displacement({x, y})));
   std::printf("largest |D| 160 px or more from the track: %.3f px\n", far);
   EXPECT_LT(far, 1.0);
   // The wake is incompressible: displaced tracers keep their density (the
@@ -195,7 +193,8 @@ TEST(BoatWake, ALoopedWakeLeadsBackIntoFrameZero) {
   double jump = 0;
   std::size_t k = 0;
   for (double y = 10; y < 310; y += 12)
-    for (double x = 10; x < 470; x += 12) jump = std::max(jump, norm(w.displacement({x, y}) - first[k++]));
+    for (double x = 10; x < 470; x += 12)
+      jump = std::max(jump, norm(w.displacement({x, y}) - first[k++]));
   std::printf("looped wake: |D| up to %.2f px; frame 240 vs frame 0 differ by %.3f px at most\n",
               largest, jump);
   EXPECT_GT(largest, 2.0);
