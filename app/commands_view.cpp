@@ -1,5 +1,7 @@
 // inkflow view: the walk-through viewer of a project's 2.5D scene (issue 5).
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/animation_pipeline.h"
@@ -10,9 +12,12 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "walkthrough/gltf_import.h"
 #include "walkthrough/viewer.h"
 
 namespace inkflow::app {
+
+namespace fs = std::filesystem;
 
 Command add_view_command(CLI::App& app) {
   auto* cmd =
@@ -25,7 +30,9 @@ Command add_view_command(CLI::App& app) {
     std::uint64_t seed = 1;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("project", a->project, "project.json (its \"scene\" section)")->required();
+  cmd->add_option("project", a->project,
+                  "project.json (its \"scene\" section), or a scene.glb `inkflow scene` wrote")
+      ->required();
   cmd->add_option("--size", a->size, "window WxH (default 1280x720)");
   cmd->add_flag("--kiosk", a->kiosk, "full screen, no HUD, loops forever (Esc ignored)");
   cmd->add_option("--frames", a->frames, "close after this many frames (0: when closed)");
@@ -43,9 +50,29 @@ Command add_view_command(CLI::App& app) {
     if (!(a->loop_seconds > 0 && a->loop_seconds <= 3600))
       throw InputError("--loop-seconds", "must lie in (0, 3600]");
     if (!a->screenshot.empty()) check_output_path(a->screenshot);
-    const Project p = read_project(a->project, ExtractOptions().to_json(), animation_schema());
-    const SceneOptions so;
-    const Scene scene = project_scene(p, a->project, so);
+    // A GLB: its layers as written; its water animated from the project it
+    // names (beside it), when that is there.
+    const bool glb = fs::path(a->project).extension() == ".glb";
+    std::optional<GlbScene> from_glb;
+    std::string project_file = a->project;
+    if (glb) {
+      from_glb = read_glb_scene(a->project);
+      project_file.clear();
+      if (from_glb->extras.is_object() && from_glb->extras.contains("project") &&
+          from_glb->extras["project"].is_string()) {
+        const fs::path rel = from_glb->extras["project"].get<std::string>();
+        const fs::path at = rel.is_absolute() ? rel : fs::path(a->project).parent_path() / rel;
+        if (fs::is_regular_file(at)) project_file = at.string();
+      }
+      if (project_file.empty())
+        std::cerr << "view: " << a->project
+                  << ": the project it was made from is not beside it; the water stands still\n";
+    }
+    std::optional<Project> p;
+    if (!project_file.empty())
+      p = read_project(project_file, ExtractOptions().to_json(), animation_schema());
+    const SceneOptions so = glb ? from_glb->options : SceneOptions();
+    const Scene scene = glb ? from_glb->scene : project_scene(*p, a->project, so);
     vo.kiosk = a->kiosk;
     vo.fps = a->fps;
     vo.max_frames = a->frames;
@@ -54,9 +81,11 @@ Command add_view_command(CLI::App& app) {
     vo.title = "inkflow - " + a->project;
     std::unique_ptr<AnimationScene> animation;
     WaterSource water;
-    if (!scene.water.empty()) {
+    if (p && !scene.water.empty()) {
       StderrProgress progress;
-      animation = prepare_animation(p, a->project, vo.loop_frames, a->seed, progress, a->fps);
+      animation = prepare_animation(*p, project_file, vo.loop_frames, a->seed, progress, a->fps);
+      if (animation->painting.size() != scene.painting.size())
+        throw InputError(project_file, "its painting is not the size of " + a->project + "'s");
       water.painting = animation->painting;
       water.background = animation->background;
       water.obstacles = animation->obstacles;

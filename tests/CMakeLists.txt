@@ -18,7 +18,7 @@ inkflow_add_test(stroke_extraction_tests
 
 inkflow_add_test(walkthrough_tests
   SOURCES walkthrough/headless_gl_test.cpp walkthrough/stroke_renderer_test.cpp walkthrough/object_mesh_test.cpp
-          walkthrough/gltf_export_test.cpp walkthrough/scene_builder_test.cpp
+          walkthrough/gltf_export_test.cpp walkthrough/gltf_import_test.cpp walkthrough/scene_builder_test.cpp
   DEPS inkflow::walkthrough OpenGL::OpenGL opencv_imgproc TinyGLTF::TinyGLTF)
 
 # The command line, run as a user would: exit codes, messages, no partial output.

@@ -178,6 +178,14 @@ printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "animation": {"timeli
 expect 2 "animate: wrong type in the project" -- "$bin" animate "$tmp/badtype.json" -o "$tmp/out/g.mp4"
 expect_msg "line 4"
 expect_absent "$tmp/out/g.mp4"
+printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "animation": {"boats": {"return_frames": 0}}\n}\n' >"$tmp/badboats.json"
+expect 2 "animate: nonsense boat wake value" -- "$bin" animate "$tmp/badboats.json" -o "$tmp/out/h.mp4"
+expect_msg "boats.return_frames"
+expect_absent "$tmp/out/h.mp4"
+printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "objects": [{"name": "boat", "path": [[10, 10], [10, 10]]}]\n}\n' >"$tmp/stillboat.json"
+expect 2 "animate: a moving object whose path has no length" -- "$bin" animate "$tmp/stillboat.json" -o "$tmp/out/i.mp4"
+expect_msg "path has no length"
+expect_absent "$tmp/out/i.mp4"
 
 # inkflow scene
 scene_proj() {  # $1: file, $2: the scene objects JSON
@@ -217,8 +225,16 @@ expect_absent "$tmp/out/shot4.png"
 if command -v xvfb-run >/dev/null 2>&1; then
   expect 0 "view (xvfb)" -- xvfb-run -a -s "-screen 0 640x480x24" "$bin" view "$tmp/scene.json" --size 320x240 --frames 5 --screenshot "$tmp/out/view.png"
   [ -s "$tmp/out/view.png" ] || { echo "FAIL: view saved no screenshot"; fails=$((fails + 1)); }
+  expect 0 "view a GLB (xvfb)" -- xvfb-run -a -s "-screen 0 640x480x24" "$bin" view "$tmp/out/scene.glb" --size 320x240 --frames 5 --screenshot "$tmp/out/view_glb.png"
+  [ -s "$tmp/out/view_glb.png" ] || { echo "FAIL: view of a GLB saved no screenshot"; fails=$((fails + 1)); }
+  mkdir -p "$tmp/alone/deeper" && cp "$tmp/out/scene.glb" "$tmp/alone/deeper/scene.glb"
+  expect 0 "view a GLB without its project (xvfb)" -- xvfb-run -a -s "-screen 0 640x480x24" "$bin" view "$tmp/alone/deeper/scene.glb" --size 320x240 --frames 3 --screenshot ""
+  expect_msg "water stands still"
 fi
 expect 2 "view: a bad size" -- "$bin" view "$tmp/scene.json" --size 10x10
+printf 'glTF but not really' >"$tmp/out/junk.glb"
+expect 2 "view: a file that is no GLB" -- "$bin" view "$tmp/out/junk.glb" --frames 1
+expect_msg "junk.glb"
 
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

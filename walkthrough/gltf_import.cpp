@@ -1,0 +1,185 @@
+#include "walkthrough/gltf_import.h"
+
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+
+namespace inkflow {
+
+namespace {
+
+nlohmann::json to_json(const tinygltf::Value& v) {
+  if (v.IsObject()) {
+    nlohmann::json o = nlohmann::json::object();
+    for (const auto& key : v.Keys()) o[key] = to_json(v.Get(key));
+    return o;
+  }
+  if (v.IsArray()) {
+    nlohmann::json a = nlohmann::json::array();
+    for (std::size_t k = 0; k < v.ArrayLen(); ++k) a.push_back(to_json(v.Get(static_cast<int>(k))));
+    return a;
+  }
+  if (v.IsBool()) return v.Get<bool>();
+  if (v.IsInt()) return v.Get<int>();
+  if (v.IsNumber()) return v.GetNumberAsDouble();
+  if (v.IsString()) return v.Get<std::string>();
+  return nullptr;
+}
+
+/// The accessor's values as doubles (float or unsigned int components).
+std::vector<double> values(const tinygltf::Model& m, int accessor, const std::string& path) {
+  if (accessor < 0 || accessor >= static_cast<int>(m.accessors.size()))
+    throw InputError(path, "an accessor index is out of range");
+  const auto& a = m.accessors[accessor];
+  const auto& view = m.bufferViews.at(a.bufferView);
+  const auto& buf = m.buffers.at(view.buffer).data;
+  const int n = tinygltf::GetNumComponentsInType(a.type);
+  const std::size_t size =
+      static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(a.componentType));
+  const std::size_t stride = view.byteStride ? view.byteStride : n * size;
+  const std::size_t start = view.byteOffset + a.byteOffset;
+  if (start + (a.count ? (a.count - 1) * stride + n * size : 0) > buf.size())
+    throw InputError(path, "an accessor runs past its buffer");
+  std::vector<double> out;
+  out.reserve(a.count * n);
+  for (std::size_t i = 0; i < a.count; ++i)
+    for (int c = 0; c < n; ++c) {
+      const unsigned char* p = buf.data() + start + i * stride + c * size;
+      if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+        float f;
+        std::memcpy(&f, p, 4);
+        out.push_back(f);
+      } else if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+        std::uint32_t u;
+        std::memcpy(&u, p, 4);
+        out.push_back(u);
+      } else if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+        std::uint16_t u;
+        std::memcpy(&u, p, 2);
+        out.push_back(u);
+      } else {
+        throw InputError(path, "an accessor has a component type inkflow does not write");
+      }
+    }
+  return out;
+}
+
+/// The base colour texture of the primitive's material as BGRA.
+cv::Mat texture_of(const tinygltf::Model& m, const tinygltf::Primitive& prim,
+                   const std::string& path, const std::string& layer) {
+  if (prim.material < 0) throw InputError(path, layer + " has no material");
+  const int t = m.materials.at(prim.material).pbrMetallicRoughness.baseColorTexture.index;
+  if (t < 0 || t >= static_cast<int>(m.textures.size()))
+    throw InputError(path, layer + " has no texture");
+  const int src = m.textures[t].source;
+  if (src < 0 || src >= static_cast<int>(m.images.size()))
+    throw InputError(path, layer + " has no texture image");
+  const auto& img = m.images[src];
+  if (img.image.empty() || img.component < 3 || img.bits != 8)
+    throw InputError(path, layer + "'s texture could not be decoded");
+  const cv::Mat raw(img.height, img.width, img.component == 4 ? CV_8UC4 : CV_8UC3,
+                    const_cast<unsigned char*>(img.image.data()));
+  cv::Mat bgra;
+  cv::cvtColor(raw, bgra, img.component == 4 ? cv::COLOR_RGBA2BGRA : cv::COLOR_RGB2BGRA);
+  return bgra;
+}
+
+}  // namespace
+
+GlbScene read_glb_scene(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "no such file");
+  tinygltf::Model m;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  if (!loader.LoadBinaryFromFile(&m, &err, &warn, path))
+    throw InputError(path, "is not a glTF binary (" + (err.empty() ? warn : err) + ")");
+  GlbScene out;
+  if (!m.scenes.empty()) out.extras = to_json(m.scenes[std::max(0, m.defaultScene)].extras);
+  if (out.extras.is_object() && out.extras.contains("options") &&
+      out.extras["options"].contains("units_per_pixel"))
+    out.options.units_per_pixel = out.extras["options"]["units_per_pixel"].get<double>();
+  const double u = out.options.units_per_pixel;
+  if (!(u > 0)) throw InputError(path, "units_per_pixel must be > 0");
+  Scene& sc = out.scene;
+  for (const auto& node : m.nodes) {
+    if (node.camera >= 0 && node.camera < static_cast<int>(m.cameras.size())) {
+      const auto& c = m.cameras[node.camera];
+      GltfCamera& g = out.camera;
+      if (node.translation.size() == 3)
+        g.position = {node.translation[0], node.translation[1], node.translation[2]};
+      // The view direction: the rotation applied to -z.
+      double q[4] = {0, 0, 0, 1};
+      if (node.rotation.size() == 4)
+        for (int k = 0; k < 4; ++k) q[k] = node.rotation[k];
+      const double x = q[0], y = q[1], z = q[2], w = q[3];
+      const double f[3] = {-(2 * (x * z + w * y)), -(2 * (y * z - w * x)),
+                           -(1 - 2 * (x * x + y * y))};
+      const double d = std::max(1e-6, std::abs(g.position[2]));
+      g.target = {g.position[0] + f[0] * d, g.position[1] + f[1] * d, g.position[2] + f[2] * d};
+      if (c.type == "perspective") {
+        g.yfov_deg = c.perspective.yfov * 180.0 / M_PI;
+        g.aspect = c.perspective.aspectRatio;
+        g.znear = c.perspective.znear;
+        g.zfar = c.perspective.zfar;
+      }
+      continue;
+    }
+    if (node.mesh < 0 || node.mesh >= static_cast<int>(m.meshes.size())) continue;
+    const nlohmann::json ex = to_json(node.extras);
+    const std::string kind = ex.is_object() ? ex.value("kind", std::string()) : std::string();
+    const auto& prims = m.meshes[node.mesh].primitives;
+    if (prims.empty()) continue;
+    const auto& prim = prims[0];
+    const std::string layer = "layer \"" + node.name + "\"";
+    const cv::Mat tex = texture_of(m, prim, path, layer);
+    if (kind == "background") {
+      cv::cvtColor(tex, sc.background, cv::COLOR_BGRA2BGR);
+      sc.painting = sc.background;
+    } else if (kind == "flow plane") {
+      cv::extractChannel(tex, sc.water, 3);
+      sc.water_depth = ex.value("depth", 0.0);
+    } else if (kind == "object") {
+      SceneObject ob;
+      ob.name = node.name;
+      ob.depth = ex.value("depth", 0.0);
+      ob.moving = ex.value("moving", false);
+      if (ex.contains("outline"))
+        for (const auto& p : ex["outline"])
+          ob.outline.push_back({p[0].get<double>(), p[1].get<double>()});
+      if (!prim.attributes.count("POSITION")) throw InputError(path, layer + " has no positions");
+      const std::vector<double> pos = values(m, prim.attributes.at("POSITION"), path);
+      for (std::size_t k = 0; k + 2 < pos.size(); k += 3) {
+        ob.mesh.vertices.push_back({pos[k] / u, -pos[k + 1] / u});
+        ob.heights.push_back(pos[k + 2] / u - ob.depth);
+      }
+      if (prim.indices < 0) throw InputError(path, layer + " has no indices");
+      const std::vector<double> idx = values(m, prim.indices, path);
+      for (std::size_t k = 0; k + 2 < idx.size(); k += 3) {
+        const std::array<int, 3> t{static_cast<int>(idx[k]), static_cast<int>(idx[k + 2]),
+                                   static_cast<int>(idx[k + 1])};
+        for (int v : t)
+          if (v < 0 || v >= static_cast<int>(ob.mesh.vertices.size()))
+            throw InputError(path, layer + " has an index out of range");
+        ob.mesh.triangles.push_back(t);
+      }
+      ob.mesh.outline = ob.outline;
+      ob.texture = tex;
+      sc.objects.push_back(std::move(ob));
+    }
+  }
+  if (sc.background.empty())
+    throw InputError(path, "is not an inkflow scene (no layer of kind \"background\")");
+  if (!sc.water.empty() && sc.water.size() != sc.background.size())
+    throw InputError(path, "the flow plane's texture is not the painting's size");
+  for (const auto& ob : sc.objects)
+    if (ob.texture.size() != sc.background.size())
+      throw InputError(path, "object \"" + ob.name + "\"'s texture is not the painting's size");
+  return out;
+}
+
+}  // namespace inkflow
