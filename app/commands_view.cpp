@@ -10,6 +10,7 @@
 #include "app/scene_pipeline.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_io.h"
 #include "core/progress.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/gltf_import.h"
@@ -93,6 +94,12 @@ Command add_view_command(CLI::App& app) {
       water.meshes = [an](double frame) { return an->meshes(frame); };
       const Scene* sc = &scene;
       water.poses = [an, sc](double frame) { return moving_poses(*sc, an, frame); };
+    }
+    // The scribble tool adds objects to the project file (not to a GLB).
+    if (p && !glb) {
+      vo.on_scribble = [&p, &a, &so](const Polyline& points) {
+        return add_scribbled_object(*p, a->project, so, points);
+      };
     }
     const ViewerStats st = run_viewer(scene, so, animation ? &water : nullptr, vo);
     std::cout << "view: " << st.frames << " frames in " << st.seconds << " s (" << st.fps()

@@ -2,8 +2,12 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
+#include <sstream>
+
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/json_io.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/headless_gl.h"
 #include "walkthrough/stroke_renderer.h"
@@ -31,6 +35,43 @@ Scene project_scene(const Project& p, const std::string& path, const SceneOption
       cv::fillPoly(scene.water, poly, cv::Scalar(0));
     }
   return scene;
+}
+
+ScribbleResult add_scribbled_object(Project& p, const std::string& path,
+                                    const SceneOptions& options, const Polyline& points) {
+  Project q = p;
+  SceneObjectSpec spec;
+  int n = static_cast<int>(q.scene_objects.size()) + 1;
+  auto taken = [&](const std::string& name) {
+    for (const auto& o : q.scene_objects)
+      if (o.name == name) return true;
+    return false;
+  };
+  while (taken("object " + std::to_string(n))) ++n;
+  spec.name = "object " + std::to_string(n);
+  for (const Vec2& v : points)
+    spec.scribble.push_back({std::round(v.x * 10) / 10, std::round(v.y * 10) / 10});
+  q.scene_objects.push_back(spec);
+  try {
+    Scene sc = project_scene(q, path, options);
+    nlohmann::json j = read_json_file(path);
+    nlohmann::json pts = nlohmann::json::array();
+    for (const Vec2& v : spec.scribble) pts.push_back({v.x, v.y});
+    j["scene"]["objects"].push_back({{"name", spec.name},
+                                     {"scribble", pts},
+                                     {"depth", spec.depth},
+                                     {"heights", nlohmann::json::array()}});
+    write_json_file(path, j, 2);
+    p = q;
+    const auto& ob = sc.objects.back();
+    std::ostringstream msg;
+    msg << "added \"" << spec.name << "\" (" << points.size() << " points, an outline of "
+        << ob.outline.size() << ", " << ob.mesh.triangles.size() << " triangles, depth "
+        << spec.depth << " px) to " << path;
+    return {msg.str(), std::move(sc)};
+  } catch (const InputError& e) {
+    return {std::string("not added: ") + e.what(), std::nullopt};
+  }
 }
 
 std::vector<ObjectPose> moving_poses(const Scene& scene, const AnimationScene* animation,

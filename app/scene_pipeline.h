@@ -11,6 +11,7 @@
 #include "core/project.h"
 #include "walkthrough/scene_builder.h"
 #include "walkthrough/scene_renderer.h"
+#include "walkthrough/viewer.h"
 
 namespace inkflow::app {
 
@@ -25,6 +26,15 @@ Scene project_scene(const Project& project, const std::string& project_path,
 /// animation's boats (none without an animation).
 std::vector<ObjectPose> moving_poses(const Scene& scene, const AnimationScene* animation,
                                      double frame);
+
+/// The viewer's scribble tool (issue 5): points clicked round an object
+/// (painting pixels) become a new scene object "object N" (Intelligent
+/// Scissors outline, depth 100 px) of the project: the scene is rebuilt with
+/// it, and project_path gets it (rewritten atomically) and project too. A
+/// scribble that makes no object (off the painting, no area) changes nothing
+/// and says why.
+ScribbleResult add_scribbled_object(Project& project, const std::string& project_path,
+                                    const SceneOptions& options, const Polyline& points);
 
 /// Renders the scene from camera at frame `frame` of the animation (the
 /// water plane carries the animated strokes) into a width x height BGR image,

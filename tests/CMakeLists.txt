@@ -19,7 +19,16 @@ inkflow_add_test(stroke_extraction_tests
 inkflow_add_test(walkthrough_tests
   SOURCES walkthrough/headless_gl_test.cpp walkthrough/stroke_renderer_test.cpp walkthrough/object_mesh_test.cpp
           walkthrough/gltf_export_test.cpp walkthrough/gltf_import_test.cpp walkthrough/scene_builder_test.cpp
-  DEPS inkflow::walkthrough OpenGL::OpenGL opencv_imgproc TinyGLTF::TinyGLTF)
+          walkthrough/screen_picking_test.cpp walkthrough/viewer_test.cpp
+  DEPS inkflow::walkthrough OpenGL::OpenGL opencv_imgproc TinyGLTF::TinyGLTF glfw)
+# The viewer's window tests need a display: a virtual one where xvfb-run exists.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME walkthrough.viewer_xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 800x600x24" $<TARGET_FILE:walkthrough_tests>
+                   --gtest_filter=Viewer.*)
+  set_tests_properties(walkthrough.viewer_xvfb PROPERTIES TIMEOUT 120)
+endif()
 
 # The command line, run as a user would: exit codes, messages, no partial output.
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:inkflow>

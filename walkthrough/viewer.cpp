@@ -7,12 +7,14 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "walkthrough/screen_picking.h"
 #include "walkthrough/stroke_renderer.h"
 
 namespace inkflow {
@@ -91,7 +93,8 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
   ImGui_ImplOpenGL3_Init("#version 330 core");
   ViewerStats stats;
   {
-    const SceneRenderer renderer(scene, so);
+    Scene shown = scene;  // replaced when a scribble adds an object
+    auto renderer = std::make_unique<SceneRenderer>(shown, so);
     std::unique_ptr<WaterTexture> water_tex;
     std::unique_ptr<StrokeRenderer> strokes;
     if (water && !scene.water.empty()) {
@@ -112,6 +115,11 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
     int fps_frames = 0;
     auto fps_since = start;
     bool full = monitor != nullptr, f11_was = false, p_was = false;
+    // The scribble tool.
+    bool scribbling = false, left_was = false;
+    Polyline scribble;
+    std::string note;
+    std::vector<int> keys_was(GLFW_KEY_LAST + 1, 0);
     const double speed = 0.02 * std::max(scene.painting.cols, scene.painting.rows) *
                          so.units_per_pixel;  // scene units a second, per key
     while (!glfwWindowShouldClose(win)) {
@@ -121,13 +129,39 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
       previous = now;
       const double t = std::chrono::duration<double>(now - start).count();
       ImGuiIO& io = ImGui::GetIO();
+      // Events played in this frame (tests, tours).
+      std::vector<int> keys_now;
+      std::vector<Vec2> clicks;
+      for (const auto& e : o.script)
+        if (e.frame == stats.frames) {
+          if (e.kind == ViewerEvent::Kind::kKey)
+            keys_now.push_back(e.key);
+          else
+            clicks.push_back(e.position);
+        }
+      auto down = [&](int key) {
+        return glfwGetKey(win, key) == GLFW_PRESS ||
+               std::find(keys_now.begin(), keys_now.end(), key) != keys_now.end();
+      };
+      auto pressed = [&](int key) {  // went down this frame
+        const bool d = down(key);
+        const bool was = keys_was[key] != 0;
+        keys_was[key] = glfwGetKey(win, key) == GLFW_PRESS;
+        return d && !was;
+      };
+      int ww = 0, wh = 0, fbw = 0, fbh = 0;
+      glfwGetWindowSize(win, &ww, &wh);
+      glfwGetFramebufferSize(win, &fbw, &fbh);
       // Camera controls.
       double mx = 0, my = 0;
       glfwGetCursorPos(win, &mx, &my);
       const double ddx = mx - last_x, ddy = my - last_y;
       last_x = mx, last_y = my;
+      const bool left = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
       if (!io.WantCaptureMouse) {
-        if (glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+        if (scribbling) {
+          if (left && !left_was) clicks.push_back({mx, my});
+        } else if (left) {
           cam.yaw += ddx * 0.004;
           cam.pitch = std::clamp(cam.pitch - ddy * 0.004, -1.5, 1.5);
         } else if (glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
@@ -140,22 +174,60 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
         }
         cam.fov = std::clamp(cam.fov - io.MouseWheel * 2.0, 10.0, 100.0);
       }
+      left_was = left;
+      // Scribble points: the clicked pixel's ray on the painting's plane.
+      if (scribbling)
+        for (const Vec2& c : clicks) {
+          const Vec2 px{c.x * fbw / std::max(1, ww), c.y * fbh / std::max(1, wh)};
+          const auto at =
+              screen_to_painting(cam.scene_camera(base), fbw, fbh, px, 0.0, so.units_per_pixel);
+          if (at && at->x >= 0 && at->y >= 0 && at->x <= shown.painting.cols - 1 &&
+              at->y <= shown.painting.rows - 1)
+            scribble.push_back(*at);
+          else
+            note = "that point is off the painting";
+        }
       if (!io.WantCaptureKeyboard) {
         const Vec3 f = cam.forward();
         const Vec3 r{std::cos(cam.yaw), 0, std::sin(cam.yaw)};
         auto move = [&](const Vec3& d, double s) {
           for (int k = 0; k < 3; ++k) cam.position[k] += d[k] * s * speed * dt;
         };
-        if (glfwGetKey(win, GLFW_KEY_W) == GLFW_PRESS) move(f, 1);
-        if (glfwGetKey(win, GLFW_KEY_S) == GLFW_PRESS) move(f, -1);
-        if (glfwGetKey(win, GLFW_KEY_D) == GLFW_PRESS) move(r, 1);
-        if (glfwGetKey(win, GLFW_KEY_A) == GLFW_PRESS) move(r, -1);
-        if (glfwGetKey(win, GLFW_KEY_E) == GLFW_PRESS) move({0, 1, 0}, 1);
-        if (glfwGetKey(win, GLFW_KEY_Q) == GLFW_PRESS) move({0, 1, 0}, -1);
-        if (glfwGetKey(win, GLFW_KEY_R) == GLFW_PRESS) cam.reset();
-        if (glfwGetKey(win, GLFW_KEY_ESCAPE) == GLFW_PRESS && !o.kiosk)
+        if (down(GLFW_KEY_W)) move(f, 1);
+        if (down(GLFW_KEY_S)) move(f, -1);
+        if (down(GLFW_KEY_D)) move(r, 1);
+        if (down(GLFW_KEY_A)) move(r, -1);
+        if (down(GLFW_KEY_E)) move({0, 1, 0}, 1);
+        if (down(GLFW_KEY_Q)) move({0, 1, 0}, -1);
+        if (down(GLFW_KEY_R)) cam.reset();
+        const bool esc = pressed(GLFW_KEY_ESCAPE);
+        if (esc && scribbling) {
+          scribbling = false, scribble.clear(), note = "scribble dropped";
+        } else if (esc && !o.kiosk) {
           glfwSetWindowShouldClose(win, GLFW_TRUE);
-        const bool f11 = glfwGetKey(win, GLFW_KEY_F11) == GLFW_PRESS;
+        }
+        if (pressed(GLFW_KEY_O) && o.on_scribble && !o.kiosk) {
+          scribbling = !scribbling;
+          scribble.clear();
+          note = scribbling ? "click round an object; Enter cuts it out, Backspace undoes" : "";
+        }
+        if (pressed(GLFW_KEY_BACKSPACE) && scribbling && !scribble.empty()) scribble.pop_back();
+        if (pressed(GLFW_KEY_ENTER) && scribbling) {
+          if (scribble.size() < 3) {
+            note = "a scribble needs at least 3 points";
+          } else {
+            ScribbleResult res = o.on_scribble(scribble);
+            note = res.message;
+            std::fprintf(stderr, "view: %s\n", note.c_str());
+            if (res.scene) {
+              shown = std::move(*res.scene);
+              renderer = std::make_unique<SceneRenderer>(shown, so);
+            }
+            scribbling = false;
+            scribble.clear();
+          }
+        }
+        const bool f11 = down(GLFW_KEY_F11);
         if (f11 && !f11_was) {
           full = !full;
           GLFWmonitor* m = glfwGetPrimaryMonitor();
@@ -181,7 +253,7 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
       glViewport(0, 0, fw, fh);
       const std::vector<ObjectPose> poses =
           water && water->poses ? water->poses(frame) : std::vector<ObjectPose>{};
-      renderer.draw(cam.scene_camera(base), fw, fh, water_tex ? water_tex->texture() : 0, poses);
+      renderer->draw(cam.scene_camera(base), fw, fh, water_tex ? water_tex->texture() : 0, poses);
       // HUD.
       ++fps_frames;
       const double since = std::chrono::duration<double>(now - fps_since).count();
@@ -195,12 +267,30 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
                      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                          ImGuiWindowFlags_NoBackground);
         ImGui::Text("%.0f fps  frame %.0f  fov %.0f", fps_shown, frame, cam.fov);
-        ImGui::Text("WASD/QE move, drag look, right-drag orbit, R reset, P shot");
+        ImGui::Text("WASD/QE move, drag look, right-drag orbit, R reset, P shot%s",
+                    o.on_scribble ? ", O scribble an object" : "");
+        if (scribbling) ImGui::Text("scribble: %d points", static_cast<int>(scribble.size()));
+        if (!note.empty()) ImGui::TextUnformatted(note.c_str());
         ImGui::End();
+        // The scribble over the view: its points and the closed line through them.
+        if (scribbling && !scribble.empty()) {
+          ImDrawList* dl = ImGui::GetForegroundDrawList();
+          std::vector<ImVec2> pts;
+          const double sx = static_cast<double>(ww) / std::max(1, fw),
+                       sy = static_cast<double>(wh) / std::max(1, fh);
+          for (const Vec2& p : scribble)
+            if (const auto q =
+                    painting_to_screen(cam.scene_camera(base), fw, fh, p, 0.0, so.units_per_pixel))
+              pts.emplace_back(static_cast<float>(q->x * sx), static_cast<float>(q->y * sy));
+          if (pts.size() >= 2)
+            dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(220, 40, 40, 255),
+                            pts.size() >= 3 ? ImDrawFlags_Closed : ImDrawFlags_None, 2.0f);
+          for (const ImVec2& q : pts) dl->AddCircleFilled(q, 4.0f, IM_COL32(220, 40, 40, 255));
+        }
       }
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      const bool p = glfwGetKey(win, GLFW_KEY_P) == GLFW_PRESS;
+      const bool p = down(GLFW_KEY_P);
       if (p && !p_was && !o.screenshot.empty()) cv::imwrite(o.screenshot, read_window(fw, fh));
       p_was = p;
       ++stats.frames;

@@ -4,10 +4,13 @@
 // drag to orbit, scroll for the field of view, R to reset), F11 or --kiosk
 // for full screen, P for a screenshot, and an fps counter in a small HUD
 // (Dear ImGui). Esc closes it (not in kiosk mode, which loops forever).
+// O starts a scribble: clicks put points round an object on the painting,
+// Backspace takes the last back, Enter finishes it (on_scribble), Esc drops it.
 #pragma once
 
 #include <functional>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,14 +20,35 @@
 
 namespace inkflow {
 
+/// An input event played into the viewer at a frame (tests, scripted tours):
+/// a key press or a left click at a window position (pixels, top-left origin).
+struct ViewerEvent {
+  enum class Kind { kKey, kClick };
+  int frame = 0;
+  Kind kind = Kind::kKey;
+  int key = 0;    ///< a GLFW key code (kKey)
+  Vec2 position;  ///< window pixels (kClick)
+};
+
+/// What the viewer's scribble tool gives back when a scribble is finished.
+struct ScribbleResult {
+  std::string message;         ///< shown in the HUD (and on stderr)
+  std::optional<Scene> scene;  ///< the scene to show from now on (empty: unchanged)
+};
+
 struct ViewerOptions {
   int width = 1280, height = 720;
-  bool kiosk = false;             ///< full screen, no HUD, Esc ignored, loops forever
-  double fps = 30;                ///< animation frames per second
-  int loop_frames = 0;            ///< > 0: the animation's frame count wraps at this
-  int max_frames = 0;             ///< > 0: close after this many frames drawn (tests)
-  std::string screenshot;         ///< written when P is pressed, and when the viewer closes
-  std::string title = "inkflow";  ///< window title
+  bool kiosk = false;               ///< full screen, no HUD, Esc ignored, loops forever
+  double fps = 30;                  ///< animation frames per second
+  int loop_frames = 0;              ///< > 0: the animation's frame count wraps at this
+  int max_frames = 0;               ///< > 0: close after this many frames drawn (tests)
+  std::string screenshot;           ///< written when P is pressed, and when the viewer closes
+  std::string title = "inkflow";    ///< window title
+  std::vector<ViewerEvent> script;  ///< events played in at their frames
+  /// Called when a scribble is finished (Enter with >= 3 points): the points
+  /// clicked round an object, painting pixels on the background's plane.
+  /// Empty: the scribble tool is off.
+  std::function<ScribbleResult(const Polyline& points)> on_scribble;
 };
 
 /// What animates the water: the painting, its background and obstacles as

@@ -26,13 +26,13 @@ struct ShotScene {
 };
 
 /// Seed 41's painting with its upper rock lifted (depth in px) and the water plane at 0.
-ShotScene make_scene(double rock_depth) {
+ShotScene make_scene(double rock_depth, const std::string& folder = "inkflow_shot_test") {
   ShotScene s;
   SynthOptions o;
   o.seed = 41;
   o.strokes = 60;
   const SynthPainting p = generate_synthetic_painting(o);
-  const fs::path dir = fs::temp_directory_path() / "inkflow_shot_test";
+  const fs::path dir = fs::temp_directory_path() / folder;
   fs::create_directories(dir);
   write_image((dir / "painting.png").string(), p.image);
   Project& pr = s.project;
@@ -119,6 +119,39 @@ TEST(Shot, TwoCamerasGiveParallaxAndTheWaterMoves) {
   std::printf("shot at 3 s vs 0 s: water %.2f grey levels, bank %.2f\n", water, bank);
   EXPECT_GT(water, 1.0);
   EXPECT_LT(bank, 0.05);
+}
+
+TEST(Shot, AScribbleInTheViewerAddsAnObjectToTheProject) {
+  ShotScene s = make_scene(0, "inkflow_scribble_test");
+  // Eight clicks 10 px outside the lower rock (centre about (508, 412), radius about 32).
+  Polyline clicks;
+  for (int k = 0; k < 8; ++k) {
+    const double a = 2 * M_PI * k / 8;
+    clicks.push_back({508 + 42 * std::cos(a), 412 + 42 * std::sin(a)});
+  }
+  const ScribbleResult r = app::add_scribbled_object(s.project, s.file, s.options, clicks);
+  std::printf("scribble: %s\n", r.message.c_str());
+  ASSERT_TRUE(r.scene);
+  ASSERT_EQ(r.scene->objects.size(), 2u);
+  const double area = std::abs(polygon_area(r.scene->objects[1].outline));
+  std::printf("scribbled outline: %.0f px^2 against the rock's %.0f\n", area, M_PI * 32 * 32);
+  EXPECT_GT(area, 0.6 * M_PI * 32 * 32);
+  EXPECT_LT(area, 1.4 * M_PI * 32 * 32);
+  // The project file has it, and reads back.
+  const Project again = read_project(s.file, ExtractOptions().to_json(), app::animation_schema());
+  ASSERT_EQ(again.scene_objects.size(), 2u);
+  EXPECT_EQ(again.scene_objects[1].name, "object 2");
+  EXPECT_EQ(again.scene_objects[1].scribble.size(), 8u);
+  EXPECT_EQ(s.project.scene_objects.size(), 2u);
+  // A scribble off the painting changes nothing.
+  Polyline off = clicks;
+  off[2] = {5000, 10};
+  const ScribbleResult bad = app::add_scribbled_object(s.project, s.file, s.options, off);
+  EXPECT_FALSE(bad.scene);
+  EXPECT_NE(bad.message.find("not added"), std::string::npos) << bad.message;
+  EXPECT_EQ(read_project(s.file, ExtractOptions().to_json(), app::animation_schema())
+                .scene_objects.size(),
+            2u);
 }
 
 }  // namespace
