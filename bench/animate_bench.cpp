@@ -4,6 +4,7 @@
 // context can be made.
 #include <benchmark/benchmark.h>
 
+#include <future>
 #include <opencv2/core.hpp>
 
 #include "core/animation/background.h"
@@ -219,22 +220,30 @@ void BM_ViewerFrame(benchmark::State& state) {
   const SceneRenderer renderer(scene3d, so);
   const cv::Size ws = water_texture_size(scene3d, 1280, 720);  // 1097 x 686
   WaterTexture tex(ws.width, ws.height);
-  const StrokeRenderer strokes(sc.p.image, sc.background, sc.obstacles);
+  const StrokeRenderer strokes(sc.p.image, sc.background,
+                               getenv("NOOBS") ? cv::Mat() : sc.obstacles);
   SceneCamera cam = camera_from(default_camera(scene3d, so));
   cam.position[0] += 3, cam.position[1] += 2, cam.position[2] -= 4;
   double frame = 100;
   wake.advance_to(frame);
-  for (auto _ : state) {
-    tex.bind();
+  auto build = [&](double f) {
     std::vector<StrokeMesh> meshes;
     for (std::size_t k = 0; k < sc.set.strokes.size(); ++k)
       if (!sc.timeline->animated(static_cast<int>(k)))
         meshes.push_back(painted_mesh(sc.ribbons[k]));
-    std::vector<StrokeInstance> instances = sc.timeline->at(frame);
-    wake.advance_to(frame);
+    std::vector<StrokeInstance> instances = sc.timeline->at(f);
+    wake.advance_to(f);
     wake.displace(instances);
     for (const auto& in : instances)
       meshes.push_back(instance_mesh(sc.set.strokes[in.stroke], sc.ribbons[in.stroke], in));
+    return meshes;
+  };
+  // As the viewer does: the next frame's meshes are built while GL draws this one.
+  std::future<std::vector<StrokeMesh>> next = std::async(std::launch::async, build, frame);
+  for (auto _ : state) {
+    std::vector<StrokeMesh> meshes = next.get();
+    next = std::async(std::launch::async, build, frame + 1);
+    tex.bind();
     strokes.draw(meshes, {0, 0, 1600, 1000});
     gl->bind();
     const BoatPose pose = wake.pose(0, frame);
@@ -242,6 +251,7 @@ void BM_ViewerFrame(benchmark::State& state) {
     gl->finish();
     frame += 1;
   }
+  next.wait();
   state.counters["fps"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }

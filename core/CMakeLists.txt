@@ -8,5 +8,5 @@ inkflow_add_library(core
     animation/snake_advection.cpp animation/pattern_groups.cpp animation/group_picture.cpp animation/ink_fading.cpp animation/stroke_track.cpp animation/stroke_timeline.cpp animation/destined_region.cpp animation/whirl_tracks.cpp animation/background.cpp animation/stroke_mesh.cpp animation/boat_wake.cpp
     field/laplacian_smoothing.cpp field/build_field.cpp field/field_picture.cpp field/field_io.cpp
   PUBLIC_DEPS opencv_core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_photo Eigen3::Eigen CGAL::CGAL
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_photo Eigen3::Eigen CGAL::CGAL TBB::tbb
                OpenImageIO::OpenImageIO)

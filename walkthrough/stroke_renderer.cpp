@@ -84,10 +84,23 @@ unsigned int compile_gl_program(const std::string& vs, const std::string& fs,
   return p;
 }
 
+namespace {
+/// A connected part of the keep-out mask: its box (painting pixels) and its
+/// run quads' vertex range.
+struct KeepOutPart {
+  cv::Rect box;
+  GLint first = 0;
+  GLsizei count = 0;
+};
+}  // namespace
+
 struct StrokeRenderer::Impl {
   GLuint program = 0, vao = 0, vbo = 0, background = 0, ratio = 0, keep_out = 0;
   GLuint blit_texture = 0, blit_fbo = 0;  ///< the background bottom row first, for 1:1 copies
   GLsizei keep_out_vertices = 0;
+  /// The keep-out's connected parts; only parts that some drawn stroke's box
+  /// touches are drawn.
+  std::vector<KeepOutPart> parts;
   int width = 0, height = 0;
   GLint u_view = -1, u_mode = -1, u_image = -1;
 };
@@ -95,24 +108,36 @@ struct StrokeRenderer::Impl {
 namespace {
 
 /// The keep-out mask as quads, one per run of non-zero pixels in a row
-/// (6 vertices of 5 floats each: painting pixels, texture coordinates, 1).
-std::vector<float> run_quads(const cv::Mat& mask) {
+/// (6 vertices of 5 floats each: painting pixels, texture coordinates, 1),
+/// grouped by connected part (8-connected), each part's range in parts.
+std::vector<float> run_quads(const cv::Mat& mask, std::vector<KeepOutPart>& parts) {
   const float W = static_cast<float>(mask.cols), H = static_cast<float>(mask.rows);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask != 0, labels, stats, centroids, 8, CV_32S);
   std::vector<float> q;
-  for (int y = 0; y < mask.rows; ++y) {
-    const uchar* row = mask.ptr<uchar>(y);
-    for (int x = 0; x < mask.cols;) {
-      if (!row[x]) {
-        ++x;
-        continue;
+  for (int c = 1; c < n; ++c) {
+    const cv::Rect box(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),
+                       stats.at<int>(c, cv::CC_STAT_WIDTH), stats.at<int>(c, cv::CC_STAT_HEIGHT));
+    KeepOutPart part;
+    part.box = box;
+    part.first = static_cast<GLint>(q.size() / 5);
+    for (int y = box.y; y < box.y + box.height; ++y) {
+      const int* row = labels.ptr<int>(y);
+      for (int x = box.x; x < box.x + box.width;) {
+        if (row[x] != c) {
+          ++x;
+          continue;
+        }
+        const int x0 = x;
+        while (x < box.x + box.width && row[x] == c) ++x;
+        const float a = static_cast<float>(x0), b = static_cast<float>(x);
+        const float t = static_cast<float>(y), u = static_cast<float>(y + 1);
+        const float v[6][2] = {{a, t}, {b, t}, {b, u}, {a, t}, {b, u}, {a, u}};
+        for (const auto& p : v) q.insert(q.end(), {p[0], p[1], p[0] / W, p[1] / H, 1.f});
       }
-      const int x0 = x;
-      while (x < mask.cols && row[x]) ++x;
-      const float a = static_cast<float>(x0), b = static_cast<float>(x);
-      const float t = static_cast<float>(y), u = static_cast<float>(y + 1);
-      const float v[6][2] = {{a, t}, {b, t}, {b, u}, {a, t}, {b, u}, {a, u}};
-      for (const auto& p : v) q.insert(q.end(), {p[0], p[1], p[0] / W, p[1] / H, 1.f});
     }
+    part.count = static_cast<GLsizei>(q.size() / 5) - part.first;
+    parts.push_back(part);
   }
   return q;
 }
@@ -174,7 +199,7 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   glEnableVertexAttribArray(1);
   glEnableVertexAttribArray(2);
   if (!keep_out.empty()) {
-    const std::vector<float> q = run_quads(keep_out);
+    const std::vector<float> q = run_quads(keep_out, m.parts);
     m.keep_out_vertices = static_cast<GLsizei>(q.size() / 5);
     glGenBuffers(1, &m.keep_out);
     glBindBuffer(GL_ARRAY_BUFFER, m.keep_out);
@@ -239,12 +264,16 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   std::size_t tris = 0;
   for (const auto& s : strokes) tris += s.triangles.size();
   data.reserve(tris * 15);
-  for (const auto& s : strokes)
+  std::vector<cv::Rect> boxes;  // of the strokes drawn, painting pixels
+  for (const auto& s : strokes) {
+    double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
     for (const auto& t : s.triangles) {
       // Ink below half a grey level everywhere on the triangle: nothing to draw.
       if (s.alpha[t[0]] < kInvisible && s.alpha[t[1]] < kInvisible && s.alpha[t[2]] < kInvisible)
         continue;
       for (int k : t) {
+        x0 = std::min(x0, s.vertices[k].x), x1 = std::max(x1, s.vertices[k].x);
+        y0 = std::min(y0, s.vertices[k].y), y1 = std::max(y1, s.vertices[k].y);
         data.push_back(static_cast<float>(s.vertices[k].x));
         data.push_back(static_cast<float>(s.vertices[k].y));
         data.push_back(static_cast<float>(s.uv[k].x));
@@ -252,6 +281,11 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
         data.push_back(s.alpha[k]);
       }
     }
+    if (x1 >= x0)
+      boxes.emplace_back(static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
+                         static_cast<int>(std::ceil(x1 - x0)) + 3,
+                         static_cast<int>(std::ceil(y1 - y0)) + 3);
+  }
   if (!data.empty()) {
     glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STREAM_DRAW);
     glEnable(GL_BLEND);
@@ -271,7 +305,19 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
                           reinterpret_cast<void*>(2 * sizeof(float)));
-    glDrawArrays(GL_TRIANGLES, 0, m.keep_out_vertices);
+    // Only the parts some stroke's box touches can have ink on them.
+    std::vector<GLint> first;
+    std::vector<GLsizei> count;
+    for (const auto& part : m.parts)
+      for (const cv::Rect& b : boxes)
+        if ((part.box & b).area() > 0) {
+          first.push_back(part.first);
+          count.push_back(part.count);
+          break;
+        }
+    if (!first.empty())
+      glMultiDrawArrays(GL_TRIANGLES, first.data(), count.data(),
+                        static_cast<GLsizei>(first.size()));
     glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float),

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -120,6 +121,8 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
     Polyline scribble;
     std::string note;
     std::vector<int> keys_was(GLFW_KEY_LAST + 1, 0);
+    std::future<std::vector<StrokeMesh>> ahead;  // the next frame's meshes
+    double ahead_frame = 0;
     const double speed = 0.02 * std::max(scene.painting.cols, scene.painting.rows) *
                          so.units_per_pixel;  // scene units a second, per key
     while (!glfwWindowShouldClose(win)) {
@@ -240,12 +243,27 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
         f11_was = f11;
       }
       // The water at this moment, then the scene.
-      double frame = t * o.fps;
-      if (o.loop_frames > 0) frame = std::fmod(frame, static_cast<double>(o.loop_frames));
+      // The meshes are built one frame ahead on a worker thread while GL
+      // draws (on CPU GL, the CPU work and the drawing share the budget): a
+      // frame shows the animation at the time predicted for it a frame ago.
+      auto wrap = [&](double f) {
+        return o.loop_frames > 0 ? std::fmod(f, static_cast<double>(o.loop_frames)) : f;
+      };
+      double frame = wrap(t * o.fps);
       if (o.max_frames > 0) frame = stats.frames;  // tests: one animation frame per drawn frame
+      std::vector<StrokeMesh> meshes;
       if (water_tex) {
+        if (ahead.valid()) {
+          meshes = ahead.get();
+          frame = ahead_frame;
+        } else {
+          meshes = water->meshes(frame);
+        }
+        const double step = o.max_frames > 0 ? 1.0 : std::max(0.0, dt) * o.fps;
+        ahead_frame = o.max_frames > 0 ? stats.frames + 1 : wrap(frame + step);
+        ahead = std::async(std::launch::async, water->meshes, ahead_frame);
         water_tex->bind();
-        strokes->draw(water->meshes(frame), {0, 0, water->painting.cols, water->painting.rows});
+        strokes->draw(meshes, {0, 0, water->painting.cols, water->painting.rows});
       }
       int fw = 0, fh = 0;
       glfwGetFramebufferSize(win, &fw, &fh);
@@ -300,6 +318,7 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
       }
       glfwSwapBuffers(win);
     }
+    if (ahead.valid()) ahead.wait();
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   ImGui_ImplOpenGL3_Shutdown();

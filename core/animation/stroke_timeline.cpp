@@ -1,5 +1,8 @@
 #include "core/animation/stroke_timeline.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -378,10 +381,10 @@ std::vector<StrokeInstance> StrokeTimeline::at(double frame) const {
       if (a > 1e-6) return true;
     return false;
   };
-  for (std::size_t kk = 0; kk < state_.size(); ++kk) {
-    const int k = static_cast<int>(kk);
+  // Strokes are independent: evaluated in parallel, gathered in stroke order.
+  auto one = [&](int k, std::vector<StrokeInstance>& out) {
     const State& st = state_[k];
-    if (st.motion == StrokeMotion::kStill) continue;
+    if (st.motion == StrokeMotion::kStill) return;
     // The painted instance: in its place at frame 0, moving on as it fades.
     if (h > 0) {
       StrokeInstance in;
@@ -397,7 +400,7 @@ std::vector<StrokeInstance> StrokeTimeline::at(double frame) const {
       in.alpha.assign(in.skeleton.size(), h);
       out.push_back(std::move(in));
     }
-    if (w <= 0 || st.motion == StrokeMotion::kRipple) continue;
+    if (w <= 0 || st.motion == StrokeMotion::kRipple) return;
     // The scheduled activations alive at this frame.
     const double spacing = st.life / st.instances;
     const long n_lo = static_cast<long>(std::ceil((frame - st.life - st.phase) / spacing));
@@ -427,7 +430,15 @@ std::vector<StrokeInstance> StrokeTimeline::at(double frame) const {
       for (double& a : in.alpha) a = w * e * boosted(a, st.gain);
       if (visible(in)) out.push_back(std::move(in));
     }
-  }
+  };
+  std::vector<std::vector<StrokeInstance>> per(state_.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, state_.size(), 8),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t k = r.begin(); k != r.end(); ++k)
+                        one(static_cast<int>(k), per[k]);
+                    });
+  for (auto& v : per)
+    for (auto& in : v) out.push_back(std::move(in));
   if (w > 0)
     for (const Ripples& r : ripples_) {
       const long n_lo = static_cast<long>(std::ceil((frame - r.life - r.phase) / r.spacing));
