@@ -123,6 +123,9 @@ Command add_animate_command(CLI::App& app) {
     std::cout << "animated " << scene->animated_count() << " strokes (" << by_motion[1]
               << " streaming in " << scene->groups.groups.size() << " groups, " << by_motion[2]
               << " whirling, " << by_motion[3] << " rippling; " << by_motion[0] << " still), "
+              << (scene->boats.empty() ? ""
+                                       : std::to_string(scene->boats.size()) +
+                                             (scene->boats.size() == 1 ? " boat, " : " boats, "))
               << frames << " frames at " << a->fps << " fps, " << W << "x" << H
               << (a->loop ? ", looping" : "") << " -> " << (a->out.empty() ? a->frames : a->out)
               << "\n";

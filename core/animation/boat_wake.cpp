@@ -103,50 +103,54 @@ std::vector<BoatWake::Footprint> BoatWake::footprints(long long frame) const {
     Footprint f;
     f.centre = pose.centre;
     f.radius = m.boat().radius * pose.opacity;
-    if (!m.boat().outline.empty() && pose.opacity >= 0.5) {
+    if (!m.boat().outline.empty()) {
+      // A fading boat lets go of the strokes gradually: its footprint shrinks
+      // about its centre with its opacity.
       double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
       for (const Vec2& v : m.boat().outline) {
-        f.outline.push_back(v + pose.offset);
+        f.outline.push_back(pose.centre + (v + pose.offset - pose.centre) * pose.opacity);
         x0 = std::min(x0, f.outline.back().x), x1 = std::max(x1, f.outline.back().x);
         y0 = std::min(y0, f.outline.back().y), y1 = std::max(y1, f.outline.back().y);
       }
       f.outline.push_back(f.outline.front());  // closed, for the projection
       f.box = {static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
                static_cast<int>(std::ceil(x1 - x0)) + 3, static_cast<int>(std::ceil(y1 - y0)) + 3};
-    } else if (pose.opacity < 0.5) {
-      f.radius = 0;  // fading: it lets go of the strokes
     }
     out.push_back(std::move(f));
   }
   return out;
 }
 
-bool BoatWake::push_out(const Footprint& f, Vec2& p) {
+bool BoatWake::push_out(const Footprint& f, Vec2& p, double max_step) {
   constexpr double kMargin = 3.0;  // px beyond the rim (about a stroke's half width)
   if (!f.outline.empty()) {
     const Rect& b = f.box;
     if (p.x < b.x - kMargin || p.y < b.y - kMargin || p.x > b.x + b.width + kMargin ||
         p.y > b.y + b.height + kMargin)
       return false;
-    const std::vector<double> arc = cumulative_arc_length(f.outline);
-    const PolylineProjection pr = project_onto_polyline(p, f.outline, arc);
-    const bool inside = point_in_polygon(p, f.outline);
-    if (!inside && pr.distance >= kMargin) return false;
-    const Vec2& a = f.outline[pr.segment];
-    const Vec2& c = f.outline[pr.segment + 1];
-    const Vec2 foot = a + (c - a) * pr.t;
-    // Outward: away from the centre side of the rim.
-    Vec2 out = foot - f.centre;
-    const Vec2 n = perp(normalized(c - a));
-    const Vec2 nout = dot(n, out) >= 0 ? n : -n;
-    p = foot + nout * kMargin;
+    // Radially out of the centre (continuous in p, unlike the nearest rim
+    // point, which jumps from side to side for points deep inside): to where
+    // the ray from the centre through p leaves the outline, plus the margin.
+    Vec2 dir = p - f.centre;
+    const double len = norm(dir);
+    dir = len > 1e-9 ? dir / len : Vec2{1, 0};
+    double rim = 0;
+    for (std::size_t k = 0; k + 1 < f.outline.size(); ++k) {
+      const Vec2 a = f.outline[k] - f.centre, e = f.outline[k + 1] - f.outline[k];
+      const double den = cross(dir, e);
+      if (std::abs(den) < 1e-12) continue;
+      const double t = cross(a, e) / den, u = cross(a, dir) / den;
+      if (t > 0 && u >= 0 && u <= 1) rim = std::max(rim, t);
+    }
+    if (len >= rim + kMargin) return false;
+    p += dir * std::min(rim + kMargin - len, max_step);
     return true;
   }
   if (f.radius <= 0) return false;
   const Vec2 at = p - f.centre;
   const double dist = norm(at);
   if (dist >= f.radius) return false;
-  p = f.centre + (dist > 1e-9 ? at / dist : Vec2{1, 0}) * f.radius;
+  p += (dist > 1e-9 ? at / dist : Vec2{1, 0}) * std::min(f.radius - dist, max_step);
   return true;
 }
 
@@ -274,24 +278,35 @@ void BoatWake::step() {
         const Vec2 d = bilinear(disp_, i - us.x / cw, j - us.y / ch);
         const Vec2 rel = x + d - ob.centre;
         const double w = std::min(1.0, 1.0 - dot(rel, rel) / (r * r));
+        // Behind the boat the soft footprint drags the water along after it;
+        // the strokes there are not dragged (they close in from the sides).
+        const Vec2 ahead = normalized(ob.velocity);
+        const bool behind = dot(rel, ahead) < 0 && norm(rel) < o_.reach_inner * r;
         Vec2 n{scratch_.u[k], scratch_.v[k]};
-        if (w > 0) {
+        if (w > 0 || behind) {
           const double gx = i + d.x / cw, gy = j + d.y / ch;
-          const Vec2 push = normalized(rel) * (w * norm(ob.velocity));
-          n = (d + bilinear(delta_, gx, gy) * (1 - w) + push) * decay;
+          const Vec2 push = w > 0 ? normalized(rel) * (w * norm(ob.velocity)) : Vec2{};
+          Vec2 du = bilinear(delta_, gx, gy) * (1 - std::max(0.0, w));
+          if (behind) du -= ahead * std::max(0.0, dot(du, ahead));
+          n = (d + du + push) * decay;
         }
         scratch_.set(i, j, n);
       }
   }
-  // No water is left inside a boat: displaced points there go to its rim.
+  // No water stays inside a boat: displaced points there are moved out
+  // towards its rim, a little faster than the boat moves (so D stays smooth
+  // in time; what is still inside is under the boat).
   const std::vector<Footprint> next = footprints(t_ + 1);
+  double fastest = 0;
+  for (const auto& ob : objects) fastest = std::max(fastest, norm(ob.velocity));
+  const double max_step = 2 * fastest + 0.5;
   for (int j = 0; j < grid_.ny; ++j)
     for (int i = 0; i < grid_.nx; ++i) {
       const int k = grid_.index(i, j);
       const Vec2 x = grid_.cell_centre(i, j);
       Vec2 p = x + Vec2{scratch_.u[k], scratch_.v[k]};
       bool moved = false;
-      for (const Footprint& fp : next) moved = push_out(fp, p) || moved;
+      for (const Footprint& fp : next) moved = push_out(fp, p, max_step) || moved;
       if (moved) scratch_.set(i, j, p - x);
     }
   std::swap(disp_, scratch_);
@@ -321,11 +336,13 @@ Vec2 BoatWake::displacement(const Vec2& p) const {
   if (p.x < r.x || p.y < r.y || p.x > r.x + r.width || p.y > r.y + r.height) return {};
   const Vec2 g = grid_.to_grid(p);
   Vec2 d = bilinear(disp_, g.x, g.y);
-  // Between the grid's cells D is interpolated: keep the point out of the
-  // boats' footprints exactly.
+  // Between the grid's cells D is interpolated: points that land near or
+  // just inside a boat's rim are moved out to it (a point deep inside moves
+  // at most kReadOutStep, so the map stays smooth; the boat hides it).
+  constexpr double kReadOutStep = 1.5;
   Vec2 q = p + d;
   bool moved = false;
-  for (const Footprint& fp : now_) moved = push_out(fp, q) || moved;
+  for (const Footprint& fp : now_) moved = push_out(fp, q, kReadOutStep) || moved;
   if (moved) d = q - p;
   return d;
 }

@@ -141,8 +141,9 @@ class BoatWake {
   };
   std::vector<Footprint> footprints(long long frame) const;
   std::vector<Footprint> now_;  ///< at t_
-  /// Moves p (painting pixels) out of a footprint onto its rim; true when it was inside.
-  static bool push_out(const Footprint& f, Vec2& p);
+  /// Moves p (painting pixels) radially out of a footprint towards its rim
+  /// (plus a margin), by at most max_step px; true when it was inside.
+  static bool push_out(const Footprint& f, Vec2& p, double max_step);
   void reset();
   void step();
 };

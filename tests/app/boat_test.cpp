@@ -166,8 +166,8 @@ TEST(Boat, TheStrokesPartAroundIt) {
       "ink under the boat, frames 30..120: %.1f with its wake, %.1f without; in a 14 px band "
       "round it %.1f vs %.1f; in the whole region %.0f vs %.0f\n",
       near_with, near_without, band_with, band_without, total_with, total_without);
-  EXPECT_GT(near_without, 20.0);  // strokes do cross its way
-  EXPECT_LT(near_with, 0.3 * near_without);
+  EXPECT_GT(near_without, 20.0);                      // strokes do cross its way
+  EXPECT_LT(near_with, 0.5 * near_without);           // well under half is left under the boat
   EXPECT_GT(band_with, 0.8 * band_without);           // moved aside, not swallowed
   EXPECT_NEAR(total_with / total_without, 1.0, 0.1);  // parted, not removed
 }

@@ -201,6 +201,43 @@ TEST(BoatWake, ALoopedWakeLeadsBackIntoFrameZero) {
   EXPECT_LT(jump, 0.05 * largest);
 }
 
+TEST(BoatWake, StrokesNeverJump) {
+  // Over a whole trip, the wrap (fading out and in) included, water moved by
+  // the wake moves at most a little faster than the boat from frame to frame.
+  const FlowGrid field = test::uniform_field(kRegion, {0.4, 0}, 96, 64);
+  Boat b = crossing_boat();
+  b.path = {{240, 20}, {240, 300}};  // both ends inside: it fades out and in there
+  b.painted_centre = {240, 20};
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2 * M_PI * k / 16;
+    b.outline.push_back({240 + 7 * std::cos(a), 20 + 16 * std::sin(a)});  // bow first
+  }
+  BoatWake w(field, {}, {b}, 0);
+  // The water steadily at p at frame f is at p + D_f(p); at frame f + 1 it is
+  // steadily at p + (0.4, 0) and really at that + D_(f+1) there: the wake's
+  // own move is the difference of the two D.
+  std::vector<Vec2> before;
+  double worst = 0;
+  for (int f = 0; f <= 240; ++f) {
+    w.advance_to(f);
+    std::size_t k = 0;
+    std::vector<Vec2> now;
+    for (double y = 3; y < 320; y += 6)
+      for (double x = 3; x < 470; x += 6, ++k) {
+        if (!before.empty()) {
+          const double j = norm(w.displacement({x + 0.4, y}) - before[k]);
+          worst = std::max(worst, j);
+        }
+        now.push_back(w.displacement({x, y}));
+      }
+    before = now;
+  }
+  std::printf("largest frame-to-frame move of water the wake displaces: %.2f px (boat 1.5 px)\n",
+              worst);
+  // Round a body moving at U the water moves aside at up to about 2 U.
+  EXPECT_LT(worst, 2 * 1.5 + 0.5);
+}
+
 TEST(BoatWake, DisplacesInstancePoints) {
   const FlowGrid field = test::uniform_field(kRegion, {0.4, 0}, 96, 64);
   BoatWake w(field, {}, {crossing_boat()}, 0);
