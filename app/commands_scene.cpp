@@ -83,7 +83,7 @@ Command add_scene_command(CLI::App& app) {
     }
     std::cout << "scene: " << scene.objects.size() << " objects (" << triangles
               << " triangles, smallest angle " << min_angle << " deg)"
-              << (moving == 1 ? ", 1 moving along its path"
+              << (moving == 1  ? ", 1 moving along its path"
                   : moving > 1 ? ", " + std::to_string(moving) + " moving along their paths"
                                : "")
               << (scene.water.empty() ? "" : ", a flow plane") << ", the background -> " << a->out

@@ -1,10 +1,12 @@
 # GLSL sources live in shaders/; they are compiled into the library as strings.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS shaders/stroke.vert shaders/stroke.frag
-             shaders/scene.vert shaders/scene.frag shaders/shaders.h.in)
+             shaders/scene.vert shaders/scene.frag shaders/scene_opaque.frag shaders/scene_water.frag shaders/shaders.h.in)
 file(READ shaders/stroke.vert STROKE_VERT)
 file(READ shaders/stroke.frag STROKE_FRAG)
 file(READ shaders/scene.vert SCENE_VERT)
 file(READ shaders/scene.frag SCENE_FRAG)
+file(READ shaders/scene_opaque.frag SCENE_OPAQUE_FRAG)
+file(READ shaders/scene_water.frag SCENE_WATER_FRAG)
 configure_file(shaders/shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/walkthrough/shaders.h @ONLY)
 
 inkflow_add_library(walkthrough

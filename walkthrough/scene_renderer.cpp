@@ -68,9 +68,12 @@ struct SceneRenderer::Impl {
     GLuint vao = 0, vbo = 0, ibo = 0, texture = 0;
     GLsizei indices = 0;
     bool water = false;
+    bool opaque = false;      ///< no cut-out needed: drawn by the opaque program
+    bool full_water = false;  ///< flow-plane tiles wholly inside the water
     double depth = 0;
   };
-  GLuint program = 0, mask = 0;
+  GLuint program = 0, mask = 0, opaque = 0, full_water = 0;
+  GLint o_vp = -1, o_image = -1, o_offset = -1, w_vp = -1, w_image = -1, w_offset = -1;
   GLint u_vp = -1, u_image = -1, u_mask = -1, u_use_mask = -1, u_offset = -1, u_opacity = -1,
         u_blend = -1;
   double units = 0.01;
@@ -82,6 +85,14 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.program = compile_gl_program(shaders::kSceneVert, shaders::kSceneFrag, "scene shader");
+  m.opaque = compile_gl_program(shaders::kSceneVert, shaders::kSceneOpaqueFrag, "opaque shader");
+  m.o_vp = glGetUniformLocation(m.opaque, "view_projection");
+  m.o_image = glGetUniformLocation(m.opaque, "image");
+  m.o_offset = glGetUniformLocation(m.opaque, "offset");
+  m.full_water = compile_gl_program(shaders::kSceneVert, shaders::kSceneWaterFrag, "water shader");
+  m.w_vp = glGetUniformLocation(m.full_water, "view_projection");
+  m.w_image = glGetUniformLocation(m.full_water, "image");
+  m.w_offset = glGetUniformLocation(m.full_water, "offset");
   m.u_vp = glGetUniformLocation(m.program, "view_projection");
   m.u_image = glGetUniformLocation(m.program, "image");
   m.u_mask = glGetUniformLocation(m.program, "mask");
@@ -91,20 +102,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
   m.u_blend = glGetUniformLocation(m.program, "blend");
   m.units = options.units_per_pixel;
   if (!scene.water.empty()) m.mask = upload_gl_texture(scene.water, true);
-  for (const GltfLayer& l : scene_layers(scene, options)) {
-    Impl::Layer g;
-    const std::string kind = l.extras.value("kind", std::string());
-    g.water = kind == "flow plane";
-    g.depth = l.extras.value("depth", 0.0);
-    std::vector<float> v;
-    for (std::size_t k = 0; k < l.positions.size(); ++k) {
-      for (int c = 0; c < 3; ++c) v.push_back(static_cast<float>(l.positions[k][c]));
-      v.push_back(static_cast<float>(l.uv[k].x));
-      v.push_back(static_cast<float>(l.uv[k].y));
-    }
-    std::vector<GLuint> idx;
-    for (const auto& t : l.triangles)
-      for (int k : t) idx.push_back(static_cast<GLuint>(k));
+  auto upload = [&](const std::vector<float>& v, const std::vector<GLuint>& idx, Impl::Layer& g) {
     glGenVertexArrays(1, &g.vao);
     glBindVertexArray(g.vao);
     glGenBuffers(1, &g.vbo);
@@ -120,12 +118,78 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SceneOptions& options)
     glEnableVertexAttribArray(1);
     glBindVertexArray(0);
     g.indices = static_cast<GLsizei>(idx.size());
+  };
+  for (const GltfLayer& l : scene_layers(scene, options)) {
+    Impl::Layer g;
+    const std::string kind = l.extras.value("kind", std::string());
+    const bool moving = l.extras.value("moving", false);
+    g.water = kind == "flow plane";
+    // The background has no alpha; a still object's mesh covers its cut-out
+    // exactly, so neither needs the cut-out's discard.
+    g.opaque = (!l.blend && l.texture.channels() == 3) || (kind == "object" && !moving);
+    g.depth = l.extras.value("depth", 0.0);
     g.texture = upload_gl_texture(l.texture, true);
-    (l.extras.value("moving", false) ? m.moving : m.layers).push_back(g);
+    if (g.water) {
+      // The flow plane in 16 px tiles: those wholly in the water need no
+      // cut-out, those on its edge do, those outside are left out.
+      const cv::Mat& wm = scene.water;
+      const double u = options.units_per_pixel, W = wm.cols, H = wm.rows;
+      const float z = static_cast<float>(g.depth * u);
+      std::vector<float> vf, ve;
+      std::vector<GLuint> idf, ide;
+      const cv::Rect box = cv::boundingRect(wm);
+      constexpr int kTile = 16;
+      for (int y = box.y; y < box.y + box.height; y += kTile)
+        for (int x = box.x; x < box.x + box.width; x += kTile) {
+          const cv::Rect t = cv::Rect(x, y, kTile, kTile) & box;
+          const int in = cv::countNonZero(wm(t));
+          if (in == 0) continue;
+          const bool full = in == t.area();
+          std::vector<float>& v = full ? vf : ve;
+          std::vector<GLuint>& id = full ? idf : ide;
+          const auto base = static_cast<GLuint>(v.size() / 5);
+          const double xs[2] = {static_cast<double>(t.x), static_cast<double>(t.x + t.width)};
+          const double ys[2] = {static_cast<double>(t.y), static_cast<double>(t.y + t.height)};
+          for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 2; ++i)
+              v.insert(v.end(), {static_cast<float>(xs[i] * u), static_cast<float>(-ys[j] * u), z,
+                                 static_cast<float>(xs[i] / W), static_cast<float>(ys[j] / H)});
+          // Counter-clockwise seen from +z: (0,0) (0,1) (1,1) and (0,0) (1,1) (1,0) in (i, j).
+          id.insert(id.end(), {base, base + 2, base + 3, base, base + 3, base + 1});
+        }
+      if (!idf.empty()) {
+        Impl::Layer f = g;
+        f.full_water = true;
+        upload(vf, idf, f);
+        m.layers.push_back(f);
+      }
+      if (!ide.empty()) {
+        upload(ve, ide, g);
+        m.layers.push_back(g);
+      } else if (idf.empty()) {
+        glDeleteTextures(1, &g.texture);
+      } else {
+        g.texture = 0;  // shared with the full tiles' layer
+      }
+      continue;
+    }
+    std::vector<float> v;
+    for (std::size_t k = 0; k < l.positions.size(); ++k) {
+      for (int c = 0; c < 3; ++c) v.push_back(static_cast<float>(l.positions[k][c]));
+      v.push_back(static_cast<float>(l.uv[k].x));
+      v.push_back(static_cast<float>(l.uv[k].y));
+    }
+    std::vector<GLuint> idx;
+    for (const auto& t : l.triangles)
+      for (int k : t) idx.push_back(static_cast<GLuint>(k));
+    upload(v, idx, g);
+    (moving ? m.moving : m.layers).push_back(g);
   }
   // Near to far: every layer's alpha is a cut-out (0 or 1), so layers are
-  // drawn opaque with the transparent part discarded, nearest first, and the
-  // depth test rejects what they hide before it is shaded (overdraw is the
+  // drawn opaque (the transparent part of the flow plane's edge tiles
+  // discarded; the background, still objects and the water's inner tiles by
+  // shaders without discard), nearest first, and the depth test rejects what
+  // they hide before it is shaded (overdraw is the
   // budget on CPU GL).
   // At equal depth the later layer (objects after the flow plane after the
   // background) lies on top, so it goes first.
@@ -145,6 +209,8 @@ SceneRenderer::~SceneRenderer() {
   }
   if (impl_->mask) glDeleteTextures(1, &impl_->mask);
   glDeleteProgram(impl_->program);
+  glDeleteProgram(impl_->opaque);
+  glDeleteProgram(impl_->full_water);
 }
 
 void SceneRenderer::draw(const SceneCamera& c, int width, int height, unsigned int water,
@@ -170,8 +236,17 @@ void SceneRenderer::draw(const SceneCamera& c, int width, int height, unsigned i
   glUniform3f(m.u_offset, 0.f, 0.f, 0.f);
   glUniform1f(m.u_opacity, 1.f);
   glUniform1i(m.u_blend, 0);
+  glUseProgram(m.opaque);
+  glUniformMatrix4fv(m.o_vp, 1, GL_FALSE, glm::value_ptr(vp));
+  glUniform1i(m.o_image, 0);
+  glUniform3f(m.o_offset, 0.f, 0.f, 0.f);
+  glUseProgram(m.full_water);
+  glUniformMatrix4fv(m.w_vp, 1, GL_FALSE, glm::value_ptr(vp));
+  glUniform1i(m.w_image, 0);
+  glUniform3f(m.w_offset, 0.f, 0.f, 0.f);
   for (const auto& g : m.layers) {
     const bool animated = g.water && water != 0 && m.mask != 0;
+    glUseProgram(g.full_water && animated ? m.full_water : g.opaque ? m.opaque : m.program);
     glUniform1i(m.u_use_mask, animated ? 1 : 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, m.mask);
@@ -182,6 +257,7 @@ void SceneRenderer::draw(const SceneCamera& c, int width, int height, unsigned i
   }
   // The moving objects over what is drawn, blended (they fade in and out),
   // hidden by nearer layers through the depth test.
+  glUseProgram(m.program);
   if (!m.moving.empty()) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
