@@ -227,6 +227,8 @@ if command -v xvfb-run >/dev/null 2>&1; then
   [ -s "$tmp/out/view.png" ] || { echo "FAIL: view saved no screenshot"; fails=$((fails + 1)); }
   expect 0 "view a GLB (xvfb)" -- xvfb-run -a -s "-screen 0 640x480x24" "$bin" view "$tmp/out/scene.glb" --size 320x240 --frames 5 --screenshot "$tmp/out/view_glb.png"
   [ -s "$tmp/out/view_glb.png" ] || { echo "FAIL: view of a GLB saved no screenshot"; fails=$((fails + 1)); }
+  expect 0 "view --kiosk (xvfb)" -- xvfb-run -a -s "-screen 0 640x480x24" "$bin" view "$tmp/scene.json" --kiosk --frames 3 --screenshot "$tmp/out/kiosk.png"
+  [ -s "$tmp/out/kiosk.png" ] || { echo "FAIL: view --kiosk saved no screenshot"; fails=$((fails + 1)); }
   mkdir -p "$tmp/alone/deeper" && cp "$tmp/out/scene.glb" "$tmp/alone/deeper/scene.glb"
   expect 0 "view a GLB without its project (xvfb)" -- xvfb-run -a -s "-screen 0 640x480x24" "$bin" view "$tmp/alone/deeper/scene.glb" --size 320x240 --frames 3 --screenshot ""
   expect_msg "water stands still"
