@@ -220,8 +220,8 @@ void BM_ViewerFrame(benchmark::State& state) {
   const SceneRenderer renderer(scene3d, so);
   const cv::Size ws = water_texture_size(scene3d, 1280, 720);  // 1097 x 686
   WaterTexture tex(ws.width, ws.height);
-  const StrokeRenderer strokes(sc.p.image, sc.background,
-                               getenv("NOOBS") ? cv::Mat() : sc.obstacles);
+  StrokeRenderer strokes(sc.p.image, sc.background, sc.obstacles);
+  strokes.set_copy_size(ws.width, ws.height);
   SceneCamera cam = camera_from(default_camera(scene3d, so));
   cam.position[0] += 3, cam.position[1] += 2, cam.position[2] -= 4;
   double frame = 100;

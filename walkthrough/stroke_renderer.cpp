@@ -96,7 +96,10 @@ struct KeepOutPart {
 
 struct StrokeRenderer::Impl {
   GLuint program = 0, vao = 0, vbo = 0, background = 0, ratio = 0, keep_out = 0;
-  GLuint blit_texture = 0, blit_fbo = 0;  ///< the background bottom row first, for 1:1 copies
+  GLuint blit_texture = 0, blit_fbo = 0;      ///< the background bottom row first, for 1:1 copies
+  GLuint scaled_texture = 0, scaled_fbo = 0;  ///< the same resized to scaled_w x scaled_h
+  int scaled_w = 0, scaled_h = 0;
+  cv::Mat background_bgr;
   GLsizei keep_out_vertices = 0;
   /// The keep-out's connected parts; only parts that some drawn stroke's box
   /// touches are drawn.
@@ -171,6 +174,7 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   cv::cvtColor(r8, r8a, cv::COLOR_BGR2BGRA);  // four bytes a texel: the rasterizer's own layout
   m.ratio = upload_gl_texture(r8a, true);
   m.background = upload_gl_texture(background, false);
+  m.background_bgr = background;
   {
     // The same, bottom row first and RGBA like the framebuffer, so a 1:1 view
     // is a plain copy (glBlitFramebuffer) instead of a textured quad.
@@ -213,11 +217,32 @@ StrokeRenderer::~StrokeRenderer() {
   glDeleteBuffers(1, &m.vbo);
   if (m.keep_out) glDeleteBuffers(1, &m.keep_out);
   glDeleteFramebuffers(1, &m.blit_fbo);
+  if (m.scaled_fbo) glDeleteFramebuffers(1, &m.scaled_fbo);
+  if (m.scaled_texture) glDeleteTextures(1, &m.scaled_texture);
   glDeleteTextures(1, &m.blit_texture);
   glDeleteVertexArrays(1, &m.vao);
   glDeleteTextures(1, &m.background);
   glDeleteTextures(1, &m.ratio);
   glDeleteProgram(m.program);
+}
+
+void StrokeRenderer::set_copy_size(int width, int height) {
+  Impl& m = *impl_;
+  INKFLOW_CHECK(width > 0 && height > 0);
+  if (m.scaled_fbo) glDeleteFramebuffers(1, &m.scaled_fbo);
+  if (m.scaled_texture) glDeleteTextures(1, &m.scaled_texture);
+  cv::Mat small, flipped, bgra;
+  cv::resize(m.background_bgr, small, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  cv::flip(small, flipped, 0);
+  cv::cvtColor(flipped, bgra, cv::COLOR_BGR2BGRA);
+  m.scaled_texture = upload_gl_texture(bgra, false);
+  GLint previous = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+  glGenFramebuffers(1, &m.scaled_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.scaled_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m.scaled_texture, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+  m.scaled_w = width, m.scaled_h = height;
 }
 
 void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& view) const {
@@ -235,14 +260,14 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   glDisable(GL_DEPTH_TEST);
   // Background: a plain copy when the view is the whole painting at 1:1 at
   // the framebuffer's origin, else one textured quad over the view.
-  const bool copy = vp[0] == 0 && vp[1] == 0 && vp[2] == m.width && vp[3] == m.height &&
-                    view == Rect{0, 0, m.width, m.height};
-  if (copy) {
+  const bool whole = vp[0] == 0 && vp[1] == 0 && view == Rect{0, 0, m.width, m.height};
+  const bool full = whole && vp[2] == m.width && vp[3] == m.height;
+  const bool scaled = whole && m.scaled_fbo && vp[2] == m.scaled_w && vp[3] == m.scaled_h;
+  if (full || scaled) {
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.blit_fbo);
-    glBlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, full ? m.blit_fbo : m.scaled_fbo);
+    glBlitFramebuffer(0, 0, vp[2], vp[3], 0, 0, vp[2], vp[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(target));
   } else {
     const float x0 = static_cast<float>(view.x), y0 = static_cast<float>(view.y);

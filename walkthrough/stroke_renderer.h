@@ -46,6 +46,11 @@ class StrokeRenderer {
   /// the painting rectangle view over the whole viewport.
   void draw(const std::vector<StrokeMesh>& strokes, const Rect& view) const;
 
+  /// Keeps the background also resized (area averaging) to width x height,
+  /// so drawing the whole painting into a viewport of that size starts with
+  /// a plain copy instead of a textured quad (as a 1:1 view does).
+  void set_copy_size(int width, int height);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

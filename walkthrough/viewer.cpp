@@ -103,6 +103,7 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
       water_tex = std::make_unique<WaterTexture>(ws.width, ws.height);
       strokes =
           std::make_unique<StrokeRenderer>(water->painting, water->background, water->obstacles);
+      strokes->set_copy_size(ws.width, ws.height);
     }
     const SceneCamera base = camera_from(default_camera(scene, so));
     WalkCamera cam;
