@@ -136,14 +136,6 @@ void check_animation(const PatternGroupOptions& g, const TimelineOptions& t,
           "must lie in [0, 20]");
 }
 
-cv::Mat outline_mask(const Polyline& outline, cv::Size size) {
-  cv::Mat m = cv::Mat::zeros(size, CV_8U);
-  std::vector<std::vector<cv::Point>> pts(1);
-  for (const Vec2& v : outline) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
-  cv::fillPoly(m, pts, cv::Scalar(255));
-  return m;
-}
-
 }  // namespace
 
 ProjectBoats project_boats(const Project& p, const std::string& path, const cv::Mat& painting,
@@ -186,7 +178,7 @@ ProjectBoats project_boats(const Project& p, const std::string& path, const cv::
             throw InputError(sname, "polygon point (" + std::to_string(v.x) + ", " +
                                         std::to_string(v.y) + ") lies off the painting");
       }
-      const cv::Mat m = outline_mask(outline, painting.size());
+      const cv::Mat m = polygon_mask(outline, painting.size());
       const cv::Moments mo = cv::moments(m, true);
       if (mo.m00 < 1) throw InputError(sname, "outline encloses no area");
       b.painted_centre = {mo.m10 / mo.m00, mo.m01 / mo.m00};

@@ -18,8 +18,6 @@ nlohmann::json SceneOptions::to_json() const {
           {"outline_epsilon", outline_epsilon}};
 }
 
-namespace {
-
 cv::Mat polygon_mask(const Polyline& outline, cv::Size size) {
   cv::Mat m = cv::Mat::zeros(size, CV_8U);
   std::vector<std::vector<cv::Point>> poly(1);
@@ -27,6 +25,8 @@ cv::Mat polygon_mask(const Polyline& outline, cv::Size size) {
   cv::fillPoly(m, poly, cv::Scalar(255));
   return m;
 }
+
+namespace {
 
 void check_on_painting(const Polyline& points, const cv::Mat& painting, const std::string& name) {
   for (const Vec2& p : points)

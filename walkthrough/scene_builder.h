@@ -44,6 +44,10 @@ struct Scene {
   double water_depth = 0;
 };
 
+/// The polygon's inside as a CV_8UC1 mask of size (255 inside, vertices
+/// rounded to pixels; cv::fillPoly).
+cv::Mat polygon_mask(const Polyline& outline, cv::Size size);
+
 /// Joins points round an object (painting pixels, >= 3, in order) into a
 /// closed outline along the painting's edges with Intelligent Scissors
 /// (cv::segmentation::IntelligentScissorsMB), simplified by epsilon px.

@@ -110,6 +110,21 @@ struct StrokeRenderer::Impl {
 
 namespace {
 
+/// A framebuffer reading an image (BGR, stored bottom row first and RGBA
+/// like the framebuffers drawn into), the source of glBlitFramebuffer copies.
+void copy_source(const cv::Mat& bgr, GLuint& texture, GLuint& fbo) {
+  cv::Mat flipped, bgra;
+  cv::flip(bgr, flipped, 0);
+  cv::cvtColor(flipped, bgra, cv::COLOR_BGR2BGRA);
+  texture = upload_gl_texture(bgra, false);
+  GLint previous = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+}
+
 /// The keep-out mask as quads, one per run of non-zero pixels in a row
 /// (6 vertices of 5 floats each: painting pixels, texture coordinates, 1),
 /// grouped by connected part (8-connected), each part's range in parts.
@@ -175,20 +190,9 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   m.ratio = upload_gl_texture(r8a, true);
   m.background = upload_gl_texture(background, false);
   m.background_bgr = background;
-  {
-    // The same, bottom row first and RGBA like the framebuffer, so a 1:1 view
-    // is a plain copy (glBlitFramebuffer) instead of a textured quad.
-    cv::Mat flipped, bgra;
-    cv::flip(background, flipped, 0);
-    cv::cvtColor(flipped, bgra, cv::COLOR_BGR2BGRA);
-    m.blit_texture = upload_gl_texture(bgra, false);
-    GLint previous = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
-    glGenFramebuffers(1, &m.blit_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, m.blit_fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m.blit_texture, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
-  }
+  // The same, bottom row first and RGBA like the framebuffer, so a 1:1 view
+  // is a plain copy (glBlitFramebuffer) instead of a textured quad.
+  copy_source(background, m.blit_texture, m.blit_fbo);
   glGenVertexArrays(1, &m.vao);
   glGenBuffers(1, &m.vbo);
   glBindVertexArray(m.vao);
@@ -231,17 +235,9 @@ void StrokeRenderer::set_copy_size(int width, int height) {
   INKFLOW_CHECK(width > 0 && height > 0);
   if (m.scaled_fbo) glDeleteFramebuffers(1, &m.scaled_fbo);
   if (m.scaled_texture) glDeleteTextures(1, &m.scaled_texture);
-  cv::Mat small, flipped, bgra;
+  cv::Mat small;
   cv::resize(m.background_bgr, small, cv::Size(width, height), 0, 0, cv::INTER_AREA);
-  cv::flip(small, flipped, 0);
-  cv::cvtColor(flipped, bgra, cv::COLOR_BGR2BGRA);
-  m.scaled_texture = upload_gl_texture(bgra, false);
-  GLint previous = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
-  glGenFramebuffers(1, &m.scaled_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, m.scaled_fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m.scaled_texture, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+  copy_source(small, m.scaled_texture, m.scaled_fbo);
   m.scaled_w = width, m.scaled_h = height;
 }
 
