@@ -352,8 +352,5 @@ void BoatWake::displace(std::vector<StrokeInstance>& instances) const {
     for (Vec2& p : in.skeleton) p += displacement(p);
 }
 
-FlowGrid BoatWake::velocity() const {
-  return with_->velocity();
-}
 
 }  // namespace inkflow

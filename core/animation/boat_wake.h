@@ -114,9 +114,6 @@ class BoatWake {
   void displace(std::vector<StrokeInstance>& instances) const;
   /// The boats at a frame.
   BoatPose pose(int boat, double frame) const { return motion_[boat].at(frame); }
-  const std::vector<BoatMotion>& boats() const { return motion_; }
-  /// The water's velocity with the boats (px/frame) on the wake's grid.
-  FlowGrid velocity() const;
   /// The difference the boats make to the velocity (px/frame) on the wake's grid.
   const FlowGrid& perturbation() const { return delta_; }
   /// Frames run before frame 0.
