@@ -352,5 +352,4 @@ void BoatWake::displace(std::vector<StrokeInstance>& instances) const {
     for (Vec2& p : in.skeleton) p += displacement(p);
 }
 
-
 }  // namespace inkflow
