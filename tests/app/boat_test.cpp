@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "app/animation_pipeline.h"
 #include "app/scene_pipeline.h"
@@ -30,7 +31,7 @@ struct BoatScene {
 
 /// Seed 41's painting (the stream flows left) with a dark boat painted at
 /// (200, 250), crossing the stream downward at 1.5 px per frame.
-BoatScene make_boat_scene() {
+BoatScene make_boat_scene(std::optional<int> loop_frames = std::nullopt) {
   BoatScene s;
   SynthOptions o;
   o.seed = 41;
@@ -65,7 +66,7 @@ BoatScene make_boat_scene() {
   write_project(s.file, pr);
   s.project = read_project(s.file, ExtractOptions().to_json(), app::animation_schema());
   NullProgress np;
-  s.animation = app::prepare_animation(s.project, s.file, std::nullopt, 1u, np, 30);
+  s.animation = app::prepare_animation(s.project, s.file, loop_frames, 1u, np, 30);
   return s;
 }
 
@@ -211,6 +212,29 @@ TEST(Boat, AShotShowsItWhereItHasMoved) {
   EXPECT_NEAR(at0, boat, 8.0);
   EXPECT_NEAR(moved, boat, 8.0);
   EXPECT_GT(left, boat + 60);
+}
+
+TEST(Boat, ALoopWithABoatLeadsBackIntoTheFirstFrame) {
+  // In a loop the boat wraps round its open path (fading out and in) a whole
+  // number of times, and its wake is warmed up, so the last frame leads into
+  // the first no more abruptly than any frame into the next.
+  const BoatScene s = make_boat_scene(240);
+  const auto& sc = *s.animation;
+  app::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
+  cv::Mat first, prev;
+  double largest = 0;
+  for (int f = 0; f < 240; ++f) {
+    cv::Mat g;
+    grey(r.render(f)).convertTo(g, CV_32F);
+    if (f == 0) first = g;
+    if (!prev.empty()) largest = std::max(largest, cv::mean(cv::abs(g - prev), sc.region)[0]);
+    prev = g;
+  }
+  const double jump = cv::mean(cv::abs(first - prev), sc.region)[0];
+  std::printf(
+      "boat loop of 240 frames: last -> first %.3f grey levels, largest neighbour step %.3f\n",
+      jump, largest);
+  EXPECT_LE(jump, largest);
 }
 
 }  // namespace
