@@ -32,6 +32,17 @@ int add_view(tinygltf::Model& m, const void* data, std::size_t size, int target)
   return static_cast<int>(m.bufferViews.size()) - 1;
 }
 
+/// Appends an accessor of a buffer view; returns its index.
+int add_accessor(tinygltf::Model& m, int view, int component, int type, std::size_t count) {
+  tinygltf::Accessor a;
+  a.bufferView = view;
+  a.componentType = component;
+  a.type = type;
+  a.count = count;
+  m.accessors.push_back(a);
+  return static_cast<int>(m.accessors.size()) - 1;
+}
+
 tinygltf::Value to_value(const nlohmann::json& j) {
   if (j.is_object()) {
     tinygltf::Value::Object o;
@@ -71,13 +82,7 @@ int add_layer(tinygltf::Model& m, const GltfLayer& l) {
       idx.push_back(static_cast<std::uint32_t>(k));
     }
   auto accessor = [&](int view, int component, int type, std::size_t count) {
-    tinygltf::Accessor a;
-    a.bufferView = view;
-    a.componentType = component;
-    a.type = type;
-    a.count = count;
-    m.accessors.push_back(a);
-    return static_cast<int>(m.accessors.size()) - 1;
+    return add_accessor(m, view, component, type, count);
   };
   const int a_pos = accessor(add_view(m, pos.data(), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, l.positions.size());
@@ -174,23 +179,16 @@ std::string glb_bytes(const std::vector<GltfLayer>& layers, const GltfCamera& ca
       t.push_back(static_cast<float>(l.key_times[k]));
       for (int c = 0; c < 3; ++c) xyz.push_back(static_cast<float>(l.key_translations[k][c]));
     }
-    tinygltf::Accessor in;
-    in.bufferView = add_view(m, t.data(), t.size() * 4, 0);
-    in.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    in.type = TINYGLTF_TYPE_SCALAR;
-    in.count = t.size();
-    in.minValues = {t.front()};
-    in.maxValues = {t.back()};
-    m.accessors.push_back(in);
-    tinygltf::Accessor out;
-    out.bufferView = add_view(m, xyz.data(), xyz.size() * 4, 0);
-    out.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    out.type = TINYGLTF_TYPE_VEC3;
-    out.count = l.key_translations.size();
-    m.accessors.push_back(out);
+    const int in = add_accessor(m, add_view(m, t.data(), t.size() * 4, 0),
+                                TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, t.size());
+    m.accessors[in].minValues = {t.front()};
+    m.accessors[in].maxValues = {t.back()};
+    const int out =
+        add_accessor(m, add_view(m, xyz.data(), xyz.size() * 4, 0), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                     TINYGLTF_TYPE_VEC3, l.key_translations.size());
     tinygltf::AnimationSampler smp;
-    smp.input = static_cast<int>(m.accessors.size()) - 2;
-    smp.output = static_cast<int>(m.accessors.size()) - 1;
+    smp.input = in;
+    smp.output = out;
     smp.interpolation = "LINEAR";
     anim.samplers.push_back(smp);
     tinygltf::AnimationChannel ch;
