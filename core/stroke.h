@@ -58,6 +58,10 @@ struct SkeletalStroke {
   double ink_density = 0.0;      ///< mean ink density along the skeleton, [0, 1]
   double dry_brush_ratio = 0.0;  ///< fraction of the flesh footprint left unpainted, [0, 1]
   StrokeOscillation oscillation;
+  /// True when the stroke depicts water and moves (identify_water_strokes);
+  /// other ink in the region (foliage, rock texture, outlines, figures) stays
+  /// still. Strokes read without the flag are water.
+  bool water = true;
 };
 
 /// A large ink mass (rock, bank, seal) found inside a flow region: not a

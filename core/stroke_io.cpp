@@ -100,6 +100,7 @@ nlohmann::json strokes_to_json(const StrokeSet& set) {
     j["oscillation"] = {{"frequency", std::round(s.oscillation.frequency * 1e6) / 1e6},
                         {"magnitude", round3(s.oscillation.magnitude)},
                         {"waves", round3(s.oscillation.waves)}};
+    j["water"] = s.water;
     doc["strokes"].push_back(j);
   }
   doc["obstacles"] = nlohmann::json::array();
@@ -194,6 +195,10 @@ StrokeSet strokes_from_json(const nlohmann::json& doc, const std::string& source
       s.oscillation.magnitude = json_number(j["oscillation"], "magnitude", src + ": oscillation");
       if (j["oscillation"].contains("waves"))
         s.oscillation.waves = json_number(j["oscillation"], "waves", src + ": oscillation");
+    }
+    if (j.contains("water")) {
+      if (!j["water"].is_boolean()) throw InputError(src + ": water", "must be true or false");
+      s.water = j["water"].get<bool>();
     }
     for (const auto& p : s.skeleton) {
       if (p.x < -0.5 || p.y < -0.5 || p.x > set.image_width - 0.5 || p.y > set.image_height - 0.5)

@@ -61,3 +61,13 @@ if(NODE)
   add_test(NAME gltf.validator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough/validate_glb.sh
            $<TARGET_FILE:write_test_glb> ${PROJECT_SOURCE_DIR})
 endif()
+
+# The hand-labelled real set (tests/data/real): a development tool that scores
+# extraction and water identification on it.
+add_library(inkflow_real_set STATIC real/real_set.cpp)
+target_include_directories(inkflow_real_set PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(inkflow_real_set PUBLIC INKFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(inkflow_real_set PUBLIC inkflow::stroke_extraction opencv_imgproc)
+inkflow_target_defaults(inkflow_real_set)
+add_executable(real_score real/real_score_tool.cpp)
+target_link_libraries(real_score PRIVATE inkflow_real_set opencv_imgcodecs)

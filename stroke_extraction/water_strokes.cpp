@@ -1,0 +1,312 @@
+#include "stroke_extraction/water_strokes.h"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/json_io.h"
+#include "stroke_extraction/ink_density.h"
+#include "stroke_extraction/ink_segmentation.h"
+
+namespace inkflow {
+
+nlohmann::json WaterStrokeOptions::to_json() const {
+  return {{"mask",
+           {{"orientation_sigma", mask.orientation_sigma},
+            {"aligned_deg", mask.aligned_deg},
+            {"clutter_radius", mask.clutter_radius},
+            {"clutter_threshold", mask.clutter_threshold},
+            {"mass_margin", mask.mass_margin},
+            {"close_radius", mask.close_radius},
+            {"colour_threshold", mask.colour_threshold},
+            {"colour_sigma", mask.colour_sigma},
+            {"min_area_fraction", mask.min_area_fraction}}},
+          {"min_length", min_length},
+          {"min_aspect", min_aspect},
+          {"min_straightness", min_straightness},
+          {"min_in_water", min_in_water},
+          {"aligned_deg", aligned_deg},
+          {"family_distance", family_distance},
+          {"family_widths", family_widths},
+          {"family_deg", family_deg},
+          {"min_family", min_family},
+          {"min_family_unaligned", min_family_unaligned},
+          {"max_clutter", max_clutter},
+          {"side_distance", side_distance},
+          {"min_sides", min_sides}};
+}
+
+WaterStrokeOptions WaterStrokeOptions::with_json(const nlohmann::json& j,
+                                                 const std::string& source) const {
+  WaterStrokeOptions o = *this;
+  if (j.contains("mask")) {
+    const auto& m = j.at("mask");
+    json_take(m, "orientation_sigma", o.mask.orientation_sigma);
+    json_take(m, "aligned_deg", o.mask.aligned_deg);
+    json_take(m, "clutter_radius", o.mask.clutter_radius);
+    json_take(m, "clutter_threshold", o.mask.clutter_threshold);
+    json_take(m, "mass_margin", o.mask.mass_margin);
+    json_take(m, "close_radius", o.mask.close_radius);
+    json_take(m, "colour_threshold", o.mask.colour_threshold);
+    json_take(m, "colour_sigma", o.mask.colour_sigma);
+    json_take(m, "min_area_fraction", o.mask.min_area_fraction);
+  }
+  json_take(j, "min_length", o.min_length);
+  json_take(j, "min_aspect", o.min_aspect);
+  json_take(j, "min_straightness", o.min_straightness);
+  json_take(j, "min_in_water", o.min_in_water);
+  json_take(j, "aligned_deg", o.aligned_deg);
+  json_take(j, "family_distance", o.family_distance);
+  json_take(j, "family_widths", o.family_widths);
+  json_take(j, "family_deg", o.family_deg);
+  json_take(j, "min_family", o.min_family);
+  json_take(j, "min_family_unaligned", o.min_family_unaligned);
+  json_take(j, "max_clutter", o.max_clutter);
+  json_take(j, "side_distance", o.side_distance);
+  json_take(j, "min_sides", o.min_sides);
+  auto in = [&](double v, double lo, double hi, const char* key) {
+    if (!(v >= lo && v <= hi))
+      throw InputError(source + ": water." + key, "must lie in [" + nlohmann::json(lo).dump() +
+                                                      ", " + nlohmann::json(hi).dump() + "]");
+  };
+  in(o.mask.orientation_sigma, 0.5, 20, "mask.orientation_sigma");
+  in(o.mask.aligned_deg, 0, 90, "mask.aligned_deg");
+  in(o.mask.clutter_radius, 1, 100, "mask.clutter_radius");
+  in(o.mask.clutter_threshold, 0, 1, "mask.clutter_threshold");
+  in(o.mask.mass_margin, 0, 100, "mask.mass_margin");
+  in(o.mask.close_radius, 0, 100, "mask.close_radius");
+  in(o.mask.colour_threshold, 0, 100, "mask.colour_threshold");
+  in(o.mask.colour_sigma, 0.5, 50, "mask.colour_sigma");
+  in(o.mask.min_area_fraction, 0, 1, "mask.min_area_fraction");
+  in(o.min_length, 0, 10000, "min_length");
+  in(o.min_aspect, 0, 1000, "min_aspect");
+  in(o.min_straightness, 0, 1, "min_straightness");
+  in(o.min_in_water, 0, 1, "min_in_water");
+  in(o.aligned_deg, 0, 90, "aligned_deg");
+  in(o.family_distance, 1, 1000, "family_distance");
+  in(o.family_widths, 0, 100, "family_widths");
+  in(o.family_deg, 0, 90, "family_deg");
+  in(o.min_family, 0, 1, "min_family");
+  in(o.min_family_unaligned, 0, 1, "min_family_unaligned");
+  in(o.max_clutter, 0, 1, "max_clutter");
+  in(o.side_distance, 1, 200, "side_distance");
+  in(o.min_sides, 0, 1, "min_sides");
+  return o;
+}
+
+namespace {
+
+struct Sampled {
+  Polyline points;
+  std::vector<Vec2> tangents;
+};
+
+Sampled sample(const Polyline& skeleton) {
+  Sampled s;
+  s.points = resample_polyline(skeleton, 3.0);
+  const std::size_t n = s.points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = s.points[i > 0 ? i - 1 : 0];
+    const Vec2 b = s.points[i + 1 < n ? i + 1 : n - 1];
+    s.tangents.push_back(normalized(b - a));
+  }
+  return s;
+}
+
+/// Unit principal axis of points (PCA).
+Vec2 principal_axis(const Polyline& p) {
+  Vec2 m;
+  for (const Vec2& v : p) m += v;
+  m = m / static_cast<double>(p.size());
+  double sxx = 0, sxy = 0, syy = 0;
+  for (const Vec2& v : p) {
+    const Vec2 d = v - m;
+    sxx += d.x * d.x;
+    sxy += d.x * d.y;
+    syy += d.y * d.y;
+  }
+  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  return {std::cos(theta), std::sin(theta)};
+}
+
+uchar at_clamped(const cv::Mat& m, const Vec2& p) {
+  const int x = std::clamp(static_cast<int>(std::lround(p.x)), 0, m.cols - 1);
+  const int y = std::clamp(static_cast<int>(std::lround(p.y)), 0, m.rows - 1);
+  return m.at<uchar>(y, x);
+}
+
+/// Mean of rough over a band round the stroke (outside its own ink), or 0.
+double band_mean(const cv::Mat& rough, const Polyline& skel, double width) {
+  const int inner = static_cast<int>(std::ceil(width + 4));
+  const int outer = inner + 16;
+  cv::Rect box = cv::boundingRect(std::vector<cv::Point2f>([&] {
+    std::vector<cv::Point2f> v;
+    for (const Vec2& p : skel) v.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+    return v;
+  }()));
+  box.x -= outer;
+  box.y -= outer;
+  box.width += 2 * outer;
+  box.height += 2 * outer;
+  box &= cv::Rect(0, 0, rough.cols, rough.rows);
+  if (box.empty()) return 0;
+  std::vector<cv::Point> pts;
+  for (const Vec2& p : skel) pts.emplace_back(cvRound(p.x) - box.x, cvRound(p.y) - box.y);
+  cv::Mat band(box.size(), CV_8U, cv::Scalar(0)), core(box.size(), CV_8U, cv::Scalar(0));
+  cv::polylines(band, pts, false, cv::Scalar(255), outer);
+  cv::polylines(core, pts, false, cv::Scalar(255), inner);
+  band.setTo(0, core);
+  if (cv::countNonZero(band) == 0) return 0;
+  return cv::mean(rough(box), band)[0];
+}
+
+}  // namespace
+
+WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Mat& region,
+                                           StrokeSet& set, const Vec2& direction,
+                                           bool perpendicular, const WaterStrokeOptions& o,
+                                           const cv::Mat& water_override) {
+  INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
+  INKFLOW_CHECK(region.type() == CV_8UC1 && region.size() == painting.size());
+  INKFLOW_CHECK(water_override.empty() ||
+                (water_override.type() == CV_8UC1 && water_override.size() == painting.size()));
+  const int W = painting.cols, H = painting.rows;
+  WaterIdentification out;
+  out.water = cv::Mat::zeros(H, W, CV_8U);
+  out.features.resize(set.strokes.size());
+  const cv::Rect rb = cv::boundingRect(region);
+  if (rb.empty()) return out;
+  // Ink and its roughness in a crop round the region (with context for the paper).
+  constexpr int kPad = 32;
+  const cv::Rect work =
+      cv::Rect(rb.x - kPad, rb.y - kPad, rb.width + 2 * kPad, rb.height + 2 * kPad) &
+      cv::Rect(0, 0, W, H);
+  const InkDensity ink = compute_ink_density(painting(work));
+  const InkSegmentation seg = segment_ink(ink.density, ink.noise);
+  cv::Mat masses(work.size(), CV_8U, cv::Scalar(0));
+  for (const InkMass& m : set.obstacles) {
+    std::vector<std::vector<cv::Point>> pts(1);
+    for (const Vec2& v : m.outline)
+      pts[0].emplace_back(cvRound(v.x) - work.x, cvRound(v.y) - work.y);
+    if (pts[0].size() >= 3) cv::fillPoly(masses, pts, cv::Scalar(255));
+  }
+  const cv::Mat reg = region(work);
+  const cv::Mat rough = rough_ink(ink.density, seg.mask, direction, perpendicular, o.mask);
+  if (water_override.empty()) {
+    estimate_water_mask(painting(work), ink.density, seg.mask, masses, reg, direction,
+                        perpendicular, o.mask)
+        .copyTo(out.water(work));
+  } else {
+    out.water = water_override & region;
+  }
+  const cv::Mat water = out.water(work);
+  const Vec2 flow = normalized(direction);
+  const Vec2 along = perpendicular ? perp(flow) : flow;
+  const double cos_aligned = std::cos(o.aligned_deg * M_PI / 180.0);
+  const double cos_family = std::cos(o.family_deg * M_PI / 180.0);
+  // Shape and place of every stroke (in the work crop's frame).
+  const std::size_t n = set.strokes.size();
+  std::vector<Sampled> samples(n);
+  std::vector<char> candidate(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const SkeletalStroke& s = set.strokes[k];
+    WaterStrokeFeatures& f = out.features[k];
+    Polyline local = s.skeleton;
+    for (Vec2& p : local) p -= Vec2(work.x, work.y);
+    samples[k] = sample(local);
+    const Sampled& sm = samples[k];
+    f.length = s.length;
+    f.aspect = s.mean_width > 0 ? s.length / s.mean_width : 0;
+    f.straightness = s.length > 0 ? distance(s.skeleton.front(), s.skeleton.back()) / s.length : 0;
+    int in = 0;
+    for (const Vec2& p : sm.points) in += at_clamped(water, p) != 0;
+    f.in_water = sm.points.empty() ? 0 : static_cast<double>(in) / sm.points.size();
+    f.alignment = sm.points.size() >= 2 ? std::abs(dot(principal_axis(sm.points), along)) : 0;
+    f.clutter = band_mean(rough, local, s.mean_width);
+    // Water on both sides: a line with land (or the region's edge) close on
+    // one side is a shore, roof or bank outline.
+    {
+      int left = 0, right = 0, total = 0;
+      for (std::size_t i = 0; i < sm.points.size(); ++i) {
+        const Vec2 nrm = perp(sm.tangents[i]);
+        for (double d : {0.5 * s.mean_width + 5.0, 0.5 * s.mean_width + o.side_distance}) {
+          left += at_clamped(water, sm.points[i] + nrm * d) != 0;
+          right += at_clamped(water, sm.points[i] - nrm * d) != 0;
+          ++total;
+        }
+      }
+      f.sides = total > 0 ? static_cast<double>(std::min(left, right)) / total : 0;
+    }
+    if (f.length < o.min_length)
+      f.reason = "short";
+    else if (f.aspect < o.min_aspect)
+      f.reason = "not elongated";
+    else if (f.straightness < o.min_straightness)
+      f.reason = "curled";
+    else if (f.in_water < o.min_in_water)
+      f.reason = "off the water";
+    else if (f.clutter > o.max_clutter)
+      f.reason = "in clutter";
+    else if (f.sides < o.min_sides)
+      f.reason = "a shore (land on one side)";
+    candidate[k] = f.reason.empty();
+  }
+  // Families: near-parallel neighbours among the candidates (a grid of samples).
+  const double cell = o.family_distance;
+  const int gx = static_cast<int>(std::ceil(work.width / cell)) + 1;
+  const int gy = static_cast<int>(std::ceil(work.height / cell)) + 1;
+  std::vector<std::vector<std::pair<int, int>>> grid(static_cast<std::size_t>(gx) * gy);
+  auto cell_of = [&](const Vec2& p) {
+    const int cx = std::clamp(static_cast<int>(p.x / cell), 0, gx - 1);
+    const int cy = std::clamp(static_cast<int>(p.y / cell), 0, gy - 1);
+    return std::pair<int, int>{cx, cy};
+  };
+  for (std::size_t k = 0; k < n; ++k)
+    if (candidate[k])
+      for (std::size_t i = 0; i < samples[k].points.size(); ++i) {
+        const auto [cx, cy] = cell_of(samples[k].points[i]);
+        grid[static_cast<std::size_t>(cy) * gx + cx].emplace_back(static_cast<int>(k),
+                                                                  static_cast<int>(i));
+      }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!candidate[k]) continue;
+    const SkeletalStroke& s = set.strokes[k];
+    const Sampled& sm = samples[k];
+    const double reach = std::max(o.family_distance, o.family_widths * s.mean_width);
+    const int rc = static_cast<int>(std::ceil(reach / cell));
+    int backed = 0;
+    for (std::size_t i = 0; i < sm.points.size(); ++i) {
+      const Vec2 p = sm.points[i];
+      const auto [cx, cy] = cell_of(p);
+      bool found = false;
+      for (int yy = std::max(0, cy - rc); yy <= std::min(gy - 1, cy + rc) && !found; ++yy)
+        for (int xx = std::max(0, cx - rc); xx <= std::min(gx - 1, cx + rc) && !found; ++xx)
+          for (const auto& [t, j] : grid[static_cast<std::size_t>(yy) * gx + xx]) {
+            if (t == static_cast<int>(k)) continue;
+            const Vec2 q = samples[t].points[j];
+            const double d = distance(p, q);
+            const double apart = 0.25 * (s.mean_width + set.strokes[t].mean_width);
+            if (d > reach || d < apart) continue;
+            if (std::abs(dot(sm.tangents[i], samples[t].tangents[j])) < cos_family) continue;
+            found = true;
+            break;
+          }
+      backed += found;
+    }
+    WaterStrokeFeatures& f = out.features[k];
+    f.family = sm.points.empty() ? 0 : static_cast<double>(backed) / sm.points.size();
+    if (f.family < o.min_family)
+      f.reason = "isolated";
+    else if (f.alignment < cos_aligned && f.family < o.min_family_unaligned)
+      f.reason = "across the flow";
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    WaterStrokeFeatures& f = out.features[k];
+    f.water = f.reason.empty();
+    set.strokes[k].water = f.water;
+    out.water_strokes += f.water;
+  }
+  return out;
+}
+
+}  // namespace inkflow

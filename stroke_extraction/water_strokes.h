@@ -1,0 +1,77 @@
+// Telling the strokes that depict water from the other ink of a flow region
+// (TVCG 2016 Sec. 4.2; after Xu et al. 2006, who decompose a painting into
+// brush strokes and classify them). A water stroke is a long, thin, gently
+// curved line lying in the water (estimate_water_mask), drawn along the flow
+// or along its neighbours, and one of a family of similar near-parallel
+// strokes (ripple lines, fish-scale and net waves, wash bands); isolated
+// lines (sandbars, shore outlines), strokes across the flow (reeds, poles,
+// figures), curled outlines (rocks, boats, houses) and short marks in
+// clutter (foliage dots, pine needles, cun) stay still.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/stroke.h"
+#include "stroke_extraction/water_mask.h"
+
+namespace inkflow {
+
+struct WaterStrokeOptions {
+  WaterMaskOptions mask;
+  double min_length = 14.0;        ///< shorter strokes are marks, not water, pixels
+  double min_aspect = 4.0;         ///< length / mean width at least this
+  double min_straightness = 0.55;  ///< chord / arc length at least this (an arc of 130 deg passes)
+  double min_in_water = 0.5;       ///< fraction of the skeleton lying in the water
+  double aligned_deg = 30.0;       ///< "along the flow": principal axis within this of the flow
+  /// Neighbours count as a family within this distance (and this many mean
+  /// widths, whichever is larger), pixels.
+  double family_distance = 40.0;
+  double family_widths = 3.0;
+  double family_deg = 25.0;  ///< neighbours' tangents within this of the stroke's
+  double min_family = 0.25;  ///< fraction of the stroke with a near-parallel neighbour
+  /// Strokes not along the global flow (whirl arcs, ripple rings) must be
+  /// backed by their family over at least this fraction of their length.
+  double min_family_unaligned = 0.5;
+  double max_clutter = 0.06;  ///< mean rough ink round the stroke at most this
+  /// Water is looked for on both sides of a stroke up to this far beyond its
+  /// flesh, pixels; outside the flow region counts as land.
+  double side_distance = 14.0;
+  double min_sides = 0.6;  ///< fraction of those looks that find water, on the poorer side
+  nlohmann::json to_json() const;
+  /// Keys present in j replace the defaults of *this; nonsense values throw
+  /// InputError naming source and the key.
+  WaterStrokeOptions with_json(const nlohmann::json& j, const std::string& source) const;
+};
+
+/// What decided one stroke.
+struct WaterStrokeFeatures {
+  double length = 0, aspect = 0, straightness = 0, in_water = 0, alignment = 0;
+  double family = 0;   ///< fraction of the stroke with a near-parallel neighbour
+  double clutter = 0;  ///< mean rough ink round the stroke
+  double sides = 0;    ///< fraction of looks to its poorer side that find water
+  bool water = false;
+  std::string reason;  ///< why it is not water ("" when it is)
+};
+
+struct WaterIdentification {
+  cv::Mat water;                              ///< CV_8UC1 painting-sized, 255 = water
+  std::vector<WaterStrokeFeatures> features;  ///< one per stroke
+  int water_strokes = 0;
+};
+
+/// Identifies the water strokes of a set extracted from painting (CV_8UC3
+/// BGR) inside region (CV_8UC1 painting-sized, 255 = flow region).
+/// direction: global flow direction (x right, y down); perpendicular: the
+/// painter's strokes run across it. water_override: CV_8UC1 painting-sized
+/// water mask given by the user (empty = estimate it). Sets every stroke's
+/// `water` flag in set and returns the mask and each stroke's features.
+WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Mat& region,
+                                           StrokeSet& set, const Vec2& direction,
+                                           bool perpendicular,
+                                           const WaterStrokeOptions& options = {},
+                                           const cv::Mat& water_override = cv::Mat());
+
+}  // namespace inkflow

@@ -1,0 +1,77 @@
+// Development tool (not a test): extraction + water identification on the
+// labelled real set, ink-level scores per painting, and overlays
+// (water strokes blue, still strokes red, estimated water tinted) into a folder.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/animation/background.h"
+#include "stroke_extraction/extract_strokes.h"
+#include "stroke_extraction/water_strokes.h"
+#include "tests/real/real_set.h"
+
+using namespace inkflow;
+
+int main(int argc, char** argv) {
+  const std::string out = argc > 1 ? argv[1] : "real_score_out";
+  std::filesystem::create_directories(out);
+  for (const std::string& name : test::real_set_names()) {
+    const test::RealPainting p = test::load_real_painting(name);
+    FlowRegions regions;
+    regions.rects.push_back(p.rect);
+    StrokeSet set = extract_strokes(p.painting, regions);
+    const cv::Mat region = region_mask(regions, p.painting.cols, p.painting.rows);
+    const WaterIdentification id =
+        identify_water_strokes(p.painting, region, set, p.direction, false);
+    std::vector<SkeletalStroke> water;
+    for (const auto& s : set.strokes)
+      if (s.water) water.push_back(s);
+    const cv::Mat moving = stroke_mask(water, p.painting.size(), 0);
+    const test::RealScore sc = test::score_moving_ink(p, moving);
+    // Estimated water vs labelled water.
+    const double lab = cv::countNonZero(p.water), est = cv::countNonZero(id.water);
+    const double both = cv::countNonZero(p.water & id.water);
+    std::printf(
+        "%-18s strokes %3zu water %3d | off-water %.3f  water moving %.3f (water ink %.0f) | mask "
+        "P %.2f R %.2f\n",
+        name.c_str(), set.strokes.size(), id.water_strokes, sc.off_water_fraction,
+        sc.water_moving_fraction, sc.water_ink, est > 0 ? both / est : 0, lab > 0 ? both / lab : 0);
+    if (std::getenv("REAL_SCORE_DUMP")) {
+      for (std::size_t k = 0; k < set.strokes.size(); ++k) {
+        const auto& f = id.features[k];
+        const auto& sk = set.strokes[k].skeleton;
+        Vec2 c;
+        for (const Vec2& v : sk) c += v;
+        c = c / static_cast<double>(sk.size());
+        const bool lw = p.water.at<uchar>(cvRound(c.y), cvRound(c.x)) != 0;
+        std::printf(
+            "  %3zu at %4.0f,%4.0f lab %s len %5.1f w %4.1f asp %5.1f str %.2f inw %.2f al %.2f "
+            "fam %.2f clut %.3f sid %.2f -> %s\n",
+            k, c.x, c.y, lw ? "W" : "-", f.length, set.strokes[k].mean_width, f.aspect,
+            f.straightness, f.in_water, f.alignment, f.family, f.clutter, f.sides,
+            f.water ? "WATER" : f.reason.c_str());
+      }
+    }
+    cv::Mat ov = p.painting.clone();
+    cv::Mat tint(ov.size(), CV_8UC3, cv::Scalar(255, 200, 0));
+    cv::Mat blend;
+    cv::addWeighted(ov, 0.75, tint, 0.25, 0, blend);
+    blend.copyTo(ov, id.water);
+    for (std::size_t k = 0; k < set.strokes.size(); ++k) {
+      std::vector<cv::Point> pts;
+      for (const Vec2& v : set.strokes[k].skeleton) pts.emplace_back(cvRound(v.x), cvRound(v.y));
+      cv::polylines(ov, pts, false,
+                    set.strokes[k].water ? cv::Scalar(255, 0, 0) : cv::Scalar(0, 0, 255), 2);
+      if (!id.features[k].water)
+        cv::putText(ov, id.features[k].reason.substr(0, 3), pts.front(), cv::FONT_HERSHEY_PLAIN,
+                    0.7, cv::Scalar(0, 0, 160));
+    }
+    cv::rectangle(ov, cv::Rect(p.rect.x, p.rect.y, p.rect.width, p.rect.height),
+                  cv::Scalar(0, 200, 0), 1);
+    cv::imwrite(out + "/" + name + ".png", ov);
+  }
+  return 0;
+}

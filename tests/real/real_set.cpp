@@ -1,0 +1,88 @@
+#include "tests/real/real_set.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/json_io.h"
+#include "stroke_extraction/ink_density.h"
+
+namespace inkflow::test {
+
+namespace fs = std::filesystem;
+
+std::string real_set_dir() {
+  return std::string(INKFLOW_SOURCE_DIR) + "/tests/data/real";
+}
+
+std::vector<std::string> real_set_names() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(real_set_dir()))
+    if (e.path().extension() == ".json") out.push_back(e.path().stem().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+namespace {
+cv::Mat fill(const nlohmann::json& polys, cv::Size size, const std::string& src) {
+  cv::Mat m = cv::Mat::zeros(size, CV_8U);
+  for (std::size_t i = 0; i < polys.size(); ++i) {
+    const Polyline p = json_points(polys[i], src + " " + std::to_string(i));
+    std::vector<std::vector<cv::Point>> pts(1);
+    for (const Vec2& v : p) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
+    cv::fillPoly(m, pts, cv::Scalar(255));
+  }
+  return m;
+}
+}  // namespace
+
+RealPainting load_real_painting(const std::string& name) {
+  const std::string path = real_set_dir() + "/" + name + ".json";
+  const nlohmann::json j = read_json_file(path);
+  RealPainting p;
+  p.name = name;
+  p.image = real_set_dir() + "/" + j.at("painting").get<std::string>();
+  p.kind = j.value("kind", "");
+  const auto& r = j.at("rect");
+  p.rect = {r[0].get<int>(), r[1].get<int>(), r[2].get<int>(), r[3].get<int>()};
+  p.direction = {j.at("direction")[0].get<double>(), j.at("direction")[1].get<double>()};
+  p.painting = read_image_bgr(p.image);
+  const cv::Size size = p.painting.size();
+  const cv::Mat water = fill(j.at("water"), size, path + ": water");
+  const cv::Mat not_water = fill(j.value("not_water", nlohmann::json::array()), size, path);
+  const cv::Mat dont_care = fill(j.value("dont_care", nlohmann::json::array()), size, path);
+  cv::Mat rect = cv::Mat::zeros(size, CV_8U);
+  rect(cv::Rect(p.rect.x, p.rect.y, p.rect.width, p.rect.height)).setTo(255);
+  p.water = water & ~not_water & ~dont_care & rect;
+  p.land = rect & ~p.water & ~dont_care;
+  const InkDensity d = compute_ink_density(p.painting);
+  const double floor = std::max(0.06, 3 * d.noise);
+  p.ink = d.density.clone();
+  p.ink.setTo(0.f, d.density < floor);
+  return p;
+}
+
+namespace {
+/// Sum of ink over the non-zero pixels of mask.
+double ink_over(const cv::Mat& ink, const cv::Mat& mask) {
+  cv::Mat m;
+  cv::Mat(mask != 0).convertTo(m, CV_32F, 1.0 / 255);
+  return cv::sum(ink.mul(m))[0];
+}
+}  // namespace
+
+RealScore score_moving_ink(const RealPainting& p, const cv::Mat& moving) {
+  INKFLOW_CHECK(moving.type() == CV_8UC1 && moving.size() == p.painting.size());
+  RealScore s;
+  const double on_land = ink_over(p.ink, moving & p.land);
+  const double on_water = ink_over(p.ink, moving & p.water);
+  s.moving_ink = on_land + on_water;
+  s.off_water_fraction = s.moving_ink > 0 ? on_land / s.moving_ink : 0;
+  s.water_ink = ink_over(p.ink, p.water);
+  s.water_moving_fraction = s.water_ink > 0 ? on_water / s.water_ink : 0;
+  return s;
+}
+
+}  // namespace inkflow::test

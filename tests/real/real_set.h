@@ -1,0 +1,46 @@
+// The hand-labelled set of real paintings (tests/data/real): crops of public-
+// domain scans, each with its water drawn by hand as polygons, the ink that
+// is not water (boats, figures, sandbars) and places left out of the score
+// (ambiguous marsh), the rectangle a user would plausibly type and the flow
+// direction. Scoring is at the level of ink: every pixel's ink density
+// (compute_ink_density) above the paper's noise counts by its density.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace inkflow::test {
+
+struct RealPainting {
+  std::string name;   ///< file stem, e.g. "lanying_lake"
+  std::string image;  ///< path of the crop
+  std::string kind;   ///< what its water is like
+  Rect rect;          ///< the user's generous rectangle
+  Vec2 direction;     ///< the flow direction a user would give
+  cv::Mat painting;   ///< CV_8UC3
+  cv::Mat water;      ///< CV_8UC1, 255 = labelled water (not_water and dont_care removed)
+  cv::Mat land;       ///< CV_8UC1, 255 = inside rect, neither water nor dont_care
+  cv::Mat ink;        ///< CV_32F ink weight: density above the paper's noise, else 0
+};
+
+/// Folder of the labelled set (tests/data/real under the source tree).
+std::string real_set_dir();
+/// The names of the set's paintings, sorted.
+std::vector<std::string> real_set_names();
+/// Loads one painting and its labels.
+RealPainting load_real_painting(const std::string& name);
+
+/// Ink-level scores of what moves. moving: CV_8UC1 painting-sized, 255 where
+/// the painting's ink moves (moving strokes' painted flesh, texture-animated water).
+struct RealScore {
+  double moving_ink = 0;             ///< total ink weight that moves (land + water)
+  double off_water_fraction = 0;     ///< moving ink on land / all moving ink (0 when none moves)
+  double water_ink = 0;              ///< ink weight of the labelled water
+  double water_moving_fraction = 0;  ///< moving water ink / water ink (0 when no water ink)
+};
+RealScore score_moving_ink(const RealPainting& p, const cv::Mat& moving);
+
+}  // namespace inkflow::test
