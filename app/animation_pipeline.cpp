@@ -198,14 +198,40 @@ ProjectBoats project_boats(const Project& p, const std::string& path, const cv::
   return out;
 }
 
-namespace {}  // namespace
+StrokeWater strokes_and_water(const Project& p, const std::string& path, const cv::Mat& painting,
+                              const FlowRegions& regions, const ExtractOptions& options,
+                              ProgressSink& progress) {
+  StrokeWater out;
+  const cv::Mat region = region_mask(regions, painting.cols, painting.rows);
+  cv::Mat drawn;
+  if (!p.water_polygons.empty()) {
+    const FlowRegions w{{}, p.water_polygons};
+    validate_regions(w, painting.cols, painting.rows, path + ": water", path + ": water");
+    drawn = region_mask(w, painting.cols, painting.rows);
+  }
+  const bool across = p.field.relation == StrokeRelation::kPerpendicular;
+  if (!p.strokes.empty()) {
+    out.strokes = read_strokes_file(p.resolve(p.strokes));
+    check_strokes_fit(out.strokes, painting, p.resolve(p.strokes));
+    StrokeSet copy = out.strokes;  // the file's water flags stand
+    const WaterIdentification id = identify_water_strokes(painting, region, copy, p.field.direction,
+                                                          across, options.water, drawn);
+    out.water = id.water;
+    out.ink = id.ink;
+  } else {
+    out.strokes = extract_strokes(painting, regions, options, &progress);
+    const WaterIdentification id = identify_water_strokes(
+        painting, region, out.strokes, p.field.direction, across, options.water, drawn);
+    out.water = id.water;
+    out.ink = id.ink;
+  }
+  for (const auto& s : out.strokes.strokes) out.water_strokes += s.water;
+  return out;
+}
 
 std::vector<StrokeMesh> AnimationScene::meshes(double frame) const {
   std::vector<StrokeMesh> out;
   const auto& s = strokes.strokes;
-  for (std::size_t k = 0; k < s.size(); ++k)
-    if (!timeline->animated(static_cast<int>(k)) && !ribbons[k].triangles.empty())
-      out.push_back(painted_mesh(ribbons[k]));
   std::vector<StrokeInstance> instances = timeline->at(frame);
   if (wake) {
     wake->advance_to(frame);
@@ -251,13 +277,22 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   const cv::Mat& painting = sc->painting;
   const FlowRegions regions{p.regions, p.polygons};
   validate_regions(regions, painting.cols, painting.rows, path + ": regions", path + ": polygons");
-  // Strokes: cached or extracted now.
-  if (!p.strokes.empty()) {
-    sc->strokes = read_strokes_file(p.resolve(p.strokes));
-    check_strokes_fit(sc->strokes, painting, p.resolve(p.strokes));
-  } else {
-    sc->strokes = extract_strokes(painting, regions, ExtractOptions().with_json(p.extraction, path),
-                                  &progress);
+  // Strokes: cached (their water flags as written) or extracted and told
+  // apart now; the water itself estimated unless the project draws it.
+  const ExtractOptions extract_options = ExtractOptions().with_json(p.extraction, path);
+  sc->region = region_mask(regions, painting.cols, painting.rows);
+  {
+    const StrokeWater w = strokes_and_water(p, path, painting, regions, extract_options, progress);
+    sc->strokes = w.strokes;
+    sc->water = w.water;
+    sc->ink = w.ink;
+  }
+  // Only the water's strokes move; the rest of the ink stays as painted.
+  {
+    auto& st = sc->strokes.strokes;
+    std::vector<SkeletalStroke> moving;
+    for (auto& s : st) (s.water ? moving : sc->still).push_back(std::move(s));
+    st = std::move(moving);
   }
   // Obstacles: the mask, the polygons and (optionally) the extracted ink masses.
   cv::Mat mask = cv::Mat::zeros(painting.size(), CV_8U);
@@ -294,7 +329,6 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   if (p.extracted_obstacles) mask |= obstacle_mask_from_strokes(sc->strokes);
   if (!boat_cover.empty()) mask.setTo(0, boat_cover);
   sc->obstacles = mask;
-  sc->region = region_mask(regions, painting.cols, painting.rows);
   const cv::Rect rb = cv::boundingRect(sc->region);
   const Rect field_rect{rb.x, rb.y, rb.width, rb.height};
   sc->field = build_field(sc->strokes, field_rect, mask, p.scribbles, p.field, progress);
@@ -317,28 +351,39 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   sc->timeline = std::make_unique<StrokeTimeline>(strokes, sc->groups, f, blocked,
                                                   sc->field.regions, sc->timeline_options);
   progress.report("timeline", 1.0);
-  // The background: the animated strokes inpainted away (not inside obstacles).
-  std::vector<SkeletalStroke> moving;
+  // The background: what the animated strokes' render meshes cover is
+  // inpainted away, except still ink (the other strokes, ink no moving
+  // stroke covers) and obstacles, which stay exactly as painted and are
+  // never drawn over.
+  for (const auto& s : strokes)
+    sc->ribbons.push_back(ribbon_flesh(s, painting.cols, painting.rows));
+  std::vector<StrokeFlesh> moving;
   for (std::size_t k = 0; k < strokes.size(); ++k)
-    if (sc->timeline->animated(static_cast<int>(k))) moving.push_back(strokes[k]);
-  sc->background = inpaint_strokes(painting, moving, {}, sc->obstacles);
-  if (!boat_cover.empty() && cv::countNonZero(boat_cover) > 0) {
-    cv::Mat b;
-    cv::inpaint(sc->background, boat_cover, b, SceneOptions().inpaint_radius, cv::INPAINT_TELEA);
-    sc->background = b;
-  }
+    if (sc->timeline->animated(static_cast<int>(k))) moving.push_back(sc->ribbons[k]);
+  sc->ink_share = mesh_coverage(moving, painting.size());
+  const cv::Mat covered = sc->ink_share > 0;
+  std::vector<SkeletalStroke> still = sc->still;
+  for (std::size_t k = 0; k < strokes.size(); ++k)
+    if (!sc->timeline->animated(static_cast<int>(k))) still.push_back(strokes[k]);
+  cv::Mat still_ink = (sc->ink & ~covered) | stroke_mask(still, painting.size(), 0);
+  still_ink &= sc->region;
+  if (!boat_cover.empty()) still_ink.setTo(0, boat_cover);
+  sc->keep_out = sc->obstacles | still_ink;
+  cv::Mat hole = covered & ~sc->keep_out;
+  if (!boat_cover.empty()) hole |= boat_cover;
+  cv::inpaint(painting, hole, sc->background, BackgroundOptions().inpaint_radius,
+              cv::INPAINT_TELEA);
   if (!boats.empty())
     sc->wake = std::make_unique<BoatWake>(f, sc->field.solid, boats,
                                           sc->timeline_options.loop_frames, sc->boat_options);
-  for (const auto& s : strokes)
-    sc->ribbons.push_back(ribbon_flesh(s, painting.cols, painting.rows));
   return sc;
 }
 
 FrameRenderer::FrameRenderer(const AnimationScene& scene, int width, int height)
     : scene_(scene), gl_(width, height) {
   gl_.bind();
-  renderer_ = std::make_unique<StrokeRenderer>(scene.painting, scene.background, scene.obstacles);
+  renderer_ = std::make_unique<StrokeRenderer>(scene.painting, scene.background, scene.keep_out,
+                                               scene.ink_share);
   cv::resize(scene.painting, outside_, cv::Size(width, height), 0, 0, cv::INTER_AREA);
   cv::resize(scene.region, inside_, cv::Size(width, height), 0, 0, cv::INTER_NEAREST);
 }

@@ -19,6 +19,7 @@
 #include "core/progress.h"
 #include "core/project.h"
 #include "core/stroke.h"
+#include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/headless_gl.h"
 #include "walkthrough/stroke_renderer.h"
 
@@ -50,13 +51,36 @@ struct ProjectBoats {
 ProjectBoats project_boats(const Project& project, const std::string& project_path,
                            const cv::Mat& painting, double fps);
 
+/// The project's strokes (cached, or extracted now) with their water flags,
+/// and its water: the project's water polygons when it draws them, else the
+/// water estimated inside the regions (estimate_water_mask). ink: the ink
+/// mask round the regions. Throws InputError naming the project.
+struct StrokeWater {
+  StrokeSet strokes;
+  cv::Mat water;  ///< CV_8UC1 painting-sized, 255 = water
+  cv::Mat ink;    ///< CV_8UC1 painting-sized, 255 = ink
+  int water_strokes = 0;
+};
+StrokeWater strokes_and_water(const Project& project, const std::string& project_path,
+                              const cv::Mat& painting, const FlowRegions& regions,
+                              const ExtractOptions& options, ProgressSink& progress);
+
 /// Everything the frames of one project need.
 struct AnimationScene {
   cv::Mat painting;    ///< CV_8UC3
   cv::Mat background;  ///< the painting with the animated strokes inpainted
-  cv::Mat obstacles;   ///< CV_8UC1, 255 = obstacle (no moving ink drawn there)
-  cv::Mat region;      ///< CV_8UC1, 255 = inside the flow regions
-  StrokeSet strokes;
+  cv::Mat obstacles;   ///< CV_8UC1, 255 = obstacle
+  /// CV_8UC1, 255 where no moving ink is drawn: obstacles and still ink
+  /// (strokes that stay, ink no moving stroke covers), shown as painted.
+  cv::Mat keep_out;
+  /// CV_8UC1, how many moving strokes' render meshes cover each pixel in
+  /// their painted places (mesh_coverage): each carries 1/count of its darkening.
+  cv::Mat ink_share;
+  cv::Mat region;                     ///< CV_8UC1, 255 = inside the flow regions
+  StrokeSet strokes;                  ///< the water's strokes (the ones that may move)
+  std::vector<SkeletalStroke> still;  ///< the region's other strokes, left as painted
+  cv::Mat water;                      ///< CV_8UC1, 255 = water (estimated or drawn)
+  cv::Mat ink;                        ///< CV_8UC1, 255 = ink round the regions
   FieldResult field;
   PatternGroups groups;
   PatternGroupOptions group_options;
@@ -66,9 +90,9 @@ struct AnimationScene {
   BoatWakeOptions boat_options;
   std::vector<BoatSprite> boats;   ///< the moving objects, in the project's order
   std::unique_ptr<BoatWake> wake;  ///< their wake (null without boats)
-  /// Meshes to draw at a frame: the still strokes in place, the instances
-  /// (moved by the boats' wake). With boats this runs the wake to the frame:
-  /// frames are cheapest in increasing order (not thread-safe).
+  /// Meshes to draw at a frame: the moving strokes' instances (moved by the
+  /// boats' wake); still strokes are part of the background. With boats this runs the wake to the
+  /// frame: frames are cheapest in increasing order (not thread-safe).
   std::vector<StrokeMesh> meshes(double frame) const;
   /// The boats at a frame (in boats' order).
   std::vector<BoatPose> boat_poses(double frame) const;

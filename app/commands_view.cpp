@@ -89,7 +89,8 @@ Command add_view_command(CLI::App& app) {
         throw InputError(project_file, "its painting is not the size of " + a->project + "'s");
       water.painting = animation->painting;
       water.background = animation->background;
-      water.obstacles = animation->obstacles;
+      water.obstacles = animation->keep_out;
+      water.ink_share = animation->ink_share;
       const AnimationScene* an = animation.get();
       water.meshes = [an](double frame) { return an->meshes(frame); };
       const Scene* sc = &scene;

@@ -101,7 +101,7 @@ cv::Mat render_shot(const Scene& scene, const AnimationScene* animation,
     const cv::Mat& p = animation->painting;
     const cv::Size ws = water_texture_size(scene, width, height);
     water = std::make_unique<WaterTexture>(ws.width, ws.height);
-    StrokeRenderer strokes(p, animation->background, animation->obstacles);
+    StrokeRenderer strokes(p, animation->background, animation->keep_out, animation->ink_share);
     strokes.set_copy_size(ws.width, ws.height);
     water->bind();
     strokes.draw(animation->meshes(frame), {0, 0, p.cols, p.rows});

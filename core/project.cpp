@@ -49,6 +49,7 @@ nlohmann::json project_schema(const nlohmann::json& extraction, const nlohmann::
   j["regions"] = nlohmann::json::array({{0, 0, 1, 1}});
   j["polygons"] = nlohmann::json::array({nlohmann::json::array({{0.0, 0.0}})});
   j["obstacles"]["polygons"] = j["polygons"];
+  j["water"]["polygons"] = j["polygons"];
   j["objects"] = nlohmann::json::array({object_json(ProjectObject{})});
   j["scribbles"] = nlohmann::json::array({scribble_json(Scribble{})});
   SceneObjectSpec example;
@@ -72,6 +73,8 @@ nlohmann::json Project::to_json() const {
   for (const auto& r : regions) j["regions"].push_back({r.x, r.y, r.width, r.height});
   j["polygons"] = nlohmann::json::array();
   for (const auto& p : polygons) j["polygons"].push_back(points_to_json(p));
+  j["water"] = {{"polygons", nlohmann::json::array()}};
+  for (const auto& p : water_polygons) j["water"]["polygons"].push_back(points_to_json(p));
   j["obstacles"] = {{"mask", obstacle_mask},
                     {"polygons", nlohmann::json::array()},
                     {"extracted", extracted_obstacles}};
@@ -131,6 +134,10 @@ Project read_project(const std::string& path, const nlohmann::json& extraction_s
   if (j.contains("polygons"))
     for (std::size_t k = 0; k < j["polygons"].size(); ++k)
       p.polygons.push_back(points(j["polygons"][k], "/polygons/" + std::to_string(k)));
+  if (j.contains("water") && j["water"].contains("polygons"))
+    for (std::size_t k = 0; k < j["water"]["polygons"].size(); ++k)
+      p.water_polygons.push_back(
+          points(j["water"]["polygons"][k], "/water/polygons/" + std::to_string(k)));
   if (j.contains("obstacles")) {
     const auto& o = j["obstacles"];
     if (o.contains("mask")) p.obstacle_mask = o["mask"].get<std::string>();

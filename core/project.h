@@ -48,6 +48,9 @@ struct Project {
   std::string painting;  ///< as written in the file (relative to the file's folder)
   std::vector<Rect> regions;
   std::vector<Polyline> polygons;
+  /// The water, drawn by the user (painting pixels): overrides the water
+  /// that identification estimates inside the regions. Empty = estimate it.
+  std::vector<Polyline> water_polygons;
   std::string obstacle_mask;                ///< "" = none (relative path)
   std::vector<Polyline> obstacle_polygons;  ///< painting pixels
   bool extracted_obstacles = true;          ///< also use the ink masses extraction finds

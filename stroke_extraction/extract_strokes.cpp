@@ -51,6 +51,7 @@ nlohmann::json ExtractOptions::to_json() const {
             {"rdp_epsilon", fit.rdp_epsilon},
             {"flow_control_points", fit.flow_control_points},
             {"oscillation_deadband", fit.oscillation_deadband}}},
+          {"water", water.to_json()},
           {"min_stroke_length", min_stroke_length},
           {"min_aspect", min_aspect}};
 }
@@ -102,6 +103,7 @@ ExtractOptions ExtractOptions::with_json(const nlohmann::json& j, const std::str
   take(j, "fit", "rdp_epsilon", o.fit.rdp_epsilon);
   take(j, "fit", "flow_control_points", o.fit.flow_control_points);
   take(j, "fit", "oscillation_deadband", o.fit.oscillation_deadband);
+  if (j.contains("water")) o.water = o.water.with_json(j.at("water"), source);
   take(j, nullptr, "min_stroke_length", o.min_stroke_length);
   take(j, nullptr, "min_aspect", o.min_aspect);
   auto positive = [&](double v, const char* key) {

@@ -17,6 +17,7 @@
 #include "stroke_extraction/stroke_profile.h"
 #include "stroke_extraction/stroke_tracing.h"
 #include "stroke_extraction/wash_stroke.h"
+#include "stroke_extraction/water_strokes.h"
 
 namespace inkflow {
 
@@ -30,6 +31,7 @@ struct ExtractOptions {
   StrokeProfileOptions profile;
   WashStrokeOptions wash;
   SkeletalStrokeOptions fit;
+  WaterStrokeOptions water;        ///< telling water strokes from the rest (identify_water_strokes)
   double min_stroke_length = 8.0;  ///< shorter traces are dropped, pixels
   double min_aspect = 1.5;         ///< traces shorter than min_aspect * mean width are specks
 

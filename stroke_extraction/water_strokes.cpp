@@ -173,6 +173,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   const int W = painting.cols, H = painting.rows;
   WaterIdentification out;
   out.water = cv::Mat::zeros(H, W, CV_8U);
+  out.ink = cv::Mat::zeros(H, W, CV_8U);
   out.features.resize(set.strokes.size());
   const cv::Rect rb = cv::boundingRect(region);
   if (rb.empty()) return out;
@@ -183,6 +184,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       cv::Rect(0, 0, W, H);
   const InkDensity ink = compute_ink_density(painting(work));
   const InkSegmentation seg = segment_ink(ink.density, ink.noise);
+  seg.mask.copyTo(out.ink(work));
   cv::Mat masses(work.size(), CV_8U, cv::Scalar(0));
   for (const InkMass& m : set.obstacles) {
     std::vector<std::vector<cv::Point>> pts(1);

@@ -57,7 +57,8 @@ struct WaterStrokeFeatures {
 };
 
 struct WaterIdentification {
-  cv::Mat water;                              ///< CV_8UC1 painting-sized, 255 = water
+  cv::Mat water;  ///< CV_8UC1 painting-sized, 255 = water
+  cv::Mat ink;    ///< CV_8UC1 painting-sized, 255 = ink (segment_ink) round the region
   std::vector<WaterStrokeFeatures> features;  ///< one per stroke
   int water_strokes = 0;
 };

@@ -163,12 +163,14 @@ std::vector<float> run_quads(const cv::Mat& mask, std::vector<KeepOutPart>& part
 }  // namespace
 
 StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& background,
-                               const cv::Mat& keep_out)
+                               const cv::Mat& keep_out, const cv::Mat& ink_share)
     : impl_(std::make_unique<Impl>()) {
   INKFLOW_CHECK(painting.type() == CV_8UC3 && background.type() == CV_8UC3);
   INKFLOW_CHECK(painting.size() == background.size());
   INKFLOW_CHECK(keep_out.empty() ||
                 (keep_out.type() == CV_8UC1 && keep_out.size() == painting.size()));
+  INKFLOW_CHECK(ink_share.empty() ||
+                (ink_share.type() == CV_8UC1 && ink_share.size() == painting.size()));
   Impl& m = *impl_;
   m.width = painting.cols, m.height = painting.rows;
   m.program = compile_gl_program(shaders::kStrokeVert, shaders::kStrokeFrag, "stroke shader");
@@ -187,6 +189,10 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   // background is drawn 1:1 (nearest) unless the view is scaled.
   cv::Mat r8a;
   cv::cvtColor(r8, r8a, cv::COLOR_BGR2BGRA);  // four bytes a texel: the rasterizer's own layout
+  if (!ink_share.empty()) {  // alpha: the count of strokes sharing the texel's darkening
+    cv::Mat count = cv::max(ink_share, 1);
+    cv::insertChannel(count, r8a, 3);
+  }
   m.ratio = upload_gl_texture(r8a, true);
   m.background = upload_gl_texture(background, false);
   m.background_bgr = background;

@@ -34,10 +34,13 @@ class StrokeRenderer {
  public:
   /// painting and background: CV_8UC3 BGR of the same size; keep_out:
   /// optional CV_8UC1 of that size, no ink is drawn where it is non-zero
-  /// (obstacles). Needs a current OpenGL 3.3 core context (HeadlessGlContext
-  /// or a window).
+  /// (obstacles, still ink); ink_share: optional CV_8UC1 of that size, how
+  /// many strokes' meshes cover each pixel in their painted places
+  /// (mesh_coverage): a stroke darkens by ratio^(1/count) there, so strokes
+  /// overlapping in place give back the painting once (0 or empty = 1).
+  /// Needs a current OpenGL 3.3 core context (HeadlessGlContext or a window).
   StrokeRenderer(const cv::Mat& painting, const cv::Mat& background,
-                 const cv::Mat& keep_out = cv::Mat());
+                 const cv::Mat& keep_out = cv::Mat(), const cv::Mat& ink_share = cv::Mat());
   ~StrokeRenderer();
   StrokeRenderer(const StrokeRenderer&) = delete;
   StrokeRenderer& operator=(const StrokeRenderer&) = delete;

@@ -101,8 +101,8 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
     if (water && !scene.water.empty()) {
       const cv::Size ws = water_texture_size(scene, W, H);
       water_tex = std::make_unique<WaterTexture>(ws.width, ws.height);
-      strokes =
-          std::make_unique<StrokeRenderer>(water->painting, water->background, water->obstacles);
+      strokes = std::make_unique<StrokeRenderer>(water->painting, water->background,
+                                                 water->obstacles, water->ink_share);
       strokes->set_copy_size(ws.width, ws.height);
     }
     const SceneCamera base = camera_from(default_camera(scene, so));

@@ -56,6 +56,7 @@ struct ViewerOptions {
 /// scene's moving objects are at a frame (may be empty: at their places).
 struct WaterSource {
   cv::Mat painting, background, obstacles;
+  cv::Mat ink_share;  ///< optional CV_8UC1 coverage count (StrokeRenderer)
   std::function<std::vector<StrokeMesh>(double frame)> meshes;
   std::function<std::vector<ObjectPose>(double frame)> poses;
 };

@@ -39,6 +39,8 @@ StrokeFlesh ribbon_flesh(const SkeletalStroke& s, int width, int height, const R
   if (f.skeletal.empty() || s.skeleton.size() < 2) return f;
   double s0 = 1e30, s1 = -1e30;
   for (const Vec2& v : f.skeletal) s0 = std::min(s0, v.x), s1 = std::max(s1, v.x);
+  s0 -= o.margin;  // the ink's soft tips
+  s1 += o.margin;
   const int n = std::max(2, static_cast<int>(std::ceil((s1 - s0) / o.spacing)) + 1);
   const double step = (s1 - s0) / (n - 1);
   // Cross-section extents: each flesh vertex widens the two samples round it,

@@ -29,7 +29,7 @@ StrokeMesh instance_mesh(const SkeletalStroke& stroke, const StrokeFlesh& flesh,
 
 struct RibbonOptions {
   double spacing = 8.0;  ///< pixels of arc length between cross-sections
-  double margin = 1.0;   ///< pixels added on both sides of the flesh's extent
+  double margin = 2.0;   ///< pixels added on both sides of the flesh's extent and beyond its ends
 };
 
 /// A coarse render mesh covering the stroke's flesh: a ribbon of quads along
