@@ -8,13 +8,20 @@ inkflow_add_test(core_tests
           core/animation/stroke_timeline_test.cpp core/animation/boat_wake_test.cpp
   DEPS inkflow::core opencv_imgproc)
 
+# The hand-labelled real set (tests/data/real): a development tool that scores
+# extraction and water identification on it.
+add_library(inkflow_real_set STATIC real/real_set.cpp)
+target_include_directories(inkflow_real_set PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(inkflow_real_set PUBLIC INKFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(inkflow_real_set PUBLIC inkflow::stroke_extraction opencv_imgproc)
+inkflow_target_defaults(inkflow_real_set)
 inkflow_add_test(stroke_extraction_tests
   SOURCES stroke_extraction/extraction_scoring.cpp stroke_extraction/extract_strokes_test.cpp
           stroke_extraction/skeleton_graph_test.cpp stroke_extraction/skeletal_stroke_fit_test.cpp
           stroke_extraction/ink_density_test.cpp stroke_extraction/wash_stroke_test.cpp
           stroke_extraction/field_scoring.cpp stroke_extraction/field_from_strokes_test.cpp
-          stroke_extraction/project_sample_test.cpp
-  DEPS inkflow::stroke_extraction opencv_imgproc)
+          stroke_extraction/project_sample_test.cpp stroke_extraction/water_strokes_test.cpp
+  DEPS inkflow::stroke_extraction inkflow_real_set opencv_imgproc)
 
 inkflow_add_test(walkthrough_tests
   SOURCES walkthrough/headless_gl_test.cpp walkthrough/stroke_renderer_test.cpp walkthrough/object_mesh_test.cpp
@@ -62,12 +69,5 @@ if(NODE)
            $<TARGET_FILE:write_test_glb> ${PROJECT_SOURCE_DIR})
 endif()
 
-# The hand-labelled real set (tests/data/real): a development tool that scores
-# extraction and water identification on it.
-add_library(inkflow_real_set STATIC real/real_set.cpp)
-target_include_directories(inkflow_real_set PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(inkflow_real_set PUBLIC INKFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(inkflow_real_set PUBLIC inkflow::stroke_extraction opencv_imgproc)
-inkflow_target_defaults(inkflow_real_set)
 add_executable(real_score real/real_score_tool.cpp)
 target_link_libraries(real_score PRIVATE inkflow_real_set opencv_imgcodecs)

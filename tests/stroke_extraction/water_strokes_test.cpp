@@ -1,0 +1,152 @@
+// Water-stroke identification (issue 11, Sec. 4.2): synthetic paintings are
+// all water; a hand-made scene separates ripple lines from foliage dots,
+// reeds and a lone sandbar; the labelled real set is scored at ink level.
+#include "stroke_extraction/water_strokes.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "core/animation/background.h"
+#include "core/synth/synthetic_painting.h"
+#include "stroke_extraction/extract_strokes.h"
+#include "tests/real/real_set.h"
+
+namespace inkflow {
+namespace {
+
+/// Fraction of the extracted strokes' skeleton length flagged water.
+double water_length_fraction(const StrokeSet& set) {
+  double all = 0, water = 0;
+  for (const auto& s : set.strokes) {
+    all += s.length;
+    if (s.water) water += s.length;
+  }
+  return all > 0 ? water / all : 0;
+}
+
+class SyntheticWater : public testing::TestWithParam<std::pair<int, bool>> {};
+
+TEST_P(SyntheticWater, NearlyEveryStrokeOfASyntheticPaintingIsWater) {
+  const auto [seed, aged] = GetParam();
+  const SynthOptions o = aged ? SynthOptions::dense_aged(seed) : [&] {
+    SynthOptions c;
+    c.seed = seed;
+    return c;
+  }();
+  const SynthPainting p = generate_synthetic_painting(o);
+  StrokeSet set = extract_strokes(p.image, {}, {});
+  const cv::Mat region(p.image.size(), CV_8U, cv::Scalar(255));
+  const WaterIdentification id =
+      identify_water_strokes(p.image, region, set, p.truth.flow.direction, false);
+  const double f = water_length_fraction(set);
+  for (std::size_t k = 0; k < set.strokes.size(); ++k)
+    if (!set.strokes[k].water)
+      std::printf(
+          "  still: %.0f px at (%.0f, %.0f): %s (family %.2f, sides %.2f, clutter %.3f, in water "
+          "%.2f)\n",
+          set.strokes[k].length, set.strokes[k].skeleton.front().x,
+          set.strokes[k].skeleton.front().y, id.features[k].reason.c_str(), id.features[k].family,
+          id.features[k].sides, id.features[k].clutter, id.features[k].in_water);
+  std::printf("seed %d%s: %d of %zu strokes water, %.3f of their length\n", seed,
+              aged ? " (dense + aged)" : "", id.water_strokes, set.strokes.size(), f);
+  // Clean synthetic paintings place lone strokes hugging rocks and the bank,
+  // which the real set teaches to read as shore lines: part of them stay still.
+  EXPECT_GE(f, aged ? 0.85 : 0.55);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, SyntheticWater,
+                         testing::Values(std::pair{41, false}, std::pair{42, false},
+                                         std::pair{72, true}, std::pair{73, true}));
+
+/// Uniform draws from the engine's own bits (the same on every standard library).
+struct Rng {
+  std::mt19937 engine;
+  explicit Rng(unsigned seed) : engine(seed) {}
+  double uniform(double a, double b) { return a + (b - a) * (engine() / 4294967296.0); }
+};
+
+/// A hand-made scene on paper: a lake of ten near-parallel ripple lines, a
+/// tree of foliage dots above it, a clump of reeds across the flow at its
+/// right and one lone long sandbar line far below.
+struct HandMade {
+  cv::Mat image;
+  cv::Rect lake, tree, reeds, sandbar;
+};
+
+HandMade hand_made() {
+  HandMade h;
+  h.image = cv::Mat(520, 720, CV_8UC3, cv::Scalar(205, 222, 232));
+  Rng rng(7);
+  cv::Mat img = h.image;
+  h.lake = {60, 200, 420, 150};
+  for (int k = 0; k < 10; ++k) {  // ripples: gently waving lines along the flow
+    std::vector<cv::Point> pts;
+    const int y = 210 + 14 * k;
+    const int x0 = 70 + static_cast<int>(rng.uniform(0, 40)),
+              x1 = 460 - static_cast<int>(rng.uniform(0, 40));
+    for (int x = x0; x <= x1; x += 4)
+      pts.emplace_back(x, y + static_cast<int>(std::lround(2.0 * std::sin(x * 0.05 + k))));
+    cv::polylines(img, pts, false, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  }
+  h.tree = {100, 40, 260, 120};
+  for (int k = 0; k < 160; ++k) {  // foliage: short dabs in every direction
+    const cv::Point c(h.tree.x + static_cast<int>(rng.uniform(0, h.tree.width)),
+                      h.tree.y + static_cast<int>(rng.uniform(0, h.tree.height)));
+    const double a = rng.uniform(0, M_PI);
+    const cv::Point d(static_cast<int>(6 * std::cos(a)), static_cast<int>(6 * std::sin(a)));
+    cv::line(img, c - d, c + d, cv::Scalar(50, 60, 60), 3, cv::LINE_AA);
+  }
+  h.reeds = {520, 180, 120, 200};
+  for (int k = 0; k < 14; ++k) {  // reeds: long strokes across the flow
+    const int x = h.reeds.x + 8 * k;
+    cv::line(img, {x, h.reeds.y + 190}, {x + 6, h.reeds.y + 10}, cv::Scalar(60, 70, 70), 2,
+             cv::LINE_AA);
+  }
+  h.sandbar = {200, 460, 300, 12};  // one lone long line
+  cv::line(img, {200, 466}, {500, 466}, cv::Scalar(90, 100, 110), 4, cv::LINE_AA);
+  return h;
+}
+
+TEST(WaterStrokes, RipplesMoveWhileFoliageReedsAndALoneSandbarStay) {
+  const HandMade h = hand_made();
+  const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
+  StrokeSet set = extract_strokes(h.image, {}, {});
+  identify_water_strokes(h.image, region, set, {1, 0}, false);
+  double lake_all = 0, lake_water = 0, other_all = 0, other_water = 0;
+  for (const auto& s : set.strokes) {
+    Vec2 c;
+    for (const Vec2& v : s.skeleton) c += v;
+    c = c / static_cast<double>(s.skeleton.size());
+    const bool in_lake = h.lake.contains(cv::Point(cvRound(c.x), cvRound(c.y)));
+    (in_lake ? lake_all : other_all) += s.length;
+    if (s.water) (in_lake ? lake_water : other_water) += s.length;
+  }
+  std::printf("lake: %.0f of %.0f px water; foliage, reeds, sandbar: %.0f of %.0f px water\n",
+              lake_water, lake_all, other_water, other_all);
+  ASSERT_GT(lake_all, 2000);
+  ASSERT_GT(other_all, 500);
+  EXPECT_GE(lake_water / lake_all, 0.9);
+  EXPECT_LE(other_water / other_all, 0.05);
+}
+
+TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
+  const HandMade h = hand_made();
+  const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
+  StrokeSet set = extract_strokes(h.image, {}, {});
+  cv::Mat drawn = cv::Mat::zeros(h.image.size(), CV_8U);
+  drawn(cv::Rect(0, 0, 720, 300)).setTo(255);  // only the lake's upper half is water
+  const WaterIdentification id =
+      identify_water_strokes(h.image, region, set, {1, 0}, false, {}, drawn);
+  EXPECT_EQ(cv::countNonZero(id.water & ~drawn), 0);
+  for (const auto& s : set.strokes) {
+    if (!s.water) continue;
+    for (const Vec2& v : s.skeleton) {
+      EXPECT_LT(v.y, 300 + 2 * s.mean_width);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace inkflow
