@@ -5,6 +5,7 @@
 
 #include "app/input_checks.h"
 #include "core/animation/background.h"
+#include "core/animation/texture_fill.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
@@ -369,10 +370,13 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   still_ink &= sc->region;
   if (!boat_cover.empty()) still_ink.setTo(0, boat_cover);
   sc->keep_out = sc->obstacles | still_ink;
-  cv::Mat hole = covered & ~sc->keep_out;
+  // Only ink is lifted: the paper round it under the meshes stays as painted.
+  cv::Mat hole = covered & sc->ink & ~sc->keep_out;
   if (!boat_cover.empty()) hole |= boat_cover;
-  cv::inpaint(painting, hole, sc->background, BackgroundOptions().inpaint_radius,
-              cv::INPAINT_TELEA);
+  TextureFillOptions fill;
+  fill.seed = sc->timeline_options.seed;
+  sc->background = texture_fill(painting, hole, sc->ink, fill);
+  sc->hole = hole;
   if (!boats.empty())
     sc->wake = std::make_unique<BoatWake>(f, sc->field.solid, boats,
                                           sc->timeline_options.loop_frames, sc->boat_options);

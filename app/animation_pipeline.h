@@ -76,8 +76,9 @@ struct AnimationScene {
   /// CV_8UC1, how many moving strokes' render meshes cover each pixel in
   /// their painted places (mesh_coverage): each carries 1/count of its darkening.
   cv::Mat ink_share;
-  cv::Mat region;                     ///< CV_8UC1, 255 = inside the flow regions
-  StrokeSet strokes;                  ///< the water's strokes (the ones that may move)
+  cv::Mat hole;       ///< CV_8UC1, 255 where the background was filled (texture_fill)
+  cv::Mat region;     ///< CV_8UC1, 255 = inside the flow regions
+  StrokeSet strokes;  ///< the water's strokes (the ones that may move)
   std::vector<SkeletalStroke> still;  ///< the region's other strokes, left as painted
   cv::Mat water;                      ///< CV_8UC1, 255 = water (estimated or drawn)
   cv::Mat ink;                        ///< CV_8UC1, 255 = ink round the regions

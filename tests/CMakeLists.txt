@@ -57,8 +57,8 @@ target_link_libraries(field_score PRIVATE inkflow::core)
 
 # The whole pipeline as the app runs it (extraction + field + animation + GL renderer).
 inkflow_add_test(app_tests
-  SOURCES app/animate_test.cpp app/shot_test.cpp app/boat_test.cpp
-  DEPS inkflow::app opencv_imgproc opencv_video opencv_imgcodecs)
+  SOURCES app/animate_test.cpp app/shot_test.cpp app/boat_test.cpp app/real_paintings_test.cpp
+  DEPS inkflow::app inkflow_real_set opencv_imgproc opencv_video opencv_imgcodecs)
 
 # glTF: the Khronos validator (npm, tools/gltf_validator) must report 0 errors, 0 warnings.
 add_executable(write_test_glb walkthrough/write_test_glb.cpp)

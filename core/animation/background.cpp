@@ -28,7 +28,7 @@ cv::Mat stroke_mask(const std::vector<SkeletalStroke>& strokes, cv::Size size, i
 
 cv::Mat mesh_coverage(const std::vector<StrokeFlesh>& meshes, cv::Size size) {
   cv::Mat count(size, CV_8U, cv::Scalar(0));
-  cv::Mat mine(size, CV_8U, cv::Scalar(0));  // this mesh's pixels, cleared after each mesh
+  cv::Mat mine(size, CV_8U, cv::Scalar(0));  // this mesh's triangles per pixel
   for (const StrokeFlesh& f : meshes) {
     if (f.triangles.empty()) continue;
     double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
@@ -58,8 +58,8 @@ cv::Mat mesh_coverage(const std::vector<StrokeFlesh>& meshes, cv::Size size) {
         uchar* row = mine.ptr<uchar>(y);
         for (int x = tx0; x <= tx1; ++x) {
           const Vec2 p{x + 0.5, y + 0.5};
-          if (cross(b - a, p - a) >= 0 && cross(c - b, p - b) >= 0 && cross(a - c, p - c) >= 0)
-            row[x] = 1;
+          if (cross(b - a, p - a) > 0 && cross(c - b, p - b) > 0 && cross(a - c, p - c) > 0)
+            row[x] = static_cast<uchar>(std::min(255, row[x] + 1));
         }
       }
     }

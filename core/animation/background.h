@@ -19,13 +19,12 @@ struct BackgroundOptions {
 /// grown by margin.
 cv::Mat stroke_mask(const std::vector<SkeletalStroke>& strokes, cv::Size size, int margin = 2);
 
-/// How many of the meshes cover each pixel, counted as GL rasterizes them
-/// (pixel (i, j) is covered when the point (i + 0.5, j + 0.5) of painting
-/// pixels lies inside a triangle; a mesh counts once however many of its
-/// triangles cover the pixel). CV_8UC1 of size, saturating at 255. The
-/// renderer gives each mesh the share 1/count of the darkening at a pixel,
-/// so overlapping strokes in their painted places give back the painting
-/// once, not twice.
+/// How many of the meshes' triangles cover each pixel, counted as GL
+/// rasterizes them (pixel (i, j) is covered when the point (i + 0.5, j + 0.5)
+/// of painting pixels lies inside a triangle; a ribbon folding over itself
+/// at a bend covers its pixels twice, as GL draws them twice). CV_8UC1 of size, saturating at 255.
+/// The renderer gives each mesh the share 1/count of the darkening at a pixel, so overlapping
+/// strokes in their painted places give back the painting once, not twice.
 cv::Mat mesh_coverage(const std::vector<StrokeFlesh>& meshes, cv::Size size);
 
 /// The painting (CV_8UC3) with the strokes' flesh inpainted (Telea). keep:

@@ -1,0 +1,113 @@
+#include "core/animation/texture_fill.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+#include <vector>
+
+#include "core/error.h"
+
+namespace inkflow {
+
+namespace {
+/// SplitMix64: a seeded stream of 64-bit values (deterministic everywhere).
+std::uint64_t splitmix(std::uint64_t& s) {
+  std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+}  // namespace
+
+cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat& ink,
+                     const TextureFillOptions& o) {
+  INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
+  INKFLOW_CHECK(hole.type() == CV_8UC1 && hole.size() == painting.size());
+  INKFLOW_CHECK(ink.empty() || (ink.type() == CV_8UC1 && ink.size() == painting.size()));
+  INKFLOW_CHECK(o.tile > 0 && o.max_offset >= o.min_offset && o.min_offset > 0);
+  const cv::Mat h = hole != 0;
+  if (cv::countNonZero(h) == 0) return painting.clone();
+  cv::Mat tone;
+  cv::inpaint(painting, h, tone, o.inpaint_radius, cv::INPAINT_TELEA);
+  cv::Mat tone_f, paint_f, low;
+  tone.convertTo(tone_f, CV_32FC3);
+  cv::GaussianBlur(tone_f, tone_f, {0, 0}, o.grain_sigma);
+  painting.convertTo(paint_f, CV_32FC3);
+  cv::GaussianBlur(paint_f, low, {0, 0}, o.grain_sigma);
+  const cv::Mat grain = paint_f - low;
+  // Where grain may come from: clean paper, away from the hole and the ink.
+  cv::Mat bad = h.clone();
+  if (!ink.empty()) bad |= ink != 0;
+  cv::dilate(bad, bad, cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
+  // Offsets in a seeded order on rings from min_offset to max_offset.
+  std::vector<cv::Point> offsets;
+  std::uint64_t state = o.seed;
+  for (double r = o.min_offset; r <= o.max_offset; r *= 1.4) {
+    const int n = std::max(8, static_cast<int>(2 * M_PI * r / 8));
+    const double phase = (splitmix(state) >> 11) * (1.0 / 9007199254740992.0) * 2 * M_PI;
+    for (int k = 0; k < n; ++k) {
+      const double a = phase + 2 * M_PI * k / n;
+      offsets.emplace_back(cvRound(r * std::cos(a)), cvRound(r * std::sin(a)));
+    }
+  }
+  const int W = painting.cols, H = painting.rows;
+  cv::Mat out = painting.clone();
+  for (int ty = 0; ty < H; ty += o.tile)
+    for (int tx = 0; tx < W; tx += o.tile) {
+      const cv::Rect tile = cv::Rect(tx, ty, o.tile, o.tile) & cv::Rect(0, 0, W, H);
+      std::vector<cv::Point> pixels;
+      for (int y = tile.y; y < tile.y + tile.height; ++y)
+        for (int x = tile.x; x < tile.x + tile.width; ++x)
+          if (h.at<uchar>(y, x)) pixels.emplace_back(x, y);
+      if (pixels.empty()) continue;
+      // The offset whose source pixels are clean paper most often (first best).
+      cv::Point best(0, 0);
+      std::size_t best_good = 0;
+      for (const cv::Point& d : offsets) {
+        std::size_t good = 0;
+        for (const cv::Point& p : pixels) {
+          const cv::Point q = p + d;
+          good += q.x >= 0 && q.y >= 0 && q.x < W && q.y < H && !bad.at<uchar>(q);
+        }
+        if (good > best_good) best_good = good, best = d;
+        if (good == pixels.size()) break;
+      }
+      auto clean = [&](const cv::Point& q) {
+        return q.x >= 0 && q.y >= 0 && q.x < W && q.y < H && !bad.at<uchar>(q);
+      };
+      for (const cv::Point& p : pixels) {
+        cv::Vec3f v = tone_f.at<cv::Vec3f>(p);
+        // The tile's offset, or for this pixel alone the first one that finds paper.
+        if (clean(p + best)) {
+          v += grain.at<cv::Vec3f>(p + best);
+        } else {
+          for (const cv::Point& d : offsets)
+            if (clean(p + d)) {
+              v += grain.at<cv::Vec3f>(p + d);
+              break;
+            }
+        }
+        // Lifting ink only ever lightens: never darker than the painting.
+        cv::Vec3b& d = out.at<cv::Vec3b>(p);
+        for (int c = 0; c < 3; ++c) d[c] = std::max(d[c], cv::saturate_cast<uchar>(v[c]));
+      }
+    }
+  return out;
+}
+
+double texture_energy(const cv::Mat& image, const cv::Mat& mask, double sigma) {
+  INKFLOW_CHECK(mask.type() == CV_8UC1 && mask.size() == image.size());
+  cv::Mat g, f, low;
+  if (image.channels() == 3)
+    cv::cvtColor(image, g, cv::COLOR_BGR2GRAY);
+  else
+    g = image;
+  g.convertTo(f, CV_32F);
+  cv::GaussianBlur(f, low, {0, 0}, sigma);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(f - low, mean, sd, mask);
+  return sd[0];
+}
+
+}  // namespace inkflow

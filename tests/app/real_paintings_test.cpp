@@ -1,0 +1,131 @@
+// Real paintings are the judge (issue 11, "Measured"): every painting of the
+// hand-labelled set (tests/data/real) animated as a user would run it, with
+// the generous rectangle and the direction only, through the whole pipeline
+// of `inkflow animate`; ink-level scores against the hand-drawn water, frame
+// 0 against the painting, still ink and the outside never changing, the
+// background's grain and the region's brightness over 60 s.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+
+#include "app/animation_pipeline.h"
+#include "core/animation/texture_fill.h"
+#include "core/image_io.h"
+#include "core/project.h"
+#include "stroke_extraction/extract_strokes.h"
+#include "tests/real/real_set.h"
+
+namespace inkflow {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::unique_ptr<app::AnimationScene> prepare(const test::RealPainting& r) {
+  const fs::path dir = fs::temp_directory_path() / ("inkflow_real_" + r.name);
+  fs::create_directories(dir);
+  write_image((dir / "painting.png").string(), r.painting);
+  Project p;
+  p.painting = "painting.png";
+  p.regions = {r.rect};
+  p.field.direction = r.direction;
+  const std::string file = (dir / "project.json").string();
+  write_project(file, p);
+  const Project q = read_project(file, ExtractOptions().to_json(), app::animation_schema());
+  NullProgress np;
+  return app::prepare_animation(q, file, std::nullopt, 1u, np);
+}
+
+class RealPaintings : public testing::TestWithParam<std::string> {};
+
+TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
+  const test::RealPainting r = test::load_real_painting(GetParam());
+  const auto scene = prepare(r);
+  // What moves: the animated strokes' meshes in their painted places.
+  const cv::Mat moving = scene->ink_share > 0;
+  const test::RealScore s = test::score_moving_ink(r, moving);
+  std::printf(
+      "%s: %zu strokes move (%zu still); moving ink off the water %.3f of %.0f; "
+      "painted water moving %.3f of %.0f\n",
+      r.name.c_str(), scene->animated_count(),
+      scene->still.size() + scene->strokes.strokes.size() - scene->animated_count(),
+      s.off_water_fraction, s.moving_ink, s.water_moving_fraction, s.water_ink);
+  EXPECT_LE(s.off_water_fraction, 0.05) << r.name;
+
+  const int W = r.painting.cols, H = r.painting.rows;
+  app::FrameRenderer renderer(*scene, W, H);
+  const cv::Mat f0 = renderer.render(0);
+  cv::Mat d0;
+  {
+    cv::Mat d;
+    cv::absdiff(f0, r.painting, d);
+    std::vector<cv::Mat> ch;
+    cv::split(d, ch);
+    d0 = cv::max(cv::max(ch[0], ch[1]), ch[2]);
+  }
+  if (const char* dump = std::getenv("REAL_DUMP")) {
+    write_image(std::string(dump) + "/" + r.name + "_f0.png", f0);
+    write_image(std::string(dump) + "/" + r.name + "_d0.png", d0 * 8);
+    write_image(std::string(dump) + "/" + r.name + "_bg.png", scene->background);
+    write_image(std::string(dump) + "/" + r.name + "_f300.png", renderer.render(300));
+  }
+  const double off10 = cv::countNonZero(d0 > 10) / static_cast<double>(W * H);
+  std::vector<uchar> v(d0.begin<uchar>(), d0.end<uchar>());
+  std::sort(v.begin(), v.end());
+  const int p999 = v[static_cast<std::size_t>(0.999 * (v.size() - 1))];
+  std::printf("%s: frame 0 vs painting: %.4f%% of pixels > 10 grey off, 99.9th percentile %d\n",
+              r.name.c_str(), 100 * off10, p999);
+  EXPECT_LE(off10, 0.002);
+  EXPECT_LE(p999, 12);
+
+  // Still ink and everything outside the region never change; the region's
+  // brightness holds over 60 s (every 2 s).
+  const cv::Mat still = scene->keep_out & scene->region;
+  const cv::Mat outside = scene->region == 0;
+  cv::Mat g0;
+  cv::cvtColor(r.painting, g0, cv::COLOR_BGR2GRAY);
+  const double mean0 = cv::mean(g0, scene->region)[0];
+  int changed_still = 0, changed_outside = 0;
+  double drift = 0;
+  for (int frame = 0; frame <= 1800; frame += 60) {
+    const cv::Mat f = renderer.render(frame);
+    cv::Mat d;
+    cv::absdiff(f, r.painting, d);
+    cv::Mat any;
+    cv::transform(d, any, cv::Matx13f(1, 1, 1));
+    changed_still += cv::countNonZero((any > 0) & still);
+    changed_outside += cv::countNonZero((any > 0) & outside);
+    cv::Mat g;
+    cv::cvtColor(f, g, cv::COLOR_BGR2GRAY);
+    drift = std::max(drift, std::abs(cv::mean(g, scene->region)[0] - mean0));
+  }
+  std::printf(
+      "%s: over 60 s, still-ink pixels changed %d, outside pixels changed %d, "
+      "region brightness drift %.2f grey\n",
+      r.name.c_str(), changed_still, changed_outside, drift);
+  EXPECT_EQ(changed_still, 0);
+  EXPECT_EQ(changed_outside, 0);
+  EXPECT_LE(drift, 1.0);
+
+  // The background keeps the paper's grain where strokes were lifted.
+  if (cv::countNonZero(scene->hole) > 200) {
+    cv::Mat ring, inner;
+    cv::dilate(scene->hole, ring, cv::getStructuringElement(cv::MORPH_ELLIPSE, {17, 17}));
+    cv::dilate(scene->hole, inner, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+    ring &= ~inner & ~scene->ink & scene->region;
+    const double in = texture_energy(scene->background, scene->hole);
+    const double around = texture_energy(r.painting, ring);
+    std::printf("%s: grain in filled holes %.2f vs surrounding paper %.2f (%.0f%%)\n",
+                r.name.c_str(), in, around, 100 * in / around);
+    EXPECT_GE(in / around, 0.8);
+    EXPECT_LE(in / around, 1.2);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Set, RealPaintings, testing::ValuesIn(test::real_set_names()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace inkflow
