@@ -1,11 +1,15 @@
 #include "app/animation_pipeline.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
 #include "app/input_checks.h"
 #include "core/animation/background.h"
 #include "core/animation/texture_fill.h"
+#include "core/animation/texture_flow.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
@@ -18,7 +22,8 @@ namespace inkflow::app {
 nlohmann::json animation_schema() {
   return {{"groups", PatternGroupOptions().to_json()},
           {"timeline", TimelineOptions().to_json()},
-          {"boats", BoatWakeOptions().to_json()}};
+          {"boats", BoatWakeOptions().to_json()},
+          {"texture", TextureFlowOptions().to_json()}};
 }
 
 namespace {
@@ -254,7 +259,8 @@ std::vector<BoatPose> AnimationScene::boat_poses(double frame) const {
 nlohmann::json AnimationScene::options_json() const {
   return {{"groups", group_options.to_json()},
           {"timeline", timeline_options.to_json()},
-          {"boats", boat_options.to_json()}};
+          {"boats", boat_options.to_json()},
+          {"texture", texture_options.to_json()}};
 }
 
 std::size_t AnimationScene::animated_count() const {
@@ -271,6 +277,8 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   INKFLOW_CHECK(fps > 0);
   auto sc = std::make_unique<AnimationScene>();
   read_animation(p.animation, sc->group_options, sc->timeline_options, sc->boat_options);
+  if (p.animation.contains("texture"))
+    sc->texture_options = sc->texture_options.with_json(p.animation["texture"], path);
   check_animation(sc->group_options, sc->timeline_options, sc->boat_options, path);
   if (loop_frames) sc->timeline_options.loop_frames = *loop_frames;
   if (seed) sc->timeline_options.seed = *seed;
@@ -366,11 +374,37 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   std::vector<SkeletalStroke> still = sc->still;
   for (std::size_t k = 0; k < strokes.size(); ++k)
     if (!sc->timeline->animated(static_cast<int>(k))) still.push_back(strokes[k]);
-  cv::Mat still_ink = (sc->ink & ~covered) | stroke_mask(still, painting.size(), 0);
+  const cv::Mat still_strokes = stroke_mask(still, painting.size(), 0);
+  // The water's texture moves too where the strokes leave most of its ink
+  // (ripple nets extraction cannot split): its ink is then no still ink.
+  const cv::Mat water_ink = sc->ink & sc->water & sc->region;
+  const double water_ink_px = cv::countNonZero(water_ink);
+  const double covered_px = cv::countNonZero(water_ink & covered);
+  const double water_px = cv::countNonZero(sc->water & sc->region);
+  const TextureFlowOptions& to = sc->texture_options;
+  if (std::getenv("INKFLOW_DEBUG_TEXTURE"))
+    std::fprintf(stderr, "texture: water ink %.0f of %.0f water px (%.3f), covered %.3f\n",
+                 water_ink_px, water_px, water_ink_px / std::max(1.0, water_px),
+                 covered_px / std::max(1.0, water_ink_px));
+  const bool texture =
+      to.mode == "on" || (to.mode == "auto" && water_ink_px > 0.02 * water_px &&
+                          static_cast<int>(sc->animated_count()) >= to.min_strokes &&
+                          covered_px < to.auto_below * water_ink_px);
+  cv::Mat still_ink = (sc->ink & ~covered) | still_strokes;
+  if (texture) still_ink = (sc->ink & ~covered & ~sc->water) | still_strokes;
   still_ink &= sc->region;
   if (!boat_cover.empty()) still_ink.setTo(0, boat_cover);
   sc->keep_out = sc->obstacles | still_ink;
-  // Only ink is lifted: the paper round it under the meshes stays as painted.
+  sc->moving = covered.clone();
+  if (texture) {
+    cv::Mat near_strokes;
+    cv::dilate(covered, near_strokes, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+    cv::Mat domain = sc->water & sc->region & ~sc->keep_out & ~near_strokes;
+    if (!boat_cover.empty()) domain.setTo(0, boat_cover);
+    sc->texture =
+        std::make_unique<TextureFlow>(painting, domain, f, sc->timeline_options.loop_frames, to);
+    sc->moving |= domain;
+  }
   cv::Mat hole = covered & sc->ink & ~sc->keep_out;
   if (!boat_cover.empty()) hole |= boat_cover;
   TextureFillOptions fill;
@@ -388,6 +422,7 @@ FrameRenderer::FrameRenderer(const AnimationScene& scene, int width, int height)
   gl_.bind();
   renderer_ = std::make_unique<StrokeRenderer>(scene.painting, scene.background, scene.keep_out,
                                                scene.ink_share);
+  if (scene.texture) base_ = scene.background.clone();
   cv::resize(scene.painting, outside_, cv::Size(width, height), 0, 0, cv::INTER_AREA);
   cv::resize(scene.region, inside_, cv::Size(width, height), 0, 0, cv::INTER_NEAREST);
 }
@@ -426,6 +461,10 @@ void composite_boats(const AnimationScene& scene, double frame, cv::Mat& img) {
 
 cv::Mat FrameRenderer::render(double frame) {
   gl_.bind();
+  if (scene_.texture) {
+    scene_.texture->apply(frame, base_);
+    renderer_->update_background(base_, scene_.texture->box());
+  }
   renderer_->draw(scene_.meshes(frame), {0, 0, scene_.painting.cols, scene_.painting.rows});
   cv::Mat img = gl_.read_pixels();
   outside_.copyTo(img, inside_ == 0);

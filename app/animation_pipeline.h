@@ -15,6 +15,7 @@
 #include "core/animation/pattern_groups.h"
 #include "core/animation/stroke_mesh.h"
 #include "core/animation/stroke_timeline.h"
+#include "core/animation/texture_flow.h"
 #include "core/field/build_field.h"
 #include "core/progress.h"
 #include "core/project.h"
@@ -26,7 +27,8 @@
 namespace inkflow::app {
 
 /// The project file's "animation" section: {"groups": PatternGroupOptions,
-/// "timeline": TimelineOptions, "boats": BoatWakeOptions}, defaults filled in.
+/// "timeline": TimelineOptions, "boats": BoatWakeOptions, "texture":
+/// TextureFlowOptions}, defaults filled in.
 nlohmann::json animation_schema();
 
 /// A boat of the project (its "objects" entry) and the scene object of the
@@ -76,9 +78,16 @@ struct AnimationScene {
   /// CV_8UC1, how many moving strokes' render meshes cover each pixel in
   /// their painted places (mesh_coverage): each carries 1/count of its darkening.
   cv::Mat ink_share;
-  cv::Mat hole;       ///< CV_8UC1, 255 where the background was filled (texture_fill)
-  cv::Mat region;     ///< CV_8UC1, 255 = inside the flow regions
-  StrokeSet strokes;  ///< the water's strokes (the ones that may move)
+  cv::Mat hole;  ///< CV_8UC1, 255 where the background was filled (texture_fill)
+  /// CV_8UC1, 255 where the painting's ink moves: the moving strokes' places
+  /// and the water whose texture moves.
+  cv::Mat moving;
+  TextureFlowOptions texture_options;
+  /// The water's texture carried along the field (null when off): it
+  /// rewrites the background inside its box every frame.
+  std::unique_ptr<TextureFlow> texture;
+  cv::Mat region;                     ///< CV_8UC1, 255 = inside the flow regions
+  StrokeSet strokes;                  ///< the water's strokes (the ones that may move)
   std::vector<SkeletalStroke> still;  ///< the region's other strokes, left as painted
   cv::Mat water;                      ///< CV_8UC1, 255 = water (estimated or drawn)
   cv::Mat ink;                        ///< CV_8UC1, 255 = ink round the regions
@@ -135,6 +144,7 @@ class FrameRenderer {
   HeadlessGlContext gl_;
   std::unique_ptr<StrokeRenderer> renderer_;
   cv::Mat outside_, inside_;
+  cv::Mat base_;  ///< the background with the water's texture at the frame
 };
 
 }  // namespace inkflow::app

@@ -195,7 +195,7 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   }
   m.ratio = upload_gl_texture(r8a, true);
   m.background = upload_gl_texture(background, false);
-  m.background_bgr = background;
+  m.background_bgr = background.clone();
   // The same, bottom row first and RGBA like the framebuffer, so a 1:1 view
   // is a plain copy (glBlitFramebuffer) instead of a textured quad.
   copy_source(background, m.blit_texture, m.blit_fbo);
@@ -234,6 +234,27 @@ StrokeRenderer::~StrokeRenderer() {
   glDeleteTextures(1, &m.background);
   glDeleteTextures(1, &m.ratio);
   glDeleteProgram(m.program);
+}
+
+void StrokeRenderer::update_background(const cv::Mat& background, const cv::Rect& box) {
+  Impl& m = *impl_;
+  INKFLOW_CHECK(background.type() == CV_8UC3 && background.cols == m.width &&
+                background.rows == m.height);
+  const cv::Rect b = box & cv::Rect(0, 0, m.width, m.height);
+  if (b.empty()) return;
+  background(b).copyTo(m.background_bgr(b));
+  cv::Mat rgba, flipped;
+  cv::cvtColor(background(b), rgba, cv::COLOR_BGR2RGBA);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glBindTexture(GL_TEXTURE_2D, m.background);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, b.x, b.y, b.width, b.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                  rgba.data);
+  // The copy source is stored bottom row first.
+  cv::flip(rgba, flipped, 0);
+  glBindTexture(GL_TEXTURE_2D, m.blit_texture);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, b.x, m.height - b.y - b.height, b.width, b.height, GL_RGBA,
+                  GL_UNSIGNED_BYTE, flipped.data);
+  if (m.scaled_fbo) set_copy_size(m.scaled_w, m.scaled_h);
 }
 
 void StrokeRenderer::set_copy_size(int width, int height) {

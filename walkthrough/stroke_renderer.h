@@ -49,6 +49,11 @@ class StrokeRenderer {
   /// the painting rectangle view over the whole viewport.
   void draw(const std::vector<StrokeMesh>& strokes, const Rect& view) const;
 
+  /// Replaces the background's pixels inside box (painting pixels) with
+  /// background's (CV_8UC3 of the painting's size), e.g. the water's moving
+  /// texture at this frame. The ink's ratio texture stays as built.
+  void update_background(const cv::Mat& background, const cv::Rect& box);
+
   /// Keeps the background also resized (area averaging) to width x height,
   /// so drawing the whole painting into a viewport of that size starts with
   /// a plain copy instead of a textured quad (as a 1:1 view does).

@@ -55,12 +55,17 @@ RealPainting load_real_painting(const std::string& name) {
   const cv::Mat dont_care = fill(j.value("dont_care", nlohmann::json::array()), size, path);
   cv::Mat rect = cv::Mat::zeros(size, CV_8U);
   rect(cv::Rect(p.rect.x, p.rect.y, p.rect.width, p.rect.height)).setTo(255);
-  p.water = water & ~not_water & ~dont_care & rect;
-  p.land = rect & ~p.water & ~dont_care;
   const InkDensity d = compute_ink_density(p.painting);
   const double floor = std::max(0.06, 3 * d.noise);
   p.ink = d.density.clone();
   p.ink.setTo(0.f, d.density < floor);
+  // Objects (boats, figures): their ink is not water, the paper round it is.
+  cv::Mat objects = fill(j.value("objects", nlohmann::json::array()), size, path);
+  cv::Mat object_ink = objects & (p.ink > 0);
+  cv::dilate(object_ink, object_ink, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  object_ink &= objects;
+  p.water = water & ~not_water & ~dont_care & ~object_ink & rect;
+  p.land = rect & ~p.water & ~dont_care;
   return p;
 }
 
@@ -79,7 +84,7 @@ RealScore score_moving_ink(const RealPainting& p, const cv::Mat& moving) {
   const double on_land = ink_over(p.ink, moving & p.land);
   const double on_water = ink_over(p.ink, moving & p.water);
   s.moving_ink = on_land + on_water;
-  s.off_water_fraction = s.moving_ink > 0 ? on_land / s.moving_ink : 0;
+  s.off_water_fraction = s.moving_ink > 1 ? on_land / s.moving_ink : 0;
   s.water_ink = ink_over(p.ink, p.water);
   s.water_moving_fraction = s.water_ink > 0 ? on_water / s.water_ink : 0;
   return s;

@@ -1,7 +1,8 @@
 // The hand-labelled set of real paintings (tests/data/real): crops of public-
 // domain scans, each with its water drawn by hand as polygons, the ink that
-// is not water (boats, figures, sandbars) and places left out of the score
-// (ambiguous marsh), the rectangle a user would plausibly type and the flow
+// is not water (sandbars, banks), objects in the water (boats, figures:
+// their ink is not water, the water round them is), places left out of the
+// score (ambiguous marsh or mist), the rectangle a user would plausibly type and the flow
 // direction. Scoring is at the level of ink: every pixel's ink density
 // (compute_ink_density) above the paper's noise counts by its density.
 #pragma once

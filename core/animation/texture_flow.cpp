@@ -1,0 +1,134 @@
+#include "core/animation/texture_flow.h"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/json_io.h"
+
+namespace inkflow {
+
+nlohmann::json TextureFlowOptions::to_json() const {
+  return {{"mode", mode},
+          {"auto_below", auto_below},
+          {"min_strokes", min_strokes},
+          {"period", period},
+          {"edge", edge},
+          {"tone_sigma", tone_sigma},
+          {"contrast_sigma", contrast_sigma}};
+}
+
+TextureFlowOptions TextureFlowOptions::with_json(const nlohmann::json& j,
+                                                 const std::string& source) const {
+  TextureFlowOptions o = *this;
+  json_take(j, "mode", o.mode);
+  json_take(j, "auto_below", o.auto_below);
+  json_take(j, "min_strokes", o.min_strokes);
+  json_take(j, "period", o.period);
+  json_take(j, "edge", o.edge);
+  json_take(j, "tone_sigma", o.tone_sigma);
+  json_take(j, "contrast_sigma", o.contrast_sigma);
+  auto bad = [&](const char* key, const std::string& what) {
+    throw InputError(source + ": animation.texture." + key, what);
+  };
+  if (o.mode != "auto" && o.mode != "on" && o.mode != "off") bad("mode", "must be auto, on or off");
+  if (!(o.auto_below >= 0 && o.auto_below <= 1)) bad("auto_below", "must lie in [0, 1]");
+  if (o.min_strokes < 0) bad("min_strokes", "must be >= 0");
+  if (!(o.period >= 20 && o.period <= 10000)) bad("period", "must lie in [20, 10000] frames");
+  if (!(o.edge >= 1 && o.edge <= 500)) bad("edge", "must lie in [1, 500] pixels");
+  if (!(o.tone_sigma >= 1 && o.tone_sigma <= 200)) bad("tone_sigma", "must lie in [1, 200] pixels");
+  if (!(o.contrast_sigma >= 1 && o.contrast_sigma <= 200))
+    bad("contrast_sigma", "must lie in [1, 200] pixels");
+  return o;
+}
+
+namespace {
+/// Gaussian blur of image over mask's pixels only (normalised by the mask's blur).
+cv::Mat masked_blur(const cv::Mat& image, const cv::Mat& mask01, double sigma) {
+  cv::Mat num, den;
+  cv::Mat m3;
+  cv::merge(std::vector<cv::Mat>{mask01, mask01, mask01}, m3);
+  cv::GaussianBlur(image.mul(m3), num, {0, 0}, sigma);
+  cv::GaussianBlur(mask01, den, {0, 0}, sigma);
+  cv::Mat den3;
+  cv::merge(std::vector<cv::Mat>{den, den, den}, den3);
+  cv::Mat out;
+  cv::divide(num, cv::max(den3, 1e-4), out);
+  return out;
+}
+}  // namespace
+
+TextureFlow::TextureFlow(const cv::Mat& painting, const cv::Mat& domain, const FlowGrid& field,
+                         int loop_frames, const TextureFlowOptions& o) {
+  INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
+  INKFLOW_CHECK(domain.type() == CV_8UC1 && domain.size() == painting.size());
+  period_ = o.period;
+  if (loop_frames > 0)  // a whole number of periods in the loop
+    period_ = static_cast<double>(loop_frames) /
+              std::max(1L, std::lround(loop_frames / std::max(1.0, o.period)));
+  box_ = cv::boundingRect(domain);
+  if (box_.empty()) return;
+  domain_ = domain(box_).clone();
+  cv::Mat m01;
+  cv::Mat(domain_ != 0).convertTo(m01, CV_32F, 1.0 / 255);
+  cv::Mat p;
+  painting(box_).convertTo(p, CV_32FC3);
+  tone_ = masked_blur(p, m01, o.tone_sigma);
+  cv::divide(p, cv::max(tone_, 1.0), ratio_);
+  ratio_.setTo(cv::Scalar(1, 1, 1), domain_ == 0);  // nothing outside the water is carried in
+  cv::GaussianBlur(ratio_, mean_, {0, 0}, o.contrast_sigma);
+  // The flow at every pixel, faded in from the water's edge and capped so
+  // that a phase's largest shift never reaches past the edge.
+  cv::Mat dist;
+  cv::distanceTransform(domain_, dist, cv::DIST_L2, 3);
+  velocity_ = cv::Mat(box_.size(), CV_32FC2, cv::Scalar(0, 0));
+  const double half = 0.5 * period_;
+  for (int y = 0; y < box_.height; ++y)
+    for (int x = 0; x < box_.width; ++x) {
+      if (!domain_.at<uchar>(y, x)) continue;
+      Vec2 u = field.sample({static_cast<double>(x + box_.x), static_cast<double>(y + box_.y)});
+      const double d = dist.at<float>(y, x);
+      u = u * std::min(1.0, d / o.edge);
+      const double reach = norm(u) * half;
+      if (reach > d - 1) u = reach > 0 ? u * (std::max(0.0, d - 1) / reach) : u;
+      velocity_.at<cv::Vec2f>(y, x) = {static_cast<float>(u.x), static_cast<float>(u.y)};
+    }
+}
+
+void TextureFlow::apply(double frame, cv::Mat& image) const {
+  INKFLOW_CHECK_EQ(image.type(), CV_8UC3);
+  if (box_.empty()) return;
+  // Phase A is undisplaced at full weight at frame 0; B runs half a period off.
+  const double P = period_;
+  auto phase = [&](double offset) {
+    double t = std::fmod(frame + offset, P);
+    if (t < 0) t += P;
+    return t;  // in [0, P); displacement u (t - P/2), weight 1 - |2t/P - 1|
+  };
+  const double ta = phase(0.5 * P), tb = phase(0.0);
+  const double wa = 1 - std::abs(2 * ta / P - 1), wb = 1 - std::abs(2 * tb / P - 1);
+  const double norm_w = std::sqrt(wa * wa + wb * wb);
+  cv::Mat out(box_.size(), CV_32FC3, cv::Scalar(0, 0, 0));
+  for (const auto& [t, w] : {std::pair{ta, wa}, std::pair{tb, wb}}) {
+    if (w <= 0) continue;
+    const double s = t - 0.5 * P;  // frames of travel: sample upstream at p - u s
+    cv::Mat map(box_.size(), CV_32FC2);
+    for (int y = 0; y < box_.height; ++y) {
+      const cv::Vec2f* v = velocity_.ptr<cv::Vec2f>(y);
+      cv::Vec2f* m = map.ptr<cv::Vec2f>(y);
+      for (int x = 0; x < box_.width; ++x)
+        m[x] = {static_cast<float>(x - v[x][0] * s), static_cast<float>(y - v[x][1] * s)};
+    }
+    cv::Mat warped;
+    cv::remap(ratio_, warped, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    out += warped * w;
+  }
+  // Keep the texture's contrast about its local mean.
+  cv::Mat r = mean_ + (out - mean_ * (wa + wb)) / norm_w;
+  cv::Mat px = r.mul(tone_);
+  cv::Mat px8;
+  px.convertTo(px8, CV_8UC3);
+  px8.copyTo(image(box_), domain_);
+}
+
+}  // namespace inkflow

@@ -1,0 +1,64 @@
+// Texture-level water motion for ripple textures that cannot be split into
+// single strokes (issue 11 item 2: Chinese painters' fish-scale and net
+// waves, JPEG-blocked scans): inside the water, the painting's own texture
+// (its darkening of the paper tone, a ratio) is carried along the flow field
+// by two phases of a flow map, each displaced by u (t - P/2) over its period
+// P and weighted by a triangle peaking at zero displacement; the blend keeps
+// the texture's contrast (its deviation from the local mean is divided by
+// sqrt(wA^2 + wB^2)). Frame 0 is the painting exactly (phase A undisplaced at
+// full weight); with a loop, P divides the loop so it closes. The motion
+// fades to nothing at the water's edge, so no land ink is pulled in and the
+// edge never tears.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "core/field/flow_grid.h"
+
+namespace inkflow {
+
+struct TextureFlowOptions {
+  /// "auto": on when at least min_strokes water strokes move (the water is
+  /// painted, not left blank) and they cover less than auto_below of the
+  /// water's ink (the rest is a texture of ripples extraction could not
+  /// split); "on"; "off".
+  std::string mode = "auto";
+  double auto_below = 0.8;
+  int min_strokes = 3;
+  double period = 150;        ///< frames of one phase's cycle
+  double edge = 16;           ///< pixels over which the motion fades in from the water's edge
+  double tone_sigma = 10;     ///< Gaussian of the paper tone under the texture, pixels
+  double contrast_sigma = 6;  ///< Gaussian of the local mean the contrast is kept about, pixels
+  nlohmann::json to_json() const;
+  /// Keys present in j replace the defaults; nonsense throws InputError naming source.
+  TextureFlowOptions with_json(const nlohmann::json& j, const std::string& source) const;
+};
+
+class TextureFlow {
+ public:
+  /// painting: CV_8UC3 BGR; domain: CV_8UC1 of its size, 255 where the
+  /// texture moves (the water without still strokes, obstacles and the
+  /// moving strokes' places); field: px/frame over painting pixels;
+  /// loop_frames > 0 makes the period divide the loop.
+  TextureFlow(const cv::Mat& painting, const cv::Mat& domain, const FlowGrid& field,
+              int loop_frames, const TextureFlowOptions& options = {});
+  /// The box holding the domain (painting pixels); empty when there is none.
+  const cv::Rect& box() const { return box_; }
+  /// Writes the domain's pixels at frame into image (CV_8UC3, the painting's
+  /// size); other pixels are left as they are.
+  void apply(double frame, cv::Mat& image) const;
+  double period() const { return period_; }
+
+ private:
+  cv::Rect box_;
+  cv::Mat domain_;    ///< CV_8UC1, box-sized
+  cv::Mat tone_;      ///< CV_32FC3, box-sized paper tone
+  cv::Mat ratio_;     ///< CV_32FC3, box-sized painting / tone (1 outside the domain)
+  cv::Mat mean_;      ///< CV_32FC3, local mean of ratio
+  cv::Mat velocity_;  ///< CV_32FC2, box-sized, px/frame, faded at the edge
+  double period_ = 150;
+};
+
+}  // namespace inkflow
