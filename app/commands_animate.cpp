@@ -61,8 +61,8 @@ Command add_animate_command(CLI::App& app) {
       check_output_path(a->out);
       if (fs::path(a->out).extension() != ".mp4") throw InputError(a->out, "must end in .mp4");
     }
-    if (!a->frames.empty() && !fs::is_directory(a->frames))
-      throw InputError("--frames " + a->frames, "is not an existing folder");
+    if (!a->frames.empty() && fs::exists(a->frames) && !fs::is_directory(a->frames))
+      throw InputError("--frames " + a->frames, "exists and is not a folder");
     const Project p = read_project(a->project, ExtractOptions().to_json(), animation_schema());
     const int frames = std::max(1, static_cast<int>(std::lround(a->seconds * a->fps)));
     StderrProgress progress;
@@ -80,7 +80,13 @@ Command add_animate_command(CLI::App& app) {
     } else if (W > 1920) {
       H = static_cast<int>(std::lround(H * 1920.0 / W)), W = 1920;
     }
-    W &= ~1, H &= ~1;  // H.264 wants even sizes
+    W &= ~1, H &= ~1;          // H.264 wants even sizes
+    if (!a->frames.empty()) {  // made once the inputs are known good
+      std::error_code ec;
+      fs::create_directories(a->frames, ec);
+      if (ec) throw InputError("--frames " + a->frames, "could not be made: " + ec.message());
+    }
+    if (scene->animated_count() == 0 && !scene->texture) std::cout << kBlankWater << "\n";
     FrameRenderer renderer(*scene, W, H);
     auto render = [&](int f) { return renderer.render(f); };
     auto write_all = [&](const std::string& mp4) {

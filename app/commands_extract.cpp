@@ -4,8 +4,10 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/input_checks.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/field/initial_field.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
 #include "core/progress.h"
@@ -15,33 +17,12 @@
 
 namespace inkflow::app {
 
-namespace {
-std::vector<Polyline> read_polygons(const std::string& path) {
-  const auto doc = read_json_file(path);
-  // Accept one polygon [[x,y],...], a list of them, or {"polygons": [...]}.
-  const nlohmann::json* list = &doc;
-  if (doc.is_object()) {
-    if (!doc.contains("polygons")) throw InputError(path, "expected a \"polygons\" key");
-    list = &doc["polygons"];
-  }
-  if (!list->is_array() || list->empty())
-    throw InputError(path, "expected a non-empty array of polygons");
-  std::vector<Polyline> out;
-  if ((*list)[0].is_array() && !(*list)[0].empty() && (*list)[0][0].is_number()) {
-    out.push_back(json_points(*list, path));
-  } else {
-    for (std::size_t i = 0; i < list->size(); ++i)
-      out.push_back(json_points((*list)[i], path + ": polygon " + std::to_string(i)));
-  }
-  return out;
-}
-}  // namespace
-
 Command add_extract_command(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("extract", "Extract the water strokes of a painting as skeletal strokes");
   struct Args {
-    std::string painting, out, overlay, svg, polygon;
+    std::string painting, out, overlay, svg, polygon, water_png, water_polygon;
+    std::string direction = "1,0", relation = "parallel";
     std::vector<std::string> regions;
     ExtractOptions o;
     double overlay_scale = 1.0;
@@ -64,6 +45,13 @@ Command add_extract_command(CLI::App& app) {
   cmd->add_option("--overlay-scale", a->overlay_scale,
                   "size of the overlay relative to the painting (default 1)");
   cmd->add_option("--svg", a->svg, "SVG of skeletons, flow paths and obstacles");
+  cmd->add_option("--direction", a->direction,
+                  "global flow direction dx,dy, for telling the water's strokes (default 1,0)");
+  cmd->add_option("--relation", a->relation, "strokes run parallel or perpendicular to the flow");
+  cmd->add_option("--water-png", a->water_png,
+                  "PNG of the water found in the regions (white = water), to check");
+  cmd->add_option("--water-polygon", a->water_polygon,
+                  "JSON file of polygons that are the water (overrides the estimate)");
   return [a]() {
     auto positive = [](double v, const char* name) {
       if (!(v > 0) || !std::isfinite(v)) throw InputError(name, "must be a positive number");
@@ -83,15 +71,29 @@ Command add_extract_command(CLI::App& app) {
       if (!rect) throw InputError("--region " + r, "expected x,y,w,h as four integers");
       regions.rects.push_back(*rect);
     }
-    if (!a->polygon.empty()) regions.polygons = read_polygons(a->polygon);
-    for (const auto& p : {a->out, a->overlay, a->svg})
+    if (!a->polygon.empty()) regions.polygons = read_polygons_file(a->polygon);
+    const Vec2 direction = parse_direction(a->direction);
+    const bool across = parse_relation(a->relation, "--relation") == StrokeRelation::kPerpendicular;
+    std::vector<Polyline> water_polygons;
+    if (!a->water_polygon.empty()) water_polygons = read_polygons_file(a->water_polygon);
+    for (const auto& p : {a->out, a->overlay, a->svg, a->water_png})
       if (!p.empty()) check_output_path(p);
     const cv::Mat painting = read_image_bgr(a->painting);
     validate_regions(regions, painting.cols, painting.rows, "--region",
                      a->polygon.empty() ? "--polygon" : a->polygon);
     StderrProgress progress;
+    cv::Mat drawn;
+    if (!water_polygons.empty()) {
+      const FlowRegions w{{}, water_polygons};
+      validate_regions(w, painting.cols, painting.rows, a->water_polygon, a->water_polygon);
+      drawn = region_mask(w, painting.cols, painting.rows);
+    }
     StrokeSet set = extract_strokes(painting, regions, a->o, &progress);
     set.painting = a->painting;
+    const WaterIdentification id =
+        identify_water_strokes(painting, region_mask(regions, painting.cols, painting.rows), set,
+                               direction, across, a->o.water, drawn);
+    if (!a->water_png.empty()) write_image(a->water_png, id.water);
     write_strokes_file(a->out, set);
     if (!a->overlay.empty()) {
       OverlayOptions oo;
@@ -106,8 +108,11 @@ Command add_extract_command(CLI::App& app) {
         if (!f) throw InputError(a->svg, "could not be written");
       });
     }
-    std::cout << "extracted " << set.strokes.size() << " strokes and " << set.obstacles.size()
-              << " obstacle candidates from " << a->painting << " -> " << a->out << "\n";
+    std::cout << "extracted " << set.strokes.size() << " strokes (" << id.water_strokes
+              << " water, " << set.strokes.size() - id.water_strokes << " still) and "
+              << set.obstacles.size() << " obstacle candidates from " << a->painting << " -> "
+              << a->out << "\n";
+    if (id.water_strokes == 0) std::cout << kBlankWater << "\n";
     return 0;
   };
 }

@@ -4,6 +4,9 @@
 #include <iostream>
 #include <sstream>
 
+#include <opencv2/imgproc.hpp>
+#include <optional>
+
 #include "app/commands.h"
 #include "app/input_checks.h"
 #include "core/atomic_file.h"
@@ -15,6 +18,7 @@
 #include "core/json_io.h"
 #include "core/progress.h"
 #include "core/stroke_io.h"
+#include "stroke_extraction/extract_strokes.h"
 
 namespace inkflow::app {
 
@@ -50,7 +54,7 @@ Command add_field_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "field", "Build the flow field of the water from extracted strokes (EXR + LIC picture)");
   struct Args {
-    std::string painting, strokes, obstacles, out, png, scribble, region;
+    std::string painting, strokes, obstacles, out, png, scribble, region, polygon;
     std::string direction = "1,0", relation = "parallel", grid = "256x256",
                 smooth = "tensor,laplacian", whirls = "auto";
     double png_scale = 1.0;
@@ -58,7 +62,9 @@ Command add_field_command(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("painting", a->painting, "the painting the strokes came from")->required();
-  cmd->add_option("--region", a->region, "flow region x,y,w,h in pixels")->required();
+  cmd->add_option("--region", a->region, "flow region x,y,w,h in pixels");
+  cmd->add_option("--polygon", a->polygon,
+                  "JSON file of flow-region polygons (the field covers their bounding box)");
   cmd->add_option("--strokes", a->strokes, "strokes.json from inkflow extract")->required();
   cmd->add_option("--obstacles", a->obstacles,
                   "obstacle mask PNG (non-zero = obstacle; default: the strokes' ink masses)");
@@ -79,8 +85,16 @@ Command add_field_command(CLI::App& app) {
   cmd->add_option("--png-scale", a->png_scale, "size of the picture relative to the region");
   return [a]() {
     FieldOptions& o = a->o;
-    const auto region = parse_rect(a->region);
-    if (!region) throw InputError("--region " + a->region, "expected x,y,w,h as four integers");
+    if (a->region.empty() == a->polygon.empty())
+      throw InputError("field", "give the flow region as --region x,y,w,h or --polygon FILE");
+    std::optional<Rect> region;
+    std::vector<Polyline> polygons;
+    if (!a->region.empty()) {
+      region = parse_rect(a->region);
+      if (!region) throw InputError("--region " + a->region, "expected x,y,w,h as four integers");
+    } else {
+      polygons = read_polygons_file(a->polygon);
+    }
     o.direction = parse_direction(a->direction);
     o.relation = parse_relation(a->relation, "--relation");
     {
@@ -118,12 +132,22 @@ Command add_field_command(CLI::App& app) {
     for (const auto& p : {a->out, a->png})
       if (!p.empty()) check_output_path(p);
     const cv::Mat painting = read_image_bgr(a->painting);
+    if (!polygons.empty()) {
+      const FlowRegions fr{{}, polygons};
+      validate_regions(fr, painting.cols, painting.rows, a->polygon, a->polygon);
+      const cv::Rect b = cv::boundingRect(region_mask(fr, painting.cols, painting.rows));
+      region = Rect{b.x, b.y, b.width, b.height};
+      a->region = std::to_string(b.x) + "," + std::to_string(b.y) + "," + std::to_string(b.width) +
+                  "," + std::to_string(b.height);
+    }
     if (region->empty() || !region->inside_image(painting.cols, painting.rows))
       throw InputError("--region " + a->region, "is empty or off the " +
                                                     std::to_string(painting.cols) + "x" +
                                                     std::to_string(painting.rows) + " painting");
-    const StrokeSet strokes = read_strokes_file(a->strokes);
+    StrokeSet strokes = read_strokes_file(a->strokes);
     check_strokes_fit(strokes, painting, a->strokes);
+    // Only the water's strokes shape the flow (strokes.json's water flags).
+    std::erase_if(strokes.strokes, [](const SkeletalStroke& s) { return !s.water; });
     cv::Mat mask;
     if (!a->obstacles.empty()) {
       mask = read_image_gray(a->obstacles);

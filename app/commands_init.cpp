@@ -24,13 +24,19 @@ Command add_init_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("init", "Write a starter project file for a painting");
   struct Args {
     std::string painting, out, obstacles, direction = "1,0", relation = "parallel";
+    std::string polygon, water_png, water_polygon;
     std::vector<std::string> regions;
     bool extract = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("painting", a->painting, "the scanned painting")->required();
   cmd->add_option("--region", a->regions, "flow region x,y,w,h (repeatable; default: whole image)");
+  cmd->add_option("--polygon", a->polygon, "JSON file of flow-region polygons [[x,y],...]");
   cmd->add_option("--obstacles", a->obstacles, "obstacle mask PNG (non-zero = obstacle)");
+  cmd->add_option("--water-png", a->water_png,
+                  "PNG of the water found in the regions (white = water), to check");
+  cmd->add_option("--water-polygon", a->water_polygon,
+                  "JSON file of polygons that are the water (overrides the estimate)");
   cmd->add_option("--direction", a->direction, "global flow direction dx,dy (default 1,0)");
   cmd->add_option("--relation", a->relation, "strokes run parallel or perpendicular to the flow");
   cmd->add_flag("--extract", a->extract,
@@ -52,8 +58,17 @@ Command add_init_command(CLI::App& app) {
       if (!rect) throw InputError("--region " + r, "expected x,y,w,h as four integers");
       regions.rects.push_back(*rect);
     }
-    validate_regions(regions, painting.cols, painting.rows, "--region");
+    if (!a->polygon.empty()) regions.polygons = read_polygons_file(a->polygon);
+    validate_regions(regions, painting.cols, painting.rows, "--region",
+                     a->polygon.empty() ? "--polygon" : a->polygon);
     p.regions = regions.rects;
+    p.polygons = regions.polygons;
+    if (!a->water_polygon.empty()) {
+      p.water_polygons = read_polygons_file(a->water_polygon);
+      const FlowRegions w{{}, p.water_polygons};
+      validate_regions(w, painting.cols, painting.rows, a->water_polygon, a->water_polygon);
+    }
+    if (!a->water_png.empty()) check_output_path(a->water_png);
     if (!a->obstacles.empty()) {
       const cv::Mat mask = read_image_gray(a->obstacles);
       check_same_size(mask, painting, a->obstacles);
@@ -64,13 +79,16 @@ Command add_init_command(CLI::App& app) {
     const ExtractOptions eo;
     p.extraction = eo.to_json();
     p.animation = animation_schema();
+    // The strokes and the water, found now to report them (and cached with --extract).
+    StderrProgress progress;
+    const StrokeWater w = strokes_and_water(p, a->out, painting, regions, eo, progress);
+    if (!a->water_png.empty()) write_image(a->water_png, w.water);
     if (a->extract) {
       const std::string strokes =
           (fs::path(a->out).parent_path() / (fs::path(a->out).stem().string() + ".strokes.json"))
               .string();
       check_output_path(strokes);
-      StderrProgress progress;
-      StrokeSet set = extract_strokes(painting, regions, eo, &progress);
+      StrokeSet set = w.strokes;
       set.painting = a->painting;
       write_strokes_file(strokes, set);
       p.strokes = relative(strokes);
@@ -79,7 +97,10 @@ Command add_init_command(CLI::App& app) {
     std::cout << "wrote project " << a->out << " for " << a->painting << " ("
               << (p.regions.empty() ? std::string("whole image")
                                     : std::to_string(p.regions.size()) + " region(s)")
-              << (p.strokes.empty() ? "" : ", strokes cached in " + p.strokes) << ")\n";
+              << (p.strokes.empty() ? "" : ", strokes cached in " + p.strokes)
+              << "): " << w.water_strokes << " water strokes of " << w.strokes.strokes.size()
+              << "\n";
+    if (w.water_strokes == 0) std::cout << kBlankWater << "\n";
     return 0;
   };
 }

@@ -1,5 +1,7 @@
 #include "app/input_checks.h"
 
+#include "core/json_io.h"
+
 #include <sstream>
 
 #include <cmath>
@@ -42,6 +44,26 @@ cv::Size parse_size(const std::string& text, const std::string& option) {
   if (!(s >> w >> x >> h) || x != 'x' || (s >> rest) || w < 16 || h < 16 || w > 7680 || h > 4320)
     throw InputError(option + " " + text, "expected WxH between 16x16 and 7680x4320");
   return {w, h};
+}
+
+std::vector<Polyline> read_polygons_file(const std::string& path) {
+  const auto doc = read_json_file(path);
+  // Accept one polygon [[x,y],...], a list of them, or {"polygons": [...]}.
+  const nlohmann::json* list = &doc;
+  if (doc.is_object()) {
+    if (!doc.contains("polygons")) throw InputError(path, "expected a \"polygons\" key");
+    list = &doc["polygons"];
+  }
+  if (!list->is_array() || list->empty())
+    throw InputError(path, "expected a non-empty array of polygons");
+  std::vector<Polyline> out;
+  if ((*list)[0].is_array() && !(*list)[0].empty() && (*list)[0][0].is_number()) {
+    out.push_back(json_points(*list, path));
+  } else {
+    for (std::size_t i = 0; i < list->size(); ++i)
+      out.push_back(json_points((*list)[i], path + ": polygon " + std::to_string(i)));
+  }
+  return out;
 }
 
 }  // namespace inkflow::app

@@ -3,6 +3,7 @@
 
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "core/stroke.h"
 
@@ -18,6 +19,15 @@ void check_strokes_fit(const StrokeSet& strokes, const cv::Mat& painting, const 
 /// The unit global flow direction from "dx,dy" (the --direction option);
 /// throws InputError("--direction <text>", ...) unless it is finite and non-zero.
 Vec2 parse_direction(const std::string& text);
+
+/// Polygons from a JSON file: one polygon [[x,y],...], a list of them, or
+/// {"polygons": [...]}; InputError naming the file otherwise.
+std::vector<Polyline> read_polygons_file(const std::string& path);
+
+/// What the commands say when a region holds no water strokes (issue 11).
+inline constexpr const char* kBlankWater =
+    "no water strokes found; the water is left blank (it stays still; transfer stroke groups "
+    "onto it to animate it)";
 
 /// "WxH" between 16x16 and 7680x4320; InputError naming option otherwise.
 cv::Size parse_size(const std::string& text, const std::string& option);
