@@ -100,6 +100,8 @@ FieldOptions FieldOptions::with_json(const nlohmann::json& j, const std::string&
     json_take(k, "max_radius_cells", o.circulation.max_radius_cells);
     json_take(k, "stroke_inside", o.circulation.stroke_inside);
     json_take(k, "min_strokes", o.circulation.min_strokes);
+    json_take(k, "min_turn_deg", o.circulation.min_turn_deg);
+    json_take(k, "min_radius", o.circulation.min_radius);
   }
   if (j.contains("arcs")) {
     const auto& k = j.at("arcs");

@@ -232,7 +232,8 @@ nlohmann::json SingularityOptions::to_json() const {
 nlohmann::json CirculationOptions::to_json() const {
   return {{"tangential_cos", tangential_cos},     {"ring_fraction", ring_fraction},
           {"min_radius_cells", min_radius_cells}, {"max_radius_cells", max_radius_cells},
-          {"stroke_inside", stroke_inside},       {"min_strokes", min_strokes}};
+          {"stroke_inside", stroke_inside},       {"min_strokes", min_strokes},
+          {"min_turn_deg", min_turn_deg},         {"min_radius", min_radius}};
 }
 
 double poincare_index(const FlowGrid& f, int i, int j, bool axial) {
@@ -350,7 +351,7 @@ std::vector<CirculatingRegion> find_circulating_regions(
       if (total == 0 || good < o.ring_fraction * total) break;
       radius = r;
     }
-    if (radius < o.min_radius_cells) continue;
+    if (radius < o.min_radius_cells || radius * cell < o.min_radius) continue;
     CirculatingRegion reg;
     reg.centre = s.position;
     reg.radius = radius * cell;
@@ -359,7 +360,7 @@ std::vector<CirculatingRegion> find_circulating_regions(
     for (const auto& st : strokes) {
       const Polyline p = st.flow_path.sample(24);
       int inside = 0;
-      double tang = 0;
+      double tang = 0, turn = 0;
       for (std::size_t k = 0; k + 1 < p.size(); ++k) {
         const Vec2 m = 0.5 * (p[k] + p[k + 1]);
         const Vec2 rad = m - reg.centre;
@@ -367,8 +368,14 @@ std::vector<CirculatingRegion> find_circulating_regions(
         ++inside;
         const Vec2 t = normalized(p[k + 1] - p[k]);
         tang += std::abs(dot(t, normalized(rad)));
+        if (k + 2 < p.size()) {
+          const Vec2 t2 = normalized(p[k + 2] - p[k + 1]);
+          turn += std::atan2(cross(t, t2), dot(t, t2));
+        }
       }
       if (inside < o.stroke_inside * (p.size() - 1)) continue;
+      // A ripple's or whirl's painted arc turns; a straight line passing by does not.
+      if (!radiant && std::abs(turn) * 180.0 / M_PI < o.min_turn_deg) continue;
       const double c = tang / inside;
       if (radiant ? c > 1.0 - o.tangential_cos : c < o.tangential_cos) reg.strokes.push_back(st.id);
     }

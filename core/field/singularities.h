@@ -60,7 +60,12 @@ struct CirculationOptions {
   double min_radius_cells = 3;  ///< smaller regions are discarded
   double max_radius_cells = 60;
   double stroke_inside = 0.6;  ///< fraction of a flow path inside the region to be circulating
-  int min_strokes = 1;         ///< circulating strokes a region needs to be kept
+  /// Whirls only where painted arcs support them (issue 11): a circulating
+  /// stroke's flow path must itself turn at least this far round the centre,
+  /// a region needs min_strokes of them and min_radius pixels.
+  double min_turn_deg = 30.0;
+  int min_strokes = 2;
+  double min_radius = 20.0;
   nlohmann::json to_json() const;
 };
 

@@ -253,3 +253,62 @@ TEST(FieldIo, ExrRoundTripKeepsValuesRegionAndParams) {
 
 }  // namespace
 }  // namespace inkflow
+
+namespace inkflow {
+namespace {
+
+/// An axial field (cos 2a, sin 2a) turning round (cx, cy) painting pixels.
+FlowGrid axial_vortex(int n, double cx, double cy) {
+  FlowGrid f(n, n, {0, 0, n * 4, n * 4});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const Vec2 r = f.cell_centre(i, j) - Vec2(cx, cy);
+      const double a = std::atan2(r.x, -r.y);  // tangential direction's angle
+      f.set(i, j, {std::cos(2 * a), std::sin(2 * a)});
+    }
+  return f;
+}
+
+TEST(CirculatingRegions, NoWhirlInCalmWaterWithoutPaintedArcs) {
+  // A centre of the interpolated field with only straight strokes passing
+  // round it (calm water between ripple lines): no whirl.
+  const Vec2 c{128, 128};
+  const FlowGrid axial = axial_vortex(64, c.x, c.y);
+  const FlowGrid stream = uniform(64, 64, {1, 0});
+  Singularity s;
+  s.position = c;
+  std::vector<SkeletalStroke> straight;
+  for (int k = 0; k < 4; ++k) {
+    const double a = k * M_PI / 2;
+    const Vec2 e{std::cos(a), std::sin(a)}, t = perp(e);
+    straight.push_back(line_stroke(k, c + e * 30 - t * 25, c + e * 30 + t * 25));
+  }
+  EXPECT_TRUE(find_circulating_regions({s}, axial, stream, straight, {}, {1, 0}).empty());
+  // Without the painted-arc rules (any one stroke running round it) they made one.
+  CirculationOptions lax;
+  lax.min_turn_deg = 0;
+  lax.min_strokes = 1;
+  lax.min_radius = 0;
+  EXPECT_EQ(find_circulating_regions({s}, axial, stream, straight, {}, {1, 0}, lax).size(), 1u);
+  // The same centre with painted arcs round it: a whirl.
+  std::vector<SkeletalStroke> arcs;
+  for (int k = 0; k < 3; ++k) {
+    SkeletalStroke st;
+    st.id = k;
+    const double r = 24 + 10 * k, a0 = k * 2.0;
+    for (int q = 0; q <= 40; ++q) {
+      const double a = a0 + 2.0 * q / 40;
+      st.skeleton.push_back(c + Vec2(std::cos(a), std::sin(a)) * r);
+    }
+    st.flow_path = fit_uniform_bspline(st.skeleton, 5);
+    arcs.push_back(st);
+  }
+  const auto regions = find_circulating_regions({s}, axial, stream, arcs, {}, {1, 0});
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_EQ(regions[0].strokes.size(), 3u);
+  // A lone small arc is not enough either (a region needs two arc strokes).
+  EXPECT_TRUE(find_circulating_regions({s}, axial, stream, {arcs[0]}, {}, {1, 0}).empty());
+}
+
+}  // namespace
+}  // namespace inkflow
