@@ -150,6 +150,37 @@ expect 2 "groups: corrupt field" -- "$bin" groups "$tmp/p.png" --strokes "$tmp/o
 expect_msg "corrupt.exr"
 expect_absent "$tmp/out/gb.json"
 
+# Issue 11: polygons everywhere, the water picture, blank water, --frames makes its folder.
+printf '[[10,10],[300,12],[290,220],[15,210]]' >"$tmp/poly.json"
+expect 0 "init --polygon" -- "$bin" init "$tmp/p.png" --polygon "$tmp/poly.json" -o "$tmp/out/polyproj.json" --water-png "$tmp/out/water.png"
+grep -q '"polygons"' "$tmp/out/polyproj.json" && [ -s "$tmp/out/water.png" ] || { echo "FAIL: init --polygon wrote no polygon or no water picture"; fails=$((fails + 1)); }
+grep -q "water strokes of" "$tmp/stdout" || { echo "FAIL: init does not report the water strokes"; fails=$((fails + 1)); }
+printf '[[10,10],[300,12]]' >"$tmp/badpoly.json"
+expect 2 "init: a polygon of two points" -- "$bin" init "$tmp/p.png" --polygon "$tmp/badpoly.json" -o "$tmp/out/bp.json"
+expect_msg "badpoly.json"
+expect_absent "$tmp/out/bp.json"
+printf '[[10,10],[900,12],[290,220]]' >"$tmp/offpoly.json"
+expect 2 "init: a water polygon off the painting" -- "$bin" init "$tmp/p.png" --water-polygon "$tmp/offpoly.json" -o "$tmp/out/op.json" --water-png "$tmp/out/op.png"
+expect_msg "offpoly.json"
+expect_absent "$tmp/out/op.json" "$tmp/out/op.png"
+expect 0 "field --polygon" -- "$bin" field "$tmp/p.png" --polygon "$tmp/poly.json" --strokes "$tmp/out/ok.json" -o "$tmp/out/fp.exr"
+[ -s "$tmp/out/fp.exr" ] || { echo "FAIL: field --polygon wrote no EXR"; fails=$((fails + 1)); }
+expect 2 "field: neither region nor polygon" -- "$bin" field "$tmp/p.png" --strokes "$tmp/out/ok.json" -o "$tmp/out/fq.exr"
+expect_msg "--polygon"
+expect_absent "$tmp/out/fq.exr"
+"$bin" synth -o "$tmp/blank.png" --seed 5 --size 320x240 --strokes 0 --no-whirl >/dev/null 2>&1
+expect 0 "init: blank water" -- "$bin" init "$tmp/blank.png" -o "$tmp/out/blank.json"
+grep -q "no water strokes found; the water is left blank" "$tmp/stdout" || { echo "FAIL: init on blank water does not say so"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
+expect 0 "animate --frames makes its folder" -- "$bin" animate "$tmp/out/polyproj.json" --seconds 0.2 --fps 10 --frames "$tmp/out/newframes/deeper"
+[ "$(ls "$tmp/out/newframes/deeper"/frame_*.png 2>/dev/null | wc -l)" -eq 2 ] || { echo "FAIL: animate --frames did not make its folder"; fails=$((fails + 1)); }
+touch "$tmp/afile"
+expect 2 "animate --frames names a file" -- "$bin" animate "$tmp/out/polyproj.json" --seconds 0.2 --frames "$tmp/afile"
+expect_msg "afile"
+printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "animation": {"texture": {"mode": "sometimes"}}\n}\n' >"$tmp/badtex.json"
+expect 2 "animate: nonsense texture mode" -- "$bin" animate "$tmp/badtex.json" -o "$tmp/out/t.mp4"
+expect_msg "texture.mode"
+expect_absent "$tmp/out/t.mp4"
+
 # inkflow animate
 mkdir -p "$tmp/frames"
 expect 0 "animate" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/a.mp4" --seconds 1 --fps 10 --frames "$tmp/frames"

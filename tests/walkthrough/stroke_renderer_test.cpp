@@ -8,6 +8,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/animation/background.h"
 #include "core/error.h"
 #include "walkthrough/headless_gl.h"
 
@@ -114,6 +115,92 @@ TEST(StrokeRenderer, ABrokenShaderThrowsWithItsInfoLog) {
     EXPECT_NE(what.find("undefined_thing"), std::string::npos) << what;
   }
 }
+
+}  // namespace
+}  // namespace inkflow
+
+namespace inkflow {
+namespace {
+
+/// k strokes crossing one point, each a band of ink at its own angle, all
+/// painted on one paper: their meshes overlap in the middle.
+struct Crossing {
+  cv::Mat painting, background;
+  std::vector<StrokeMesh> meshes;
+  std::vector<StrokeFlesh> flesh;
+};
+
+Crossing crossing(int k) {
+  Crossing c;
+  c.background = cv::Mat(160, 200, CV_8UC3, cv::Scalar(200, 220, 235));
+  c.painting = c.background.clone();
+  const Vec2 m{100, 80};
+  for (int s = 0; s < k; ++s) {
+    const double a = M_PI * s / k;
+    const Vec2 d{std::cos(a), std::sin(a)}, n = perp(d);
+    // Ink layers multiply on paper: each band darkens what is under it.
+    cv::Mat band = cv::Mat::zeros(c.painting.size(), CV_8U);
+    const cv::Point q[4] = {cv::Point(cvRound((m - d * 60 - n * 4).x), cvRound((m - d * 60 - n * 4).y)),
+                            cv::Point(cvRound((m + d * 60 - n * 4).x), cvRound((m + d * 60 - n * 4).y)),
+                            cv::Point(cvRound((m + d * 60 + n * 4).x), cvRound((m + d * 60 + n * 4).y)),
+                            cv::Point(cvRound((m - d * 60 + n * 4).x), cvRound((m - d * 60 + n * 4).y))};
+    cv::fillConvexPoly(band, q, 4, cv::Scalar(255));
+    cv::Mat dark;
+    c.painting.convertTo(dark, CV_32FC3, 0.55);
+    cv::Mat p;
+    c.painting.convertTo(p, CV_32FC3);
+    dark.copyTo(p, band);
+    p.convertTo(c.painting, CV_8UC3);
+    // Its mesh: a quad a little wider than the band.
+    StrokeMesh mesh;
+    StrokeFlesh fl;
+    for (const Vec2& v : {m - d * 64 - n * 7, m + d * 64 - n * 7, m + d * 64 + n * 7, m - d * 64 + n * 7}) {
+      mesh.vertices.push_back(v);
+      mesh.uv.push_back({v.x / 200, v.y / 160});
+      mesh.alpha.push_back(1.f);
+      fl.vertices.push_back(v);
+    }
+    mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+    fl.triangles = mesh.triangles;
+    c.meshes.push_back(mesh);
+    c.flesh.push_back(fl);
+  }
+  return c;
+}
+
+int max_abs_diff(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  double mx = 0;
+  cv::minMaxLoc(d.reshape(1), nullptr, &mx);
+  return static_cast<int>(mx);
+}
+
+class OverlappingStrokes : public testing::TestWithParam<int> {};
+
+TEST_P(OverlappingStrokes, InPlaceTheyGiveBackThePaintingOnce) {
+  const int k = GetParam();
+  const Crossing c = crossing(k);
+  HeadlessGlContext ctx(200, 160);
+  ctx.bind();
+  const cv::Mat share = mesh_coverage(c.flesh, c.painting.size());
+  double most = 0;
+  cv::minMaxLoc(share, nullptr, &most);
+  EXPECT_EQ(static_cast<int>(most), k);
+  StrokeRenderer shared(c.painting, c.background, cv::Mat(), share);
+  shared.draw(c.meshes, {0, 0, 200, 160});
+  const int with_share = max_abs_diff(ctx.read_pixels(), c.painting);
+  // Without the shares every stroke applies the whole darkening again.
+  StrokeRenderer whole(c.painting, c.background);
+  whole.draw(c.meshes, {0, 0, 200, 160});
+  const int without = max_abs_diff(ctx.read_pixels(), c.painting);
+  std::printf("%d strokes overlapping: frame 0 off by at most %d grey levels (%d without shares)\n",
+              k, with_share, without);
+  EXPECT_LE(with_share, 2 + k / 2);
+  EXPECT_GT(without, 20);
+}
+
+INSTANTIATE_TEST_SUITE_P(Counts, OverlappingStrokes, testing::Values(2, 3, 5));
 
 }  // namespace
 }  // namespace inkflow
