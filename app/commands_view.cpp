@@ -91,6 +91,11 @@ Command add_view_command(CLI::App& app) {
       water.background = animation->background;
       water.obstacles = animation->keep_out;
       water.ink_share = animation->ink_share;
+      if (animation->texture) {
+        const TextureFlow* tf = animation->texture.get();
+        water.texture = [tf](double frame, cv::Mat& bg) { tf->apply(frame, bg); };
+        water.texture_box = tf->box();
+      }
       const AnimationScene* an = animation.get();
       water.meshes = [an](double frame) { return an->meshes(frame); };
       const Scene* sc = &scene;

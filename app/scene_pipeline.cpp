@@ -103,6 +103,11 @@ cv::Mat render_shot(const Scene& scene, const AnimationScene* animation,
     water = std::make_unique<WaterTexture>(ws.width, ws.height);
     StrokeRenderer strokes(p, animation->background, animation->keep_out, animation->ink_share);
     strokes.set_copy_size(ws.width, ws.height);
+    if (animation->texture) {
+      cv::Mat base = animation->background.clone();
+      animation->texture->apply(frame, base);
+      strokes.update_background(base, animation->texture->box());
+    }
     water->bind();
     strokes.draw(animation->meshes(frame), {0, 0, p.cols, p.rows});
     gl.bind();

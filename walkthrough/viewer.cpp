@@ -105,6 +105,7 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
                                                  water->obstacles, water->ink_share);
       strokes->set_copy_size(ws.width, ws.height);
     }
+    cv::Mat water_base = water ? water->background.clone() : cv::Mat();
     const SceneCamera base = camera_from(default_camera(scene, so));
     WalkCamera cam;
     cam.home_position = base.position, cam.home_target = base.target, cam.home_fov = base.fov_deg;
@@ -263,6 +264,10 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
         const double step = o.max_frames > 0 ? 1.0 : std::max(0.0, dt) * o.fps;
         ahead_frame = o.max_frames > 0 ? stats.frames + 1 : wrap(frame + step);
         ahead = std::async(std::launch::async, water->meshes, ahead_frame);
+        if (water->texture) {
+          water->texture(frame, water_base);
+          strokes->update_background(water_base, water->texture_box);
+        }
         water_tex->bind();
         strokes->draw(meshes, {0, 0, water->painting.cols, water->painting.rows});
       }

@@ -59,6 +59,10 @@ struct WaterSource {
   cv::Mat ink_share;  ///< optional CV_8UC1 coverage count (StrokeRenderer)
   std::function<std::vector<StrokeMesh>(double frame)> meshes;
   std::function<std::vector<ObjectPose>(double frame)> poses;
+  /// Optional: writes the background with the water's moving texture at a
+  /// frame into its CV_8UC3 argument (inside texture_box, painting pixels).
+  std::function<void(double frame, cv::Mat& background)> texture;
+  cv::Rect texture_box;
 };
 
 /// The frame rate a viewer reached, for reports.

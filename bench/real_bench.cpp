@@ -1,0 +1,66 @@
+// The labelled real set (tests/data/real) as users run it: preparing the
+// animation (extraction, water identification, field, timeline, texture-true
+// background) and one frame of the moving painting, per painting.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "app/animation_pipeline.h"
+#include "core/image_io.h"
+#include "core/project.h"
+#include "tests/real/real_set.h"
+
+namespace inkflow {
+namespace {
+
+namespace fs = std::filesystem;
+
+Project real_project(const test::RealPainting& r, std::string& file) {
+  const fs::path dir = fs::temp_directory_path() / ("inkflow_real_bench_" + r.name);
+  fs::create_directories(dir);
+  write_image((dir / "painting.png").string(), r.painting);
+  Project p;
+  p.painting = "painting.png";
+  p.regions = {r.rect};
+  p.field.direction = r.direction;
+  file = (dir / "project.json").string();
+  write_project(file, p);
+  return read_project(file, ExtractOptions().to_json(), app::animation_schema());
+}
+
+void BM_RealPrepare(benchmark::State& state, const std::string& name) {
+  const test::RealPainting r = test::load_real_painting(name);
+  std::string file;
+  const Project p = real_project(r, file);
+  NullProgress np;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(app::prepare_animation(p, file, std::nullopt, 1u, np));
+}
+
+void BM_RealFrame(benchmark::State& state, const std::string& name) {
+  const test::RealPainting r = test::load_real_painting(name);
+  std::string file;
+  const Project p = real_project(r, file);
+  NullProgress np;
+  const auto scene = app::prepare_animation(p, file, std::nullopt, 1u, np);
+  app::FrameRenderer renderer(*scene, r.painting.cols, r.painting.rows);
+  double frame = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(frame += 1));
+}
+
+BENCHMARK_CAPTURE(BM_RealPrepare, lanying_lake, std::string("lanying_lake"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_RealPrepare, wangximeng_lake, std::string("wangximeng_lake"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_RealFrame, lanying_lake, std::string("lanying_lake"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_RealFrame, wangximeng_lake, std::string("wangximeng_lake"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace inkflow
+BENCHMARK_MAIN();
