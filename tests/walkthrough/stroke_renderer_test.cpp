@@ -140,10 +140,11 @@ Crossing crossing(int k) {
     const Vec2 d{std::cos(a), std::sin(a)}, n = perp(d);
     // Ink layers multiply on paper: each band darkens what is under it.
     cv::Mat band = cv::Mat::zeros(c.painting.size(), CV_8U);
-    const cv::Point q[4] = {cv::Point(cvRound((m - d * 60 - n * 4).x), cvRound((m - d * 60 - n * 4).y)),
-                            cv::Point(cvRound((m + d * 60 - n * 4).x), cvRound((m + d * 60 - n * 4).y)),
-                            cv::Point(cvRound((m + d * 60 + n * 4).x), cvRound((m + d * 60 + n * 4).y)),
-                            cv::Point(cvRound((m - d * 60 + n * 4).x), cvRound((m - d * 60 + n * 4).y))};
+    const cv::Point q[4] = {
+        cv::Point(cvRound((m - d * 60 - n * 4).x), cvRound((m - d * 60 - n * 4).y)),
+        cv::Point(cvRound((m + d * 60 - n * 4).x), cvRound((m + d * 60 - n * 4).y)),
+        cv::Point(cvRound((m + d * 60 + n * 4).x), cvRound((m + d * 60 + n * 4).y)),
+        cv::Point(cvRound((m - d * 60 + n * 4).x), cvRound((m - d * 60 + n * 4).y))};
     cv::fillConvexPoly(band, q, 4, cv::Scalar(255));
     cv::Mat dark;
     c.painting.convertTo(dark, CV_32FC3, 0.55);
@@ -154,7 +155,8 @@ Crossing crossing(int k) {
     // Its mesh: a quad a little wider than the band.
     StrokeMesh mesh;
     StrokeFlesh fl;
-    for (const Vec2& v : {m - d * 64 - n * 7, m + d * 64 - n * 7, m + d * 64 + n * 7, m - d * 64 + n * 7}) {
+    for (const Vec2& v :
+         {m - d * 64 - n * 7, m + d * 64 - n * 7, m + d * 64 + n * 7, m - d * 64 + n * 7}) {
       mesh.vertices.push_back(v);
       mesh.uv.push_back({v.x / 200, v.y / 160});
       mesh.alpha.push_back(1.f);
