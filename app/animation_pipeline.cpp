@@ -382,10 +382,6 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   const double covered_px = cv::countNonZero(water_ink & covered);
   const double water_px = cv::countNonZero(sc->water & sc->region);
   const TextureFlowOptions& to = sc->texture_options;
-  if (std::getenv("INKFLOW_DEBUG_TEXTURE"))
-    std::fprintf(stderr, "texture: water ink %.0f of %.0f water px (%.3f), covered %.3f\n",
-                 water_ink_px, water_px, water_ink_px / std::max(1.0, water_px),
-                 covered_px / std::max(1.0, water_ink_px));
   const bool texture =
       to.mode == "on" || (to.mode == "auto" && water_ink_px > 0.02 * water_px &&
                           static_cast<int>(sc->animated_count()) >= to.min_strokes &&
@@ -400,6 +396,13 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     cv::Mat near_strokes;
     cv::dilate(covered, near_strokes, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     cv::Mat domain = sc->water & sc->region & ~sc->keep_out & ~near_strokes;
+    // Only where the painting's structure runs along the flow: not bare sky or mist.
+    if (to.min_structure > -1)
+      domain &= along_flow_structure(painting, p.field.direction,
+                                     p.field.relation == StrokeRelation::kPerpendicular,
+                                     to.structure_sigma) > to.min_structure;
+    cv::morphologyEx(domain, domain, cv::MORPH_OPEN,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     if (!boat_cover.empty()) domain.setTo(0, boat_cover);
     sc->texture =
         std::make_unique<TextureFlow>(painting, domain, f, sc->timeline_options.loop_frames, to);

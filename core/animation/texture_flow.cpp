@@ -28,6 +28,8 @@ TextureFlowOptions TextureFlowOptions::with_json(const nlohmann::json& j,
   json_take(j, "edge", o.edge);
   json_take(j, "tone_sigma", o.tone_sigma);
   json_take(j, "contrast_sigma", o.contrast_sigma);
+  json_take(j, "min_structure", o.min_structure);
+  json_take(j, "structure_sigma", o.structure_sigma);
   auto bad = [&](const char* key, const std::string& what) {
     throw InputError(source + ": animation.texture." + key, what);
   };
@@ -39,7 +41,35 @@ TextureFlowOptions TextureFlowOptions::with_json(const nlohmann::json& j,
   if (!(o.tone_sigma >= 1 && o.tone_sigma <= 200)) bad("tone_sigma", "must lie in [1, 200] pixels");
   if (!(o.contrast_sigma >= 1 && o.contrast_sigma <= 200))
     bad("contrast_sigma", "must lie in [1, 200] pixels");
+  if (!(o.min_structure >= -1 && o.min_structure <= 1)) bad("min_structure", "must lie in [-1, 1]");
+  if (!(o.structure_sigma >= 1 && o.structure_sigma <= 200))
+    bad("structure_sigma", "must lie in [1, 200] pixels");
   return o;
+}
+
+cv::Mat along_flow_structure(const cv::Mat& painting, const Vec2& direction, bool perpendicular,
+                             double sigma) {
+  INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
+  cv::Mat g;
+  cv::cvtColor(painting, g, cv::COLOR_BGR2GRAY);
+  g.convertTo(g, CV_32F);
+  cv::GaussianBlur(g, g, {0, 0}, 1.0);
+  cv::Mat gx, gy;
+  cv::Sobel(g, gx, CV_32F, 1, 0, 3);
+  cv::Sobel(g, gy, CV_32F, 0, 1, 3);
+  const Vec2 f = normalized(direction);
+  const Vec2 t = perpendicular ? perp(f) : f, n = perp(t);
+  // Squared gradient components across (n) and along (t) the lines.
+  cv::Mat gn = gx * n.x + gy * n.y, gt = gx * t.x + gy * t.y;
+  cv::Mat jnn = gn.mul(gn), jtt = gt.mul(gt);
+  cv::GaussianBlur(jnn, jnn, {0, 0}, 4.0);
+  cv::GaussianBlur(jtt, jtt, {0, 0}, 4.0);
+  cv::Mat num = jnn - jtt, den = jnn + jtt;
+  cv::GaussianBlur(num, num, {0, 0}, sigma);
+  cv::GaussianBlur(den, den, {0, 0}, sigma);
+  cv::Mat r;
+  cv::divide(num, den + 1e-3, r);
+  return r;
 }
 
 namespace {

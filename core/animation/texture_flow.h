@@ -31,10 +31,25 @@ struct TextureFlowOptions {
   double edge = 16;           ///< pixels over which the motion fades in from the water's edge
   double tone_sigma = 10;     ///< Gaussian of the paper tone under the texture, pixels
   double contrast_sigma = 6;  ///< Gaussian of the local mean the contrast is kept about, pixels
+  /// The texture moves only where the painting's structure runs along the
+  /// flow (ripple lines and nets; not the bare paper of sky and mist):
+  /// along_flow_structure above this, [-1, 1]. Off by default: on ripple
+  /// nets it leaves moving patches beside still ones.
+  double min_structure = -1;   ///< -1 = off (everywhere in the water)
+  double structure_sigma = 8;  ///< Gaussian of that measure, pixels
   nlohmann::json to_json() const;
   /// Keys present in j replace the defaults; nonsense throws InputError naming source.
   TextureFlowOptions with_json(const nlohmann::json& j, const std::string& source) const;
 };
+
+/// How much the painting's structure runs along the flow: (J_nn - J_tt) /
+/// (J_nn + J_tt) of the structure tensor J of its grey (gradients after a
+/// 1 px Gaussian, J smoothed over 4 px, then the ratio over sigma pixels),
+/// t the direction lines are drawn along (the flow, or across it when
+/// perpendicular) and n its normal: 1 for lines along t, -1 across, 0 for
+/// isotropic grain. CV_32F of the painting's size (CV_8UC3 BGR).
+cv::Mat along_flow_structure(const cv::Mat& painting, const Vec2& direction, bool perpendicular,
+                             double sigma);
 
 class TextureFlow {
  public:

@@ -124,6 +124,31 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   EXPECT_EQ(changed_outside, 0);
   EXPECT_LE(drift, 1.0);
 
+  // The moving texture never flickers: frame-to-frame change inside it is
+  // small and even (no step much above the typical one), over 1.5 periods.
+  if (scene->texture) {
+    const cv::Rect box = scene->texture->box();
+    const int n = static_cast<int>(1.5 * scene->texture->period());
+    std::vector<double> steps;
+    cv::Mat prev = renderer.render(0)(box).clone();
+    for (int frame = 1; frame <= n; ++frame) {
+      const cv::Mat cur = renderer.render(frame)(box).clone();
+      cv::Mat d;
+      cv::absdiff(cur, prev, d);
+      const cv::Scalar m = cv::mean(d, scene->moving(box));
+      steps.push_back((m[0] + m[1] + m[2]) / 3);
+      prev = cur;
+    }
+    std::vector<double> sorted = steps;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[sorted.size() / 2], most = sorted.back();
+    std::printf("%s: moving texture, frame-to-frame change %.2f grey (median) to %.2f (largest)\n",
+                r.name.c_str(), median, most);
+    EXPECT_LE(most, 2.0 * median + 0.1);
+    EXPECT_LE(most, 2.0);
+    EXPECT_GT(median, 0.05);  // it does move
+  }
+
   // The background keeps the paper's grain where strokes were lifted.
   if (cv::countNonZero(scene->hole) > 200) {
     cv::Mat ring, inner;
