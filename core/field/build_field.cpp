@@ -144,6 +144,7 @@ FieldOptions FieldOptions::with_json(const nlohmann::json& j, const std::string&
     json_take(k, "blend", o.whirl.blend);
     json_take(k, "min_profile", o.whirl.min_profile);
     json_take(k, "max_profile", o.whirl.max_profile);
+    json_take(k, "far_reach", o.whirl.far_reach);
   }
   if (j.contains("tensor")) json_take(j.at("tensor"), "sigma", o.tensor.sigma);
   if (j.contains("laplacian")) {

@@ -1,5 +1,7 @@
 #include "core/field/harmonic_whirl.h"
 
+#include <algorithm>
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -13,7 +15,8 @@ namespace inkflow {
 nlohmann::json WhirlOptions::to_json() const {
   return {{"centre_radius", centre_radius}, {"speed", speed},
           {"stream_sweeps", stream_sweeps}, {"blend", blend},
-          {"min_profile", min_profile},     {"max_profile", max_profile}};
+          {"min_profile", min_profile},     {"max_profile", max_profile},
+          {"far_reach", far_reach}};
 }
 
 std::vector<double> solve_harmonic(int nx, int ny, double dx, double dy,
@@ -157,6 +160,38 @@ void synthesize_circulating_field(FlowGrid& f, const std::vector<CirculatingRegi
         // stream fades out only near the centre (mix), where the whirl rules.
         const double mix = std::clamp((w[c] - o.blend) / std::max(1e-9, 1 - o.blend), 0.0, 1.0);
         f.set(i, j, f.at(i, j) * (1 - mix) + W * b);
+      }
+    // Beyond the whirl's own ring an eddy's velocity decays like 1/r and turns
+    // the water round it (the lee between a rock and its whirl): where the
+    // blend weight b falls below 1, a point vortex continues the whirl's
+    // speed at the ring r_b (where omega = blend), faded out by far_reach.
+    if (reg.radiant || o.far_reach < 1) continue;
+    double rb = 0;
+    int rbn = 0;
+    for (int j = 0; j < f.ny; ++j)
+      for (int i = 0; i < f.nx; ++i) {
+        const std::size_t c = f.index(i, j);
+        if (w[c] > 0 && std::abs(w[c] - o.blend) < 0.05)
+          rb += distance(f.cell_centre(i, j), reg.centre), ++rbn;
+      }
+    if (rbn == 0) continue;
+    rb /= rbn;
+    const double reach = o.far_reach * reg.radius;
+    for (int j = 0; j < f.ny; ++j)
+      for (int i = 0; i < f.nx; ++i) {
+        const std::size_t c = f.index(i, j);
+        if (!solid.empty() && solid[c]) continue;
+        const Vec2 d = f.cell_centre(i, j) - reg.centre;
+        const double r = norm(d);
+        if (r < rb || r >= std::max(reach, reg.radius)) continue;
+        const double t = std::clamp(w[c] / std::max(1e-9, o.blend), 0.0, 1.0);
+        const double b = t * t * (3 - 2 * t);
+        const double u = reach > reg.radius
+                             ? std::clamp((r - reg.radius) / (reach - reg.radius), 0.0, 1.0)
+                             : (r < reg.radius ? 0.0 : 1.0);
+        const double taper = 1 - u * u * (3 - 2 * u);
+        const Vec2 V = perp(d / r) * (reg.spin * speed * rb / r * (1 - b) * taper);
+        f.set(i, j, f.at(i, j) + V);
       }
   }
 }

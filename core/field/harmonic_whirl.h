@@ -2,7 +2,8 @@
 // the Laplace equation is solved for omega with omega = 1 on the central
 // singularity and 0 on the region's boundary; the whirling field is the
 // gradient turned by 90 degrees, the radiant field the gradient itself; they
-// are blended into the field with a smooth falloff towards the boundary.
+// are blended into the field with a smooth falloff towards the boundary,
+// where a point vortex continuing the whirl's speed like 1/r takes over.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -28,6 +29,12 @@ struct WhirlOptions {
   int stream_sweeps = 200;     ///< relaxation sweeps of the stream interpolated through a region
   double min_profile = 0.3;    ///< clamp of |grad omega| / its region mean
   double max_profile = 3.0;
+  /// Beyond the whirl's own ring (omega = blend) its speed decays like 1/r
+  /// where the blend weight falls (an eddy turns the water round it, issue
+  /// 11), faded out by this many region radii; 1 = inside the region only
+  /// (the default: farther out it costs the open water more than it gains);
+  /// < 1 = off.
+  double far_reach = 1.0;
   nlohmann::json to_json() const;
 };
 

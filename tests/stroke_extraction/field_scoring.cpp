@@ -6,6 +6,12 @@ namespace inkflow {
 
 FieldScore score_field(const FlowGrid& f, const SyntheticFlow& truth, const cv::Mat& mask) {
   FieldScore s;
+  const SynthRock* shedder = nullptr;
+  if (truth.whirl)
+    for (const auto& r : truth.rocks)
+      if (!shedder ||
+          distance(r.centre, truth.whirl->centre) < distance(shedder->centre, truth.whirl->centre))
+        shedder = &r;
   for (int j = 0; j < f.ny; ++j)
     for (int i = 0; i < f.nx; ++i) {
       const Vec2 p = f.cell_centre(i, j);
@@ -24,10 +30,17 @@ FieldScore score_field(const FlowGrid& f, const SyntheticFlow& truth, const cv::
         }
       if (truth.whirl && distance(p, truth.whirl->centre) < 4 * truth.whirl->core_radius)
         s.whirl_deg += err, ++s.whirl_cells;
+      if (shedder) {
+        const double rc = truth.whirl->core_radius;
+        if (point_segment_distance(p, shedder->centre, truth.whirl->centre) < rc &&
+            distance(p, shedder->centre) > shedder->radius && distance(p, truth.whirl->centre) > rc)
+          s.lee_deg += err, ++s.lee_cells;
+      }
     }
   if (s.water_cells) s.water_deg /= s.water_cells;
   if (s.rock_cells) s.rocks_deg /= s.rock_cells;
   if (s.whirl_cells) s.whirl_deg /= s.whirl_cells;
+  if (s.lee_cells) s.lee_deg /= s.lee_cells;
   return s;
 }
 

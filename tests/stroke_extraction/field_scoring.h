@@ -14,7 +14,10 @@ struct FieldScore {
   double water_deg = 0;  ///< mean angle over water cells
   double rocks_deg = 0;  ///< within 2.5 rock radii of a rock centre (outside the rock)
   double whirl_deg = 0;  ///< within 4 core radii of the whirl centre
-  int water_cells = 0, rock_cells = 0, whirl_cells = 0;
+  /// In the lee between the whirl and the rock nearest it (within one core
+  /// radius of the segment joining their centres, outside the rock and the core).
+  double lee_deg = 0;
+  int water_cells = 0, rock_cells = 0, whirl_cells = 0, lee_cells = 0;
 };
 
 /// obstacle_mask: the painting's true obstacles (CV_8UC1); cells whose centre
