@@ -406,7 +406,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     if (!boat_cover.empty()) domain.setTo(0, boat_cover);
     sc->texture =
         std::make_unique<TextureFlow>(painting, domain, f, sc->timeline_options.loop_frames, to);
-    sc->moving |= domain;
+    sc->moving |= sc->texture->moving_mask(painting.size());
   }
   cv::Mat hole = covered & sc->ink & ~sc->keep_out;
   if (!boat_cover.empty()) hole |= boat_cover;

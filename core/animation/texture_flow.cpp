@@ -125,6 +125,19 @@ TextureFlow::TextureFlow(const cv::Mat& painting, const cv::Mat& domain, const F
     }
 }
 
+cv::Mat TextureFlow::moving_mask(cv::Size size) const {
+  cv::Mat out(size, CV_8U, cv::Scalar(0));
+  if (box_.empty()) return out;
+  cv::Mat roi = out(box_);
+  for (int y = 0; y < box_.height; ++y)
+    for (int x = 0; x < box_.width; ++x) {
+      const cv::Vec2f v = velocity_.at<cv::Vec2f>(y, x);
+      if (domain_.at<uchar>(y, x) && std::hypot(v[0], v[1]) * period_ >= 1.0)
+        roi.at<uchar>(y, x) = 255;
+    }
+  return out;
+}
+
 void TextureFlow::apply(double frame, cv::Mat& image) const {
   INKFLOW_CHECK_EQ(image.type(), CV_8UC3);
   if (box_.empty()) return;

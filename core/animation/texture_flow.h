@@ -65,6 +65,9 @@ class TextureFlow {
   /// size); other pixels are left as they are.
   void apply(double frame, cv::Mat& image) const;
   double period() const { return period_; }
+  /// CV_8UC1 of the painting's size, 255 where the texture travels at least
+  /// 1 px over a period (the domain less its still edge).
+  cv::Mat moving_mask(cv::Size painting_size) const;
 
  private:
   cv::Rect box_;

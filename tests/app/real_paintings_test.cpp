@@ -85,6 +85,10 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
     ov.setTo(cv::Scalar(255, 120, 0), moving & r.land);
     ov.setTo(cv::Scalar(0, 200, 0), moving & r.water);
     write_image(std::string(dump) + "/" + r.name + "_moving.png", ov);
+    cv::Mat off;
+    cv::Mat(r.ink * 255 * 3).convertTo(off, CV_8U);
+    off.setTo(0, ~(moving & r.land));
+    write_image(std::string(dump) + "/" + r.name + "_offwater.png", off);
   }
   const double off10 = cv::countNonZero(d0 > 10) / static_cast<double>(W * H);
   std::vector<uchar> v(d0.begin<uchar>(), d0.end<uchar>());
