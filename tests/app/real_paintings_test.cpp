@@ -56,7 +56,7 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
       scene->texture ? "moves" : "still");
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
-  // regress: off the water 0.17 and 0.23 where the estimated water leaks
+  // regress: off the water 0.16 and 0.22 where the estimated water leaks
   // into paper sky and a green spit.
   EXPECT_LE(s.off_water_fraction, 0.25) << r.name;
   if (s.water_ink > 5000) {  // painted water
