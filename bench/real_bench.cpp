@@ -16,15 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 Project real_project(const test::RealPainting& r, std::string& file) {
-  const fs::path dir = fs::temp_directory_path() / ("inkflow_real_bench_" + r.name);
-  fs::create_directories(dir);
-  write_image((dir / "painting.png").string(), r.painting);
-  Project p;
-  p.painting = "painting.png";
-  p.regions = {r.rect};
-  p.field.direction = r.direction;
-  file = (dir / "project.json").string();
-  write_project(file, p);
+  file = test::write_real_project(r, "real_bench");
   return read_project(file, ExtractOptions().to_json(), app::animation_schema());
 }
 

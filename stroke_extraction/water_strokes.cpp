@@ -3,6 +3,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "core/bspline.h"
 #include "core/error.h"
 #include "core/json_io.h"
 #include "stroke_extraction/ink_density.h"
@@ -113,22 +114,11 @@ Sampled sample(const Polyline& skeleton) {
   return s;
 }
 
-/// Unit principal axis of points (PCA).
+/// Unit principal axis of points (the least-squares line, fit_line).
 Vec2 principal_axis(const Polyline& p) {
-  Vec2 m;
-  for (const Vec2& v : p) m += v;
-  m = m / static_cast<double>(p.size());
-  double sxx = 0, sxy = 0, syy = 0;
-  for (const Vec2& v : p) {
-    const Vec2 d = v - m;
-    sxx += d.x * d.x;
-    sxy += d.x * d.y;
-    syy += d.y * d.y;
-  }
-  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
-  return {std::cos(theta), std::sin(theta)};
+  const BSpline line = fit_line(p);
+  return normalized(line.control_points.back() - line.control_points.front());
 }
-
 uchar at_clamped(const cv::Mat& m, const Vec2& p) {
   const int x = std::clamp(static_cast<int>(std::lround(p.x)), 0, m.cols - 1);
   const int y = std::clamp(static_cast<int>(std::lround(p.y)), 0, m.rows - 1);

@@ -24,15 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::unique_ptr<app::AnimationScene> prepare(const test::RealPainting& r) {
-  const fs::path dir = fs::temp_directory_path() / ("inkflow_real_" + r.name);
-  fs::create_directories(dir);
-  write_image((dir / "painting.png").string(), r.painting);
-  Project p;
-  p.painting = "painting.png";
-  p.regions = {r.rect};
-  p.field.direction = r.direction;
-  const std::string file = (dir / "project.json").string();
-  write_project(file, p);
+  const std::string file = test::write_real_project(r, "real");
   const Project q = read_project(file, ExtractOptions().to_json(), app::animation_schema());
   NullProgress np;
   return app::prepare_animation(q, file, std::nullopt, 1u, np);

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/project.h"
 #include "stroke_extraction/ink_density.h"
 
 namespace inkflow::test {
@@ -67,6 +68,19 @@ RealPainting load_real_painting(const std::string& name) {
   p.water = water & ~not_water & ~dont_care & ~object_ink & rect;
   p.land = rect & ~p.water & ~dont_care;
   return p;
+}
+
+std::string write_real_project(const RealPainting& r, const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("inkflow_" + tag + "_" + r.name);
+  fs::create_directories(dir);
+  write_image((dir / "painting.png").string(), r.painting);
+  Project p;
+  p.painting = "painting.png";
+  p.regions = {r.rect};
+  p.field.direction = r.direction;
+  const std::string file = (dir / "project.json").string();
+  write_project(file, p);
+  return file;
 }
 
 namespace {

@@ -34,6 +34,11 @@ std::vector<std::string> real_set_names();
 /// Loads one painting and its labels.
 RealPainting load_real_painting(const std::string& name);
 
+/// Writes the painting and a project for it (its rectangle and direction,
+/// every other parameter at its default) into a temporary folder named
+/// after tag and the painting; returns the project file's path.
+std::string write_real_project(const RealPainting& p, const std::string& tag);
+
 /// Ink-level scores of what moves. moving: CV_8UC1 painting-sized, 255 where
 /// the painting's ink moves (moving strokes' painted flesh, texture-animated water).
 struct RealScore {
