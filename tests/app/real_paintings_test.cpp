@@ -51,6 +51,13 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   // regress: off the water 0.16 and 0.22 where the estimated water leaks
   // into paper sky and a green spit.
   EXPECT_LE(s.off_water_fraction, 0.25) << r.name;
+  if (!r.water_strokes.empty()) {
+    const double by_strokes = test::traced_strokes_moving(r, scene->ink_share > 0);
+    const double all = test::traced_strokes_moving(r, moving);
+    std::printf("%s: hand-traced ripple lines moving: %.3f of their length (%.3f as strokes)\n",
+                r.name.c_str(), all, by_strokes);
+    EXPECT_GE(all, 0.6) << r.name;
+  }
   if (s.water_ink > 5000) {  // painted water
     EXPECT_GE(s.water_moving_fraction, 0.55) << r.name;
   } else {  // water left blank (liubai): next to nothing moves

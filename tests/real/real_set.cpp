@@ -66,8 +66,28 @@ RealPainting load_real_painting(const std::string& name) {
   cv::dilate(object_ink, object_ink, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
   object_ink &= objects;
   p.water = water & ~not_water & ~dont_care & ~object_ink & rect;
+  const nlohmann::json traced = j.value("water_strokes", nlohmann::json::array());
+  for (std::size_t i = 0; i < traced.size(); ++i)
+    p.water_strokes.push_back(
+        json_points(traced[i], path + ": water_strokes " + std::to_string(i)));
   p.land = rect & ~p.water & ~dont_care;
   return p;
+}
+
+double traced_strokes_moving(const RealPainting& p, const cv::Mat& moving, double reach) {
+  cv::Mat near;
+  const int r = static_cast<int>(std::ceil(reach));
+  cv::dilate(moving != 0, near,
+             cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}));
+  double all = 0, hit = 0;
+  for (const Polyline& line : p.water_strokes)
+    for (const Vec2& v : resample_polyline(line, 1.0)) {
+      const int x = std::clamp(cvRound(v.x), 0, near.cols - 1);
+      const int y = std::clamp(cvRound(v.y), 0, near.rows - 1);
+      all += 1;
+      hit += near.at<uchar>(y, x) != 0;
+    }
+  return all > 0 ? hit / all : 0;
 }
 
 std::string write_real_project(const RealPainting& r, const std::string& tag) {

@@ -25,7 +25,13 @@ struct RealPainting {
   cv::Mat water;      ///< CV_8UC1, 255 = labelled water (not_water and dont_care removed)
   cv::Mat land;       ///< CV_8UC1, 255 = inside rect, neither water nor dont_care
   cv::Mat ink;        ///< CV_32F ink weight: density above the paper's noise, else 0
+  /// Hand-traced centrelines of painted water strokes (may be empty).
+  std::vector<Polyline> water_strokes;
 };
+
+/// Fraction of the hand-traced water strokes' length lying within reach
+/// pixels of moving's non-zero pixels (0 when none are traced).
+double traced_strokes_moving(const RealPainting& p, const cv::Mat& moving, double reach = 3);
 
 /// Folder of the labelled set (tests/data/real under the source tree).
 std::string real_set_dir();
