@@ -150,3 +150,39 @@ TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
 
 }  // namespace
 }  // namespace inkflow
+
+namespace inkflow {
+namespace {
+
+/// Fraction of stroke ends within 1 px of an 8 x 8 JPEG block edge (by
+/// chance: 1 - (6/8)^2 = 0.44).
+double ends_on_block_edges(const StrokeSet& set) {
+  int n = 0, hit = 0;
+  for (const auto& s : set.strokes)
+    for (const Vec2& p : {s.skeleton.front(), s.skeleton.back()}) {
+      auto near = [](double v) {
+        const double m = std::fmod(v + 0.5, 8.0);
+        return std::min(m, 8.0 - m) < 1.0;
+      };
+      ++n;
+      hit += near(p.x) || near(p.y);
+    }
+  return n ? static_cast<double>(hit) / n : 0;
+}
+
+TEST(JpegBlocking, StrokesDoNotBreakAtBlockEdgesOfABlockedScan) {
+  // Wang Ximeng's scan shows its JPEG blocks; stroke ends fall on block
+  // edges no more often than by chance.
+  const test::RealPainting r = test::load_real_painting("wangximeng_lake");
+  FlowRegions regions;
+  regions.rects.push_back(r.rect);
+  const StrokeSet set = extract_strokes(r.painting, regions, {});
+  const double f = ends_on_block_edges(set);
+  std::printf("%zu strokes: %.3f of their ends lie on 8 x 8 block edges (chance 0.44)\n",
+              set.strokes.size(), f);
+  ASSERT_GT(set.strokes.size(), 50u);
+  EXPECT_LE(f, 0.5);
+}
+
+}  // namespace
+}  // namespace inkflow
