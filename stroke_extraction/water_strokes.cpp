@@ -34,6 +34,9 @@ nlohmann::json WaterStrokeOptions::to_json() const {
           {"min_family_unaligned", min_family_unaligned},
           {"max_clutter", max_clutter},
           {"side_distance", side_distance},
+          {"object_min_area", object_min_area},
+          {"object_across", object_across},
+          {"object_margin", object_margin},
           {"min_sides", min_sides}};
 }
 
@@ -64,6 +67,9 @@ WaterStrokeOptions WaterStrokeOptions::with_json(const nlohmann::json& j,
   json_take(j, "min_family_unaligned", o.min_family_unaligned);
   json_take(j, "max_clutter", o.max_clutter);
   json_take(j, "side_distance", o.side_distance);
+  json_take(j, "object_min_area", o.object_min_area);
+  json_take(j, "object_across", o.object_across);
+  json_take(j, "object_margin", o.object_margin);
   json_take(j, "min_sides", o.min_sides);
   auto in = [&](double v, double lo, double hi, const char* key) {
     if (!(v >= lo && v <= hi))
@@ -91,6 +97,9 @@ WaterStrokeOptions WaterStrokeOptions::with_json(const nlohmann::json& j,
   in(o.min_family_unaligned, 0, 1, "min_family_unaligned");
   in(o.max_clutter, 0, 1, "max_clutter");
   in(o.side_distance, 1, 200, "side_distance");
+  in(o.object_min_area, 0, 1e9, "object_min_area");
+  in(o.object_across, 0, 100, "object_across");
+  in(o.object_margin, 0, 100, "object_margin");
   in(o.min_sides, 0, 1, "min_sides");
   return o;
 }
@@ -185,9 +194,39 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   const cv::Mat reg = region(work);
   const cv::Mat rough = rough_ink(ink.density, seg.mask, direction, perpendicular, o.mask);
   if (water_override.empty()) {
-    estimate_water_mask(painting(work), ink.density, seg.mask, masses, reg, direction,
-                        perpendicular, o.mask)
-        .copyTo(out.water(work));
+    cv::Mat est = estimate_water_mask(painting(work), ink.density, seg.mask, masses, reg, direction,
+                                      perpendicular, o.mask);
+    // Objects standing in the water (stakes, posts, trees, figures): ink
+    // blobs not drawn along the flow are land, with a margin.
+    const Vec2 t = normalized(perpendicular ? perp(direction) : direction), nrm = perp(t);
+    cv::Mat labels, stats, centroids;
+    const cv::Mat blobs = seg.mask & est;
+    const int nb = cv::connectedComponentsWithStats(blobs, labels, stats, centroids, 8, CV_32S);
+    std::vector<double> lo_t(nb, 1e30), hi_t(nb, -1e30), lo_n(nb, 1e30), hi_n(nb, -1e30);
+    for (int y = 0; y < labels.rows; ++y)
+      for (int x = 0; x < labels.cols; ++x) {
+        const int l = labels.at<int>(y, x);
+        if (l == 0) continue;
+        const double a = x * t.x + y * t.y, b = x * nrm.x + y * nrm.y;
+        lo_t[l] = std::min(lo_t[l], a), hi_t[l] = std::max(hi_t[l], a);
+        lo_n[l] = std::min(lo_n[l], b), hi_n[l] = std::max(hi_n[l], b);
+      }
+    std::vector<uchar> object(nb, 0);
+    for (int l = 1; l < nb; ++l) {
+      const double along = hi_t[l] - lo_t[l] + 1, across = hi_n[l] - lo_n[l] + 1;
+      object[l] = stats.at<int>(l, cv::CC_STAT_AREA) >= o.object_min_area &&
+                  across >= o.object_across * along;
+    }
+    cv::Mat objects(est.size(), CV_8U, cv::Scalar(0));
+    for (int y = 0; y < labels.rows; ++y)
+      for (int x = 0; x < labels.cols; ++x)
+        if (object[labels.at<int>(y, x)]) objects.at<uchar>(y, x) = 255;
+    const int m = static_cast<int>(std::lround(o.object_margin));
+    cv::dilate(objects, objects,
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
+    est.setTo(0, objects);
+    est.copyTo(out.water(work));
+
   } else {
     out.water = water_override & region;
   }

@@ -39,6 +39,13 @@ struct WaterStrokeOptions {
   /// Water is looked for on both sides of a stroke up to this far beyond its
   /// flesh, pixels; outside the flow region counts as land.
   double side_distance = 14.0;
+  /// Objects standing in the water (stakes, posts, trees, figures) are land:
+  /// ink blobs of at least object_min_area px whose extent across the flow
+  /// is at least object_across times their extent along it, grown by
+  /// object_margin px.
+  double object_min_area = 40;
+  double object_across = 0.5;
+  double object_margin = 5;
   double min_sides = 0.6;  ///< fraction of those looks that find water, on the poorer side
   nlohmann::json to_json() const;
   /// Keys present in j replace the defaults of *this; nonsense values throw
