@@ -206,19 +206,21 @@ TEST(InitialField, FollowsTheStrokesOrientedByTheGlobalDirection) {
   EXPECT_LT(angle_between_deg(g.field.at(32, 32), perp(d) * (perp(d).y > 0 ? 1.0 : -1.0)), 3.0);
 }
 
+/// A stroke whose skeleton is an arc of radius r round c from angle a0 over span radians.
+SkeletalStroke arc_stroke(int id, const Vec2& c, double r, double a0, double span) {
+  SkeletalStroke s;
+  s.id = id;
+  for (int t = 0; t <= 40; ++t) {
+    const double a = a0 + span * t / 40;
+    s.skeleton.push_back(c + Vec2(std::cos(a), std::sin(a)) * r);
+  }
+  return s;
+}
+
 TEST(ArcStrokes, FindsAWhirlsArcsButNotStraightStrokes) {
   std::vector<SkeletalStroke> strokes;
   const Vec2 c{200, 150};
-  for (int k = 0; k < 3; ++k) {
-    SkeletalStroke s;
-    s.id = k;
-    const double r = 20 + 12 * k, a0 = k * 2.0;
-    for (int t = 0; t <= 40; ++t) {
-      const double a = a0 + 2.2 * t / 40;
-      s.skeleton.push_back(c + Vec2(std::cos(a), std::sin(a)) * r);
-    }
-    strokes.push_back(s);
-  }
+  for (int k = 0; k < 3; ++k) strokes.push_back(arc_stroke(k, c, 20 + 12 * k, k * 2.0, 2.2));
   strokes.push_back(line_stroke(9, {20, 20}, {180, 30}));
   strokes.back().skeleton = {{20, 20}, {60, 22}, {100, 25}, {140, 27}, {180, 30}, {200, 31}};
   const auto arcs = find_arc_strokes(strokes, {0, 0, 400, 300});
@@ -293,13 +295,7 @@ TEST(CirculatingRegions, NoWhirlInCalmWaterWithoutPaintedArcs) {
   // The same centre with painted arcs round it: a whirl.
   std::vector<SkeletalStroke> arcs;
   for (int k = 0; k < 3; ++k) {
-    SkeletalStroke st;
-    st.id = k;
-    const double r = 24 + 10 * k, a0 = k * 2.0;
-    for (int q = 0; q <= 40; ++q) {
-      const double a = a0 + 2.0 * q / 40;
-      st.skeleton.push_back(c + Vec2(std::cos(a), std::sin(a)) * r);
-    }
+    SkeletalStroke st = arc_stroke(k, c, 24 + 10 * k, k * 2.0, 2.0);
     st.flow_path = fit_uniform_bspline(st.skeleton, 5);
     arcs.push_back(st);
   }
