@@ -1,8 +1,5 @@
 #include "app/animation_pipeline.h"
 
-#include <cstdio>
-#include <cstdlib>
-
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
@@ -216,21 +213,20 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
     drawn = region_mask(w, painting.cols, painting.rows);
   }
   const bool across = p.field.relation == StrokeRelation::kPerpendicular;
-  if (!p.strokes.empty()) {
+  const bool cached = !p.strokes.empty();
+  if (cached) {
     out.strokes = read_strokes_file(p.resolve(p.strokes));
     check_strokes_fit(out.strokes, painting, p.resolve(p.strokes));
-    StrokeSet copy = out.strokes;  // the file's water flags stand
-    const WaterIdentification id = identify_water_strokes(painting, region, copy, p.field.direction,
-                                                          across, options.water, drawn);
-    out.water = id.water;
-    out.ink = id.ink;
   } else {
     out.strokes = extract_strokes(painting, regions, options, &progress);
-    const WaterIdentification id = identify_water_strokes(
-        painting, region, out.strokes, p.field.direction, across, options.water, drawn);
-    out.water = id.water;
-    out.ink = id.ink;
   }
+  // A cached file's water flags stand: it is identified on a copy for the water only.
+  StrokeSet copy;
+  StrokeSet& identified = cached ? (copy = out.strokes) : out.strokes;
+  const WaterIdentification id = identify_water_strokes(
+      painting, region, identified, p.field.direction, across, options.water, drawn);
+  out.water = id.water;
+  out.ink = id.ink;
   for (const auto& s : out.strokes.strokes) out.water_strokes += s.water;
   return out;
 }

@@ -82,12 +82,12 @@ cv::Mat chromaticity_distance(const cv::Mat& painting, const cv::Mat& density,
   return out;
 }
 
-cv::Mat estimate_water_mask(const cv::Mat& painting, const cv::Mat& density, const cv::Mat& ink,
-                            const cv::Mat& masses, const cv::Mat& region, const Vec2& direction,
-                            bool perpendicular, const WaterMaskOptions& o) {
+cv::Mat estimate_water_mask(const cv::Mat& painting, const cv::Mat& density, const cv::Mat& rough,
+                            const cv::Mat& masses, const cv::Mat& region,
+                            const WaterMaskOptions& o) {
   INKFLOW_CHECK(region.type() == CV_8UC1 && region.size() == density.size());
+  INKFLOW_CHECK(rough.type() == CV_32F && rough.size() == density.size());
   INKFLOW_CHECK(masses.empty() || (masses.type() == CV_8UC1 && masses.size() == density.size()));
-  const cv::Mat rough = rough_ink(density, ink, direction, perpendicular, o);
   const int r = std::max(1, static_cast<int>(std::lround(o.clutter_radius)));
   cv::Mat clutter;
   cv::boxFilter(rough, clutter, CV_32F, {2 * r + 1, 2 * r + 1}, {-1, -1}, true, cv::BORDER_REFLECT);

@@ -39,16 +39,15 @@ struct WaterMaskOptions {
 };
 
 /// Estimates the water inside a flow region.
-/// painting: CV_8UC3 BGR; density: CV_32F ink density in [0, 1] (compute_ink_density), W x H;
-/// ink: CV_8UC1 ink mask (segment_ink), 255 = ink; masses: CV_8UC1 ink-mass
-/// mask (find_ink_masses), 255 inside; region: CV_8UC1 flow region, 255
-/// inside (all inputs in one pixel frame, origin top-left, y down).
-/// direction: the global flow direction (unit, x right, y down);
-/// perpendicular: the painter's strokes run across the flow.
+/// painting: CV_8UC3 BGR; density: CV_32F ink density in [0, 1]
+/// (compute_ink_density), W x H; rough: CV_32F rough ink (rough_ink) of the
+/// same size; masses: CV_8UC1 ink-mass mask (find_ink_masses), 255 inside,
+/// or empty; region: CV_8UC1 flow region, 255 inside (all inputs in one
+/// pixel frame, origin top-left, y down).
 /// Returns CV_8UC1 W x H, 255 = water (always inside region).
-cv::Mat estimate_water_mask(const cv::Mat& painting, const cv::Mat& density, const cv::Mat& ink,
-                            const cv::Mat& masses, const cv::Mat& region, const Vec2& direction,
-                            bool perpendicular, const WaterMaskOptions& options = {});
+cv::Mat estimate_water_mask(const cv::Mat& painting, const cv::Mat& density, const cv::Mat& rough,
+                            const cv::Mat& masses, const cv::Mat& region,
+                            const WaterMaskOptions& options = {});
 
 /// Distance of each pixel's chromaticity from the paper's (the median over
 /// region pixels with density below 0.1), x 100. CV_32F, painting's size.
@@ -57,7 +56,9 @@ cv::Mat chromaticity_distance(const cv::Mat& painting, const cv::Mat& density,
 
 /// Per-pixel roughness of the ink (the quantity estimate_water_mask averages):
 /// density where the ink is not a coherent line along the flow, 0 elsewhere.
-/// CV_32F W x H in [0, 1]. Same inputs as estimate_water_mask.
+/// density: CV_32F in [0, 1]; ink: CV_8UC1 ink mask (segment_ink), 255 = ink;
+/// direction: the global flow direction (x right, y down); perpendicular:
+/// the painter's strokes run across it. CV_32F W x H in [0, 1].
 cv::Mat rough_ink(const cv::Mat& density, const cv::Mat& ink, const Vec2& direction,
                   bool perpendicular, const WaterMaskOptions& options = {});
 

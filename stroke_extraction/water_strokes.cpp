@@ -194,8 +194,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   const cv::Mat reg = region(work);
   const cv::Mat rough = rough_ink(ink.density, seg.mask, direction, perpendicular, o.mask);
   if (water_override.empty()) {
-    cv::Mat est = estimate_water_mask(painting(work), ink.density, seg.mask, masses, reg, direction,
-                                      perpendicular, o.mask);
+    cv::Mat est = estimate_water_mask(painting(work), ink.density, rough, masses, reg, o.mask);
     // Objects standing in the water (stakes, posts, trees, figures): ink
     // blobs not drawn along the flow are land, with a margin.
     const Vec2 t = normalized(perpendicular ? perp(direction) : direction), nrm = perp(t);
