@@ -77,7 +77,10 @@ Command add_extract_command(CLI::App& app) {
     std::vector<Polyline> water_polygons;
     if (!a->water_polygon.empty()) water_polygons = read_polygons_file(a->water_polygon);
     for (const auto& p : {a->out, a->overlay, a->svg, a->water_png})
-      if (!p.empty()) check_output_path(p);
+      if (!p.empty()) {
+        check_output_path(p);
+        check_not_an_input(p, {a->painting, a->polygon, a->water_polygon});
+      }
     const cv::Mat painting = read_image_bgr(a->painting);
     validate_regions(regions, painting.cols, painting.rows, "--region",
                      a->polygon.empty() ? "--polygon" : a->polygon);

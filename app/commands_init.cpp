@@ -68,7 +68,11 @@ Command add_init_command(CLI::App& app) {
       const FlowRegions w{{}, p.water_polygons};
       validate_regions(w, painting.cols, painting.rows, a->water_polygon, a->water_polygon);
     }
-    if (!a->water_png.empty()) check_output_path(a->water_png);
+    if (!a->water_png.empty()) {
+      check_output_path(a->water_png);
+      check_not_an_input(a->water_png,
+                         {a->painting, a->obstacles, a->polygon, a->water_polygon, a->out});
+    }
     if (!a->obstacles.empty()) {
       const cv::Mat mask = read_image_gray(a->obstacles);
       check_same_size(mask, painting, a->obstacles);

@@ -2,6 +2,7 @@
 
 #include "core/json_io.h"
 
+#include <filesystem>
 #include <sstream>
 
 #include <cmath>
@@ -64,6 +65,17 @@ std::vector<Polyline> read_polygons_file(const std::string& path) {
       out.push_back(json_points((*list)[i], path + ": polygon " + std::to_string(i)));
   }
   return out;
+}
+
+void check_not_an_input(const std::string& output, const std::vector<std::string>& inputs) {
+  if (output.empty()) return;
+  for (const auto& in : inputs) {
+    if (in.empty()) continue;
+    std::error_code ec;
+    const bool same =
+        std::filesystem::exists(output, ec) && std::filesystem::equivalent(output, in, ec) && !ec;
+    if (same) throw InputError(output, "is also an input (" + in + "); give another path");
+  }
 }
 
 }  // namespace inkflow::app

@@ -24,6 +24,10 @@ Vec2 parse_direction(const std::string& text);
 /// {"polygons": [...]}; InputError naming the file otherwise.
 std::vector<Polyline> read_polygons_file(const std::string& path);
 
+/// Throws InputError(output, "is also an input (...); give another path")
+/// when output names the same file as one of inputs (empty names skipped).
+void check_not_an_input(const std::string& output, const std::vector<std::string>& inputs);
+
 /// What the commands say when a region holds no water strokes (issue 11).
 inline constexpr const char* kBlankWater =
     "no water strokes found; the water is left blank (it stays still; transfer stroke groups "

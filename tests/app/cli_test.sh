@@ -163,6 +163,14 @@ printf '[[10,10],[900,12],[290,220]]' >"$tmp/offpoly.json"
 expect 2 "init: a water polygon off the painting" -- "$bin" init "$tmp/p.png" --water-polygon "$tmp/offpoly.json" -o "$tmp/out/op.json" --water-png "$tmp/out/op.png"
 expect_msg "offpoly.json"
 expect_absent "$tmp/out/op.json" "$tmp/out/op.png"
+cp "$tmp/p.png" "$tmp/keep.png"
+expect 2 "init: --water-png names the painting" -- "$bin" init "$tmp/keep.png" -o "$tmp/out/kp.json" --water-png "$tmp/keep.png"
+expect_msg "is also an input"
+cmp -s "$tmp/p.png" "$tmp/keep.png" || { echo "FAIL: init overwrote its painting"; fails=$((fails + 1)); }
+expect_absent "$tmp/out/kp.json"
+expect 2 "extract: --water-png names the painting" -- "$bin" extract "$tmp/keep.png" -o "$tmp/out/kq.json" --water-png "$tmp/keep.png"
+cmp -s "$tmp/p.png" "$tmp/keep.png" || { echo "FAIL: extract overwrote its painting"; fails=$((fails + 1)); }
+expect_absent "$tmp/out/kq.json"
 expect 0 "field --polygon" -- "$bin" field "$tmp/p.png" --polygon "$tmp/poly.json" --strokes "$tmp/out/ok.json" -o "$tmp/out/fp.exr"
 [ -s "$tmp/out/fp.exr" ] || { echo "FAIL: field --polygon wrote no EXR"; fails=$((fails + 1)); }
 expect 2 "field: neither region nor polygon" -- "$bin" field "$tmp/p.png" --strokes "$tmp/out/ok.json" -o "$tmp/out/fq.exr"
