@@ -1,11 +1,12 @@
-# The pipelines the commands share with the viewer and the tests.
-inkflow_add_library(app
-  SOURCES animation_pipeline.cpp scene_pipeline.cpp input_checks.cpp
-  PUBLIC_DEPS inkflow::core inkflow::stroke_extraction inkflow::walkthrough
-  PRIVATE_DEPS opencv_imgproc)
+add_subdirectory(pipeline)
+
+# Command-line text to values (the only argv parsing), shared with the tests.
+inkflow_add_library(cli
+  SOURCES cli_parsing.cpp
+  PUBLIC_DEPS inkflow::core opencv_core)
 
 add_executable(inkflow main.cpp commands_synth.cpp commands_extract.cpp commands_field.cpp commands_init.cpp commands_groups.cpp commands_animate.cpp commands_scene.cpp commands_shot.cpp commands_view.cpp)
-target_link_libraries(inkflow PRIVATE inkflow::app inkflow::core inkflow::stroke_extraction inkflow::walkthrough
+target_link_libraries(inkflow PRIVATE inkflow::pipeline inkflow::cli inkflow::core inkflow::stroke_extraction inkflow::walkthrough
                                       opencv_videoio opencv_imgproc opencv_imgcodecs CLI11::CLI11)
 target_compile_definitions(inkflow PRIVATE INKFLOW_VERSION="${PROJECT_VERSION}")
 inkflow_target_defaults(inkflow)

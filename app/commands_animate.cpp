@@ -8,9 +8,10 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
-#include "app/animation_pipeline.h"
+#include "app/cli_parsing.h"
 #include "app/commands.h"
-#include "app/input_checks.h"
+#include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/input_checks.h"
 #include "core/animation/background.h"
 #include "core/animation/pattern_groups.h"
 #include "core/animation/stroke_mesh.h"
@@ -28,6 +29,8 @@
 #include "walkthrough/stroke_renderer.h"
 
 namespace inkflow::app {
+
+using namespace pipeline;
 
 namespace fs = std::filesystem;
 

@@ -3,8 +3,9 @@
 #include <fstream>
 #include <iostream>
 
+#include "app/cli_parsing.h"
 #include "app/commands.h"
-#include "app/input_checks.h"
+#include "app/pipeline/input_checks.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/field/initial_field.h"
@@ -16,6 +17,8 @@
 #include "stroke_extraction/stroke_overlay.h"
 
 namespace inkflow::app {
+
+using namespace pipeline;
 
 Command add_extract_command(CLI::App& app) {
   auto* cmd =

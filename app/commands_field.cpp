@@ -7,8 +7,9 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "app/cli_parsing.h"
 #include "app/commands.h"
-#include "app/input_checks.h"
+#include "app/pipeline/input_checks.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/field/build_field.h"
@@ -21,6 +22,8 @@
 #include "stroke_extraction/extract_strokes.h"
 
 namespace inkflow::app {
+
+using namespace pipeline;
 
 namespace {
 

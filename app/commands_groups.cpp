@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "app/input_checks.h"
+#include "app/pipeline/input_checks.h"
 #include "core/animation/group_picture.h"
 #include "core/animation/pattern_groups.h"
 #include "core/atomic_file.h"
@@ -14,6 +14,8 @@
 #include "core/stroke_io.h"
 
 namespace inkflow::app {
+
+using namespace pipeline;
 
 namespace {
 

@@ -4,9 +4,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/animation_pipeline.h"
+#include "app/cli_parsing.h"
 #include "app/commands.h"
-#include "app/input_checks.h"
+#include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/input_checks.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -17,6 +18,8 @@
 #include "stroke_extraction/extract_strokes.h"
 
 namespace inkflow::app {
+
+using namespace pipeline;
 
 namespace fs = std::filesystem;
 

@@ -2,9 +2,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/animation_pipeline.h"
 #include "app/commands.h"
-#include "app/scene_pipeline.h"
+#include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/scene_pipeline.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -14,6 +14,8 @@
 #include "walkthrough/scene_builder.h"
 
 namespace inkflow::app {
+
+using namespace pipeline;
 
 namespace fs = std::filesystem;
 

@@ -5,10 +5,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/animation_pipeline.h"
+#include "app/cli_parsing.h"
 #include "app/commands.h"
-#include "app/input_checks.h"
-#include "app/scene_pipeline.h"
+#include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/input_checks.h"
+#include "app/pipeline/scene_pipeline.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -16,6 +17,8 @@
 #include "stroke_extraction/extract_strokes.h"
 
 namespace inkflow::app {
+
+using namespace pipeline;
 
 namespace {
 

@@ -4,10 +4,11 @@
 #include <optional>
 #include <sstream>
 
-#include "app/animation_pipeline.h"
+#include "app/cli_parsing.h"
 #include "app/commands.h"
-#include "app/input_checks.h"
-#include "app/scene_pipeline.h"
+#include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/input_checks.h"
+#include "app/pipeline/scene_pipeline.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
@@ -17,6 +18,8 @@
 #include "walkthrough/viewer.h"
 
 namespace inkflow::app {
+
+using namespace pipeline;
 
 namespace fs = std::filesystem;
 

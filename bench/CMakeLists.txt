@@ -1,11 +1,11 @@
 find_package(benchmark REQUIRED)
 add_executable(inkflow_bench extract_bench.cpp field_bench.cpp animate_bench.cpp)
-target_link_libraries(inkflow_bench PRIVATE inkflow::stroke_extraction inkflow::walkthrough benchmark::benchmark)
+target_link_libraries(inkflow_bench PRIVATE inkflow::pipeline inkflow_test_projects benchmark::benchmark)
 inkflow_target_defaults(inkflow_bench)
 
 # The labelled real set through the pipeline users run (needs the tests' real-set library).
 if(TARGET inkflow_real_set)
   add_executable(inkflow_real_bench real_bench.cpp)
-  target_link_libraries(inkflow_real_bench PRIVATE inkflow::app inkflow_real_set benchmark::benchmark)
+  target_link_libraries(inkflow_real_bench PRIVATE inkflow::pipeline inkflow_real_set benchmark::benchmark)
   inkflow_target_defaults(inkflow_real_bench)
 endif()

@@ -1,21 +1,23 @@
-// Speed of one animation step + render (issue 4): 300 strokes on a 1600 x 1000
-// painting, timeline evaluation, flesh deformation, GL rendering (Mesa
-// llvmpipe, headless) and read-back. Needs EGL; skipped with a message when no
-// context can be made.
+// Speed of `inkflow animate` as users run it (issue 4; issue 12: the bench
+// links the pipeline library the command runs): a 300-stroke dense, aged
+// synthetic painting of 1600 x 1000 written as a project with a boat crossing
+// its stream, prepared by pipeline::prepare_animation (extraction, water
+// identification, field, groups, timeline, texture-true background, the
+// boat's wake), then one frame: timeline, flesh deformation, GL rendering
+// (Mesa llvmpipe, headless) and read-back. Needs EGL; the GL benchmarks are
+// skipped with a message when no context can be made.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <future>
 #include <opencv2/core.hpp>
 
-#include "core/animation/background.h"
+#include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/scene_pipeline.h"
 #include "core/animation/boat_wake.h"
-#include "core/animation/pattern_groups.h"
-#include "core/animation/stroke_mesh.h"
-#include "core/animation/stroke_timeline.h"
 #include "core/error.h"
-#include "core/field/build_field.h"
 #include "core/synth/synthetic_painting.h"
-#include "stroke_extraction/extract_strokes.h"
+#include "tests/fixtures/synthetic_project.h"
 #include "walkthrough/headless_gl.h"
 #include "walkthrough/scene_builder.h"
 #include "walkthrough/scene_renderer.h"
@@ -23,42 +25,70 @@
 
 namespace {
 
-/// The 300-stroke scene of the speed target, built once.
-struct BenchScene {
-  inkflow::SynthPainting p;
-  inkflow::StrokeSet set;
-  inkflow::FieldResult field;
-  inkflow::PatternGroups groups;
-  std::unique_ptr<inkflow::StrokeTimeline> timeline;
-  cv::Mat background, obstacles;
-  std::vector<inkflow::StrokeFlesh> ribbons;
-  BenchScene() {
-    using namespace inkflow;
+constexpr int kWidth = 1600, kHeight = 1000;
+
+/// The boat's path and outline (a 60 x 24 px ellipse) across the stream.
+inkflow::Polyline boat_path() {
+  return {{300, 700}, {800, 560}, {1300, 700}};
+}
+inkflow::Polyline boat_outline() {
+  inkflow::Polyline out;
+  for (int k = 0; k < 20; ++k) {
+    const double a = 2 * M_PI * k / 20;
+    out.push_back({300 + 30 * std::cos(a), 700 + 12 * std::sin(a)});
+  }
+  return out;
+}
+
+/// The speed target's project, written once.
+const inkflow::test::SyntheticProject& bench_project() {
+  using namespace inkflow;
+  static const test::SyntheticProject p = [] {
     cv::setNumThreads(1);
     SynthOptions o = SynthOptions::dense_aged(7);
-    o.width = 1600, o.height = 1000, o.strokes = 300;
-    p = generate_synthetic_painting(o);
-    set = extract_strokes(p.image, {}, {});
-    FieldOptions fo;
-    fo.direction = p.truth.flow.direction;
+    o.width = kWidth, o.height = kHeight, o.strokes = 300;
+    return test::write_synthetic_project(
+        o, "inkflow_animate_bench", [](SynthPainting&, Project& pr) {
+          SceneObjectSpec boat;
+          boat.name = "boat";
+          boat.polygon = boat_outline();
+          boat.depth = 2;
+          pr.scene_objects = {boat};
+          ProjectObject mover;
+          mover.name = "boat";
+          mover.path = boat_path();
+          mover.duration = 1050 / (1.5 * 30);  // 1.5 px per frame at 30 fps
+          mover.radius = 30;
+          pr.objects = {mover};
+        });
+  }();
+  return p;
+}
+
+/// The project prepared as `inkflow animate` prepares it, once.
+const inkflow::pipeline::AnimationScene& scene() {
+  using namespace inkflow;
+  static const std::unique_ptr<pipeline::AnimationScene> s = [] {
     NullProgress np;
-    field = build_field(set, p.truth.flow_region, obstacle_mask_from_strokes(set), {}, fo, np);
-    groups = group_strokes(set.strokes, field.field, field.regions);
-    timeline = std::make_unique<StrokeTimeline>(set.strokes, groups, field.field, field.solid,
-                                                field.regions);
-    background = inpaint_strokes(p.image, set.strokes);
-    obstacles = obstacle_mask_from_strokes(set);
-    for (const auto& s : set.strokes) ribbons.push_back(ribbon_flesh(s, 1600, 1000));
+    const auto& p = bench_project();
+    return pipeline::prepare_animation(p.project, p.file, std::nullopt, 1u, np, 30);
+  }();
+  return *s;
+}
+
+/// Preparing the animation (GL-free): what `animate` does before its first frame.
+void BM_AnimatePrepare(benchmark::State& state) {
+  using namespace inkflow;
+  const auto& p = bench_project();
+  NullProgress np;
+  std::size_t moving = 0;
+  for (auto _ : state) {
+    const auto s = pipeline::prepare_animation(p.project, p.file, std::nullopt, 1u, np, 30);
+    moving = s->animated_count();
   }
-  std::vector<inkflow::StrokeMesh> meshes(double frame) const {
-    std::vector<inkflow::StrokeMesh> out;
-    for (std::size_t k = 0; k < set.strokes.size(); ++k)
-      if (!timeline->animated(static_cast<int>(k))) out.push_back(painted_mesh(ribbons[k]));
-    for (const auto& in : timeline->at(frame))
-      out.push_back(instance_mesh(set.strokes[in.stroke], ribbons[in.stroke], in));
-    return out;
-  }
-};
+  state.counters["strokes_moving"] = static_cast<double>(moving);
+}
+BENCHMARK(BM_AnimatePrepare)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 /// A headless GL context (1600 x 1000 unless told), bound; none (and the benchmark skipped
 /// with the reason) where EGL cannot make one.
@@ -74,52 +104,52 @@ std::unique_ptr<inkflow::HeadlessGlContext> make_context(benchmark::State& state
   }
 }
 
-const BenchScene& scene() {
-  static const BenchScene s;
-  return s;
-}
-
-/// The whole step: timeline, flesh deformation, GL draw, read-back.
+/// The whole step of `animate`: the water's texture, timeline and boat wake,
+/// flesh deformation, GL draw, read-back, the outside copy and the boat sprite.
 void BM_AnimateFrame(benchmark::State& state) {
   using namespace inkflow;
-  const BenchScene& sc = scene();
-  const auto gl = make_context(state);
-  if (!gl) return;
-  const StrokeRenderer renderer(sc.p.image, sc.background, sc.obstacles);
+  const auto& sc = scene();
+  std::unique_ptr<pipeline::FrameRenderer> renderer;
+  try {
+    renderer = std::make_unique<pipeline::FrameRenderer>(sc, kWidth, kHeight);
+  } catch (const ProcessingError& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  double frame = 100;
+  for (auto _ : state) {
+    const cv::Mat img = renderer->render(frame);
+    benchmark::DoNotOptimize(img.data);
+    frame += 1;
+  }
+  state.counters["strokes"] = static_cast<double>(sc.strokes.strokes.size());
+  state.counters["strokes_moving"] = static_cast<double>(sc.animated_count());
+}
+BENCHMARK(BM_AnimateFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Its parts: the timeline, the boat's wake and the deformed meshes (CPU only) ...
+void BM_AnimateTimeline(benchmark::State& state) {
+  const auto& sc = scene();
   double frame = 100;
   std::size_t drawn = 0;
   for (auto _ : state) {
     const auto meshes = sc.meshes(frame);
     drawn = meshes.size();
-    renderer.draw(meshes, {0, 0, 1600, 1000});
-    const cv::Mat img = gl->read_pixels();
-    benchmark::DoNotOptimize(img.data);
-    frame += 1;
-  }
-  state.counters["strokes"] = static_cast<double>(sc.set.strokes.size());
-  state.counters["meshes_drawn"] = static_cast<double>(drawn);
-}
-BENCHMARK(BM_AnimateFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
-
-/// Its parts: the timeline and the deformed meshes (CPU only) ...
-void BM_AnimateTimeline(benchmark::State& state) {
-  const BenchScene& sc = scene();
-  double frame = 100;
-  for (auto _ : state) {
-    const auto meshes = sc.meshes(frame);
     benchmark::DoNotOptimize(meshes.data());
     frame += 1;
   }
+  state.counters["meshes_drawn"] = static_cast<double>(drawn);
 }
 BENCHMARK(BM_AnimateTimeline)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// ... the GL draw of one frame's meshes (finished) ...
+/// ... the GL draw of one frame's meshes (finished), on a renderer built as
+/// FrameRenderer builds it ...
 void BM_AnimateDraw(benchmark::State& state) {
   using namespace inkflow;
-  const BenchScene& sc = scene();
+  const auto& sc = scene();
   const auto gl = make_context(state);
   if (!gl) return;
-  const StrokeRenderer renderer(sc.p.image, sc.background, sc.obstacles);
+  const StrokeRenderer renderer(sc.painting, sc.background, sc.keep_out, sc.ink_share);
   const auto meshes = sc.meshes(100);
   double triangles = 0, area = 0;
   for (const auto& m : meshes)
@@ -129,7 +159,7 @@ void BM_AnimateDraw(benchmark::State& state) {
                                    m.vertices[t[2]] - m.vertices[t[0]]));
     }
   for (auto _ : state) {
-    renderer.draw(meshes, {0, 0, 1600, 1000});
+    renderer.draw(meshes, {0, 0, kWidth, kHeight});
     gl->finish();
   }
   state.counters["triangles"] = triangles;
@@ -140,16 +170,33 @@ BENCHMARK(BM_AnimateDraw)->Unit(benchmark::kMillisecond)->UseRealTime();
 /// ... of which the background pass (with no strokes the keep-out overdraw is skipped) ...
 void BM_AnimateDrawBackground(benchmark::State& state) {
   using namespace inkflow;
-  const BenchScene& sc = scene();
+  const auto& sc = scene();
   const auto gl = make_context(state);
   if (!gl) return;
-  const StrokeRenderer renderer(sc.p.image, sc.background, sc.obstacles);
+  const StrokeRenderer renderer(sc.painting, sc.background, sc.keep_out, sc.ink_share);
   for (auto _ : state) {
-    renderer.draw({}, {0, 0, 1600, 1000});
+    renderer.draw({}, {0, 0, kWidth, kHeight});
     gl->finish();
   }
 }
 BENCHMARK(BM_AnimateDrawBackground)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// ... the water's moving texture at one frame (CPU) ...
+void BM_AnimateTexture(benchmark::State& state) {
+  const auto& sc = scene();
+  if (!sc.texture) {
+    state.SkipWithError("the bench painting's water has no moving texture");
+    return;
+  }
+  cv::Mat base = sc.background.clone();
+  double frame = 100;
+  for (auto _ : state) {
+    sc.texture->apply(frame, base);
+    benchmark::DoNotOptimize(base.data);
+    frame += 1;
+  }
+}
+BENCHMARK(BM_AnimateTexture)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// ... and the read-back of a finished frame.
 void BM_AnimateReadBack(benchmark::State& state) {
@@ -163,91 +210,64 @@ void BM_AnimateReadBack(benchmark::State& state) {
 }
 BENCHMARK(BM_AnimateReadBack)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// A boat crossing the bench scene's stream (its outline a 60 x 24 px ellipse).
-inkflow::Boat bench_boat() {
-  inkflow::Boat b;
-  b.path = {{300, 700}, {800, 560}, {1300, 700}};
-  b.speed = 1.5;
-  b.radius = 30;
-  b.painted_centre = {300, 700};
-  for (int k = 0; k < 20; ++k) {
-    const double a = 2 * M_PI * k / 20;
-    b.outline.push_back({300 + 30 * std::cos(a), 700 + 12 * std::sin(a)});
-  }
-  return b;
-}
-
 /// One frame of a boat's wake (issue 5, Sec. 5.1): both solvers' steps and
-/// the displacement field, on the bench scene's field.
+/// the displacement field, on the prepared scene's field.
 void BM_BoatWakeStep(benchmark::State& state) {
   using namespace inkflow;
-  const BenchScene& sc = scene();
-  BoatWake wake(sc.field.field, sc.field.solid, {bench_boat()}, 1800);
+  const auto& sc = scene();
+  Boat b;
+  b.path = boat_path();
+  b.speed = 1.5;
+  b.radius = 30;
+  b.painted_centre = b.path.front();
+  b.outline = boat_outline();
+  BoatWake wake(sc.field.field, sc.field.solid, {b}, 1800);
   double frame = 0;
   for (auto _ : state) wake.advance_to(frame += 1);
 }
 BENCHMARK(BM_BoatWakeStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// One viewer frame (issue 5): the 300-stroke water, moved by a boat's wake,
-/// drawn into the flow plane's texture, then the whole scene (background,
-/// flow plane, two lifted rocks, the boat) at 1280x720 from an oblique
-/// camera, finished (what the viewer's loop does per frame, without the
-/// window's buffer swap).
+/// One viewer frame (issue 5): the 300-stroke water, moved by the boat's
+/// wake, drawn into the flow plane's texture, then the project's scene
+/// (background, flow plane, two lifted rocks, the boat) at 1280x720 from an
+/// oblique camera, finished (what the viewer's loop does per frame, without
+/// the window's buffer swap).
 void BM_ViewerFrame(benchmark::State& state) {
   using namespace inkflow;
-  const BenchScene& sc = scene();
+  const auto& sc = scene();
   const auto gl = make_context(state, 1280, 720);
   if (!gl) return;
-  std::vector<SceneObjectSpec> objects(3);
-  const Boat boat = bench_boat();
-  objects[2].name = "boat";
-  objects[2].polygon = boat.outline;
-  objects[2].depth = 2;
+  Project project = bench_project().project;
+  std::vector<SceneObjectSpec> rocks(2);
   for (int k = 0; k < 24; ++k) {
     const double a = 2 * M_PI * k / 24;
-    objects[0].polygon.push_back({500 + 120 * std::cos(a), 400 + 90 * std::sin(a)});
-    objects[1].polygon.push_back({1150 + 90 * std::cos(a), 650 + 70 * std::sin(a)});
+    rocks[0].polygon.push_back({500 + 120 * std::cos(a), 400 + 90 * std::sin(a)});
+    rocks[1].polygon.push_back({1150 + 90 * std::cos(a), 650 + 70 * std::sin(a)});
   }
-  objects[0].heights = {{{{480, 400}, {520, 400}}, 40.0}};
-  cv::Mat water = cv::Mat::zeros(sc.p.image.size(), CV_8U);
-  water(cv::Rect(sc.p.truth.flow_region.x, sc.p.truth.flow_region.y, sc.p.truth.flow_region.width,
-                 sc.p.truth.flow_region.height))
-      .setTo(255);
+  rocks[0].name = "rock 1", rocks[1].name = "rock 2";
+  rocks[0].heights = {{{{480, 400}, {520, 400}}, 40.0}};
+  project.scene_objects.insert(project.scene_objects.end(), rocks.begin(), rocks.end());
   const SceneOptions so;
-  Scene scene3d = build_scene(sc.p.image, objects, water, 0, so, "bench");
-  scene3d.objects[2].moving = true;
-  BoatWake wake(sc.field.field, sc.field.solid, {boat}, 1800);
+  const Scene scene3d = pipeline::project_scene(project, bench_project().file, so);
   const SceneRenderer renderer(scene3d, so);
-  const cv::Size ws = water_texture_size(scene3d, 1280, 720);  // 1097 x 686
+  const cv::Size ws = water_texture_size(scene3d, 1280, 720);
   WaterTexture tex(ws.width, ws.height);
-  StrokeRenderer strokes(sc.p.image, sc.background, sc.obstacles);
+  StrokeRenderer strokes(sc.painting, sc.background, sc.keep_out, sc.ink_share);
   strokes.set_copy_size(ws.width, ws.height);
   SceneCamera cam = camera_from(default_camera(scene3d, so));
   cam.position[0] += 3, cam.position[1] += 2, cam.position[2] -= 4;
   double frame = 100;
-  wake.advance_to(frame);
-  auto build = [&](double f) {
-    std::vector<StrokeMesh> meshes;
-    for (std::size_t k = 0; k < sc.set.strokes.size(); ++k)
-      if (!sc.timeline->animated(static_cast<int>(k)))
-        meshes.push_back(painted_mesh(sc.ribbons[k]));
-    std::vector<StrokeInstance> instances = sc.timeline->at(f);
-    wake.advance_to(f);
-    wake.displace(instances);
-    for (const auto& in : instances)
-      meshes.push_back(instance_mesh(sc.set.strokes[in.stroke], sc.ribbons[in.stroke], in));
-    return meshes;
-  };
   // As the viewer does: the next frame's meshes are built while GL draws this one.
+  auto build = [&](double f) { return sc.meshes(f); };
   std::future<std::vector<StrokeMesh>> next = std::async(std::launch::async, build, frame);
   for (auto _ : state) {
     std::vector<StrokeMesh> meshes = next.get();
+    const std::vector<ObjectPose> poses = pipeline::moving_poses(scene3d, &sc, frame);
     next = std::async(std::launch::async, build, frame + 1);
     tex.bind();
-    strokes.draw(meshes, {0, 0, 1600, 1000});
+    strokes.draw(meshes, {0, 0, kWidth, kHeight});
     gl->bind();
-    const BoatPose pose = wake.pose(0, frame);
-    renderer.draw(cam, 1280, 720, tex.texture(), {{pose.offset, pose.opacity}});
+    renderer.draw(cam, 1280, 720, tex.texture(), poses);
     gl->finish();
     frame += 1;
   }

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "app/animation_pipeline.h"
+#include "app/pipeline/animation_pipeline.h"
 #include "core/image_io.h"
 #include "core/project.h"
 #include "tests/real/real_set.h"
@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 Project real_project(const test::RealPainting& r, std::string& file) {
   file = test::write_real_project(r, "real_bench");
-  return read_project(file, ExtractOptions().to_json(), app::animation_schema());
+  return read_project(file, ExtractOptions().to_json(), pipeline::animation_schema());
 }
 
 void BM_RealPrepare(benchmark::State& state, const std::string& name) {
@@ -26,7 +26,7 @@ void BM_RealPrepare(benchmark::State& state, const std::string& name) {
   const Project p = real_project(r, file);
   NullProgress np;
   for (auto _ : state)
-    benchmark::DoNotOptimize(app::prepare_animation(p, file, std::nullopt, 1u, np));
+    benchmark::DoNotOptimize(pipeline::prepare_animation(p, file, std::nullopt, 1u, np));
 }
 
 void BM_RealFrame(benchmark::State& state, const std::string& name) {
@@ -34,8 +34,8 @@ void BM_RealFrame(benchmark::State& state, const std::string& name) {
   std::string file;
   const Project p = real_project(r, file);
   NullProgress np;
-  const auto scene = app::prepare_animation(p, file, std::nullopt, 1u, np);
-  app::FrameRenderer renderer(*scene, r.painting.cols, r.painting.rows);
+  const auto scene = pipeline::prepare_animation(p, file, std::nullopt, 1u, np);
+  pipeline::FrameRenderer renderer(*scene, r.painting.cols, r.painting.rows);
   double frame = 0;
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(frame += 1));
 }

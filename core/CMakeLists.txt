@@ -1,7 +1,7 @@
 inkflow_add_library(core
   SOURCES
     atomic_file.cpp bspline.cpp geometry.cpp image_io.cpp json_io.cpp json_lines.cpp progress.cpp
-    project.cpp skeletal_deform.cpp stroke_io.cpp
+    project.cpp skeletal_deform.cpp stroke_io.cpp polygon_mask.cpp regions.cpp scissors_outline.cpp idw_heights.cpp
     synth/synthetic_flow.cpp synth/synthetic_painting.cpp
     field/flow_grid.cpp field/pressure_multigrid.cpp field/stable_fluids.cpp field/initial_field.cpp
     field/singularities.cpp field/harmonic_whirl.cpp field/tensor_smoothing.cpp

@@ -6,49 +6,6 @@
 #include <sstream>
 
 namespace inkflow {
-namespace {
-
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(text);
-  while (std::getline(in, part, ',')) parts.push_back(part);
-  if (!text.empty() && text.back() == ',') parts.emplace_back();
-  return parts;
-}
-
-std::optional<double> parse_double(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  while (end && *end == ' ') ++end;
-  if (end == s.c_str() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-}  // namespace
-
-std::optional<Rect> parse_rect(const std::string& text) {
-  const auto parts = split_commas(text);
-  if (parts.size() != 4) return std::nullopt;
-  int v[4];
-  for (int i = 0; i < 4; ++i) {
-    const auto d = parse_double(parts[i]);
-    if (!d || *d != std::floor(*d) || std::abs(*d) > 1e9) return std::nullopt;
-    v[i] = static_cast<int>(*d);
-  }
-  return Rect{v[0], v[1], v[2], v[3]};
-}
-
-std::optional<Vec2> parse_vec2(const std::string& text) {
-  const auto parts = split_commas(text);
-  if (parts.size() != 2) return std::nullopt;
-  const auto a = parse_double(parts[0]);
-  const auto b = parse_double(parts[1]);
-  if (!a || !b) return std::nullopt;
-  return Vec2{*a, *b};
-}
-
 double polyline_length(const Polyline& line) {
   double len = 0.0;
   for (std::size_t i = 1; i < line.size(); ++i) len += distance(line[i - 1], line[i]);

@@ -83,15 +83,11 @@ struct Rect {
   }
   /// True when the rectangle lies entirely inside a W x H image.
   bool inside_image(int image_width, int image_height) const {
-    return x >= 0 && y >= 0 && x + width <= image_width && y + height <= image_height;
+    return x >= 0 && y >= 0 && static_cast<long long>(x) + width <= image_width &&
+           static_cast<long long>(y) + height <= image_height;
   }
   bool operator==(const Rect& o) const = default;
 };
-
-/// Parses "x,y,w,h" (integers). Returns nullopt on any syntax error.
-std::optional<Rect> parse_rect(const std::string& text);
-/// Parses "a,b" as two doubles. Returns nullopt on any syntax error or non-finite value.
-std::optional<Vec2> parse_vec2(const std::string& text);
 
 /// A polyline (open unless stated otherwise), points in painting pixels.
 using Polyline = std::vector<Vec2>;

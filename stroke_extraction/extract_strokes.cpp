@@ -123,44 +123,6 @@ ExtractOptions ExtractOptions::with_json(const nlohmann::json& j, const std::str
   return o;
 }
 
-void validate_regions(const FlowRegions& regions, int W, int H, const std::string& name_rect,
-                      const std::string& name_polygon) {
-  for (const auto& r : regions.rects) {
-    const std::string txt = name_rect + " " + std::to_string(r.x) + "," + std::to_string(r.y) +
-                            "," + std::to_string(r.width) + "," + std::to_string(r.height);
-    if (r.empty()) throw InputError(txt, "region is empty (width and height must be positive)");
-    if (!r.inside_image(W, H))
-      throw InputError(
-          txt, "region lies outside the " + std::to_string(W) + "x" + std::to_string(H) + " image");
-  }
-  for (std::size_t i = 0; i < regions.polygons.size(); ++i) {
-    const auto& p = regions.polygons[i];
-    const std::string name = name_polygon + " polygon " + std::to_string(i);
-    if (p.size() < 3)
-      throw InputError(name, "needs at least 3 points, got " + std::to_string(p.size()));
-    for (const auto& v : p)
-      if (v.x < 0 || v.y < 0 || v.x > W || v.y > H)
-        throw InputError(name, "point (" + std::to_string(v.x) + ", " + std::to_string(v.y) +
-                                   ") lies outside the " + std::to_string(W) + "x" +
-                                   std::to_string(H) + " image");
-    if (polygon_self_intersects(p)) throw InputError(name, "crosses itself");
-    if (std::abs(polygon_area(p)) < 1.0) throw InputError(name, "has no area");
-  }
-}
-
-cv::Mat region_mask(const FlowRegions& regions, int W, int H) {
-  if (regions.rects.empty() && regions.polygons.empty())
-    return cv::Mat(H, W, CV_8U, cv::Scalar(255));
-  cv::Mat m = cv::Mat::zeros(H, W, CV_8U);
-  for (const auto& r : regions.rects) m(cv::Rect(r.x, r.y, r.width, r.height)).setTo(255);
-  for (const auto& p : regions.polygons) {
-    std::vector<std::vector<cv::Point>> pts(1);
-    for (const auto& v : p) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
-    cv::fillPoly(m, pts, cv::Scalar(255));
-  }
-  return m;
-}
-
 StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
                           const ExtractOptions& o, ProgressSink* progress) {
   INKFLOW_CHECK(!painting.empty());

@@ -8,6 +8,7 @@
 
 #include "core/geometry.h"
 #include "core/progress.h"
+#include "core/regions.h"
 #include "core/stroke.h"
 #include "stroke_extraction/ink_density.h"
 #include "stroke_extraction/ink_masses.h"
@@ -42,23 +43,6 @@ struct ExtractOptions {
   /// naming source.
   ExtractOptions with_json(const nlohmann::json& j, const std::string& source) const;
 };
-
-/// The flow regions to extract from: rectangles and polygons (painting pixels).
-/// An empty region list means the whole image.
-struct FlowRegions {
-  std::vector<Rect> rects;
-  std::vector<Polyline> polygons;
-};
-
-/// Throws InputError when a region is empty, leaves the W x H image, or a
-/// polygon has < 3 points, no area or crosses itself. name_rect/name_polygon
-/// name the input in messages (e.g. "--region", "poly.json").
-void validate_regions(const FlowRegions& regions, int width, int height,
-                      const std::string& name_rect = "--region",
-                      const std::string& name_polygon = "--polygon");
-
-/// CV_8UC1 W x H mask, 255 inside any region (all 255 when there is none).
-cv::Mat region_mask(const FlowRegions& regions, int width, int height);
 
 /// Extracts the strokes of the water in a CV_8UC3 BGR painting.
 /// Result coordinates are painting pixels (origin top-left, y down).

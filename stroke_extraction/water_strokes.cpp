@@ -6,6 +6,7 @@
 #include "core/bspline.h"
 #include "core/error.h"
 #include "core/json_io.h"
+#include "core/polygon_mask.h"
 #include "stroke_extraction/ink_density.h"
 #include "stroke_extraction/ink_segmentation.h"
 
@@ -185,12 +186,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   const InkSegmentation seg = segment_ink(ink.density, ink.noise);
   seg.mask.copyTo(out.ink(work));
   cv::Mat masses(work.size(), CV_8U, cv::Scalar(0));
-  for (const InkMass& m : set.obstacles) {
-    std::vector<std::vector<cv::Point>> pts(1);
-    for (const Vec2& v : m.outline)
-      pts[0].emplace_back(cvRound(v.x) - work.x, cvRound(v.y) - work.y);
-    if (pts[0].size() >= 3) cv::fillPoly(masses, pts, cv::Scalar(255));
-  }
+  for (const InkMass& m : set.obstacles) fill_polygon(masses, m.outline, 255, -work.tl());
   const cv::Mat reg = region(work);
   const cv::Mat rough = rough_ink(ink.density, seg.mask, direction, perpendicular, o.mask);
   if (water_override.empty()) {

@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/polygon_mask.h"
 
 namespace inkflow {
 
@@ -97,10 +98,7 @@ std::vector<std::array<Vec2, 2>> edge_constraints(const cv::Mat& painting, const
   cv::Mat edges;
   cv::Canny(grey, edges, o.canny_low, o.canny_high);
   // Only well inside the outline.
-  cv::Mat inside = cv::Mat::zeros(grey.size(), CV_8U);
-  std::vector<std::vector<cv::Point>> poly(1);
-  for (const Vec2& p : outline) poly[0].emplace_back(cvRound(p.x), cvRound(p.y));
-  cv::fillPoly(inside, poly, cv::Scalar(255));
+  cv::Mat inside = polygon_mask(outline, grey.size());
   const int r = static_cast<int>(std::ceil(o.clearance)) + 1;
   cv::erode(inside, inside, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}));
   edges &= inside;

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/imgproc/segmentation.hpp>
 #include <opencv2/photo.hpp>
 
 #include "core/error.h"
+#include "core/idw_heights.h"
+#include "core/polygon_mask.h"
+#include "core/regions.h"
+#include "core/scissors_outline.h"
 
 namespace inkflow {
 
@@ -16,105 +19,6 @@ nlohmann::json SceneOptions::to_json() const {
           {"units_per_pixel", units_per_pixel},
           {"inpaint_radius", inpaint_radius},
           {"outline_epsilon", outline_epsilon}};
-}
-
-cv::Mat polygon_mask(const Polyline& outline, cv::Size size) {
-  cv::Mat m = cv::Mat::zeros(size, CV_8U);
-  std::vector<std::vector<cv::Point>> poly(1);
-  for (const Vec2& p : outline) poly[0].emplace_back(cvRound(p.x), cvRound(p.y));
-  cv::fillPoly(m, poly, cv::Scalar(255));
-  return m;
-}
-
-namespace {
-
-void check_on_painting(const Polyline& points, const cv::Mat& painting, const std::string& name) {
-  for (const Vec2& p : points)
-    if (!(p.x >= 0 && p.y >= 0 && p.x < painting.cols && p.y < painting.rows))
-      throw InputError(name, "point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                                 ") lies off the " + std::to_string(painting.cols) + "x" +
-                                 std::to_string(painting.rows) + " painting");
-}
-
-}  // namespace
-
-Polyline scissors_outline(const cv::Mat& painting, const Polyline& points, double epsilon,
-                          const std::string& name) {
-  if (points.size() < 3) throw InputError(name, "needs at least 3 points round the object");
-  check_on_painting(points, painting, name);
-  cv::segmentation::IntelligentScissorsMB tool;
-  tool.setEdgeFeatureCannyParameters(32, 100);
-  tool.setGradientMagnitudeMaxLimit(200);
-  tool.applyImage(painting);
-  std::vector<cv::Point> path;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const cv::Point a(cvRound(points[k].x), cvRound(points[k].y));
-    const cv::Point b(cvRound(points[(k + 1) % points.size()].x),
-                      cvRound(points[(k + 1) % points.size()].y));
-    tool.buildMap(a);
-    std::vector<cv::Point> piece;
-    tool.getContour(b, piece, true);  // from a (the source) to b
-    if (!piece.empty() && piece.front() != a) std::reverse(piece.begin(), piece.end());
-    // Each piece ends where the next begins.
-    path.insert(path.end(), piece.begin(), piece.empty() ? piece.end() : piece.end() - 1);
-  }
-  // Pieces that leave a point and come back along the same pixels (points
-  // placed off the edge) make spurs: the outline is the outer boundary of
-  // what the path encloses.
-  cv::Mat filled = cv::Mat::zeros(painting.size(), CV_8U);
-  cv::drawContours(filled, std::vector<std::vector<cv::Point>>{path}, 0, cv::Scalar(255),
-                   cv::FILLED);
-  cv::morphologyEx(filled, filled, cv::MORPH_OPEN,
-                   cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
-  std::vector<std::vector<cv::Point>> outer;
-  cv::findContours(filled, outer, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  if (outer.empty())
-    throw InputError(name, "the points enclose no area along the painting's edges");
-  const auto largest = std::max_element(
-      outer.begin(), outer.end(),
-      [](const auto& a, const auto& b) { return cv::contourArea(a) < cv::contourArea(b); });
-  std::vector<cv::Point> simple;
-  cv::approxPolyDP(*largest, simple, epsilon, true);
-  Polyline outline;
-  for (const auto& p : simple) outline.push_back({p.x + 0.5, p.y + 0.5});
-  if (outline.size() < 3 || std::abs(polygon_area(outline)) < 1.0)
-    throw InputError(name, "the points enclose no area along the painting's edges");
-  if (polygon_self_intersects(outline))
-    throw InputError(name,
-                     "the outline Intelligent Scissors found crosses itself; add points round the "
-                     "object");
-  return outline;
-}
-
-std::vector<double> idw_heights(const std::vector<Vec2>& points, const Polyline& outline,
-                                const std::vector<HeightScribble>& scribbles, double power) {
-  std::vector<Vec2> at;
-  std::vector<double> h;
-  for (const auto& s : scribbles)
-    for (const Vec2& p : s.path.size() >= 2 ? resample_polyline(s.path, 2.0) : s.path)
-      at.push_back(p), h.push_back(s.height);
-  if (at.empty()) return std::vector<double>(points.size(), 0.0);
-  Polyline ring = outline;
-  if (!ring.empty()) ring.push_back(ring.front());
-  for (const Vec2& p : ring.size() >= 2 ? resample_polyline(ring, 2.0) : ring)
-    at.push_back(p), h.push_back(0.0);
-  std::vector<double> out(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    double num = 0, den = 0;
-    bool exact = false;
-    for (std::size_t k = 0; k < at.size() && !exact; ++k) {
-      const double d = distance(points[i], at[k]);
-      if (d < 1e-9) {
-        out[i] = h[k];
-        exact = true;
-        break;
-      }
-      const double w = 1.0 / std::pow(d, power);
-      num += w * h[k], den += w;
-    }
-    if (!exact) out[i] = num / den;
-  }
-  return out;
 }
 
 Scene build_scene(const cv::Mat& painting, const std::vector<SceneObjectSpec>& specs,
@@ -133,12 +37,13 @@ Scene build_scene(const cv::Mat& painting, const std::vector<SceneObjectSpec>& s
     ob.name = s.name;
     ob.depth = s.depth;
     if (!s.polygon.empty()) {
-      check_on_painting(s.polygon, painting, name);
+      check_points_on_image(s.polygon, painting.cols, painting.rows, name);
       ob.outline = s.polygon;
     } else {
       ob.outline = scissors_outline(painting, s.scribble, o.outline_epsilon, name);
     }
-    for (const auto& h : s.heights) check_on_painting(h.path, painting, name + " height scribble");
+    for (const auto& h : s.heights)
+      check_points_on_image(h.path, painting.cols, painting.rows, name + " height scribble");
     ob.mesh = mesh_object(painting, ob.outline, o.mesh, name);
     ob.heights = idw_heights(ob.mesh.vertices, ob.mesh.outline, s.heights, o.idw_power);
     const cv::Mat mask = polygon_mask(ob.mesh.outline, painting.size());

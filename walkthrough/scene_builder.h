@@ -44,23 +44,6 @@ struct Scene {
   double water_depth = 0;
 };
 
-/// The polygon's inside as a CV_8UC1 mask of size (255 inside, vertices
-/// rounded to pixels; cv::fillPoly).
-cv::Mat polygon_mask(const Polyline& outline, cv::Size size);
-
-/// Joins points round an object (painting pixels, >= 3, in order) into a
-/// closed outline along the painting's edges with Intelligent Scissors
-/// (cv::segmentation::IntelligentScissorsMB), simplified by epsilon px.
-/// Throws InputError naming `name` for a point off the painting.
-Polyline scissors_outline(const cv::Mat& painting, const Polyline& points, double epsilon,
-                          const std::string& name);
-
-/// Heights at points by inverse distance weighting of the height scribbles'
-/// points (resampled every 2 px) and of the outline's points at height 0:
-/// h(p) = sum w_i h_i / sum w_i, w_i = 1 / d_i^power (exact at a sample).
-std::vector<double> idw_heights(const std::vector<Vec2>& points, const Polyline& outline,
-                                const std::vector<HeightScribble>& scribbles, double power);
-
 /// Builds the scene. water: the flow-region mask (may be empty); source names
 /// the project in messages. Throws InputError for a bad object.
 Scene build_scene(const cv::Mat& painting, const std::vector<SceneObjectSpec>& objects,

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/json_io.h"
+#include "core/polygon_mask.h"
 
 namespace inkflow {
 
@@ -184,11 +185,7 @@ nlohmann::json FieldResult::to_json() const {
 
 cv::Mat obstacle_mask_from_strokes(const StrokeSet& s) {
   cv::Mat m = cv::Mat::zeros(s.image_height, s.image_width, CV_8U);
-  for (const auto& ob : s.obstacles) {
-    std::vector<std::vector<cv::Point>> pts(1);
-    for (const auto& p : ob.outline) pts[0].emplace_back(cvRound(p.x), cvRound(p.y));
-    if (pts[0].size() >= 3) cv::fillPoly(m, pts, cv::Scalar(255));
-  }
+  for (const auto& ob : s.obstacles) fill_polygon(m, ob.outline);
   return m;
 }
 

@@ -3,12 +3,31 @@
 #include <OpenImageIO/imageio.h>
 
 #include <filesystem>
+#include <optional>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace inkflow {
+
+namespace {
+/// The "inkflow:region" attribute: "x,y,w,h" (integers) as write_field_exr writes it.
+std::optional<Rect> region_attribute(const std::string& text) {
+  std::istringstream in(text);
+  int v[4];
+  char comma = 0;
+  for (int i = 0; i < 4; ++i) {
+    if (!(in >> v[i])) return std::nullopt;
+    if (i < 3 && (!(in >> comma) || comma != ',')) return std::nullopt;
+  }
+  std::string rest;
+  if (in >> rest) return std::nullopt;
+  return Rect{v[0], v[1], v[2], v[3]};
+}
+}  // namespace
 
 void write_field_exr(const std::string& path, const FlowGrid& f, const nlohmann::json& params) {
   INKFLOW_CHECK(f.nx > 0 && f.ny > 0);
@@ -46,7 +65,7 @@ FieldFile read_field_exr(const std::string& path) {
   Rect region{0, 0, spec.width, spec.height};
   const std::string r = spec.get_string_attribute("inkflow:region");
   if (!r.empty()) {
-    const auto parsed = parse_rect(r);
+    const auto parsed = region_attribute(r);
     if (!parsed || parsed->empty()) throw InputError(path, "bad inkflow:region '" + r + "'");
     region = *parsed;
   }

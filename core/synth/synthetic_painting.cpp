@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/json_io.h"
+#include "core/polygon_mask.h"
 
 namespace inkflow {
 
@@ -85,12 +86,6 @@ cv::Mat smooth_noise(int w, int h, double cell, Rng& rng) {
   cv::resize(grid, big, cv::Size(static_cast<int>(gw * cell), static_cast<int>(gh * cell)), 0, 0,
              cv::INTER_CUBIC);
   return big(cv::Rect(static_cast<int>(cell), static_cast<int>(cell), w, h)).clone();
-}
-
-std::vector<cv::Point> to_cv(const Polyline& p) {
-  std::vector<cv::Point> out;
-  for (const auto& v : p) out.emplace_back(cvRound(v.x), cvRound(v.y));
-  return out;
 }
 
 Polyline blob_outline(const Vec2& c, double r, Rng& rng, double roughness) {
@@ -411,8 +406,7 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
       poly.push_back({-2.0, -2.0});
       water_top = 1.4 * bank_h;
     }
-    std::vector<std::vector<cv::Point>> pts{to_cv(poly)};
-    cv::fillPoly(sc.obstacle, pts, cv::Scalar(255));
+    fill_polygon(sc.obstacle, poly);
     truth.obstacles.push_back({"bank", poly});
   }
   for (int k = 0; k < o.rocks; ++k) {
@@ -427,8 +421,7 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
       if (!ok) continue;
       sc.flow.rocks.push_back({c, r});
       Polyline outline = blob_outline(c, r * 1.04, rng, 0.16);
-      std::vector<std::vector<cv::Point>> pts{to_cv(outline)};
-      cv::fillPoly(sc.obstacle, pts, cv::Scalar(255));
+      fill_polygon(sc.obstacle, outline);
       cv::circle(sc.obstacle, cv::Point(cvRound(c.x), cvRound(c.y)), cvRound(r), cv::Scalar(255),
                  cv::FILLED);
       truth.obstacles.push_back({"rock", outline});
@@ -550,8 +543,7 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
     const Vec2 c{rng.uniform(0, W), rng.uniform(0, H)};
     const double r = rng.uniform(30.0, 100.0) * sc.scale;
     cv::Mat blob = cv::Mat::zeros(H, W, CV_32F);
-    std::vector<std::vector<cv::Point>> pts{to_cv(blob_outline(c, r, rng, 0.3))};
-    cv::fillPoly(blob, pts, cv::Scalar(1.0));
+    fill_polygon(blob, blob_outline(c, r, rng, 0.3), 1.0);
     cv::Mat ring;
     cv::GaussianBlur(blob, blob, cv::Size(0, 0), 6.0);
     ring = blob.mul(1.0 - blob) * 4.0;  // darker tide-line at the edge

@@ -10,12 +10,13 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
-#include "app/animation_pipeline.h"
+#include "app/pipeline/animation_pipeline.h"
 #include "core/image_io.h"
 #include "core/project.h"
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "tests/core/animation/pop_check.h"
+#include "tests/fixtures/synthetic_project.h"
 
 namespace inkflow {
 namespace {
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 
 struct Movie {
   SynthPainting painting;
-  std::unique_ptr<app::AnimationScene> scene;
+  std::unique_ptr<pipeline::AnimationScene> scene;
 };
 
 /// A synthetic painting and its project file in a temporary folder, prepared
@@ -34,19 +35,11 @@ Movie make_movie(std::uint64_t seed, int loop_frames, bool dense_aged = false) {
   SynthOptions o = dense_aged ? SynthOptions::dense_aged(seed) : SynthOptions();
   o.seed = seed;
   o.strokes = 60;
-  m.painting = generate_synthetic_painting(o);
-  const fs::path dir = fs::temp_directory_path() / ("inkflow_animate_" + std::to_string(seed));
-  fs::create_directories(dir);
-  write_image((dir / "painting.png").string(), m.painting.image);
-  Project p;
-  p.painting = "painting.png";
-  p.regions = {m.painting.truth.flow_region};
-  p.field.direction = m.painting.truth.flow.direction;
-  const std::string file = (dir / "project.json").string();
-  write_project(file, p);
-  const Project q = read_project(file, ExtractOptions().to_json(), app::animation_schema());
+  const test::SyntheticProject sp =
+      test::write_synthetic_project(o, "inkflow_animate_" + std::to_string(seed));
+  m.painting = sp.painting;
   NullProgress np;
-  m.scene = app::prepare_animation(q, file, loop_frames, 1u, np);
+  m.scene = pipeline::prepare_animation(sp.project, sp.file, loop_frames, 1u, np);
   return m;
 }
 
@@ -75,7 +68,7 @@ double mad(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask) {
 TEST(Animate, FrameZeroIsThePaintingAndInkMovesWithTheField) {
   const Movie m = make_movie(41, 0);
   const auto& sc = *m.scene;
-  app::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
+  pipeline::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
   const double mad0 = mad(r.render(0), sc.painting, sc.region);
   // Dense optical flow between consecutive frames where ink moves.
   double angle = 0;
@@ -110,7 +103,7 @@ class AnimateDensity : public ::testing::TestWithParam<std::pair<int, bool>> {};
 TEST_P(AnimateDensity, HoldsNoInkInObstaclesAndNothingChangesOutside) {
   const Movie m = make_movie(GetParam().first, 0, GetParam().second);
   const auto& sc = *m.scene;
-  app::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
+  pipeline::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
   const cv::Mat f0 = r.render(0);
   const double ink0 = ink(f0, sc.background, sc.region);
   cv::Mat obstacles = sc.obstacles & sc.region;
@@ -146,7 +139,7 @@ TEST(Animate, LoopLeadsBackIntoTheFirstFrame) {
   const int loop = 300;
   const Movie m = make_movie(41, loop);
   const auto& sc = *m.scene;
-  app::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
+  pipeline::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
   std::vector<cv::Mat> frames;
   for (int t = 0; t < loop; ++t) frames.push_back(r.render(t));
   double worst = 0;

@@ -9,11 +9,13 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
-#include "app/animation_pipeline.h"
-#include "app/scene_pipeline.h"
+#include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/scene_pipeline.h"
 #include "core/image_io.h"
+#include "core/polygon_mask.h"
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "tests/fixtures/synthetic_project.h"
 
 namespace inkflow {
 namespace {
@@ -26,7 +28,7 @@ struct BoatScene {
   Project project;
   std::string file;
   Polyline outline;
-  std::unique_ptr<app::AnimationScene> animation;
+  std::unique_ptr<pipeline::AnimationScene> animation;
 };
 
 /// Seed 41's painting (the stream flows left) with a dark boat painted at
@@ -36,37 +38,31 @@ BoatScene make_boat_scene(std::optional<int> loop_frames = std::nullopt) {
   SynthOptions o;
   o.seed = 41;
   o.strokes = 60;
-  SynthPainting p = generate_synthetic_painting(o);
-  cv::ellipse(p.image, cv::Point(kBoatX, kBoatY), {20, 8}, 0, 0, 360, cv::Scalar(50, 55, 60),
-              cv::FILLED, cv::LINE_AA);
-  const fs::path dir = fs::temp_directory_path() / "inkflow_boat_test";
-  fs::create_directories(dir);
-  write_image((dir / "painting.png").string(), p.image);
-  Project& pr = s.project;
-  pr.painting = "painting.png";
-  pr.regions = {p.truth.flow_region};
-  pr.field.direction = p.truth.flow.direction;
   for (int k = 0; k < 16; ++k) {
     const double a = 2 * M_PI * k / 16;
     s.outline.push_back({kBoatX + 23 * std::cos(a), kBoatY + 11 * std::sin(a)});
   }
-  SceneObjectSpec boat;
-  boat.name = "boat";
-  boat.polygon = s.outline;
-  boat.depth = 2;
-  pr.scene_objects = {boat};
-  ProjectObject mover;
-  mover.name = "boat";
-  mover.path = {{kBoatX, kBoatY}, {kBoatX, 460}};
-  mover.duration = 210 / (1.5 * 30);  // seconds for the path at 30 fps
-  mover.radius = kRadius;
-  mover.loop = false;
-  pr.objects = {mover};
-  s.file = (dir / "project.json").string();
-  write_project(s.file, pr);
-  s.project = read_project(s.file, ExtractOptions().to_json(), app::animation_schema());
+  const test::SyntheticProject sp =
+      test::write_synthetic_project(o, "inkflow_boat_test", [&](SynthPainting& p, Project& pr) {
+        cv::ellipse(p.image, cv::Point(kBoatX, kBoatY), {20, 8}, 0, 0, 360, cv::Scalar(50, 55, 60),
+                    cv::FILLED, cv::LINE_AA);
+        SceneObjectSpec boat;
+        boat.name = "boat";
+        boat.polygon = s.outline;
+        boat.depth = 2;
+        pr.scene_objects = {boat};
+        ProjectObject mover;
+        mover.name = "boat";
+        mover.path = {{kBoatX, kBoatY}, {kBoatX, 460}};
+        mover.duration = 210 / (1.5 * 30);  // seconds for the path at 30 fps
+        mover.radius = kRadius;
+        mover.loop = false;
+        pr.objects = {mover};
+      });
+  s.project = sp.project;
+  s.file = sp.file;
   NullProgress np;
-  s.animation = app::prepare_animation(s.project, s.file, loop_frames, 1u, np, 30);
+  s.animation = pipeline::prepare_animation(s.project, s.file, loop_frames, 1u, np, 30);
   return s;
 }
 
@@ -77,10 +73,9 @@ cv::Mat grey(const cv::Mat& bgr) {
 }
 
 cv::Mat outline_mask(const Polyline& outline, const Vec2& shift, cv::Size size) {
-  cv::Mat m = cv::Mat::zeros(size, CV_8U);
-  std::vector<std::vector<cv::Point>> pts(1);
-  for (const Vec2& v : outline) pts[0].emplace_back(cvRound(v.x + shift.x), cvRound(v.y + shift.y));
-  cv::fillPoly(m, pts, cv::Scalar(255));
+  Polyline moved = outline;
+  for (Vec2& v : moved) v += shift;
+  cv::Mat m = polygon_mask(moved, size);
   cv::erode(m, m, cv::Mat(), {-1, -1}, 2);  // the sprite's soft edge left out
   return m;
 }
@@ -100,7 +95,7 @@ TEST(Boat, MovesAlongItsPathAndItsPlaceShowsWater) {
   const auto& sc = *s.animation;
   ASSERT_EQ(sc.boats.size(), 1u);
   ASSERT_TRUE(sc.wake);
-  app::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
+  pipeline::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
   const cv::Size size = sc.painting.size();
   const cv::Mat painted = outline_mask(s.outline, {}, size);
   const cv::Mat g0 = grey(r.render(0));
@@ -176,7 +171,7 @@ TEST(Boat, TheStrokesPartAroundIt) {
 TEST(Boat, AShotShowsItWhereItHasMoved) {
   const BoatScene s = make_boat_scene();
   SceneOptions so;
-  const Scene scene = app::project_scene(s.project, s.file, so);
+  const Scene scene = pipeline::project_scene(s.project, s.file, so);
   ASSERT_TRUE(scene.objects[0].moving);
   const SceneCamera cam = camera_from(default_camera(scene, so));
   const int W = 800, H = 600;
@@ -200,8 +195,8 @@ TEST(Boat, AShotShowsItWhereItHasMoved) {
       }
     return sum / n;
   };
-  const cv::Mat shot0 = grey(app::render_shot(scene, s.animation.get(), so, cam, 0, W, H));
-  const cv::Mat shot60 = grey(app::render_shot(scene, s.animation.get(), so, cam, 60, W, H));
+  const cv::Mat shot0 = grey(pipeline::render_shot(scene, s.animation.get(), so, cam, 0, W, H));
+  const cv::Mat shot60 = grey(pipeline::render_shot(scene, s.animation.get(), so, cam, 60, W, H));
   const double boat = cv::mean(gp, outline_mask(s.outline, {}, gp.size()))[0];
   const double at0 = mean_at(shot0, {}), moved = mean_at(shot60, {0, 90}),
                left = mean_at(shot60, {});
@@ -220,7 +215,7 @@ TEST(Boat, ALoopWithABoatLeadsBackIntoTheFirstFrame) {
   // the first no more abruptly than any frame into the next.
   const BoatScene s = make_boat_scene(240);
   const auto& sc = *s.animation;
-  app::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
+  pipeline::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
   cv::Mat first, prev;
   double largest = 0;
   for (int f = 0; f < 240; ++f) {

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
-#include "app/animation_pipeline.h"
+#include "app/pipeline/animation_pipeline.h"
 #include "core/animation/texture_fill.h"
 #include "core/image_io.h"
 #include "core/project.h"
@@ -23,11 +23,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::unique_ptr<app::AnimationScene> prepare(const test::RealPainting& r) {
+std::unique_ptr<pipeline::AnimationScene> prepare(const test::RealPainting& r) {
   const std::string file = test::write_real_project(r, "real");
-  const Project q = read_project(file, ExtractOptions().to_json(), app::animation_schema());
+  const Project q = read_project(file, ExtractOptions().to_json(), pipeline::animation_schema());
   NullProgress np;
-  return app::prepare_animation(q, file, std::nullopt, 1u, np);
+  return pipeline::prepare_animation(q, file, std::nullopt, 1u, np);
 }
 
 class RealPaintings : public testing::TestWithParam<std::string> {};
@@ -65,7 +65,7 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   }
 
   const int W = r.painting.cols, H = r.painting.rows;
-  app::FrameRenderer renderer(*scene, W, H);
+  pipeline::FrameRenderer renderer(*scene, W, H);
   const cv::Mat f0 = renderer.render(0);
   cv::Mat d0;
   {

@@ -7,10 +7,11 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
-#include "app/scene_pipeline.h"
+#include "app/pipeline/scene_pipeline.h"
 #include "core/image_io.h"
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "tests/fixtures/synthetic_project.h"
 
 namespace inkflow {
 namespace {
@@ -21,7 +22,7 @@ struct ShotScene {
   Project project;
   std::string file;
   Scene scene;
-  std::unique_ptr<app::AnimationScene> animation;
+  std::unique_ptr<pipeline::AnimationScene> animation;
   SceneOptions options;
 };
 
@@ -31,28 +32,22 @@ ShotScene make_scene(double rock_depth, const std::string& folder = "inkflow_sho
   SynthOptions o;
   o.seed = 41;
   o.strokes = 60;
-  const SynthPainting p = generate_synthetic_painting(o);
-  const fs::path dir = fs::temp_directory_path() / folder;
-  fs::create_directories(dir);
-  write_image((dir / "painting.png").string(), p.image);
-  Project& pr = s.project;
-  pr.painting = "painting.png";
-  pr.regions = {p.truth.flow_region};
-  pr.field.direction = p.truth.flow.direction;
-  SceneObjectSpec rock;
-  rock.name = "rock";
-  for (int k = 0; k < 20; ++k) {
-    const double a = 2 * M_PI * k / 20;
-    rock.polygon.push_back({350 + 36 * std::cos(a), 170 + 36 * std::sin(a)});
-  }
-  rock.depth = rock_depth;
-  pr.scene_objects = {rock};
-  s.file = (dir / "project.json").string();
-  write_project(s.file, pr);
-  s.project = read_project(s.file, ExtractOptions().to_json(), app::animation_schema());
-  s.scene = app::project_scene(s.project, s.file, s.options);
+  const test::SyntheticProject sp =
+      test::write_synthetic_project(o, folder, [&](SynthPainting&, Project& pr) {
+        SceneObjectSpec rock;
+        rock.name = "rock";
+        for (int k = 0; k < 20; ++k) {
+          const double a = 2 * M_PI * k / 20;
+          rock.polygon.push_back({350 + 36 * std::cos(a), 170 + 36 * std::sin(a)});
+        }
+        rock.depth = rock_depth;
+        pr.scene_objects = {rock};
+      });
+  s.project = sp.project;
+  s.file = sp.file;
+  s.scene = pipeline::project_scene(s.project, s.file, s.options);
   NullProgress np;
-  s.animation = app::prepare_animation(s.project, s.file, std::nullopt, 1u, np);
+  s.animation = pipeline::prepare_animation(s.project, s.file, std::nullopt, 1u, np);
   return s;
 }
 
@@ -66,7 +61,8 @@ TEST(Shot, AFrontalShotShowsThePaintingWhereExpected) {
   const ShotScene s = make_scene(0);  // the rock on the painting's plane
   const SceneCamera cam = camera_from(default_camera(s.scene, s.options));
   const int W = 800, H = 600;
-  const cv::Mat shot = grey(app::render_shot(s.scene, s.animation.get(), s.options, cam, 0, W, H));
+  const cv::Mat shot =
+      grey(pipeline::render_shot(s.scene, s.animation.get(), s.options, cam, 0, W, H));
   // Facing the painting's centre: painting px -> screen px is a scale about the centres.
   const double u = s.options.units_per_pixel;
   const double dist = cam.position[2] - cam.target[2];
@@ -101,8 +97,8 @@ TEST(Shot, TwoCamerasGiveParallaxAndTheWaterMoves) {
   SceneCamera left = camera_from(default_camera(s.scene, s.options)), right = left;
   right.position[0] += 0.4, right.target[0] += 0.4;  // 40 px to the right, same direction
   const int W = 800, H = 600;
-  const cv::Mat a = app::render_shot(s.scene, s.animation.get(), s.options, left, 0, W, H);
-  const cv::Mat b = app::render_shot(s.scene, s.animation.get(), s.options, right, 0, W, H);
+  const cv::Mat a = pipeline::render_shot(s.scene, s.animation.get(), s.options, left, 0, W, H);
+  const cv::Mat b = pipeline::render_shot(s.scene, s.animation.get(), s.options, right, 0, W, H);
   // Screen windows: round the rock, and on the background (the bank, top left).
   const double rock_shift = shift(a, b, {380, 170, 128, 128});
   const double bank_shift = shift(a, b, {40, 20, 128, 64});
@@ -111,7 +107,8 @@ TEST(Shot, TwoCamerasGiveParallaxAndTheWaterMoves) {
   EXPECT_GT(bank_shift, 5.0);
   EXPECT_GT(rock_shift, 1.2 * bank_shift);
   // The water carries the animation: at 3 s the water differs, the bank does not.
-  const cv::Mat later = app::render_shot(s.scene, s.animation.get(), s.options, left, 90, W, H);
+  const cv::Mat later =
+      pipeline::render_shot(s.scene, s.animation.get(), s.options, left, 90, W, H);
   cv::Mat d;
   cv::absdiff(grey(a), grey(later), d);
   const double water = cv::mean(d(cv::Rect(100, 250, 600, 300)))[0];
@@ -129,7 +126,7 @@ TEST(Shot, AScribbleInTheViewerAddsAnObjectToTheProject) {
     const double a = 2 * M_PI * k / 8;
     clicks.push_back({508 + 42 * std::cos(a), 412 + 42 * std::sin(a)});
   }
-  const ScribbleResult r = app::add_scribbled_object(s.project, s.file, s.options, clicks);
+  const ScribbleResult r = pipeline::add_scribbled_object(s.project, s.file, s.options, clicks);
   std::printf("scribble: %s\n", r.message.c_str());
   ASSERT_TRUE(r.scene);
   ASSERT_EQ(r.scene->objects.size(), 2u);
@@ -138,7 +135,8 @@ TEST(Shot, AScribbleInTheViewerAddsAnObjectToTheProject) {
   EXPECT_GT(area, 0.6 * M_PI * 32 * 32);
   EXPECT_LT(area, 1.4 * M_PI * 32 * 32);
   // The project file has it, and reads back.
-  const Project again = read_project(s.file, ExtractOptions().to_json(), app::animation_schema());
+  const Project again =
+      read_project(s.file, ExtractOptions().to_json(), pipeline::animation_schema());
   ASSERT_EQ(again.scene_objects.size(), 2u);
   EXPECT_EQ(again.scene_objects[1].name, "object 2");
   EXPECT_EQ(again.scene_objects[1].scribble.size(), 8u);
@@ -146,10 +144,10 @@ TEST(Shot, AScribbleInTheViewerAddsAnObjectToTheProject) {
   // A scribble off the painting changes nothing.
   Polyline off = clicks;
   off[2] = {5000, 10};
-  const ScribbleResult bad = app::add_scribbled_object(s.project, s.file, s.options, off);
+  const ScribbleResult bad = pipeline::add_scribbled_object(s.project, s.file, s.options, off);
   EXPECT_FALSE(bad.scene);
   EXPECT_NE(bad.message.find("not added"), std::string::npos) << bad.message;
-  EXPECT_EQ(read_project(s.file, ExtractOptions().to_json(), app::animation_schema())
+  EXPECT_EQ(read_project(s.file, ExtractOptions().to_json(), pipeline::animation_schema())
                 .scene_objects.size(),
             2u);
 }

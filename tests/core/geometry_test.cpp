@@ -5,28 +5,13 @@
 namespace inkflow {
 namespace {
 
-TEST(ParseRect, AcceptsFourIntegers) {
-  const auto r = parse_rect("10,20,30,40");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(*r, (Rect{10, 20, 30, 40}));
-}
-
-TEST(ParseRect, RejectsMalformed) {
-  for (const char* bad : {"", "1,2,3", "1,2,3,4,5", "a,b,c,d", "1.5,2,3,4", "1,2,3,", "1,,3,4"})
-    EXPECT_FALSE(parse_rect(bad)) << bad;
-}
-
-TEST(ParseVec2, RejectsNonFinite) {
-  EXPECT_TRUE(parse_vec2("1,-0.5"));
-  EXPECT_FALSE(parse_vec2("nan,1"));
-  EXPECT_FALSE(parse_vec2("inf,1"));
-  EXPECT_FALSE(parse_vec2("1"));
-}
-
 TEST(Rect, InsideImage) {
   EXPECT_TRUE((Rect{0, 0, 10, 10}).inside_image(10, 10));
   EXPECT_FALSE((Rect{1, 0, 10, 10}).inside_image(10, 10));
   EXPECT_FALSE((Rect{-1, 0, 5, 5}).inside_image(10, 10));
+  // Corners near INT_MAX do not overflow into "inside".
+  EXPECT_FALSE((Rect{2147483000, 0, 2000, 10}).inside_image(10, 10));
+  EXPECT_FALSE((Rect{0, 5, 10, 2147483647}).inside_image(10, 10));
 }
 
 TEST(Polyline, ResampleKeepsEndsAndSpacing) {

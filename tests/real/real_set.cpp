@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/polygon_mask.h"
 #include "core/project.h"
 #include "stroke_extraction/ink_density.h"
 
@@ -28,14 +29,10 @@ std::vector<std::string> real_set_names() {
 
 namespace {
 cv::Mat fill(const nlohmann::json& polys, cv::Size size, const std::string& src) {
-  cv::Mat m = cv::Mat::zeros(size, CV_8U);
-  for (std::size_t i = 0; i < polys.size(); ++i) {
-    const Polyline p = json_points(polys[i], src + " " + std::to_string(i));
-    std::vector<std::vector<cv::Point>> pts(1);
-    for (const Vec2& v : p) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
-    cv::fillPoly(m, pts, cv::Scalar(255));
-  }
-  return m;
+  std::vector<Polyline> list;
+  for (std::size_t i = 0; i < polys.size(); ++i)
+    list.push_back(json_points(polys[i], src + " " + std::to_string(i)));
+  return polygons_mask(list, size);
 }
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <opencv2/ximgproc.hpp>
 
 #include "core/error.h"
+#include "core/polygon_mask.h"
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/skeleton_graph.h"
 #include "tests/stroke_extraction/extraction_scoring.h"
@@ -119,16 +120,9 @@ TEST(ExtractStrokes, RocksAndBanksAreObstaclesNotStrokes) {
   EXPECT_EQ(inside, 0) << "of " << total;
   // Every true obstacle is found: most of its area is covered by an obstacle candidate.
   cv::Mat found = cv::Mat::zeros(p.image.size(), CV_8U);
-  for (const auto& m : set.obstacles) {
-    std::vector<std::vector<cv::Point>> pts(1);
-    for (const auto& v : m.outline) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
-    cv::fillPoly(found, pts, cv::Scalar(255));
-  }
+  for (const auto& m : set.obstacles) fill_polygon(found, m.outline);
   for (const auto& ob : p.truth.obstacles) {
-    cv::Mat truth = cv::Mat::zeros(p.image.size(), CV_8U);
-    std::vector<std::vector<cv::Point>> pts(1);
-    for (const auto& v : ob.outline) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
-    cv::fillPoly(truth, pts, cv::Scalar(255));
+    const cv::Mat truth = polygon_mask(ob.outline, p.image.size());
     const double area = cv::countNonZero(truth);
     const double hit = cv::countNonZero(truth & found);
     EXPECT_GT(hit / area, 0.85) << ob.kind;

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "core/polygon_mask.h"
 #include "walkthrough/gltf_export.h"
 #include "walkthrough/object_mesh.h"
 
@@ -41,10 +42,7 @@ inline std::vector<GltfLayer> gltf_test_layers() {
   for (const auto& t : rock.triangles) obj.triangles.push_back({t[0], t[2], t[1]});
   cv::Mat bgra;
   cv::cvtColor(img, bgra, cv::COLOR_BGR2BGRA);
-  cv::Mat alpha = cv::Mat::zeros(img.size(), CV_8U);
-  std::vector<std::vector<cv::Point>> poly(1);
-  for (const Vec2& p : outline) poly[0].emplace_back(cvRound(p.x), cvRound(p.y));
-  cv::fillPoly(alpha, poly, cv::Scalar(255));
+  const cv::Mat alpha = polygon_mask(outline, img.size());
   cv::insertChannel(alpha, bgra, 3);
   obj.texture = bgra;
   obj.extras = {{"depth", 1.0}, {"kind", "object"}};

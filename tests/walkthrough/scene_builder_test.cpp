@@ -1,6 +1,5 @@
-// The 2.5D scene (issue 5, Sec. 4.1): Intelligent Scissors snap scribbled
-// points to the object's edge; heights meet their scribbles and the outline
-// stays at 0; the background has the objects inpainted; layers sit at depth.
+// The 2.5D scene (issue 5, Sec. 4.1): the background has the objects
+// inpainted; layers sit at depth.
 #include "walkthrough/scene_builder.h"
 
 #include <gtest/gtest.h>
@@ -17,51 +16,6 @@ cv::Mat rock_painting() {
   cv::Mat img(300, 400, CV_8UC3, cv::Scalar(210, 225, 235));
   cv::ellipse(img, {200, 150}, {100, 70}, 0, 0, 360, cv::Scalar(90, 95, 100), cv::FILLED);
   return img;
-}
-
-/// Distance from p to the ellipse (200, 150), semi-axes 100, 70 (sampled).
-double to_ellipse(const Vec2& p) {
-  double best = 1e30;
-  for (int k = 0; k < 2000; ++k) {
-    const double a = 2 * M_PI * k / 2000;
-    best = std::min(best, distance(p, {200 + 100 * std::cos(a), 150 + 70 * std::sin(a)}));
-  }
-  return best;
-}
-
-TEST(SceneBuilder, IntelligentScissorsSnapToTheEdge) {
-  const cv::Mat img = rock_painting();
-  Polyline clicks;  // 8 points 12 px outside the rock's edge
-  for (int k = 0; k < 8; ++k) {
-    const double a = 2 * M_PI * k / 8;
-    clicks.push_back({200 + 112 * std::cos(a), 150 + 82 * std::sin(a)});
-  }
-  const Polyline outline = scissors_outline(img, clicks, 1.0, "rock");
-  double mean = 0, clicked = 0;
-  for (const Vec2& p : outline) mean += to_ellipse(p);
-  for (const Vec2& p : clicks) clicked += to_ellipse(p);
-  mean /= outline.size(), clicked /= clicks.size();
-  std::printf("scissors outline: %zu points, mean distance to the edge %.2f px (clicks %.2f px)\n",
-              outline.size(), mean, clicked);
-  EXPECT_LT(mean, 2.5);
-  EXPECT_GT(clicked, 10.0);
-  EXPECT_FALSE(polygon_self_intersects(outline));
-  EXPECT_THROW(scissors_outline(img, {{10, 10}, {500, 10}, {10, 200}}, 1.0, "rock"), InputError);
-}
-
-TEST(SceneBuilder, HeightsMeetTheirScribblesAndTheOutlineStaysAtZero) {
-  const Polyline outline = {{100, 100}, {300, 100}, {300, 200}, {100, 200}};
-  const std::vector<HeightScribble> scribbles = {{{{180, 150}, {220, 150}}, 40.0}};
-  std::vector<Vec2> at = {{180, 150}, {200, 150}, {100, 100}, {300, 150}, {150, 150}, {200, 110}};
-  const auto h = idw_heights(at, outline, scribbles, 2.0);
-  EXPECT_NEAR(h[0], 40.0, 1e-9);  // on the scribble
-  EXPECT_NEAR(h[1], 40.0, 1e-9);
-  EXPECT_NEAR(h[2], 0.0, 1e-9);  // on the outline
-  EXPECT_NEAR(h[3], 0.0, 1e-9);
-  EXPECT_GT(h[4], 0.0);  // between: inside (0, 40)
-  EXPECT_LT(h[4], 40.0);
-  EXPECT_LT(h[5], h[4]);  // nearer the outline, lower
-  EXPECT_EQ(idw_heights(at, outline, {}, 2.0), std::vector<double>(at.size(), 0.0));
 }
 
 TEST(SceneBuilder, ObjectsAreCutOutLiftedAndInpaintedAway) {

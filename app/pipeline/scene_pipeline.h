@@ -7,13 +7,13 @@
 #include <optional>
 #include <string>
 
-#include "app/animation_pipeline.h"
+#include "app/pipeline/animation_pipeline.h"
 #include "core/project.h"
 #include "walkthrough/scene_builder.h"
 #include "walkthrough/scene_renderer.h"
 #include "walkthrough/viewer.h"
 
-namespace inkflow::app {
+namespace inkflow::pipeline {
 
 /// The project's scene: objects, background, and the water (the flow regions
 /// less the still objects' outlines). Scene objects named like a moving
@@ -43,4 +43,4 @@ cv::Mat render_shot(const Scene& scene, const AnimationScene* animation,
                     const SceneOptions& options, const SceneCamera& camera, double frame, int width,
                     int height);
 
-}  // namespace inkflow::app
+}  // namespace inkflow::pipeline

@@ -1,20 +1,22 @@
-#include "app/animation_pipeline.h"
+#include "app/pipeline/animation_pipeline.h"
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
-#include "app/input_checks.h"
+#include "app/pipeline/input_checks.h"
 #include "core/animation/background.h"
 #include "core/animation/texture_fill.h"
 #include "core/animation/texture_flow.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/polygon_mask.h"
+#include "core/scissors_outline.h"
 #include "core/stroke_io.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/scene_builder.h"
 
-namespace inkflow::app {
+namespace inkflow::pipeline {
 
 nlohmann::json animation_schema() {
   return {{"groups", PatternGroupOptions().to_json()},
@@ -306,11 +308,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     check_same_size(m, painting, p.resolve(p.obstacle_mask));
     mask |= m > 0;
   }
-  for (const auto& poly : p.obstacle_polygons) {
-    std::vector<std::vector<cv::Point>> pts(1);
-    for (const auto& v : poly) pts[0].emplace_back(cvRound(v.x), cvRound(v.y));
-    cv::fillPoly(mask, pts, cv::Scalar(255));
-  }
+  for (const auto& poly : p.obstacle_polygons) fill_polygon(mask, poly);
   // The boats: their painted places are water they leave (no obstacle, no strokes).
   ProjectBoats pb = project_boats(p, path, painting, fps);
   const std::vector<Boat>& boats = pb.boats;
@@ -471,4 +469,4 @@ cv::Mat FrameRenderer::render(double frame) {
   return img;
 }
 
-}  // namespace inkflow::app
+}  // namespace inkflow::pipeline

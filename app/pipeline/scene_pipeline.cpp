@@ -1,4 +1,4 @@
-#include "app/scene_pipeline.h"
+#include "app/pipeline/scene_pipeline.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -8,11 +8,12 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/polygon_mask.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/headless_gl.h"
 #include "walkthrough/stroke_renderer.h"
 
-namespace inkflow::app {
+namespace inkflow::pipeline {
 
 Scene project_scene(const Project& p, const std::string& path, const SceneOptions& options) {
   if (p.scene_objects.empty())
@@ -30,9 +31,7 @@ Scene project_scene(const Project& p, const std::string& path, const SceneOption
   if (!scene.water.empty())
     for (const auto& ob : scene.objects) {
       if (ob.moving) continue;
-      std::vector<std::vector<cv::Point>> poly(1);
-      for (const Vec2& v : ob.mesh.outline) poly[0].emplace_back(cvRound(v.x), cvRound(v.y));
-      cv::fillPoly(scene.water, poly, cv::Scalar(0));
+      fill_polygon(scene.water, ob.mesh.outline, 0);
     }
   return scene;
 }
@@ -117,4 +116,4 @@ cv::Mat render_shot(const Scene& scene, const AnimationScene* animation,
   return gl.read_pixels();
 }
 
-}  // namespace inkflow::app
+}  // namespace inkflow::pipeline

@@ -24,7 +24,7 @@
 #include "walkthrough/headless_gl.h"
 #include "walkthrough/stroke_renderer.h"
 
-namespace inkflow::app {
+namespace inkflow::pipeline {
 
 /// The project file's "animation" section: {"groups": PatternGroupOptions,
 /// "timeline": TimelineOptions, "boats": BoatWakeOptions, "texture":
@@ -147,4 +147,4 @@ class FrameRenderer {
   cv::Mat base_;  ///< the background with the water's texture at the frame
 };
 
-}  // namespace inkflow::app
+}  // namespace inkflow::pipeline

@@ -1,15 +1,11 @@
-#include "app/input_checks.h"
-
-#include "core/json_io.h"
+#include "app/pipeline/input_checks.h"
 
 #include <filesystem>
-#include <sstream>
-
-#include <cmath>
 
 #include "core/error.h"
+#include "core/json_io.h"
 
-namespace inkflow::app {
+namespace inkflow::pipeline {
 
 namespace {
 std::string size_text(int w, int h) {
@@ -28,23 +24,6 @@ void check_strokes_fit(const StrokeSet& s, const cv::Mat& painting, const std::s
     throw InputError(name, "is for a " + size_text(s.image_width, s.image_height) +
                                " image, but the painting is " +
                                size_text(painting.cols, painting.rows));
-}
-
-Vec2 parse_direction(const std::string& text) {
-  const auto dir = parse_vec2(text);
-  if (!dir || !std::isfinite(dir->x) || !std::isfinite(dir->y) || norm(*dir) == 0)
-    throw InputError("--direction " + text, "expected a non-zero dx,dy");
-  return normalized(*dir);
-}
-
-cv::Size parse_size(const std::string& text, const std::string& option) {
-  int w = 0, h = 0;
-  char x = 0;
-  std::istringstream s(text);
-  std::string rest;
-  if (!(s >> w >> x >> h) || x != 'x' || (s >> rest) || w < 16 || h < 16 || w > 7680 || h > 4320)
-    throw InputError(option + " " + text, "expected WxH between 16x16 and 7680x4320");
-  return {w, h};
 }
 
 std::vector<Polyline> read_polygons_file(const std::string& path) {
@@ -78,4 +57,4 @@ void check_not_an_input(const std::string& output, const std::vector<std::string
   }
 }
 
-}  // namespace inkflow::app
+}  // namespace inkflow::pipeline

@@ -7,7 +7,7 @@
 
 #include "core/stroke.h"
 
-namespace inkflow::app {
+namespace inkflow::pipeline {
 
 /// Throws InputError(name, "is WxH, the painting is WxH") unless image has the painting's size.
 void check_same_size(const cv::Mat& image, const cv::Mat& painting, const std::string& name);
@@ -15,10 +15,6 @@ void check_same_size(const cv::Mat& image, const cv::Mat& painting, const std::s
 /// Throws InputError(name, "is for a WxH image, but the painting is WxH") unless the
 /// strokes were extracted from an image of the painting's size.
 void check_strokes_fit(const StrokeSet& strokes, const cv::Mat& painting, const std::string& name);
-
-/// The unit global flow direction from "dx,dy" (the --direction option);
-/// throws InputError("--direction <text>", ...) unless it is finite and non-zero.
-Vec2 parse_direction(const std::string& text);
 
 /// Polygons from a JSON file: one polygon [[x,y],...], a list of them, or
 /// {"polygons": [...]}; InputError naming the file otherwise.
@@ -33,7 +29,4 @@ inline constexpr const char* kBlankWater =
     "no water strokes found; the water is left blank (it stays still; transfer stroke groups "
     "onto it to animate it)";
 
-/// "WxH" between 16x16 and 7680x4320; InputError naming option otherwise.
-cv::Size parse_size(const std::string& text, const std::string& option);
-
-}  // namespace inkflow::app
+}  // namespace inkflow::pipeline

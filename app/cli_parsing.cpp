@@ -1,0 +1,71 @@
+#include "app/cli_parsing.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+
+namespace inkflow::app {
+
+namespace {
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(text);
+  while (std::getline(in, part, ',')) parts.push_back(part);
+  if (!text.empty() && text.back() == ',') parts.emplace_back();
+  return parts;
+}
+
+std::optional<double> parse_double(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  while (end && *end == ' ') ++end;
+  if (end == s.c_str() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+std::optional<Rect> parse_rect(const std::string& text) {
+  const auto parts = split_commas(text);
+  if (parts.size() != 4) return std::nullopt;
+  int v[4];
+  for (int i = 0; i < 4; ++i) {
+    const auto d = parse_double(parts[i]);
+    if (!d || *d != std::floor(*d) || std::abs(*d) > 1e9) return std::nullopt;
+    v[i] = static_cast<int>(*d);
+  }
+  return Rect{v[0], v[1], v[2], v[3]};
+}
+
+std::optional<Vec2> parse_vec2(const std::string& text) {
+  const auto parts = split_commas(text);
+  if (parts.size() != 2) return std::nullopt;
+  const auto a = parse_double(parts[0]);
+  const auto b = parse_double(parts[1]);
+  if (!a || !b) return std::nullopt;
+  return Vec2{*a, *b};
+}
+
+Vec2 parse_direction(const std::string& text) {
+  const auto dir = parse_vec2(text);
+  if (!dir || norm(*dir) == 0) throw InputError("--direction " + text, "expected a non-zero dx,dy");
+  return normalized(*dir);
+}
+
+cv::Size parse_size(const std::string& text, const std::string& option) {
+  int w = 0, h = 0;
+  char x = 0;
+  std::istringstream s(text);
+  std::string rest;
+  if (!(s >> w >> x >> h) || x != 'x' || (s >> rest) || w < 16 || h < 16 || w > 7680 || h > 4320)
+    throw InputError(option + " " + text, "expected WxH between 16x16 and 7680x4320");
+  return {w, h};
+}
+
+}  // namespace inkflow::app

@@ -1,0 +1,26 @@
+// Command-line values the subcommands parse (argv text to values): the only
+// place flag text is read; InputError names the flag and the text.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+
+#include "core/geometry.h"
+
+namespace inkflow::app {
+
+/// Parses "x,y,w,h" (integers, |v| <= 1e9). Returns nullopt on any syntax error.
+std::optional<Rect> parse_rect(const std::string& text);
+
+/// Parses "a,b" as two doubles. Returns nullopt on any syntax error or non-finite value.
+std::optional<Vec2> parse_vec2(const std::string& text);
+
+/// The unit global flow direction from "dx,dy" (the --direction option);
+/// throws InputError("--direction <text>", ...) unless it is finite and non-zero.
+Vec2 parse_direction(const std::string& text);
+
+/// "WxH" between 16x16 and 7680x4320; InputError naming option (the flag) otherwise.
+cv::Size parse_size(const std::string& text, const std::string& option);
+
+}  // namespace inkflow::app
