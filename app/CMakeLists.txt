@@ -2,7 +2,7 @@ add_subdirectory(pipeline)
 
 # Command-line text to values (the only argv parsing), shared with the tests.
 inkflow_add_library(cli
-  SOURCES cli_parsing.cpp
+  SOURCES cli_parsing.cpp stderr_progress.cpp
   PUBLIC_DEPS inkflow::core opencv_core)
 
 add_executable(inkflow main.cpp commands_synth.cpp commands_extract.cpp commands_field.cpp commands_init.cpp commands_groups.cpp commands_animate.cpp commands_scene.cpp commands_shot.cpp commands_view.cpp)

@@ -11,7 +11,9 @@
 #include "app/cli_parsing.h"
 #include "app/commands.h"
 #include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/frame_renderer.h"
 #include "app/pipeline/input_checks.h"
+#include "app/stderr_progress.h"
 #include "core/animation/background.h"
 #include "core/animation/pattern_groups.h"
 #include "core/animation/stroke_mesh.h"
@@ -66,7 +68,7 @@ Command add_animate_command(CLI::App& app) {
     }
     if (!a->frames.empty() && fs::exists(a->frames) && !fs::is_directory(a->frames))
       throw InputError("--frames " + a->frames, "exists and is not a folder");
-    const Project p = read_project(a->project, ExtractOptions().to_json(), animation_schema());
+    const Project p = pipeline::read_project_file(a->project);
     const int frames = std::max(1, static_cast<int>(std::lround(a->seconds * a->fps)));
     StderrProgress progress;
     std::optional<int> loop;

@@ -6,6 +6,7 @@
 #include "app/cli_parsing.h"
 #include "app/commands.h"
 #include "app/pipeline/input_checks.h"
+#include "app/stderr_progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/field/initial_field.h"

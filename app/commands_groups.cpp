@@ -69,7 +69,7 @@ Command add_groups_command(CLI::App& app) {
     const PatternGroups g =
         group_strokes(set.strokes, field.field, regions_from_params(field.params, a->field), a->o);
     nlohmann::json j = g.to_json();
-    j["params"] = a->o.to_json();
+    j["params"] = options_to_json(a->o);
     j["strokes"] = a->strokes;
     j["field"] = a->field;
     write_json_file(a->out, j);

@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/input_checks.h"
+#include "app/stderr_progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -85,7 +86,7 @@ Command add_init_command(CLI::App& app) {
     p.field.relation = parse_relation(a->relation, "--relation");
     const ExtractOptions eo;
     p.extraction = eo.to_json();
-    p.animation = animation_schema();
+    p.animation = AnimationOptions();
     // The strokes and the water, found now to report them (and cached with --extract).
     StderrProgress progress;
     const StrokeWater w = strokes_and_water(p, a->out, painting, regions, eo, progress);

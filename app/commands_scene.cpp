@@ -35,7 +35,7 @@ Command add_scene_command(CLI::App& app) {
   return [a]() {
     check_output_path(a->out);
     if (fs::path(a->out).extension() != ".glb") throw InputError(a->out, "must end in .glb");
-    const Project p = read_project(a->project, ExtractOptions().to_json(), nlohmann::json());
+    const Project p = pipeline::read_project_file(a->project);
     const SceneOptions so;
     const Scene scene = project_scene(p, a->project, so);
     const cv::Mat& painting = scene.painting;

@@ -10,6 +10,7 @@
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/input_checks.h"
 #include "app/pipeline/scene_pipeline.h"
+#include "app/stderr_progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -66,7 +67,7 @@ Command add_shot_command(CLI::App& app) {
     if (!(a->fps > 0 && a->fps <= 240)) throw InputError("--fps", "must lie in (0, 240]");
     const cv::Size size = parse_size(a->size, "--size");
     const int W = size.width, H = size.height;
-    const Project p = read_project(a->project, ExtractOptions().to_json(), animation_schema());
+    const Project p = pipeline::read_project_file(a->project);
     const SceneOptions so;
     const Scene scene = project_scene(p, a->project, so);
     SceneCamera camera = camera_from(default_camera(scene, so));

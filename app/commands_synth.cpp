@@ -1,6 +1,7 @@
 // inkflow synth: a synthetic ink painting of water with its ground truth.
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "app/commands.h"
@@ -12,6 +13,34 @@
 #include "core/synth/synthetic_painting.h"
 
 namespace inkflow::app {
+
+namespace {
+
+/// The generator's options are checked by their schema, which names them by
+/// key; the command names its flags.
+void check_flags(const SynthOptions& o) {
+  static const std::map<std::string, std::string> flag = {{"width", "--size"},
+                                                          {"height", "--size"},
+                                                          {"strokes", "--strokes"},
+                                                          {"rocks", "--rocks"},
+                                                          {"max_stroke_width", "--max-width"},
+                                                          {"faded", "--faded"},
+                                                          {"stains", "--stains"},
+                                                          {"uneven_lighting", "--lighting"},
+                                                          {"bleeding", "--bleeding"},
+                                                          {"jpeg_quality", "--jpeg"},
+                                                          {"dry_brush", "--dry-brush"}};
+  try {
+    validate_options(o, "synth");
+  } catch (const InputError& e) {
+    const std::string key = e.input().substr(std::string("synth: ").size());
+    const std::string problem = std::string(e.what()).substr(e.input().size() + 2);
+    const auto f = flag.find(key);
+    throw InputError(f != flag.end() ? f->second : key, problem);
+  }
+}
+
+}  // namespace
 
 Command add_synth_command(CLI::App& app) {
   auto* cmd =
@@ -65,6 +94,7 @@ Command add_synth_command(CLI::App& app) {
       throw InputError("--size", "expected WxH, got '" + a->size + "'");
     o.width = w;
     o.height = h;
+    check_flags(o);
     const std::string truth = a->truth.empty() ? a->out + ".truth.json" : a->truth;
     const std::string mask = a->mask.empty() ? a->out + ".obstacles.png" : a->mask;
     for (const auto& p : {a->out, truth, mask}) check_output_path(p);

@@ -9,6 +9,7 @@
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/input_checks.h"
 #include "app/pipeline/scene_pipeline.h"
+#include "app/stderr_progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
@@ -73,8 +74,7 @@ Command add_view_command(CLI::App& app) {
                   << ": the project it was made from is not beside it; the water stands still\n";
     }
     std::optional<Project> p;
-    if (!project_file.empty())
-      p = read_project(project_file, ExtractOptions().to_json(), animation_schema());
+    if (!project_file.empty()) p = pipeline::read_project_file(project_file);
     const SceneOptions so = glb ? from_glb->options : SceneOptions();
     const Scene scene = glb ? from_glb->scene : project_scene(*p, a->project, so);
     vo.kiosk = a->kiosk;

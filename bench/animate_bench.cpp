@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/frame_renderer.h"
 #include "app/pipeline/scene_pipeline.h"
 #include "core/animation/boat_wake.h"
 #include "core/error.h"

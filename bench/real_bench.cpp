@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/frame_renderer.h"
 #include "core/image_io.h"
 #include "core/project.h"
 #include "tests/real/real_set.h"
@@ -17,7 +18,7 @@ namespace fs = std::filesystem;
 
 Project real_project(const test::RealPainting& r, std::string& file) {
   file = test::write_real_project(r, "real_bench");
-  return read_project(file, ExtractOptions().to_json(), pipeline::animation_schema());
+  return pipeline::read_project_file(file);
 }
 
 void BM_RealPrepare(benchmark::State& state, const std::string& name) {

@@ -1,10 +1,10 @@
 inkflow_add_library(core
   SOURCES
-    atomic_file.cpp bspline.cpp geometry.cpp image_io.cpp json_io.cpp json_lines.cpp progress.cpp
-    project.cpp skeletal_deform.cpp stroke_io.cpp polygon_mask.cpp regions.cpp scissors_outline.cpp idw_heights.cpp
+    atomic_file.cpp bspline.cpp geometry.cpp image_io.cpp json_io.cpp json_lines.cpp
+    project.cpp skeletal_deform.cpp stroke_io.cpp options_schema.cpp random_stream.cpp polygon_mask.cpp regions.cpp scissors_outline.cpp idw_heights.cpp
     synth/synthetic_flow.cpp synth/synthetic_painting.cpp
     field/flow_grid.cpp field/pressure_multigrid.cpp field/stable_fluids.cpp field/initial_field.cpp
-    field/singularities.cpp field/harmonic_whirl.cpp field/tensor_smoothing.cpp
+    field/singularities.cpp field/circulating_regions.cpp field/arc_strokes.cpp field/harmonic_whirl.cpp field/tensor_smoothing.cpp
     animation/snake_advection.cpp animation/pattern_groups.cpp animation/group_picture.cpp animation/ink_fading.cpp animation/stroke_track.cpp animation/stroke_timeline.cpp animation/destined_region.cpp animation/whirl_tracks.cpp animation/background.cpp animation/texture_fill.cpp animation/texture_flow.cpp animation/stroke_mesh.cpp animation/boat_wake.cpp
     field/laplacian_smoothing.cpp field/build_field.cpp field/field_picture.cpp field/field_io.cpp
   PUBLIC_DEPS opencv_core nlohmann_json::nlohmann_json

@@ -1,7 +1,7 @@
-// Progress reporting from long library work. Libraries report; the app draws.
+// Progress reporting from long library work. Libraries report; the app draws
+// (app/stderr_progress.h).
 #pragma once
 
-#include <string>
 #include <string_view>
 
 namespace inkflow {
@@ -17,21 +17,6 @@ class ProgressSink {
 class NullProgress final : public ProgressSink {
  public:
   void report(std::string_view, double) override {}
-};
-
-/// Draws a bar on stderr when it is a terminal, else a line per stage at 0%,
-/// 50% and 100%.
-class StderrProgress final : public ProgressSink {
- public:
-  StderrProgress();
-  ~StderrProgress() override;
-  void report(std::string_view stage, double fraction) override;
-
- private:
-  bool tty_ = false;
-  std::string last_stage_;
-  int last_step_ = -1;
-  bool open_line_ = false;
 };
 
 }  // namespace inkflow

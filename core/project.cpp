@@ -43,7 +43,7 @@ nlohmann::json scribble_json(const Scribble& s) {
 
 /// The schema every project is checked against: a full default project,
 /// with one example element in each list.
-nlohmann::json project_schema(const nlohmann::json& extraction, const nlohmann::json& animation) {
+nlohmann::json project_schema() {
   Project p;
   nlohmann::json j = p.to_json();
   j["regions"] = nlohmann::json::array({{0, 0, 1, 1}});
@@ -58,8 +58,10 @@ nlohmann::json project_schema(const nlohmann::json& extraction, const nlohmann::
   j["scene"]["objects"][0]["polygon"] = j["polygons"][0];
   j["scene"]["objects"][0]["scribble"] = j["polygons"][0];
   j["scene"]["objects"][0]["heights"][0]["path"] = j["polygons"][0];
-  j["extraction"] = extraction.empty() ? nlohmann::json() : extraction;
-  j["animation"] = animation.empty() ? nlohmann::json() : animation;
+  // The stage sections are read by their options' schemas (with lines).
+  j["extraction"] = nlohmann::json();
+  j["field"] = nlohmann::json();
+  j["animation"] = nlohmann::json();
   return j;
 }
 
@@ -93,19 +95,18 @@ nlohmann::json Project::to_json() const {
   f.erase("direction");  // the project's own keys
   f.erase("relation");
   j["field"] = f;
-  j["animation"] = animation;
+  j["animation"] = options_to_json(animation);
   return j;
 }
 
-Project read_project(const std::string& path, const nlohmann::json& extraction_schema,
-                     const nlohmann::json& animation_schema) {
+Project read_project(const std::string& path, const SectionCheck& check_extraction) {
   const JsonDocument doc = read_json_document(path);
   const nlohmann::json& j = doc.value;
   if (!j.is_object()) throw InputError(doc.where(""), "a project file is a JSON object");
   if (!j.contains("inkflow_project"))
     throw InputError(doc.where(""),
                      "missing \"inkflow_project\": " + std::to_string(Project::kVersion));
-  check_against_schema(doc, "", j, project_schema(extraction_schema, animation_schema));
+  check_against_schema(doc, "", j, project_schema());
   if (j.at("inkflow_project").get<double>() != Project::kVersion)
     throw InputError(doc.where("/inkflow_project"),
                      "this inkflow reads version " + std::to_string(Project::kVersion));
@@ -147,10 +148,21 @@ Project read_project(const std::string& path, const nlohmann::json& extraction_s
         p.obstacle_polygons.push_back(
             points(o["polygons"][k], "/obstacles/polygons/" + std::to_string(k)));
   }
-  nlohmann::json field = j.contains("field") ? j["field"] : nlohmann::json::object();
-  if (j.contains("direction")) field["direction"] = j["direction"];
-  if (j.contains("relation")) field["relation"] = j["relation"];
-  p.field = FieldOptions().with_json(field, doc.where("/field"));
+  if (j.contains("field")) {
+    for (const char* own : {"direction", "relation"})
+      if (j["field"].is_object() && j["field"].contains(own))
+        throw InputError(doc.where(std::string("/field/") + own),
+                         "is the project's own key: give it at the top level");
+    p.field = FieldOptions().with_json(j["field"], OptionsSource(doc, "/field"));
+  }
+  // The global direction and relation are the project's own keys.
+  nlohmann::json global = nlohmann::json::object();
+  for (const char* own : {"direction", "relation"})
+    if (j.contains(own)) global[own] = j[own];
+  p.field = p.field.with_json(global, OptionsSource(doc, ""));
+  if (j.contains("animation"))
+    p.animation =
+        options_from_json<AnimationOptions>(j["animation"], OptionsSource(doc, "/animation"));
   if (j.contains("objects"))
     for (std::size_t k = 0; k < j["objects"].size(); ++k) {
       const auto& v = j["objects"][k];
@@ -218,8 +230,10 @@ Project read_project(const std::string& path, const nlohmann::json& extraction_s
         p.scene_objects.push_back(std::move(o));
       }
   }
-  if (j.contains("extraction")) p.extraction = j["extraction"];
-  if (j.contains("animation")) p.animation = j["animation"];
+  if (j.contains("extraction")) {
+    if (check_extraction) check_extraction(j["extraction"], OptionsSource(doc, "/extraction"));
+    p.extraction = j["extraction"];
+  }
   return p;
 }
 

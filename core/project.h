@@ -4,12 +4,15 @@
 // Paths inside it are relative to the project file's folder.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "core/animation/animation_options.h"
 #include "core/field/build_field.h"
 #include "core/geometry.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
@@ -59,25 +62,28 @@ struct Project {
   std::string strokes;                         ///< cached strokes.json ("" = extract at run time)
   std::vector<SceneObjectSpec> scene_objects;  ///< the 2.5D scene's objects
   double water_depth = 0;                      ///< the flow plane's depth, painting pixels
-  /// Stage parameters. extraction is checked by the app against
-  /// ExtractOptions (core does not know it); field is FieldOptions (its
-  /// direction and relation are the project's global direction and relation);
-  /// animation is read by the animation stage.
+  /// Stage parameters. extraction is checked when read by the caller's
+  /// SectionCheck (ExtractOptions; core does not know it); field is
+  /// FieldOptions (its direction and relation are the project's global
+  /// direction and relation); animation is AnimationOptions.
   nlohmann::json extraction = nlohmann::json::object();
   FieldOptions field;
-  nlohmann::json animation = nlohmann::json::object();
+  AnimationOptions animation;
 
   /// A path from the file resolved against the project file's folder.
   std::string resolve(const std::string& relative) const;
   nlohmann::json to_json() const;
 };
 
+/// Checks a section of a project file that core cannot read itself (the
+/// extraction options); throws InputError at source for a bad value.
+using SectionCheck =
+    std::function<void(const nlohmann::json& section, const OptionsSource& source)>;
+
 /// Reads a project file. Unknown keys, wrong types and bad values throw
-/// InputError naming the file, the line and the key. extraction_schema and
-/// animation_schema are the defaults' JSON those sections are checked
-/// against (an empty object skips the check).
-Project read_project(const std::string& path, const nlohmann::json& extraction_schema,
-                     const nlohmann::json& animation_schema);
+/// InputError naming the file, the line and the key. check_extraction (when
+/// given) checks the "extraction" section.
+Project read_project(const std::string& path, const SectionCheck& check_extraction = {});
 
 /// Writes a project file atomically.
 void write_project(const std::string& path, const Project& project);

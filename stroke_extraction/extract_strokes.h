@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/options_schema.h"
 #include "core/progress.h"
 #include "core/regions.h"
 #include "core/stroke.h"
@@ -36,12 +37,32 @@ struct ExtractOptions {
   double min_stroke_length = 8.0;  ///< shorter traces are dropped, pixels
   double min_aspect = 1.5;         ///< traces shorter than min_aspect * mean width are specks
 
-  nlohmann::json to_json() const;
-  /// Options from JSON of to_json()'s shape (keys present replace the
-  /// defaults of *this); keys and types must already be checked against
-  /// to_json() (check_against_schema). Nonsense values throw InputError
-  /// naming source.
-  ExtractOptions with_json(const nlohmann::json& j, const std::string& source) const;
+  /// The options as JSON (options_to_json), as strokes.json's "params" records them.
+  nlohmann::json to_json() const { return options_to_json(*this); }
+  /// Options from JSON (options_from_json): keys present replace those of
+  /// *this; unknown keys, wrong types and values out of range throw
+  /// InputError naming source, the key (and its line, with a document).
+  ExtractOptions with_json(const nlohmann::json& j, const OptionsSource& source) const {
+    return options_from_json(j, source, *this);
+  }
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("density", density, {"", {}, "ink density (Sec. 4.2)"});
+    v("segmentation", segmentation, {"", {}, "ink segmentation by hysteresis"});
+    v("masses", masses, {"", {}, "ink masses: obstacle candidates"});
+    v("graph", graph, {"", {}, "skeleton graph"});
+    v("tracing", tracing, {"", {}, "stroke tracing through junctions"});
+    v("wash", wash, {"", {}, "broad wash strokes"});
+    v("profile", profile, {"", {}, "stroke profiles: centre and width"});
+    v("fit", fit, {"", {}, "two-level skeletal strokes"});
+    v("water", water, {"", {}, "telling the water's strokes from other ink (issue 11)"});
+    v("min_stroke_length", min_stroke_length,
+      {"px", Range::at_least(0), "shorter traces are dropped"});
+    v("min_aspect", min_aspect,
+      {"", Range::at_least(0), "traces shorter than this many mean widths are specks"});
+  }
 };
 
 /// Extracts the strokes of the water in a CV_8UC3 BGR painting.

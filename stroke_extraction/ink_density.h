@@ -5,6 +5,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/options_schema.h"
+
 namespace inkflow {
 
 struct InkDensityOptions {
@@ -14,6 +16,19 @@ struct InkDensityOptions {
       0.9;  ///< a block is paper when >= this fraction of its brightest neighbour
   double denoise_sigma =
       0.0;  ///< Gaussian pre-filter of the density map, pixels (segmentation smooths on its own)
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("block", block, {"px", Range::between(4, 4096), "background block size"});
+    v("paper_percentile", paper_percentile,
+      {"", Range::between(0, 1), "brightness percentile taken as a block's paper tone"});
+    v("paper_tolerance", paper_tolerance,
+      {"", Range::between(0, 1),
+       "a block is paper when at least this fraction of its brightest neighbour"});
+    v("denoise_sigma", denoise_sigma,
+      {"px", Range::between(0, 20), "Gaussian pre-filter of the density map (0 = none)"});
+  }
 };
 
 struct InkDensity {

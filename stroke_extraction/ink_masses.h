@@ -4,6 +4,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "core/options_schema.h"
 #include "core/stroke.h"
 
 namespace inkflow {
@@ -18,6 +19,23 @@ struct InkMassOptions {
   /// mass, unless it touches the edge of the flow region (a bank does). 0 = never.
   double wash_elongation = 6.0;
   double max_wash_width = 70.0;  ///< wash strokes are never thicker than this, pixels
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("max_stroke_width", max_stroke_width,
+      {"px", Range::above(0), "ink thicker than this belongs to a mass"});
+    v("min_mass_area", min_mass_area,
+      {"px^2", Range::at_least(0), "smaller thick blobs stay strokes (a pressed brush tip)"});
+    v("margin", margin,
+      {"px", Range::between(0, 100), "pixels round a mass removed from the stroke mask"});
+    v("wash_elongation", wash_elongation,
+      {"", Range::at_least(0),
+       "a thick blob this many times longer than thick is a wash stroke, unless it touches the "
+       "region's edge (0 = never)"});
+    v("max_wash_width", max_wash_width,
+      {"px", Range::at_least(0), "wash strokes are never thicker than this"});
+  }
 };
 
 struct InkMasses {

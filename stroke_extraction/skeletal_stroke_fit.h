@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/options_schema.h"
 #include "core/skeletal_deform.h"  // deform_flesh
 #include "core/stroke.h"
 
@@ -16,6 +17,19 @@ struct SkeletalStrokeOptions {
   int flow_control_points = 5;  ///< control points of a long stroke's cubic flow path
   double oscillation_deadband =
       0.3;  ///< offsets smaller than this do not count as crossings, pixels
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("t_stroke", t_stroke,
+      {"px", Range::above(0), "T_stroke: shorter strokes get a straight flow path (Sec. 4.2)"});
+    v("rdp_epsilon", rdp_epsilon,
+      {"px", Range::above(0), "Ramer-Douglas-Peucker tolerance for connection points"});
+    v("flow_control_points", flow_control_points,
+      {"", Range::between(4, 64), "control points of a long stroke's cubic flow path"});
+    v("oscillation_deadband", oscillation_deadband,
+      {"px", Range::at_least(0), "offsets smaller than this do not count as crossings"});
+  }
 };
 
 /// Builds a skeletal stroke. skeleton: >= 2 points ordered end to end (painting

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
@@ -37,6 +38,17 @@ struct SkeletonGraphOptions {
   double spur_min = 3.0;
   /// Junction clusters closer than merge_factor * local width (along a branch) merge.
   double merge_factor = 1.2;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("spur_factor", spur_factor,
+      {"", Range::at_least(0),
+       "spurs shorter than spur_factor * local width + spur_min are pruned"});
+    v("spur_min", spur_min, {"px", Range::at_least(0), "see spur_factor"});
+    v("merge_factor", merge_factor,
+      {"", Range::at_least(0), "junction clusters closer than merge_factor * local width merge"});
+  }
 };
 
 /// Thins the mask (Guo–Hall), finds junction and end pixels by the crossing

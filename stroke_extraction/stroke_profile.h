@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
@@ -18,6 +19,23 @@ struct StrokeProfileOptions {
   int width_median = 7;     ///< median window for widths along the stroke, samples (1 px apart)
   bool extend_ends = true;  ///< walk the ends out to where the ink falls below half its density
   double spacing = 2.0;     ///< spacing of the output samples, pixels
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("smoothing", smoothing,
+      {"px", Range::at_least(0), "Gaussian smoothing of the traced path along its length"});
+    v("max_shift", max_shift,
+      {"px", Range::at_least(0), "largest centring move across the stroke"});
+    v("dip_tolerance", dip_tolerance,
+      {"px", Range::at_least(0), "dry-brush dips narrower than this do not end the profile"});
+    v("width_median", width_median,
+      {"samples", Range::between(1, 101),
+       "median window for widths along the stroke (samples 1 px apart)"});
+    v("extend_ends", extend_ends,
+      {"", {}, "walk the ends out to where the ink falls below half its density"});
+    v("spacing", spacing, {"px", Range::above(0), "spacing of the output samples"});
+  }
 };
 
 struct StrokeProfile {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/options_schema.h"
 #include "stroke_extraction/skeleton_graph.h"
 
 namespace inkflow {
@@ -22,6 +23,26 @@ struct StrokeTracingOptions {
   double max_ink_ratio =
       0.3;  ///< gaps are bridged only between ends whose ink differs less (relative)
   double ink_weight = 1.0;  ///< weight of the ink difference in junction pairing
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("max_turn_deg", max_turn_deg,
+      {"deg", Range::between(0, 180), "largest deflection for continuing through a junction"});
+    v("gap_factor", gap_factor,
+      {"", Range::at_least(0),
+       "gaps between ink tips up to gap_factor * width + gap_min are bridged"});
+    v("gap_min", gap_min, {"px", Range::at_least(0), "see gap_factor"});
+    v("gap_max_angle_deg", gap_max_angle_deg,
+      {"deg", Range::between(0, 180), "each end must point at the other within this angle"});
+    v("direction_length", direction_length,
+      {"px", Range::above(0), "arc length used to estimate an arm's direction"});
+    v("max_ink_ratio", max_ink_ratio,
+      {"", Range::at_least(0),
+       "gaps are bridged only between ends whose ink differs less (relative)"});
+    v("ink_weight", ink_weight,
+      {"", Range::at_least(0), "weight of the ink difference in junction pairing"});
+  }
 };
 
 /// Pixel-centre polylines (painting pixels), one per stroke, each ordered from

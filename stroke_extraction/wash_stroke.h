@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/options_schema.h"
 #include "stroke_extraction/stroke_profile.h"
 
 namespace inkflow {
@@ -13,6 +14,14 @@ namespace inkflow {
 struct WashStrokeOptions {
   double bin = 2.0;        ///< spacing of the centreline samples along the band, pixels
   double smoothing = 6.0;  ///< Gaussian smoothing of centre and width along the band, pixels
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("bin", bin, {"px", Range::above(0), "spacing of the centreline samples along the band"});
+    v("smoothing", smoothing,
+      {"px", Range::at_least(0), "Gaussian smoothing of centre and width along the band"});
+  }
 };
 
 /// Fits one wash stroke to a band of ink.

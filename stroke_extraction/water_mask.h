@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/geometry.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
@@ -36,6 +37,36 @@ struct WaterMaskOptions {
   double colour_sigma = 5.0;
   /// Water components smaller than this fraction of the region are dropped.
   double min_area_fraction = 0.01;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("orientation_sigma", orientation_sigma,
+      {"px", Range::between(0.5, 20),
+       "Gaussian of the structure tensor giving the ink's local orientation"});
+    v("aligned_deg", aligned_deg,
+      {"deg", Range::between(0, 90),
+       "ink within this of the flow direction (its normal, for perpendicular strokes) is drawn "
+       "along it"});
+    v("clutter_radius", clutter_radius,
+      {"px", Range::between(1, 100), "radius of the window over which rough ink is averaged"});
+    v("clutter_threshold", clutter_threshold,
+      {"", Range::between(0, 1),
+       "mean rough ink density in that window above which a pixel is land"});
+    v("mass_margin", mass_margin,
+      {"px", Range::between(0, 100), "pixels round ink masses (rocks, banks) that are land too"});
+    v("close_radius", close_radius,
+      {"px", Range::between(0, 100),
+       "land is closed by a disc of this radius (foliage dots join into one tree)"});
+    v("colour_threshold", colour_threshold,
+      {"", Range::between(0, 100),
+       "paper farther than this from the paper's chromaticity (x100) is coloured land (0 = off)"});
+    v("colour_sigma", colour_sigma,
+      {"px", Range::between(0.5, 50), "Gaussian before the chromaticity is measured"});
+    v("min_area_fraction", min_area_fraction,
+      {"", Range::between(0, 1),
+       "water components smaller than this fraction of the region are dropped"});
+  }
 };
 
 /// Estimates the water inside a flow region.

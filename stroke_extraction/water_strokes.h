@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/options_schema.h"
 #include "core/stroke.h"
 #include "stroke_extraction/water_mask.h"
 
@@ -47,10 +48,49 @@ struct WaterStrokeOptions {
   double object_across = 0.5;
   double object_margin = 5;
   double min_sides = 0.6;  ///< fraction of those looks that find water, on the poorer side
-  nlohmann::json to_json() const;
-  /// Keys present in j replace the defaults of *this; nonsense values throw
-  /// InputError naming source and the key.
-  WaterStrokeOptions with_json(const nlohmann::json& j, const std::string& source) const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("mask", mask, {"", {}, "the water inside the regions (estimate_water_mask)"});
+    v("min_length", min_length,
+      {"px", Range::between(0, 10000), "shorter strokes are marks, not water"});
+    v("min_aspect", min_aspect, {"", Range::between(0, 1000), "length / mean width at least this"});
+    v("min_straightness", min_straightness,
+      {"", Range::between(0, 1), "chord / arc length at least this (an arc of 130 deg passes)"});
+    v("min_in_water", min_in_water,
+      {"", Range::between(0, 1), "fraction of the skeleton lying in the water"});
+    v("aligned_deg", aligned_deg,
+      {"deg", Range::between(0, 90), "along the flow: principal axis within this of the flow"});
+    v("family_distance", family_distance,
+      {"px", Range::between(1, 1000),
+       "neighbours count as a family within this distance (or family_widths mean widths, the "
+       "larger)"});
+    v("family_widths", family_widths, {"", Range::between(0, 100), "see family_distance"});
+    v("family_deg", family_deg,
+      {"deg", Range::between(0, 90), "neighbours' tangents within this of the stroke's"});
+    v("min_family", min_family,
+      {"", Range::between(0, 1), "fraction of the stroke with a near-parallel neighbour"});
+    v("min_family_unaligned", min_family_unaligned,
+      {"", Range::between(0, 1),
+       "strokes not along the flow (whirl arcs, ripple rings) need their family over this "
+       "fraction"});
+    v("max_clutter", max_clutter,
+      {"", Range::between(0, 1), "mean rough ink round the stroke at most this"});
+    v("side_distance", side_distance,
+      {"px", Range::between(1, 200),
+       "water is looked for on both sides up to this far beyond the flesh"});
+    v("object_min_area", object_min_area,
+      {"px^2", Range::between(0, 1e9),
+       "objects in the water (stakes, figures): ink blobs at least this large ..."});
+    v("object_across", object_across,
+      {"", Range::between(0, 100),
+       "... whose extent across the flow is at least this times their extent along it ..."});
+    v("object_margin", object_margin,
+      {"px", Range::between(0, 100), "... grown by this, are land"});
+    v("min_sides", min_sides,
+      {"", Range::between(0, 1), "fraction of the side looks that find water, on the poorer side"});
+  }
 };
 
 /// What decided one stroke.

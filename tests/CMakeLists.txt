@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 
 inkflow_add_test(core_tests
   SOURCES core/geometry_test.cpp core/bspline_test.cpp core/stroke_io_test.cpp core/synthetic_painting_test.cpp
-          core/atomic_file_test.cpp core/object_outline_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp core/project_test.cpp
+          core/atomic_file_test.cpp core/object_outline_test.cpp core/random_stream_test.cpp core/options_schema_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp core/project_test.cpp
           core/animation/pattern_groups_test.cpp core/animation/ink_fading_test.cpp
           core/animation/stroke_timeline_test.cpp core/animation/boat_wake_test.cpp
   DEPS inkflow::core opencv_imgproc)
@@ -58,7 +58,7 @@ target_link_libraries(field_score PRIVATE inkflow::core)
 # The whole pipeline as the app runs it (extraction + field + animation + GL renderer).
 inkflow_add_test(app_tests
   SOURCES app/animate_test.cpp app/shot_test.cpp app/boat_test.cpp app/real_paintings_test.cpp
-          app/cli_parsing_test.cpp
+          app/cli_parsing_test.cpp app/options_doc_test.cpp
   DEPS inkflow::pipeline inkflow::cli inkflow_test_projects inkflow_real_set opencv_imgproc opencv_video opencv_imgcodecs)
 
 # glTF: the Khronos validator (npm, tools/gltf_validator) must report 0 errors, 0 warnings.

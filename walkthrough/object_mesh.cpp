@@ -19,13 +19,6 @@
 
 namespace inkflow {
 
-nlohmann::json ObjectMeshOptions::to_json() const {
-  return {{"canny_low", canny_low},         {"canny_high", canny_high},
-          {"edge_epsilon", edge_epsilon},   {"min_edge_length", min_edge_length},
-          {"clearance", clearance},         {"max_edge", max_edge},
-          {"min_angle_deg", min_angle_deg}, {"max_vertices", max_vertices}};
-}
-
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;

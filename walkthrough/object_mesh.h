@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
@@ -23,7 +24,25 @@ struct ObjectMeshOptions {
   double max_edge = 24;         ///< size bound: longest triangle edge, px
   double min_angle_deg = 20.7;  ///< quality bound (CGAL's B = 0.125 is 20.7 degrees)
   int max_vertices = 40000;     ///< refinement stops here
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("canny_low", canny_low, {"grey", Range::between(0, 1000), "Canny hysteresis threshold, low"});
+    v("canny_high", canny_high,
+      {"grey", Range::between(0, 1000), "Canny hysteresis threshold, high"});
+    v("edge_epsilon", edge_epsilon,
+      {"px", Range::at_least(0), "Ramer-Douglas-Peucker tolerance for edge polylines"});
+    v("min_edge_length", min_edge_length,
+      {"px", Range::at_least(0), "shorter edge pieces are not constraints"});
+    v("clearance", clearance,
+      {"px", Range::at_least(0), "constraints keep this far from each other and the outline"});
+    v("max_edge", max_edge, {"px", Range::above(0), "size bound: longest triangle edge"});
+    v("min_angle_deg", min_angle_deg,
+      {"deg", Range::between(0, 28), "quality bound (CGAL's B = 0.125 is 20.7 deg)"});
+    v("max_vertices", max_vertices, {"", Range::between(3, 10000000), "refinement stops here"});
+    v.rule(canny_high >= canny_low, "canny_high", "must be >= canny_low");
+  }
 };
 
 struct ObjectMesh {

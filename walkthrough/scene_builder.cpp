@@ -13,14 +13,6 @@
 
 namespace inkflow {
 
-nlohmann::json SceneOptions::to_json() const {
-  return {{"mesh", mesh.to_json()},
-          {"idw_power", idw_power},
-          {"units_per_pixel", units_per_pixel},
-          {"inpaint_radius", inpaint_radius},
-          {"outline_epsilon", outline_epsilon}};
-}
-
 Scene build_scene(const cv::Mat& painting, const std::vector<SceneObjectSpec>& specs,
                   const cv::Mat& water, double water_depth, const SceneOptions& o,
                   const std::string& source) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/options_schema.h"
 #include "core/project.h"
 #include "walkthrough/gltf_export.h"
 #include "walkthrough/object_mesh.h"
@@ -23,7 +24,21 @@ struct SceneOptions {
   double units_per_pixel = 0.01;  ///< scene units per painting pixel (glTF)
   double inpaint_radius = 5.0;    ///< cv::inpaint (Telea) for the background, px
   double outline_epsilon = 1.0;   ///< simplification of scissors outlines, px
-  nlohmann::json to_json() const;
+  nlohmann::json to_json() const { return options_to_json(*this); }
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("mesh", mesh, {"", {}, "object meshes (Sec. 4.1)"});
+    v("idw_power", idw_power,
+      {"", Range::above(0), "inverse distance weighting exponent of the heights"});
+    v("units_per_pixel", units_per_pixel,
+      {"units/px", Range::above(0), "scene units per painting pixel (glTF)"});
+    v("inpaint_radius", inpaint_radius,
+      {"px", Range::at_least(0), "cv::inpaint (Telea) radius for the background"});
+    v("outline_epsilon", outline_epsilon,
+      {"px", Range::at_least(0), "simplification of scissors outlines"});
+  }
 };
 
 struct SceneObject {

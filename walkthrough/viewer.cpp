@@ -2,6 +2,8 @@
 #define GLFW_INCLUDE_GLCOREARB
 #include "walkthrough/viewer.h"
 
+#include "core/image_io.h"
+
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -315,11 +317,11 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       const bool p = down(GLFW_KEY_P);
-      if (p && !p_was && !o.screenshot.empty()) cv::imwrite(o.screenshot, read_window(fw, fh));
+      if (p && !p_was && !o.screenshot.empty()) write_image(o.screenshot, read_window(fw, fh));
       p_was = p;
       ++stats.frames;
       if (o.max_frames > 0 && stats.frames >= o.max_frames) {
-        if (!o.screenshot.empty()) cv::imwrite(o.screenshot, read_window(fw, fh));
+        if (!o.screenshot.empty()) write_image(o.screenshot, read_window(fw, fh));
         glfwSetWindowShouldClose(win, GLFW_TRUE);
       }
       glfwSwapBuffers(win);

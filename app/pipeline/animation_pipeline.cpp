@@ -18,130 +18,11 @@
 
 namespace inkflow::pipeline {
 
-nlohmann::json animation_schema() {
-  return {{"groups", PatternGroupOptions().to_json()},
-          {"timeline", TimelineOptions().to_json()},
-          {"boats", BoatWakeOptions().to_json()},
-          {"texture", TextureFlowOptions().to_json()}};
+Project read_project_file(const std::string& path) {
+  return read_project(path, [](const nlohmann::json& section, const OptionsSource& source) {
+    ExtractOptions().with_json(section, source);
+  });
 }
-
-namespace {
-
-template <class T>
-void take(const nlohmann::json& o, const char* key, T& target) {
-  json_take(o, key, target);
-}
-
-void read_animation(const nlohmann::json& j, PatternGroupOptions& g, TimelineOptions& t,
-                    BoatWakeOptions& b) {
-  if (j.contains("boats")) {
-    const auto& o = j["boats"];
-    take(o, "strength", b.strength);
-    take(o, "drive_rate", b.drive_rate);
-    take(o, "vorticity_epsilon", b.vorticity_epsilon);
-    take(o, "return_frames", b.return_frames);
-    take(o, "fade_frames", b.fade_frames);
-    take(o, "max_cells", b.max_cells);
-    take(o, "reach_inner", b.reach_inner);
-    take(o, "reach_outer", b.reach_outer);
-    take(o, "warmup_relaxations", b.warmup_relaxations);
-  }
-  if (j.contains("groups")) {
-    const auto& o = j["groups"];
-    take(o, "t_main", g.t_main);
-    take(o, "n_stroke", g.n_stroke);
-    take(o, "max_advect_steps", g.max_advect_steps);
-    take(o, "transition_fraction", g.transition_fraction);
-    take(o, "distance_weight", g.distance_weight);
-  }
-  if (!j.contains("timeline")) return;
-  const auto& o = j["timeline"];
-  take(o, "hold_frames", t.hold_frames);
-  take(o, "edge_frames", t.edge_frames);
-  take(o, "max_instances", t.max_instances);
-  take(o, "max_gain", t.max_gain);
-  take(o, "min_track_fraction", t.min_track_fraction);
-  take(o, "decoration_jitter", t.decoration_jitter);
-  take(o, "swap_probability", t.swap_probability);
-  take(o, "ripple_fade_frames", t.ripple_fade_frames);
-  take(o, "loop_frames", t.loop_frames);
-  take(o, "seed", t.seed);
-  if (o.contains("fading")) {
-    const auto& f = o["fading"];
-    take(f, "base_period", t.fading.base_period);
-    take(f, "period_per_pixel", t.fading.period_per_pixel);
-    take(f, "max_period", t.fading.max_period);
-    take(f, "segment_delay", t.fading.segment_delay);
-    take(f, "max_total_delay", t.fading.max_total_delay);
-    take(f, "min_segment", t.fading.min_segment);
-  }
-  if (o.contains("track")) {
-    take(o["track"], "max_frames", t.track.max_frames);
-    take(o["track"], "min_speed", t.track.min_speed);
-  }
-  if (o.contains("destined")) {
-    const auto& d = o["destined"];
-    take(d, "o_forward", t.destined.o_forward);
-    take(d, "o_perpendicular", t.destined.o_perpendicular);
-    take(d, "valve_reach", t.destined.valve_reach);
-  }
-  if (o.contains("whirl")) {
-    const auto& w = o["whirl"];
-    take(w, "seeds", t.whirl.seeds);
-    take(w, "step", t.whirl.step);
-    take(w, "min_spacing", t.whirl.min_spacing);
-    take(w, "closure", t.whirl.closure);
-    take(w, "max_steps", t.whirl.max_steps);
-    take(w, "max_offset", t.whirl.max_offset);
-    take(w, "max_turn", t.whirl.max_turn);
-  }
-}
-
-/// Nonsense values in the animation section: InputError naming the key.
-void check_animation(const PatternGroupOptions& g, const TimelineOptions& t,
-                     const BoatWakeOptions& b, const std::string& source) {
-  auto require = [&](bool ok, const std::string& key, const std::string& what) {
-    if (!ok) throw InputError(source, "animation." + key + " " + what);
-  };
-  require(g.t_main > 0, "groups.t_main", "must be > 0");
-  require(g.n_stroke > 0, "groups.n_stroke", "must be > 0");
-  require(g.max_advect_steps >= 0, "groups.max_advect_steps", "must be >= 0");
-  require(t.hold_frames >= 0, "timeline.hold_frames", "must be >= 0");
-  require(t.loop_frames >= 0, "timeline.loop_frames", "must be >= 0 (0 = no loop)");
-  require(t.edge_frames >= 0, "timeline.edge_frames", "must be >= 0");
-  require(t.max_instances >= 2 && t.max_instances <= 16, "timeline.max_instances",
-          "must lie in [2, 16]");
-  require(t.max_gain >= 1 && t.max_gain <= 4, "timeline.max_gain", "must lie in [1, 4]");
-  require(t.min_track_fraction >= 0 && t.min_track_fraction <= 1, "timeline.min_track_fraction",
-          "must lie in [0, 1]");
-  require(t.swap_probability >= 0 && t.swap_probability <= 1, "timeline.swap_probability",
-          "must lie in [0, 1]");
-  require(t.fading.base_period >= 40, "timeline.fading.base_period",
-          "must be >= 40 frames (faster fading pops)");
-  require(t.fading.period_per_pixel >= 0, "timeline.fading.period_per_pixel", "must be >= 0");
-  require(t.fading.max_period >= t.fading.base_period, "timeline.fading.max_period",
-          "must be >= base_period");
-  require(t.track.max_frames > 0, "timeline.track.max_frames", "must be > 0");
-  require(t.destined.o_forward >= 0 && t.destined.o_perpendicular >= 0, "timeline.destined",
-          "extensions must be >= 0");
-  require(t.whirl.seeds >= 1 && t.whirl.seeds <= 100, "timeline.whirl.seeds",
-          "must lie in [1, 100]");
-  require(t.whirl.step > 0.05, "timeline.whirl.step", "must be > 0.05");
-  require(t.whirl.max_turn > 0, "timeline.whirl.max_turn", "must be > 0");
-  require(b.strength >= 0 && b.strength <= 1, "boats.strength", "must lie in [0, 1]");
-  require(b.drive_rate >= 0 && b.drive_rate <= 1, "boats.drive_rate", "must lie in [0, 1]");
-  require(b.vorticity_epsilon >= 0 && b.vorticity_epsilon <= 2, "boats.vorticity_epsilon",
-          "must lie in [0, 2]");
-  require(b.return_frames > 0, "boats.return_frames", "must be > 0");
-  require(b.fade_frames >= 0, "boats.fade_frames", "must be >= 0");
-  require(b.reach_inner >= 1 && b.reach_outer > b.reach_inner, "boats.reach_inner",
-          "must be >= 1 and below reach_outer");
-  require(b.max_cells >= 16 && b.max_cells <= 1024, "boats.max_cells", "must lie in [16, 1024]");
-  require(b.warmup_relaxations >= 0 && b.warmup_relaxations <= 20, "boats.warmup_relaxations",
-          "must lie in [0, 20]");
-}
-
-}  // namespace
 
 ProjectBoats project_boats(const Project& p, const std::string& path, const cv::Mat& painting,
                            double fps) {
@@ -255,10 +136,7 @@ std::vector<BoatPose> AnimationScene::boat_poses(double frame) const {
 }
 
 nlohmann::json AnimationScene::options_json() const {
-  return {{"groups", group_options.to_json()},
-          {"timeline", timeline_options.to_json()},
-          {"boats", boat_options.to_json()},
-          {"texture", texture_options.to_json()}};
+  return options_to_json(options);
 }
 
 std::size_t AnimationScene::animated_count() const {
@@ -274,12 +152,10 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
                                                   ProgressSink& progress, double fps) {
   INKFLOW_CHECK(fps > 0);
   auto sc = std::make_unique<AnimationScene>();
-  read_animation(p.animation, sc->group_options, sc->timeline_options, sc->boat_options);
-  if (p.animation.contains("texture"))
-    sc->texture_options = sc->texture_options.with_json(p.animation["texture"], path);
-  check_animation(sc->group_options, sc->timeline_options, sc->boat_options, path);
-  if (loop_frames) sc->timeline_options.loop_frames = *loop_frames;
-  if (seed) sc->timeline_options.seed = *seed;
+  sc->options = p.animation;
+  validate_options(sc->options, path + ": animation");  // a project made in code, too
+  if (loop_frames) sc->options.timeline.loop_frames = *loop_frames;
+  if (seed) sc->options.timeline.seed = *seed;
   sc->painting = read_image_bgr(p.resolve(p.painting));
   const cv::Mat& painting = sc->painting;
   const FlowRegions regions{p.regions, p.polygons};
@@ -336,7 +212,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   const Rect field_rect{rb.x, rb.y, rb.width, rb.height};
   sc->field = build_field(sc->strokes, field_rect, mask, p.scribbles, p.field, progress);
   const auto& strokes = sc->strokes.strokes;
-  sc->groups = group_strokes(strokes, sc->field.field, sc->field.regions, sc->group_options);
+  sc->groups = group_strokes(strokes, sc->field.field, sc->field.regions, sc->options.groups);
   // Where streaming strokes must not go: obstacles, circulating regions and
   // cells outside the flow regions (polygons leave some of the box out).
   const FlowGrid& f = sc->field.field;
@@ -352,7 +228,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     }
   progress.report("timeline", 0.0);
   sc->timeline = std::make_unique<StrokeTimeline>(strokes, sc->groups, f, blocked,
-                                                  sc->field.regions, sc->timeline_options);
+                                                  sc->field.regions, sc->options.timeline);
   progress.report("timeline", 1.0);
   // The background: what the animated strokes' render meshes cover is
   // inpainted away, except still ink (the other strokes, ink no moving
@@ -375,7 +251,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   const double water_ink_px = cv::countNonZero(water_ink);
   const double covered_px = cv::countNonZero(water_ink & covered);
   const double water_px = cv::countNonZero(sc->water & sc->region);
-  const TextureFlowOptions& to = sc->texture_options;
+  const TextureFlowOptions& to = sc->options.texture;
   const bool texture =
       to.mode == "on" || (to.mode == "auto" && water_ink_px > 0.02 * water_px &&
                           static_cast<int>(sc->animated_count()) >= to.min_strokes &&
@@ -399,29 +275,19 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
                      cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     if (!boat_cover.empty()) domain.setTo(0, boat_cover);
     sc->texture =
-        std::make_unique<TextureFlow>(painting, domain, f, sc->timeline_options.loop_frames, to);
+        std::make_unique<TextureFlow>(painting, domain, f, sc->options.timeline.loop_frames, to);
     sc->moving |= sc->texture->moving_mask(painting.size());
   }
   cv::Mat hole = covered & sc->ink & ~sc->keep_out;
   if (!boat_cover.empty()) hole |= boat_cover;
   TextureFillOptions fill;
-  fill.seed = sc->timeline_options.seed;
+  fill.seed = sc->options.timeline.seed;
   sc->background = texture_fill(painting, hole, sc->ink, fill);
   sc->hole = hole;
   if (!boats.empty())
     sc->wake = std::make_unique<BoatWake>(f, sc->field.solid, boats,
-                                          sc->timeline_options.loop_frames, sc->boat_options);
+                                          sc->options.timeline.loop_frames, sc->options.boats);
   return sc;
-}
-
-FrameRenderer::FrameRenderer(const AnimationScene& scene, int width, int height)
-    : scene_(scene), gl_(width, height) {
-  gl_.bind();
-  renderer_ = std::make_unique<StrokeRenderer>(scene.painting, scene.background, scene.keep_out,
-                                               scene.ink_share);
-  if (scene.texture) base_ = scene.background.clone();
-  cv::resize(scene.painting, outside_, cv::Size(width, height), 0, 0, cv::INTER_AREA);
-  cv::resize(scene.region, inside_, cv::Size(width, height), 0, 0, cv::INTER_NEAREST);
 }
 
 void composite_boats(const AnimationScene& scene, double frame, cv::Mat& img) {
@@ -454,19 +320,6 @@ void composite_boats(const AnimationScene& scene, double frame, cv::Mat& img) {
           d[ch] = cv::saturate_cast<uchar>(d[ch] * (1 - a) + s[ch] * a);
       }
   }
-}
-
-cv::Mat FrameRenderer::render(double frame) {
-  gl_.bind();
-  if (scene_.texture) {
-    scene_.texture->apply(frame, base_);
-    renderer_->update_background(base_, scene_.texture->box());
-  }
-  renderer_->draw(scene_.meshes(frame), {0, 0, scene_.painting.cols, scene_.painting.rows});
-  cv::Mat img = gl_.read_pixels();
-  outside_.copyTo(img, inside_ == 0);
-  composite_boats(scene_, frame, img);
-  return img;
 }
 
 }  // namespace inkflow::pipeline

@@ -1,7 +1,8 @@
 // The animation pipeline of `inkflow animate` (issue 4), shared with the
-// viewer and the tests: a project file in, everything the frames need out
-// (strokes, obstacles, field, stroke pattern groups, timeline, inpainted
-// background), and a frame renderer on the shared GL stroke renderer.
+// viewer, the tests and the bench: a project file in, everything the frames
+// need out (strokes, obstacles, field, stroke pattern groups, timeline,
+// texture-true background), GL-free. The frames are drawn by FrameRenderer
+// (app/pipeline/frame_renderer.h).
 #pragma once
 
 #include <cstdint>
@@ -21,15 +22,13 @@
 #include "core/project.h"
 #include "core/stroke.h"
 #include "stroke_extraction/extract_strokes.h"
-#include "walkthrough/headless_gl.h"
-#include "walkthrough/stroke_renderer.h"
 
 namespace inkflow::pipeline {
 
-/// The project file's "animation" section: {"groups": PatternGroupOptions,
-/// "timeline": TimelineOptions, "boats": BoatWakeOptions, "texture":
-/// TextureFlowOptions}, defaults filled in.
-nlohmann::json animation_schema();
+/// Reads a project file as every command does: read_project with its
+/// extraction section checked against ExtractOptions' schema. Throws
+/// InputError naming the file, the line and the key.
+Project read_project_file(const std::string& path);
 
 /// A boat of the project (its "objects" entry) and the scene object of the
 /// same name that shows it (when there is one).
@@ -82,7 +81,6 @@ struct AnimationScene {
   /// CV_8UC1, 255 where the painting's ink moves: the moving strokes' places
   /// and the water whose texture moves.
   cv::Mat moving;
-  TextureFlowOptions texture_options;
   /// The water's texture carried along the field (null when off): it
   /// rewrites the background inside its box every frame.
   std::unique_ptr<TextureFlow> texture;
@@ -93,13 +91,11 @@ struct AnimationScene {
   cv::Mat ink;                        ///< CV_8UC1, 255 = ink round the regions
   FieldResult field;
   PatternGroups groups;
-  PatternGroupOptions group_options;
-  TimelineOptions timeline_options;
+  AnimationOptions options;                  ///< in force (the project's, with the overrides)
   std::unique_ptr<StrokeTimeline> timeline;  ///< refers to strokes.strokes
   std::vector<StrokeFlesh> ribbons;          ///< render mesh per stroke (ribbon_flesh)
-  BoatWakeOptions boat_options;
-  std::vector<BoatSprite> boats;   ///< the moving objects, in the project's order
-  std::unique_ptr<BoatWake> wake;  ///< their wake (null without boats)
+  std::vector<BoatSprite> boats;             ///< the moving objects, in the project's order
+  std::unique_ptr<BoatWake> wake;            ///< their wake (null without boats)
   /// Meshes to draw at a frame: the moving strokes' instances (moved by the
   /// boats' wake); still strokes are part of the background. With boats this runs the wake to the
   /// frame: frames are cheapest in increasing order (not thread-safe).
@@ -129,22 +125,5 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& project,
 /// Draws the boats' sprites at their poses over a frame of the painting
 /// (img: CV_8UC3, any size; the painting is scaled to it).
 void composite_boats(const AnimationScene& scene, double frame, cv::Mat& img);
-
-/// Renders frames of a scene at W x H through headless GL; pixels outside the
-/// flow regions are the painting's (resized) and never change, except where
-/// a boat is drawn over them.
-class FrameRenderer {
- public:
-  FrameRenderer(const AnimationScene& scene, int width, int height);
-  /// The frame as CV_8UC3 BGR, width x height.
-  cv::Mat render(double frame);
-
- private:
-  const AnimationScene& scene_;
-  HeadlessGlContext gl_;
-  std::unique_ptr<StrokeRenderer> renderer_;
-  cv::Mat outside_, inside_;
-  cv::Mat base_;  ///< the background with the water's texture at the frame
-};
 
 }  // namespace inkflow::pipeline

@@ -7,18 +7,6 @@
 
 namespace inkflow {
 
-nlohmann::json BoatWakeOptions::to_json() const {
-  return {{"strength", strength},
-          {"drive_rate", drive_rate},
-          {"vorticity_epsilon", vorticity_epsilon},
-          {"return_frames", return_frames},
-          {"fade_frames", fade_frames},
-          {"max_cells", max_cells},
-          {"reach_inner", reach_inner},
-          {"reach_outer", reach_outer},
-          {"warmup_relaxations", warmup_relaxations}};
-}
-
 namespace {
 
 double smooth(double u) {

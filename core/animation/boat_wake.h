@@ -17,6 +17,7 @@
 #include "core/animation/stroke_timeline.h"
 #include "core/field/flow_grid.h"
 #include "core/field/stable_fluids.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
@@ -85,7 +86,30 @@ struct BoatWakeOptions {
   /// frame 0 (the boats moving as in the loop's end), so the last frame
   /// leads into frame 0.
   double warmup_relaxations = 4;
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("strength", strength,
+      {"", Range::between(0, 1),
+       "S_dynamic per frame: 1 = the water under the boat's centre moves with it (Sec. 5.1)"});
+    v("drive_rate", drive_rate,
+      {"1/frame", Range::between(0, 1), "the water's pull back to the steady field"});
+    v("vorticity_epsilon", vorticity_epsilon,
+      {"", Range::between(0, 2), "vorticity confinement in the wake"});
+    v("return_frames", return_frames,
+      {"frames", Range::above(0), "displacements relax with this time constant"});
+    v("fade_frames", fade_frames,
+      {"frames", Range::at_least(0), "open paths: the boat fades in and out over this"});
+    v("reach_inner", reach_inner,
+      {"radii", Range::at_least(1), "the boats move the strokes within this many radii ..."});
+    v("reach_outer", reach_outer, {"radii", Range::above(0), "... fading to nothing here"});
+    v("max_cells", max_cells,
+      {"cells", Range::between(16, 1024), "the wake's grid along the region's longer side"});
+    v("warmup_relaxations", warmup_relaxations,
+      {"", Range::between(0, 20), "with a loop, relaxation times run before frame 0"});
+    v.rule(reach_outer > reach_inner, "reach_inner", "must be below reach_outer");
+  }
 };
 
 /// The boats' wake over the field's region. Stateful: advance_to() runs the

@@ -7,11 +7,6 @@
 
 namespace inkflow {
 
-nlohmann::json DestinedRegionOptions::to_json() const {
-  return {
-      {"o_forward", o_forward}, {"o_perpendicular", o_perpendicular}, {"valve_reach", valve_reach}};
-}
-
 bool DestinedRegion::contains(const Vec2& p) const {
   const Vec2 d = p - origin;
   const double a = dot(d, axis), b = dot(d, perp(axis));

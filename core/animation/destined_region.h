@@ -14,6 +14,7 @@
 #include "core/animation/pattern_groups.h"
 #include "core/field/flow_grid.h"
 #include "core/geometry.h"
+#include "core/options_schema.h"
 #include "core/stroke.h"
 
 namespace inkflow {
@@ -22,7 +23,17 @@ struct DestinedRegionOptions {
   double o_forward = 120.0;       ///< O_forward: extension along the flow, both ends, px
   double o_perpendicular = 24.0;  ///< O_perpendicular: extension across the flow, both sides, px
   double valve_reach = 160.0;     ///< a flow-out valve pairs with a region entered within this, px
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("o_forward", o_forward,
+      {"px", Range::at_least(0), "O_forward: extension along the flow, both ends (Sec. 5.4)"});
+    v("o_perpendicular", o_perpendicular,
+      {"px", Range::at_least(0), "O_perpendicular: extension across the flow, both sides"});
+    v("valve_reach", valve_reach,
+      {"px", Range::at_least(0), "a flow-out valve pairs with a region entered within this"});
+  }
 };
 
 /// An oriented box: points origin + a * axis + b * perp(axis) with a in

@@ -7,12 +7,6 @@
 
 namespace inkflow {
 
-nlohmann::json InkFadingOptions::to_json() const {
-  return {{"base_period", base_period},         {"period_per_pixel", period_per_pixel},
-          {"max_period", max_period},           {"segment_delay", segment_delay},
-          {"max_total_delay", max_total_delay}, {"min_segment", min_segment}};
-}
-
 const std::vector<double>& ink_alpha_map() {
   static const std::vector<double> map = [] {
     std::vector<double> m;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/options_schema.h"
 #include "core/stroke.h"
 
 namespace inkflow {
@@ -25,7 +26,25 @@ struct InkFadingOptions {
   double max_total_delay =
       0.2;  ///< ...but the last starts at most this fraction of the period after the first
   double min_segment = 24.0;  ///< segments shorter than this (px) merge with their neighbour
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("base_period", base_period,
+      {"frames", Range::at_least(40),
+       "the alpha map's period for a short stroke (faster fading pops; Sec. 5.5)"});
+    v("period_per_pixel", period_per_pixel,
+      {"frames/px", Range::at_least(0), "extra frames per pixel of stroke length"});
+    v("max_period", max_period, {"frames", Range::above(0), "longest period"});
+    v("segment_delay", segment_delay,
+      {"", Range::between(0, 1),
+       "each segment starts this fraction of the period after the previous ..."});
+    v("max_total_delay", max_total_delay,
+      {"", Range::between(0, 1), "... the last at most this fraction after the first"});
+    v("min_segment", min_segment,
+      {"px", Range::at_least(0), "segments shorter than this merge with their neighbour"});
+    v.rule(max_period >= base_period, "max_period", "must be >= base_period");
+  }
 };
 
 /// The delay between consecutive segments' fades, as a fraction of the period:

@@ -9,14 +9,6 @@
 
 namespace inkflow {
 
-nlohmann::json PatternGroupOptions::to_json() const {
-  return {{"t_main", t_main},
-          {"n_stroke", n_stroke},
-          {"max_advect_steps", max_advect_steps},
-          {"transition_fraction", transition_fraction},
-          {"distance_weight", distance_weight}};
-}
-
 std::vector<int> StrokeGroup::members() const {
   std::vector<int> m{main};
   m.insert(m.end(), transition.begin(), transition.end());

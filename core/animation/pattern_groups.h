@@ -8,8 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/field/circulating_regions.h"
 #include "core/field/flow_grid.h"
-#include "core/field/singularities.h"
+#include "core/options_schema.h"
 #include "core/stroke.h"
 
 namespace inkflow {
@@ -25,7 +26,25 @@ struct PatternGroupOptions {
       0.5;  ///< group members at least this fraction of the main's length are transition strokes
   double distance_weight =
       1.0;  ///< weight of the distance (per main length) in the best-match cost
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("t_main", t_main,
+      {"px", Range::above(0),
+       "T_main: streaming strokes longer than this are main-stroke candidates (Sec. 4.4)"});
+    v("n_stroke", n_stroke,
+      {"px", Range::above(0),
+       "N_stroke: side of the square swept along a main stroke's flow path"});
+    v("max_advect_steps", max_advect_steps,
+      {"", Range::between(0, 10000),
+       "how far (snake steps) a candidate is advected to meet a main stroke"});
+    v("transition_fraction", transition_fraction,
+      {"", Range::between(0, 1),
+       "members at least this fraction of the main's length are transition strokes"});
+    v("distance_weight", distance_weight,
+      {"", Range::at_least(0), "weight of the distance (per main length) in the best-match cost"});
+  }
 };
 
 /// One stroke pattern group: a main stroke and the strokes that travel with it.

@@ -8,26 +8,10 @@
 
 #include "core/animation/snake_advection.h"
 #include "core/error.h"
+#include "core/random_stream.h"
 #include "core/skeletal_deform.h"
 
 namespace inkflow {
-
-nlohmann::json TimelineOptions::to_json() const {
-  return {{"fading", fading.to_json()},
-          {"track", {{"max_frames", track.max_frames}, {"min_speed", track.min_speed}}},
-          {"destined", destined.to_json()},
-          {"whirl", whirl.to_json()},
-          {"hold_frames", hold_frames},
-          {"edge_frames", edge_frames},
-          {"loop_frames", loop_frames},
-          {"max_instances", max_instances},
-          {"max_gain", max_gain},
-          {"min_track_fraction", min_track_fraction},
-          {"decoration_jitter", decoration_jitter},
-          {"swap_probability", swap_probability},
-          {"ripple_fade_frames", ripple_fade_frames},
-          {"seed", seed}};
-}
 
 namespace {
 
@@ -38,14 +22,20 @@ Polyline flow_polyline(const BSpline& path, const Polyline& control) {
   return b.sample(std::max<int>(8, static_cast<int>(control.size()) * 8));
 }
 
-/// A deterministic uniform number in [0, 1) from the seed and two keys.
-double hash01(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z =
-      seed ^ (a * 0x9E3779B97F4A7C15ull) ^ (b * 0xC2B2AE3D27D4EB4Full + 0x165667B1ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) / 9007199254740992.0;
+/// Purposes of the timeline's random streams (core/random_stream.h).
+enum StreamPurpose : std::uint64_t {
+  kGroupClock = 1,
+  kDecorationJitter = 2,
+  kStrokePhase = 3,
+  kRipplePhase = 4,
+  kWhirlSwap = 5,
+  kWhirlSwapDirection = 6,
+};
+
+/// A deterministic uniform number in [0, 1) of the stream (seed, purpose, ids...).
+template <class... Ids>
+double hash01(std::uint64_t seed, StreamPurpose purpose, Ids... ids) {
+  return key_uniform(stream_key(seed, purpose, static_cast<std::uint64_t>(ids)...));
 }
 
 double wrap(double x, double period) {
@@ -108,7 +98,7 @@ StrokeTimeline::StrokeTimeline(const std::vector<SkeletalStroke>& strokes,
   // Streaming strokes: the group's clock, destined regions, tracks.
   for (std::size_t g = 0; g < groups.groups.size(); ++g) {
     const StrokeGroup& grp = groups.groups[g];
-    const double clock = hash01(o.seed, 1, g) * 1000.0;
+    const double clock = hash01(o.seed, kGroupClock, g) * 1000.0;
     const DestinedRegion& dr = destined_[g];
     const DestinedRegion* next = dr.successor >= 0 ? &destined_[dr.successor] : nullptr;
     const auto inside = [&dr, next](const Vec2& p) {
@@ -147,7 +137,8 @@ StrokeTimeline::StrokeTimeline(const std::vector<SkeletalStroke>& strokes,
           std::find(grp.decoration.begin(), grp.decoration.end(), k) != grp.decoration.end();
       st.phase = clock;
       if (decoration)
-        st.phase += o.decoration_jitter * (2 * hash01(o.seed, 2, k) - 1) * st.life / st.instances;
+        st.phase += o.decoration_jitter * (2 * hash01(o.seed, kDecorationJitter, k) - 1) * st.life /
+                    st.instances;
     }
   }
   // Circulating groups: whirls along closed tracks, ripples outward.
@@ -200,7 +191,7 @@ StrokeTimeline::StrokeTimeline(const std::vector<SkeletalStroke>& strokes,
         common(k, fade_cycle(s, o.fading));
         st.motion = StrokeMotion::kWhirl;
         choose_instances(k);
-        st.phase = hash01(o.seed, 3, k) * st.life;
+        st.phase = hash01(o.seed, kStrokePhase, k) * st.life;
       }
       continue;
     }
@@ -243,7 +234,7 @@ StrokeTimeline::StrokeTimeline(const std::vector<SkeletalStroke>& strokes,
     const std::size_t n = stages.strokes.size();
     stages.spacing = std::max(4.0, n >= 2 ? (t1 - t0) / (n - 1) : 0.5 * stages.life);
     stages.spacing = fit_to_loop(stages.spacing, o.loop_frames);
-    stages.phase = hash01(o.seed, 4, c) * stages.spacing;
+    stages.phase = hash01(o.seed, kRipplePhase, c) * stages.spacing;
     for (std::size_t i = 0; i < rp.strokes.size(); ++i) {
       State& st = state_[rp.strokes[i]];
       st.motion = StrokeMotion::kRipple;
@@ -415,9 +406,8 @@ std::vector<StrokeInstance> StrokeTimeline::at(double frame) const {
       if (st.motion == StrokeMotion::kWhirl) {
         const long key = per_loop > 0 ? ((n % per_loop) + per_loop) % per_loop : n;
         const auto& tracks = closed_[st.cgroup];
-        if (tracks.size() > 1 &&
-            hash01(o_.seed, 5 + k, static_cast<std::uint64_t>(key)) < o_.swap_probability) {
-          const int step = hash01(o_.seed, 6 + k, static_cast<std::uint64_t>(key)) < 0.5 ? -1 : 1;
+        if (tracks.size() > 1 && hash01(o_.seed, kWhirlSwap, k, key) < o_.swap_probability) {
+          const int step = hash01(o_.seed, kWhirlSwapDirection, k, key) < 0.5 ? -1 : 1;
           track = std::clamp(st.home + step, 0, static_cast<int>(tracks.size()) - 1);
           if (track == st.home) track = st.home - step;
         }

@@ -31,8 +31,9 @@
 #include "core/animation/pattern_groups.h"
 #include "core/animation/stroke_track.h"
 #include "core/animation/whirl_tracks.h"
+#include "core/field/circulating_regions.h"
 #include "core/field/flow_grid.h"
-#include "core/field/singularities.h"
+#include "core/options_schema.h"
 #include "core/stroke.h"
 
 namespace inkflow {
@@ -56,7 +57,37 @@ struct TimelineOptions {
   double swap_probability = 0.2;   ///< a whirl stroke moves to a neighbouring track when placed
   double ripple_fade_frames = 16;  ///< ripples fade in and out over at least this, frames
   std::uint64_t seed = 1;          ///< group clocks, decoration jitter and track swaps
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("fading", fading, {"", {}, "ink fading by the alpha map (Sec. 5.5)"});
+    v("track", track, {"", {}, "stroke tracks along the field"});
+    v("destined", destined, {"", {}, "destined regions and valves (Sec. 5.4)"});
+    v("whirl", whirl, {"", {}, "whirl tracks"});
+    v("hold_frames", hold_frames,
+      {"frames", Range::at_least(0), "frame 0's painted instances fade over this"});
+    v("edge_frames", edge_frames,
+      {"frames", Range::at_least(0), "alpha fades in and out over this near a track's ends"});
+    v("loop_frames", loop_frames,
+      {"frames", Range::at_least(0),
+       "> 0: everything repeats after this many frames (0 = no loop)"});
+    v("max_instances", max_instances,
+      {"", Range::between(2, 16), "activations of one stroke in flight at most"});
+    v("max_gain", max_gain,
+      {"", Range::between(1, 4), "alpha gain: alpha a becomes min(1, a (1 + (gain - 1) a))"});
+    v("min_track_fraction", min_track_fraction,
+      {"", Range::between(0, 1),
+       "strokes whose track is shorter than this fraction of their life stay still"});
+    v("decoration_jitter", decoration_jitter,
+      {"", Range::between(0, 1),
+       "decorations start up to this fraction of an activation spacing off the group clock"});
+    v("swap_probability", swap_probability,
+      {"", Range::between(0, 1), "a whirl stroke moves to a neighbouring track when placed"});
+    v("ripple_fade_frames", ripple_fade_frames,
+      {"frames", Range::at_least(0), "ripples fade in and out over at least this"});
+    v("seed", seed, {"", {}, "group clocks, decoration jitter and track swaps"});
+  }
 };
 
 /// How a stroke moves.

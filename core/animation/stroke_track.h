@@ -10,12 +10,21 @@
 
 #include "core/field/flow_grid.h"
 #include "core/geometry.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
 struct StrokeTrackOptions {
   double max_frames = 400;  ///< how far back and forward to trace, frames
   double min_speed = 0.02;  ///< slower than this (px/frame) the stroke stops
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("max_frames", max_frames, {"frames", Range::above(0), "how far back and forward to trace"});
+    v("min_speed", min_speed,
+      {"px/frame", Range::at_least(0), "slower than this the stroke stops"});
+  }
 };
 
 /// The control points of one stroke at snake steps along the field, with the

@@ -8,45 +8,6 @@
 
 namespace inkflow {
 
-nlohmann::json TextureFlowOptions::to_json() const {
-  return {{"mode", mode},
-          {"auto_below", auto_below},
-          {"min_strokes", min_strokes},
-          {"period", period},
-          {"edge", edge},
-          {"tone_sigma", tone_sigma},
-          {"contrast_sigma", contrast_sigma}};
-}
-
-TextureFlowOptions TextureFlowOptions::with_json(const nlohmann::json& j,
-                                                 const std::string& source) const {
-  TextureFlowOptions o = *this;
-  json_take(j, "mode", o.mode);
-  json_take(j, "auto_below", o.auto_below);
-  json_take(j, "min_strokes", o.min_strokes);
-  json_take(j, "period", o.period);
-  json_take(j, "edge", o.edge);
-  json_take(j, "tone_sigma", o.tone_sigma);
-  json_take(j, "contrast_sigma", o.contrast_sigma);
-  json_take(j, "min_structure", o.min_structure);
-  json_take(j, "structure_sigma", o.structure_sigma);
-  auto bad = [&](const char* key, const std::string& what) {
-    throw InputError(source + ": animation.texture." + key, what);
-  };
-  if (o.mode != "auto" && o.mode != "on" && o.mode != "off") bad("mode", "must be auto, on or off");
-  if (!(o.auto_below >= 0 && o.auto_below <= 1)) bad("auto_below", "must lie in [0, 1]");
-  if (o.min_strokes < 0) bad("min_strokes", "must be >= 0");
-  if (!(o.period >= 20 && o.period <= 10000)) bad("period", "must lie in [20, 10000] frames");
-  if (!(o.edge >= 1 && o.edge <= 500)) bad("edge", "must lie in [1, 500] pixels");
-  if (!(o.tone_sigma >= 1 && o.tone_sigma <= 200)) bad("tone_sigma", "must lie in [1, 200] pixels");
-  if (!(o.contrast_sigma >= 1 && o.contrast_sigma <= 200))
-    bad("contrast_sigma", "must lie in [1, 200] pixels");
-  if (!(o.min_structure >= -1 && o.min_structure <= 1)) bad("min_structure", "must lie in [-1, 1]");
-  if (!(o.structure_sigma >= 1 && o.structure_sigma <= 200))
-    bad("structure_sigma", "must lie in [1, 200] pixels");
-  return o;
-}
-
 cv::Mat along_flow_structure(const cv::Mat& painting, const Vec2& direction, bool perpendicular,
                              double sigma) {
   INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "core/field/flow_grid.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
@@ -37,9 +38,31 @@ struct TextureFlowOptions {
   /// nets it leaves moving patches beside still ones.
   double min_structure = -1;   ///< -1 = off (everywhere in the water)
   double structure_sigma = 8;  ///< Gaussian of that measure, pixels
-  nlohmann::json to_json() const;
-  /// Keys present in j replace the defaults; nonsense throws InputError naming source.
-  TextureFlowOptions with_json(const nlohmann::json& j, const std::string& source) const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v.choice(
+        "mode", mode, {"auto", "on", "off"},
+        {"", {}, "auto: when enough water strokes move and cover too little of the water's ink"});
+    v("auto_below", auto_below,
+      {"", Range::between(0, 1),
+       "auto: on when moving strokes cover less than this of the water's ink"});
+    v("min_strokes", min_strokes,
+      {"", Range::at_least(0), "auto: on when at least this many water strokes move"});
+    v("period", period, {"frames", Range::between(20, 10000), "one phase's cycle"});
+    v("edge", edge,
+      {"px", Range::between(1, 500), "the motion fades in over this from the water's edge"});
+    v("tone_sigma", tone_sigma,
+      {"px", Range::between(1, 200), "Gaussian of the paper tone under the texture"});
+    v("contrast_sigma", contrast_sigma,
+      {"px", Range::between(1, 200), "Gaussian of the local mean the contrast is kept about"});
+    v("min_structure", min_structure,
+      {"", Range::between(-1, 1),
+       "moves only where the structure runs along the flow above this (-1 = off)"});
+    v("structure_sigma", structure_sigma,
+      {"px", Range::between(1, 200), "Gaussian of that measure"});
+  }
 };
 
 /// How much the painting's structure runs along the flow: (J_nn - J_tt) /

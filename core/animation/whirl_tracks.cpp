@@ -8,11 +8,6 @@
 
 namespace inkflow {
 
-nlohmann::json WhirlTrackOptions::to_json() const {
-  return {{"seeds", seeds},     {"step", step},           {"min_spacing", min_spacing},
-          {"closure", closure}, {"max_steps", max_steps}, {"max_offset", max_offset}};
-}
-
 namespace {
 
 double wrap(double x, double period) {

@@ -7,9 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/field/circulating_regions.h"
 #include "core/field/flow_grid.h"
-#include "core/field/singularities.h"
 #include "core/geometry.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
@@ -21,7 +22,23 @@ struct WhirlTrackOptions {
   int max_steps = 40000;     ///< per particle
   double max_offset = 6.0;   ///< whirl strokes further (mean, px) from their track stay still
   double max_turn = 0.05;    ///< strokes turn round the centre at most this fast, rad/frame
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("seeds", seeds,
+      {"", Range::between(1, 100), "particles started along a radius of the whirl"});
+    v("step", step, {"px", Range::above(0.05), "tracing step"});
+    v("min_spacing", min_spacing,
+      {"px", Range::at_least(0), "kept tracks are at least this far apart"});
+    v("closure", closure,
+      {"", Range::above(0), "a loop closes within this fraction of its radius of its start"});
+    v("max_steps", max_steps, {"", Range::between(1, 10000000), "tracing steps per particle"});
+    v("max_offset", max_offset,
+      {"px", Range::at_least(0), "whirl strokes farther (mean) from their track stay still"});
+    v("max_turn", max_turn,
+      {"rad/frame", Range::above(0), "strokes turn round the centre at most this fast"});
+  }
 };
 
 /// A closed track: a loop of points with arc length and travel time.

@@ -9,6 +9,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "core/field/arc_strokes.h"
+#include "core/field/circulating_regions.h"
 #include "core/field/flow_grid.h"
 #include "core/field/harmonic_whirl.h"
 #include "core/field/initial_field.h"
@@ -16,6 +18,7 @@
 #include "core/field/singularities.h"
 #include "core/field/stable_fluids.h"
 #include "core/field/tensor_smoothing.h"
+#include "core/options_schema.h"
 #include "core/progress.h"
 #include "core/stroke.h"
 
@@ -60,12 +63,58 @@ struct FieldOptions {
   WhirlOptions whirl;
   TensorSmoothingOptions tensor;
   LaplacianSmoothingOptions laplacian;
-  nlohmann::json to_json() const;
-  /// Options from JSON of to_json()'s shape: keys present replace the
-  /// defaults of *this. Types and keys must already be checked (see
-  /// check_against_schema); bad values (grid < 2, zero direction, unknown
-  /// relation) throw InputError naming source.
-  FieldOptions with_json(const nlohmann::json& j, const std::string& source) const;
+
+  /// The options as JSON (options_to_json).
+  nlohmann::json to_json() const { return options_to_json(*this); }
+  /// Options from JSON (options_from_json): keys present replace those of
+  /// *this; unknown keys, wrong types and bad values (grid outside 2..4096,
+  /// zero direction, unknown relation) throw InputError naming source and
+  /// the key (and its line, with a document). The direction is normalised.
+  FieldOptions with_json(const nlohmann::json& j, const OptionsSource& source) const {
+    return options_from_json(j, source, *this);
+  }
+  void after_read() { direction = normalized(direction); }
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v.pair("grid", nx, ny,
+           {"cells", Range::between(2, 4096), "grid cells across and down the region"});
+    v.pair("direction", direction.x, direction.y,
+           {"", {}, "V_global, the main flow direction (x right, y down)"});
+    v.rule(direction.x != 0 || direction.y != 0, "direction", "must be a non-zero vector");
+    v.choice("relation", relation,
+             {{"parallel", StrokeRelation::kParallel},
+              {"perpendicular", StrokeRelation::kPerpendicular}},
+             {"", {}, "strokes drawn along the flow or across it"});
+    v.choice("whirls", whirls, {{"auto", true}, {"none", false}},
+             {"", {}, "detect and synthesise circulating regions"});
+    v("navier_stokes", navier_stokes,
+      {"", {}, "run the steady-state Navier-Stokes stage (Sec. 5.1)"});
+    v.group("smooth", [&](auto& g) {
+      g("tensor", tensor_smoothing, {"", {}, "tensor smoothing of the streaming region"});
+      g("laplacian", laplacian_smoothing, {"", {}, "Laplacian smoothing of the creases"});
+    });
+    v("bank_layer", bank_layer,
+      {"px", Range::at_least(0),
+       "banks bend the flow only within this distance (0 = walls like rocks)"});
+    v("strength_after_projection", strength_after_projection,
+      {"",
+       {},
+       "the initial field's strength scales the final speeds instead of driving the solver"});
+    v("steady_tolerance", steady_tolerance,
+      {"px/frame", Range::above(0), "the steady state is reached below this change per step"});
+    v("max_steps", max_steps,
+      {"", Range::between(0, 100000), "largest number of Navier-Stokes steps"});
+    v("initial", initial, {"", {}, "data-driven initial field (Sec. 4.3)"});
+    v("singularities", singularities, {"", {}, "singular points (Sec. 4.4)"});
+    v("circulation", circulation, {"", {}, "circulating regions (Sec. 4.4)"});
+    v("arcs", arcs, {"", {}, "whirls from painted arcs"});
+    v("fluid", fluid, {"", {}, "the steady-state solver"});
+    v("whirl", whirl, {"", {}, "harmonic whirls (Sec. 5.2)"});
+    v("tensor", tensor, {"", {}, "tensor smoothing (Sec. 5.3)"});
+    v("laplacian", laplacian, {"", {}, "Laplacian smoothing (Sec. 5.3)"});
+  }
 };
 
 struct FieldResult {

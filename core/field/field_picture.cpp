@@ -6,8 +6,13 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/random_stream.h"
 
 namespace inkflow {
+
+namespace {
+constexpr std::uint64_t kLicNoise = 0x11C;  ///< random-stream purpose
+}  // namespace
 
 cv::Mat render_field_picture(const cv::Mat& painting, const FlowGrid& f,
                              const std::vector<unsigned char>& solid,
@@ -30,8 +35,7 @@ cv::Mat render_field_picture(const cv::Mat& painting, const FlowGrid& f,
   }
   // Velocity per output pixel and the noise.
   cv::Mat vx(H, W, CV_32F), vy(H, W, CV_32F), speed(H, W, CV_32F), noise(H, W, CV_32F);
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<float> uni(0.f, 1.f);
+  RandomStream rng(stream_key(1, kLicNoise));  // the LIC's noise: the same picture everywhere
   float vmax = 1e-6f;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -42,7 +46,7 @@ cv::Mat render_field_picture(const cv::Mat& painting, const FlowGrid& f,
       vy.at<float>(y, x) = static_cast<float>(s > 1e-9 ? v.y / s : 0);
       speed.at<float>(y, x) = static_cast<float>(s);
       vmax = std::max(vmax, static_cast<float>(s));
-      noise.at<float>(y, x) = uni(rng);
+      noise.at<float>(y, x) = static_cast<float>(rng.uniform());
     }
   cv::Mat lic(H, W, CV_32F);
   for (int y = 0; y < H; ++y)

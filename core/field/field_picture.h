@@ -7,8 +7,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "core/field/circulating_regions.h"
 #include "core/field/flow_grid.h"
-#include "core/field/singularities.h"
 
 namespace inkflow {
 

@@ -12,13 +12,6 @@
 
 namespace inkflow {
 
-nlohmann::json WhirlOptions::to_json() const {
-  return {{"centre_radius", centre_radius}, {"speed", speed},
-          {"stream_sweeps", stream_sweeps}, {"blend", blend},
-          {"min_profile", min_profile},     {"max_profile", max_profile},
-          {"far_reach", far_reach}};
-}
-
 std::vector<double> solve_harmonic(int nx, int ny, double dx, double dy,
                                    const std::vector<unsigned char>& fixed,
                                    const std::vector<double>& value) {

@@ -9,8 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/field/circulating_regions.h"
 #include "core/field/flow_grid.h"
-#include "core/field/singularities.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
@@ -35,7 +36,25 @@ struct WhirlOptions {
   /// (the default: farther out it costs the open water more than it gains);
   /// < 1 = off.
   double far_reach = 1.0;
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("centre_radius", centre_radius,
+      {"cells", Range::at_least(0), "cells this near the centre hold omega = 1 (Sec. 5.2)"});
+    v("speed", speed,
+      {"", Range::at_least(0), "whirl speed in units of the stream speed round the region"});
+    v("stream_sweeps", stream_sweeps,
+      {"", Range::at_least(0), "relaxation sweeps of the stream interpolated through a region"});
+    v("blend", blend, {"", Range::above_to(0, 1), "whirl weight = smoothstep(0, blend, omega)"});
+    v("min_profile", min_profile,
+      {"", Range::at_least(0), "clamp of |grad omega| / its region mean, low"});
+    v("max_profile", max_profile, {"", Range::above(0), "clamp, high"});
+    v("far_reach", far_reach,
+      {"region radii", Range::at_least(0),
+       "beyond the ring the whirl decays like 1/r, faded out by this (< 1 = off)"});
+    v.rule(max_profile >= min_profile, "max_profile", "must be >= min_profile");
+  }
 };
 
 /// Harmonic omega of one region on the field's grid (0 outside the region).

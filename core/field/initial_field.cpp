@@ -17,19 +17,6 @@ StrokeRelation parse_relation(const std::string& text, const std::string& source
   throw InputError(source, "must be parallel or perpendicular, not '" + text + "'");
 }
 
-nlohmann::json InitialFieldOptions::to_json() const {
-  return {{"samples_per_stroke", samples_per_stroke},
-          {"circle_radius", circle_radius},
-          {"splat_radius", splat_radius},
-          {"known_weight", known_weight},
-          {"relax_sweeps", relax_sweeps},
-          {"chord_fraction", chord_fraction},
-          {"strength_scale", strength_scale},
-          {"min_strength", min_strength},
-          {"max_strength", max_strength},
-          {"max_fill_iterations", max_fill_iterations}};
-}
-
 namespace {
 
 /// Mean of the 8-neighbours of cell (i, j) for which use(k) holds; false when none does.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/field/flow_grid.h"
+#include "core/options_schema.h"
 #include "core/stroke.h"
 
 namespace inkflow {
@@ -35,7 +36,33 @@ struct InitialFieldOptions {
   /// Gauss–Seidel sweeps that then relax the filled cells to the mean of their
   /// neighbours (a membrane between the strokes instead of flat patches).
   int relax_sweeps = 60;
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("samples_per_stroke", samples_per_stroke,
+      {"", Range::at_least(0),
+       "N_sample along each flow path; 0 = one per cell of its length (Sec. 4.3)"});
+    v("circle_radius", circle_radius,
+      {"cells", Range::above(0), "N_cell: radius of the statistics circle"});
+    v("splat_radius", splat_radius,
+      {"cells", Range::above(0), "each sample reaches the cells within this radius"});
+    v("known_weight", known_weight,
+      {"", Range::at_least(0), "cells with less sample weight than this are filled"});
+    v("relax_sweeps", relax_sweeps,
+      {"", Range::at_least(0),
+       "Gauss-Seidel sweeps relaxing the filled cells to their neighbours' mean"});
+    v("chord_fraction", chord_fraction,
+      {"", Range::between(0, 1),
+       "sample directions are chords at least this fraction of the stroke long each side"});
+    v("strength_scale", strength_scale,
+      {"px/frame", Range::above(0), "S_field: mean speed of the field"});
+    v("min_strength", min_strength, {"S_field", Range::at_least(0), "strength clamp, low"});
+    v("max_strength", max_strength, {"S_field", Range::above(0), "strength clamp, high"});
+    v("max_fill_iterations", max_fill_iterations,
+      {"", Range::at_least(0), "propagation sweeps for the unknown cells"});
+    v.rule(max_strength >= min_strength, "max_strength", "must be >= min_strength");
+  }
 };
 
 struct InitialField {

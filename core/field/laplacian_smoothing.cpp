@@ -21,10 +21,6 @@ using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 using Point = Kernel::Point_2;
 }  // namespace
 
-nlohmann::json LaplacianSmoothingOptions::to_json() const {
-  return {{"grow", grow}, {"crease_deg", crease_deg}};
-}
-
 std::vector<unsigned char> find_creases(const FlowGrid& f, const std::vector<unsigned char>& solid,
                                         double crease_deg) {
   std::vector<unsigned char> crease(f.size(), 0);

@@ -10,13 +10,23 @@
 #include <vector>
 
 #include "core/field/flow_grid.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
 struct LaplacianSmoothingOptions {
   int grow = 2;              ///< N_Laplacian: cells added round each crease
   double crease_deg = 90.0;  ///< angle between two cells of a 2 x 2 block that marks a crease
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("grow", grow,
+      {"cells", Range::between(0, 100), "N_Laplacian: cells added round each crease (Sec. 5.3)"});
+    v("crease_deg", crease_deg,
+      {"deg", Range::between(0, 180),
+       "angle between two cells of a 2 x 2 block that marks a crease"});
+  }
 };
 
 /// Crease cells (1 = crease) of a field: every cell of a 2 x 2 block in which

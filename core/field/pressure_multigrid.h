@@ -8,6 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/options_schema.h"
+
 namespace inkflow {
 
 /// Which sides of the grid are open (pressure 0 outside: fluid may enter or
@@ -26,6 +28,22 @@ struct PressureSolveOptions {
   int max_iterations = 50;     ///< CG iterations
   int smoothing = 2;           ///< damped-Jacobi sweeps before and after each coarse correction
   double jacobi_weight = 0.8;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v.choice("method", method,
+             {{"mgpcg", PressureMethod::kMgpcg}, {"jacobi", PressureMethod::kJacobi}},
+             {"", {}, "pressure solve: multigrid-preconditioned CG or Jacobi"});
+    v("jacobi_iterations", jacobi_iterations,
+      {"", Range::between(1, 100000), "iterations of the Jacobi method"});
+    v("tolerance", tolerance,
+      {"", Range::above(0), "stop at ||residual|| <= tolerance * ||rhs|| (L2)"});
+    v("max_iterations", max_iterations, {"", Range::between(1, 100000), "CG iterations"});
+    v("smoothing", smoothing,
+      {"", Range::between(0, 100), "damped-Jacobi sweeps before and after each coarse correction"});
+    v("jacobi_weight", jacobi_weight, {"", Range::above_to(0, 1), "damping of those sweeps"});
+  }
 };
 
 struct PressureSolveReport {

@@ -7,23 +7,6 @@
 
 namespace inkflow {
 
-nlohmann::json FluidOptions::to_json() const {
-  return {{"dt", dt},
-          {"viscosity", viscosity},
-          {"diffusion_sweeps", diffusion_sweeps},
-          {"vorticity_epsilon", vorticity_epsilon},
-          {"drive_rate", drive_rate},
-          {"scribble_rate", scribble_rate},
-          {"dynamic_strength", dynamic_strength},
-          {"pressure",
-           {{"method", pressure.method == PressureMethod::kMgpcg ? "mgpcg" : "jacobi"},
-            {"jacobi_iterations", pressure.jacobi_iterations},
-            {"tolerance", pressure.tolerance},
-            {"max_iterations", pressure.max_iterations},
-            {"smoothing", pressure.smoothing},
-            {"jacobi_weight", pressure.jacobi_weight}}}};
-}
-
 OpenSides open_sides_for(const Vec2& direction, double min_cos) {
   const Vec2 d = normalized(direction);
   OpenSides s;
@@ -323,7 +306,7 @@ int advect_row_small_steps(const float* __restrict f, int w, int j, const float*
 
 }  // namespace
 
-void FluidSolver::advect() {
+void FluidSolver::advect(bool scalar_only) {
   // Grids are at least 2 x 2 cells (checked in the constructor), so bilerp's
   // 2 x 2 footprints fit.
   const int nx = nx_, ny = ny_;
@@ -349,7 +332,7 @@ void FluidSolver::advect() {
       const float vf = 0.25f * (v0[ia] + v0[ib] + v1[ia] + v1[ib]);
       out[i] = bilerp(U, su, ny, i - urow[i] * sx, j - vf * sy);
     };
-    if (j > 0 && j + 1 < ny) {
+    if (!scalar_only && j > 0 && j + 1 < ny) {
       const int n = advect_row_small_steps(U, su, j, a, b, out, slow);
       for (int k = 0; k < n; ++k) scalar(slow[k]);
       scalar(0);
@@ -372,7 +355,7 @@ void FluidSolver::advect() {
       const float uf = 0.25f * (ua[i] + ua[i + 1] + ub[i] + ub[i + 1]);
       out[i] = bilerp(V, nx, ny + 1, i - uf * sx, j - vrow[i] * sy);
     };
-    if (j > 0 && j < ny) {
+    if (!scalar_only && j > 0 && j < ny) {
       const int n = advect_row_small_steps(V, nx, j, a, b, out, slow);
       for (int k = 0; k < n; ++k) scalar(slow[k]);
       scalar(0);

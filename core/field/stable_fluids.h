@@ -13,6 +13,7 @@
 
 #include "core/field/flow_grid.h"
 #include "core/field/pressure_multigrid.h"
+#include "core/options_schema.h"
 #include "core/progress.h"
 
 namespace inkflow {
@@ -29,7 +30,24 @@ struct FluidOptions {
   double dynamic_strength =
       0.5;  ///< S_dynamic: force per unit relative velocity of a moving object
   PressureSolveOptions pressure;
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("dt", dt, {"frames", Range::above(0), "time step (Stam's stable fluids)"});
+    v("viscosity", viscosity, {"px^2/frame", Range::at_least(0), "kinematic viscosity"});
+    v("diffusion_sweeps", diffusion_sweeps,
+      {"", Range::between(0, 1000), "Jacobi sweeps of the implicit diffusion solve"});
+    v("vorticity_epsilon", vorticity_epsilon,
+      {"", Range::between(0, 10), "vorticity confinement strength (0 = off)"});
+    v("drive_rate", drive_rate,
+      {"1/frame", Range::between(0, 1), "relaxation towards the driving (initial) field"});
+    v("scribble_rate", scribble_rate,
+      {"1/frame", Range::between(0, 1), "relaxation towards a scribble's speed along its tangent"});
+    v("dynamic_strength", dynamic_strength,
+      {"", Range::at_least(0), "S_dynamic: force per unit relative velocity of a moving object"});
+    v("pressure", pressure, {"", {}, "the projection's pressure solve"});
+  }
 };
 
 /// A user scribble: a polyline (painting pixels) with the speed the water
@@ -83,6 +101,11 @@ class FluidSolver {
   /// Forgets the previous pressure (the next projection starts cold).
   void clear_pressure() { std::fill(p_.begin(), p_.end(), 0.f); }
 
+  /// Advects the velocity by itself over one dt (semi-Lagrangian back-trace,
+  /// bilinear interpolation of the face grids). Rows whose back-traces stay
+  /// within one cell take a vectorised path; scalar = true sends every face
+  /// through the scalar bilinear path instead (the two must agree; tests).
+  void advect(bool scalar = false);
   /// Sets solid and wall faces to 0 (no penetration).
   void enforce_boundaries();
   /// Cell-centred velocity (average of each cell's two faces per axis).
@@ -124,7 +147,6 @@ class FluidSolver {
   void apply_forces();
   void divergence_into(std::vector<float>& d, float scale) const;
   void confine_vorticity();
-  void advect();
   void diffuse();
 };
 

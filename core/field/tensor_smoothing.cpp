@@ -6,10 +6,6 @@
 
 namespace inkflow {
 
-nlohmann::json TensorSmoothingOptions::to_json() const {
-  return {{"sigma", sigma}};
-}
-
 void tensor_smooth(FlowGrid& f, const Vec2& direction, const std::vector<unsigned char>& skip,
                    const TensorSmoothingOptions& o) {
   INKFLOW_CHECK(skip.empty() || skip.size() == f.size());

@@ -11,12 +11,20 @@
 #include <vector>
 
 #include "core/field/flow_grid.h"
+#include "core/options_schema.h"
 
 namespace inkflow {
 
 struct TensorSmoothingOptions {
   double sigma = 2.0;  ///< Gaussian smoothing of T, cells (0 = no smoothing, only re-orientation)
-  nlohmann::json to_json() const;
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("sigma", sigma,
+      {"cells", Range::at_least(0),
+       "Gaussian smoothing of the tensor (0 = only re-orientation; Sec. 5.3)"});
+  }
 };
 
 /// Smooths field in place. skip: cells left untouched (circulating regions,

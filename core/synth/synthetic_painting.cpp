@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/polygon_mask.h"
+#include "core/random_stream.h"
 
 namespace inkflow {
 
@@ -38,42 +39,13 @@ SynthOptions SynthOptions::dense_aged(std::uint64_t seed) {
   return o;
 }
 
-nlohmann::json SynthOptions::to_json() const {
-  return {{"width", width},
-          {"height", height},
-          {"seed", seed},
-          {"strokes", strokes},
-          {"dense", dense},
-          {"rocks", rocks},
-          {"bank", bank},
-          {"whirl", whirl},
-          {"max_stroke_width", max_stroke_width},
-          {"faded", faded},
-          {"stains", stains},
-          {"uneven_lighting", uneven_lighting},
-          {"bleeding", bleeding},
-          {"jpeg_quality", jpeg_quality},
-          {"dry_brush", dry_brush}};
-}
-
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : g_(seed) {}
-  double uniform(double a = 0.0, double b = 1.0) {
-    // Own mapping from 53 random bits: identical on every standard library.
-    const double u = static_cast<double>(g_() >> 11) * (1.0 / 9007199254740992.0);
-    return a + (b - a) * u;
-  }
-  int integer(int a, int b) { return a + static_cast<int>(uniform() * (b - a + 1)) % (b - a + 1); }
-  bool chance(double p) { return uniform() < p; }
-
- private:
-  std::mt19937_64 g_;
-};
+/// The generator's stream: seeded with the options' seed directly (so the
+/// paintings stay as they were), numbers mapped by hand (core/random_stream.h).
+using Rng = RandomStream;
 
 /// Smooth noise in [-1, 1]: a coarse random grid, bicubically enlarged.
 cv::Mat smooth_noise(int w, int h, double cell, Rng& rng) {
@@ -348,26 +320,10 @@ StrokeRaster paint_stroke(cv::Mat& ink, const SynthStroke& st, bool dry, Rng& rn
   return r;
 }
 
-void validate(const SynthOptions& o) {
-  if (o.width < 64 || o.height < 64 || o.width > 8192 || o.height > 8192)
-    throw InputError("--size", "width and height must lie in 64..8192");
-  if (o.strokes < 0 || o.strokes > 5000) throw InputError("--strokes", "must lie in 0..5000");
-  if (o.rocks < 0 || o.rocks > 4) throw InputError("--rocks", "must lie in 0..4");
-  if (!(o.max_stroke_width >= 1.5 && o.max_stroke_width <= 30))
-    throw InputError("--max-width", "must lie in 1.5..30");
-  if (!(o.faded >= 0 && o.faded <= 1)) throw InputError("--faded", "must lie in 0..1");
-  if (o.stains < 0 || o.stains > 50) throw InputError("--stains", "must lie in 0..50");
-  if (!(o.uneven_lighting >= 0 && o.uneven_lighting <= 1))
-    throw InputError("--lighting", "must lie in 0..1");
-  if (!(o.bleeding >= 0 && o.bleeding <= 5)) throw InputError("--bleeding", "must lie in 0..5");
-  if (o.jpeg_quality < 0 || o.jpeg_quality > 100) throw InputError("--jpeg", "must lie in 0..100");
-  if (!(o.dry_brush >= 0 && o.dry_brush <= 1)) throw InputError("--dry-brush", "must lie in 0..1");
-}
-
 }  // namespace
 
 SynthPainting generate_synthetic_painting(const SynthOptions& o) {
-  validate(o);
+  validate_options(o, "synthetic painting options");
   Rng rng(o.seed * 0x9E3779B97F4A7C15ull + 12345);
   const int W = o.width, H = o.height;
   Scene sc;
@@ -566,8 +522,8 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
   const double stain_tint[3] = {0.9, 0.55, 0.3};
   const double ink_col[3] = {24, 22, 26};
   cv::Mat img(H, W, CV_8UC3);
-  std::mt19937_64 grain_rng(o.seed + 77);
-  std::normal_distribution<double> grain(0.0, 1.6);
+  // Paper grain: own normal numbers, identical on every standard library.
+  RandomStream grain_rng(o.seed + 77);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const double a =
@@ -575,7 +531,7 @@ SynthPainting generate_synthetic_painting(const SynthOptions& o) {
       const double l = light.at<float>(y, x);
       const double m = 3.0 * mottle.at<float>(y, x);
       const double s = stain.at<float>(y, x);
-      const double g = grain(grain_rng);
+      const double g = grain_rng.normal(0.0, 1.6);
       cv::Vec3b& px = img.at<cv::Vec3b>(y, x);
       for (int ch = 0; ch < 3; ++ch) {
         const double pap = (paper[ch] + m) * (1.0 - s * stain_tint[ch]);
@@ -620,6 +576,8 @@ nlohmann::json SynthTruth::to_json() const {
 
 SynthTruth read_synth_truth(const nlohmann::json& j, const std::string& source) {
   SynthTruth t;
+  if (j.contains("options"))
+    t.options = options_from_json<SynthOptions>(j["options"], source + ": options");
   t.options.width = json_int(j.at("image"), "width", source + ": image");
   t.options.height = json_int(j.at("image"), "height", source + ": image");
   t.flow = SyntheticFlow::from_json(j.at("flow"), source + ": flow");
@@ -629,14 +587,23 @@ SynthTruth read_synth_truth(const nlohmann::json& j, const std::string& source) 
     SynthStroke st;
     st.id = json_int(s, "id", source + ": strokes");
     const std::string style = s.value("style", "ping-po");
-    st.style = style == "wan-jin"   ? StrokeStyle::kWanJin
-               : style == "chiu-je" ? StrokeStyle::kChiuJe
-                                    : StrokeStyle::kPingPo;
+    if (style == "wan-jin") {
+      st.style = StrokeStyle::kWanJin;
+    } else if (style == "chiu-je") {
+      st.style = StrokeStyle::kChiuJe;
+    } else if (style == "ping-po") {
+      st.style = StrokeStyle::kPingPo;
+    } else {
+      throw InputError(source + ": strokes " + std::to_string(st.id) + ": style",
+                       "must be ping-po, wan-jin or chiu-je, found \"" + style + "\"");
+    }
     st.centreline = json_points(json_array(s, "centreline", source + ": strokes"),
                                 source + ": strokes: centreline");
     for (const auto& w : json_array(s, "width", source + ": strokes"))
       st.width.push_back(w.get<double>());
     st.ink_density = json_number(s, "ink_density", source + ": strokes");
+    if (s.contains("dry_brush_ratio"))
+      st.dry_brush_ratio = json_number(s, "dry_brush_ratio", source + ": strokes");
     t.strokes.push_back(st);
   }
   for (const auto& o : json_array(j, "obstacles", source))

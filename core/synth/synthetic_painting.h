@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/options_schema.h"
 #include "core/synth/synthetic_flow.h"
 
 namespace inkflow {
@@ -40,7 +41,31 @@ struct SynthOptions {
 
   /// The "dense + aged" preset: crossing strokes, faded ink, stains, lighting, bleeding, JPEG 60.
   static SynthOptions dense_aged(std::uint64_t seed);
-  nlohmann::json to_json() const;
+  nlohmann::json to_json() const { return options_to_json(*this); }
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("width", width, {"px", Range::between(64, 8192), "painting width"});
+    v("height", height, {"px", Range::between(64, 8192), "painting height"});
+    v("seed", seed, {"", {}, "every random choice comes from it"});
+    v("strokes", strokes, {"", Range::between(0, 5000), "target number of strokes"});
+    v("dense", dense, {"", {}, "allow touching and crossing strokes"});
+    v("rocks", rocks, {"", Range::between(0, 4), "circular rocks in the stream"});
+    v("bank", bank, {"", {}, "a dark bank along the top or bottom edge"});
+    v("whirl", whirl, {"", {}, "a whirl (with Chiu-je strokes) behind a rock"});
+    v("max_stroke_width", max_stroke_width, {"px", Range::between(1.5, 30), "widest brush"});
+    v("faded", faded, {"", Range::between(0, 1), "ink density scaled by (1 - 0.55 faded)"});
+    v("stains", stains, {"", Range::between(0, 50), "number of water stains"});
+    v("uneven_lighting", uneven_lighting,
+      {"", Range::between(0, 1), "strength of the lighting gradient and vignette"});
+    v("bleeding", bleeding,
+      {"px", Range::between(0, 5), "Gaussian sigma of ink bleeding into the paper"});
+    v("jpeg_quality", jpeg_quality,
+      {"", Range::between(0, 100), "JPEG round trip quality (0 = none)"});
+    v("dry_brush", dry_brush,
+      {"", Range::between(0, 1), "fraction of strokes painted with a dry brush"});
+  }
 };
 
 /// One true stroke.

@@ -11,6 +11,7 @@
 #include <opencv2/video/tracking.hpp>
 
 #include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/frame_renderer.h"
 #include "core/image_io.h"
 #include "core/project.h"
 #include "core/synth/synthetic_painting.h"
@@ -150,6 +151,11 @@ TEST(Animate, LoopLeadsBackIntoTheFirstFrame) {
       "loop of %d frames: last -> first %.3f grey levels; largest neighbour step %.3f; "
       "frame %d vs frame 0 %.3f; frame 0 vs painting %.2f\n",
       loop, jump, worst, loop, again, mad(frames[0], sc.painting, sc.region));
+  // A frozen animation would pass the two checks above: the water must move.
+  const double mid = mad(frames[loop / 2], frames[0], sc.region);
+  std::printf("loop: frame %d vs frame 0 %.3f grey levels\n", loop / 2, mid);
+  EXPECT_GT(mid, 0.1);
+  EXPECT_GT(worst, 0.01);
   EXPECT_LE(jump, worst + 1e-9);
   EXPECT_LE(again, 0.01);
   EXPECT_LE(mad(frames[0], sc.painting, sc.region), 4.0);

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/frame_renderer.h"
 #include "app/pipeline/scene_pipeline.h"
 #include "core/image_io.h"
 #include "core/polygon_mask.h"
@@ -217,11 +218,12 @@ TEST(Boat, ALoopWithABoatLeadsBackIntoTheFirstFrame) {
   const auto& sc = *s.animation;
   pipeline::FrameRenderer r(sc, sc.painting.cols, sc.painting.rows);
   cv::Mat first, prev;
-  double largest = 0;
+  double largest = 0, mid = 0;
   for (int f = 0; f < 240; ++f) {
     cv::Mat g;
     grey(r.render(f)).convertTo(g, CV_32F);
     if (f == 0) first = g;
+    if (f == 120) mid = cv::mean(cv::abs(g - first), sc.region)[0];
     if (!prev.empty()) largest = std::max(largest, cv::mean(cv::abs(g - prev), sc.region)[0]);
     prev = g;
   }
@@ -229,6 +231,10 @@ TEST(Boat, ALoopWithABoatLeadsBackIntoTheFirstFrame) {
   std::printf(
       "boat loop of 240 frames: last -> first %.3f grey levels, largest neighbour step %.3f\n",
       jump, largest);
+  // A frozen animation would pass the check above: the boat and water must move.
+  std::printf("boat loop: frame 120 vs frame 0 %.3f grey levels\n", mid);
+  EXPECT_GT(mid, 0.1);
+  EXPECT_GT(largest, 0.01);
   EXPECT_LE(jump, largest);
 }
 

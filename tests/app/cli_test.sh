@@ -186,7 +186,7 @@ expect 2 "animate --frames names a file" -- "$bin" animate "$tmp/out/polyproj.js
 expect_msg "afile"
 printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "animation": {"texture": {"mode": "sometimes"}}\n}\n' >"$tmp/badtex.json"
 expect 2 "animate: nonsense texture mode" -- "$bin" animate "$tmp/badtex.json" -o "$tmp/out/t.mp4"
-expect_msg "texture.mode"
+expect_msg "line 4: animation/texture/mode"
 expect_absent "$tmp/out/t.mp4"
 
 # inkflow animate
@@ -219,7 +219,7 @@ expect_msg "line 4"
 expect_absent "$tmp/out/g.mp4"
 printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "animation": {"boats": {"return_frames": 0}}\n}\n' >"$tmp/badboats.json"
 expect 2 "animate: nonsense boat wake value" -- "$bin" animate "$tmp/badboats.json" -o "$tmp/out/h.mp4"
-expect_msg "boats.return_frames"
+expect_msg "line 4: animation/boats/return_frames"
 expect_absent "$tmp/out/h.mp4"
 printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "objects": [{"name": "boat", "path": [[10, 10], [10, 10]]}]\n}\n' >"$tmp/stillboat.json"
 expect 2 "animate: a moving object whose path has no length" -- "$bin" animate "$tmp/stillboat.json" -o "$tmp/out/i.mp4"

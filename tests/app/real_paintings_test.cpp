@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/frame_renderer.h"
 #include "core/animation/texture_fill.h"
 #include "core/image_io.h"
 #include "core/project.h"
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 
 std::unique_ptr<pipeline::AnimationScene> prepare(const test::RealPainting& r) {
   const std::string file = test::write_real_project(r, "real");
-  const Project q = read_project(file, ExtractOptions().to_json(), pipeline::animation_schema());
+  const Project q = pipeline::read_project_file(file);
   NullProgress np;
   return pipeline::prepare_animation(q, file, std::nullopt, 1u, np);
 }

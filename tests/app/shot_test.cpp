@@ -135,8 +135,7 @@ TEST(Shot, AScribbleInTheViewerAddsAnObjectToTheProject) {
   EXPECT_GT(area, 0.6 * M_PI * 32 * 32);
   EXPECT_LT(area, 1.4 * M_PI * 32 * 32);
   // The project file has it, and reads back.
-  const Project again =
-      read_project(s.file, ExtractOptions().to_json(), pipeline::animation_schema());
+  const Project again = pipeline::read_project_file(s.file);
   ASSERT_EQ(again.scene_objects.size(), 2u);
   EXPECT_EQ(again.scene_objects[1].name, "object 2");
   EXPECT_EQ(again.scene_objects[1].scribble.size(), 8u);
@@ -147,9 +146,7 @@ TEST(Shot, AScribbleInTheViewerAddsAnObjectToTheProject) {
   const ScribbleResult bad = pipeline::add_scribbled_object(s.project, s.file, s.options, off);
   EXPECT_FALSE(bad.scene);
   EXPECT_NE(bad.message.find("not added"), std::string::npos) << bad.message;
-  EXPECT_EQ(read_project(s.file, ExtractOptions().to_json(), pipeline::animation_schema())
-                .scene_objects.size(),
-            2u);
+  EXPECT_EQ(pipeline::read_project_file(s.file).scene_objects.size(), 2u);
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/field/arc_strokes.h"
+#include "core/field/circulating_regions.h"
 #include "core/field/field_io.h"
 #include "core/field/harmonic_whirl.h"
 #include "core/field/initial_field.h"

@@ -1,6 +1,8 @@
 // Stable fluids (TVCG 2016 Sec. 5.1): projection, obstacles, open sides, forces.
 #include "core/field/stable_fluids.h"
 
+#include "core/random_stream.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,6 +43,36 @@ TEST(StableFluids, ProjectionRemovesDivergenceOfARandomField) {
     EXPECT_LE(fs.last_projection().relative_residual, 1e-3);
     std::printf("%dx%d: divergence %.3g -> %.3g in %d MGPCG iterations\n", nx, ny, before, after,
                 fs.last_projection().iterations);
+  }
+}
+
+TEST(StableFluids, VectorisedAdvectionAgreesWithTheScalarPath) {
+  // Random face velocities, most within one cell per step (the vectorised
+  // rows), some beyond (their faces go the scalar way in both), on a grid
+  // whose cells are not square.
+  for (const float scale : {0.6f, 2.5f}) {
+    const std::vector<unsigned char> none(48 * 30, 0);
+    FluidSolver a(48, 30, {0, 0, 240, 90}, none, open_sides_for({1, 0}));
+    FluidSolver b(48, 30, {0, 0, 240, 90}, none, open_sides_for({1, 0}));
+    RandomStream rng(stream_key(5, 1));
+    for (std::size_t k = 0; k < a.u_faces().size(); ++k)
+      a.u_faces()[k] = b.u_faces()[k] = static_cast<float>(rng.uniform(-scale, scale) * 5);
+    for (std::size_t k = 0; k < a.v_faces().size(); ++k)
+      a.v_faces()[k] = b.v_faces()[k] = static_cast<float>(rng.uniform(-scale, scale) * 3);
+    const std::vector<float> u0 = a.u_faces();
+    a.advect(false);
+    b.advect(true);
+    double worst = 0, moved = 0;
+    for (std::size_t k = 0; k < u0.size(); ++k) {
+      worst = std::max(worst, static_cast<double>(std::abs(a.u_faces()[k] - b.u_faces()[k])));
+      moved = std::max(moved, static_cast<double>(std::abs(a.u_faces()[k] - u0[k])));
+    }
+    for (std::size_t k = 0; k < a.v_faces().size(); ++k)
+      worst = std::max(worst, static_cast<double>(std::abs(a.v_faces()[k] - b.v_faces()[k])));
+    std::printf("advection, speeds up to %.1f cells/step: vectorised vs scalar %.2g\n", scale,
+                worst);
+    EXPECT_LT(worst, 1e-4);
+    EXPECT_GT(moved, 0.1);  // it did advect
   }
 }
 

@@ -1,4 +1,4 @@
-#include "core/progress.h"
+#include "app/stderr_progress.h"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-namespace inkflow {
+namespace inkflow::app {
 
 StderrProgress::StderrProgress() : tty_(isatty(STDERR_FILENO) != 0) {}
 
@@ -44,4 +44,4 @@ void StderrProgress::report(std::string_view stage, double fraction) {
   std::fflush(stderr);
 }
 
-}  // namespace inkflow
+}  // namespace inkflow::app

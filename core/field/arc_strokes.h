@@ -1,0 +1,68 @@
+// Whirls from painted arcs (TVCG 2016 Sec. 4.4): strokes whose skeletons are
+// circular arcs (the painter's Chiu-je strokes) and the circulating regions
+// their clusters round a common centre make.
+#pragma once
+
+#include <vector>
+
+#include "core/field/circulating_regions.h"
+#include "core/field/flow_grid.h"
+#include "core/options_schema.h"
+#include "core/stroke.h"
+
+namespace inkflow {
+
+/// A stroke whose flow path is a circular arc round a centre (a Chiu-je stroke).
+struct ArcStroke {
+  int stroke = 0;       ///< stroke id
+  Vec2 centre;          ///< fitted circle centre, painting pixels
+  double radius = 0;    ///< pixels
+  double span_deg = 0;  ///< angle the stroke covers round the centre
+};
+
+struct ArcOptions {
+  double min_span_deg = 60.0;  ///< arcs must turn at least this far round their centre
+  double max_residual = 0.12;  ///< RMS distance from the circle / radius
+  double max_radius = 0.3;     ///< fraction of the region's smaller side
+  double cluster = 0.6;        ///< arcs whose centres lie within cluster * radius join
+  int min_arcs = 2;            ///< arcs a whirl needs (one arc of >= 150 degrees also does)
+  double region_scale = 2.0;   ///< region radius = this * the largest arc radius
+
+  /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
+  template <class V>
+  void visit(V& v) {
+    v("min_span_deg", min_span_deg,
+      {"deg", Range::between(0, 360), "arcs must turn at least this far round their centre"});
+    v("max_residual", max_residual,
+      {"", Range::at_least(0), "RMS distance from the circle / radius"});
+    v("max_radius", max_radius,
+      {"", Range::above(0), "largest arc radius, fraction of the region's smaller side"});
+    v("cluster", cluster,
+      {"", Range::at_least(0), "arcs whose centres lie within cluster * radius join"});
+    v("min_arcs", min_arcs,
+      {"", Range::at_least(1), "arcs a whirl needs (one arc of >= 150 deg also does)"});
+    v("region_scale", region_scale,
+      {"", Range::above(0), "whirl region radius = this * the largest arc radius"});
+  }
+};
+
+/// The strokes whose skeletons are circular arcs (least-squares circle fit).
+std::vector<ArcStroke> find_arc_strokes(const std::vector<SkeletalStroke>& strokes,
+                                        const Rect& region, const ArcOptions& options = {});
+
+/// Circulating regions from clusters of arc strokes round a common centre (the
+/// painter's Chiu-je strokes round a whirl, Sec. 4.4), merged with the regions
+/// already found (a region whose centre lies in another is dropped). Spin as
+/// for find_circulating_regions.
+/// A cluster whose centre lies on an obstacle (strokes bending round a rock)
+/// or whose arcs cover less than a half turn in total is not a whirl.
+/// solid: the stream grid's obstacle cells (may be empty).
+std::vector<CirculatingRegion> regions_from_arcs(const std::vector<ArcStroke>& arcs,
+                                                 std::vector<CirculatingRegion> existing,
+                                                 const FlowGrid& stream,
+                                                 const std::vector<unsigned char>& solid,
+                                                 const std::vector<Vec2>& obstacle_centres,
+                                                 const Vec2& direction,
+                                                 const ArcOptions& options = {});
+
+}  // namespace inkflow
