@@ -107,9 +107,8 @@ Command add_field_command(CLI::App& app) {
       std::istringstream s(a->grid);
       if (!(s >> gx >> x >> gy) || (x != 'x' && x != 'X') || (s >> extra))
         throw InputError("--grid " + a->grid, "expected NXxNY, e.g. 256x256");
-      if (gx < 2 || gy < 2 || gx > 4096 || gy > 4096)
-        throw InputError("--grid " + a->grid, "each side must lie in 2..4096");
       o.nx = gx, o.ny = gy;
+      validate_options(o, "--grid " + a->grid);  // the range is FieldOptions' schema
     }
     o.tensor_smoothing = o.laplacian_smoothing = false;
     {

@@ -87,6 +87,7 @@ Command add_init_command(CLI::App& app) {
     const ExtractOptions eo;
     p.extraction = eo.to_json();
     p.animation = AnimationOptions();
+    p.scene_options = options_to_json(SceneOptions());
     // The strokes and the water, found now to report them (and cached with --extract).
     StderrProgress progress;
     const StrokeWater w = strokes_and_water(p, a->out, painting, regions, eo, progress);

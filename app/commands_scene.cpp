@@ -12,6 +12,7 @@
 #include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/gltf_export.h"
 #include "walkthrough/scene_builder.h"
+#include "walkthrough/scene_gltf.h"
 
 namespace inkflow::app {
 
@@ -36,7 +37,7 @@ Command add_scene_command(CLI::App& app) {
     check_output_path(a->out);
     if (fs::path(a->out).extension() != ".glb") throw InputError(a->out, "must end in .glb");
     const Project p = pipeline::read_project_file(a->project);
-    const SceneOptions so;
+    const SceneOptions so = project_scene_options(p, a->project);
     const Scene scene = project_scene(p, a->project, so);
     const cv::Mat& painting = scene.painting;
     const GltfCamera camera = default_camera(scene, so);

@@ -16,6 +16,7 @@
 #include "core/image_io.h"
 #include "core/progress.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "walkthrough/scene_gltf.h"
 
 namespace inkflow::app {
 
@@ -68,7 +69,7 @@ Command add_shot_command(CLI::App& app) {
     const cv::Size size = parse_size(a->size, "--size");
     const int W = size.width, H = size.height;
     const Project p = pipeline::read_project_file(a->project);
-    const SceneOptions so;
+    const SceneOptions so = project_scene_options(p, a->project);
     const Scene scene = project_scene(p, a->project, so);
     SceneCamera camera = camera_from(default_camera(scene, so));
     if (!a->camera.empty()) {

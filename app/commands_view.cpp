@@ -75,7 +75,7 @@ Command add_view_command(CLI::App& app) {
     }
     std::optional<Project> p;
     if (!project_file.empty()) p = pipeline::read_project_file(project_file);
-    const SceneOptions so = glb ? from_glb->options : SceneOptions();
+    const SceneOptions so = glb ? from_glb->options : project_scene_options(*p, a->project);
     const Scene scene = glb ? from_glb->scene : project_scene(*p, a->project, so);
     vo.kiosk = a->kiosk;
     vo.fps = a->fps;

@@ -21,6 +21,7 @@
 #include "tests/fixtures/synthetic_project.h"
 #include "walkthrough/headless_gl.h"
 #include "walkthrough/scene_builder.h"
+#include "walkthrough/scene_gltf.h"
 #include "walkthrough/scene_renderer.h"
 #include "walkthrough/stroke_renderer.h"
 

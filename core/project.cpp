@@ -58,6 +58,7 @@ nlohmann::json project_schema() {
   j["scene"]["objects"][0]["polygon"] = j["polygons"][0];
   j["scene"]["objects"][0]["scribble"] = j["polygons"][0];
   j["scene"]["objects"][0]["heights"][0]["path"] = j["polygons"][0];
+  j["scene"]["options"] = nlohmann::json();  // read by the caller's check
   // The stage sections are read by their options' schemas (with lines).
   j["extraction"] = nlohmann::json();
   j["field"] = nlohmann::json();
@@ -89,6 +90,7 @@ nlohmann::json Project::to_json() const {
   for (const auto& s : scribbles) j["scribbles"].push_back(scribble_json(s));
   j["strokes"] = strokes;
   j["scene"] = {{"objects", nlohmann::json::array()}, {"water_depth", water_depth}};
+  if (!scene_options.empty()) j["scene"]["options"] = scene_options;
   for (const auto& o : scene_objects) j["scene"]["objects"].push_back(scene_object_json(o));
   j["extraction"] = extraction;
   nlohmann::json f = field.to_json();
@@ -99,7 +101,7 @@ nlohmann::json Project::to_json() const {
   return j;
 }
 
-Project read_project(const std::string& path, const SectionCheck& check_extraction) {
+Project read_project(const std::string& path, const ProjectChecks& checks) {
   const JsonDocument doc = read_json_document(path);
   const nlohmann::json& j = doc.value;
   if (!j.is_object()) throw InputError(doc.where(""), "a project file is a JSON object");
@@ -197,6 +199,11 @@ Project read_project(const std::string& path, const SectionCheck& check_extracti
   if (j.contains("scene")) {
     const auto& sc = j["scene"];
     if (sc.contains("water_depth")) p.water_depth = sc["water_depth"].get<double>();
+    if (sc.contains("options")) {
+      if (checks.scene_options)
+        checks.scene_options(sc["options"], OptionsSource(doc, "/scene/options"));
+      p.scene_options = sc["options"];
+    }
     if (sc.contains("objects"))
       for (std::size_t k = 0; k < sc["objects"].size(); ++k) {
         const auto& v = sc["objects"][k];
@@ -231,7 +238,7 @@ Project read_project(const std::string& path, const SectionCheck& check_extracti
       }
   }
   if (j.contains("extraction")) {
-    if (check_extraction) check_extraction(j["extraction"], OptionsSource(doc, "/extraction"));
+    if (checks.extraction) checks.extraction(j["extraction"], OptionsSource(doc, "/extraction"));
     p.extraction = j["extraction"];
   }
   return p;

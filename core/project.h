@@ -62,6 +62,9 @@ struct Project {
   std::string strokes;                         ///< cached strokes.json ("" = extract at run time)
   std::vector<SceneObjectSpec> scene_objects;  ///< the 2.5D scene's objects
   double water_depth = 0;                      ///< the flow plane's depth, painting pixels
+  /// The 2.5D scene's options ("scene.options": SceneOptions, checked when
+  /// read by the caller's ProjectChecks::scene_options; walkthrough's type).
+  nlohmann::json scene_options = nlohmann::json::object();
   /// Stage parameters. extraction is checked when read by the caller's
   /// SectionCheck (ExtractOptions; core does not know it); field is
   /// FieldOptions (its direction and relation are the project's global
@@ -80,10 +83,16 @@ struct Project {
 using SectionCheck =
     std::function<void(const nlohmann::json& section, const OptionsSource& source)>;
 
+/// The checks of the sections core cannot read itself (each may be empty).
+struct ProjectChecks {
+  SectionCheck extraction;     ///< "extraction": ExtractOptions
+  SectionCheck scene_options;  ///< "scene.options": SceneOptions
+};
+
 /// Reads a project file. Unknown keys, wrong types and bad values throw
-/// InputError naming the file, the line and the key. check_extraction (when
-/// given) checks the "extraction" section.
-Project read_project(const std::string& path, const SectionCheck& check_extraction = {});
+/// InputError naming the file, the line and the key; checks (when given)
+/// check the sections core cannot read.
+Project read_project(const std::string& path, const ProjectChecks& checks = {});
 
 /// Writes a project file atomically.
 void write_project(const std::string& path, const Project& project);

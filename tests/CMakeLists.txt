@@ -26,7 +26,7 @@ inkflow_add_test(stroke_extraction_tests
 inkflow_add_test(walkthrough_tests
   SOURCES walkthrough/headless_gl_test.cpp walkthrough/stroke_renderer_test.cpp walkthrough/object_mesh_test.cpp
           walkthrough/gltf_export_test.cpp walkthrough/gltf_import_test.cpp walkthrough/scene_builder_test.cpp
-          walkthrough/screen_picking_test.cpp walkthrough/viewer_test.cpp
+          walkthrough/screen_picking_test.cpp walkthrough/viewer_test.cpp walkthrough/camera_controller_test.cpp
   DEPS inkflow::walkthrough OpenGL::OpenGL opencv_imgproc TinyGLTF::TinyGLTF glfw)
 # The viewer's window tests need a display: a virtual one where xvfb-run exists.
 find_program(XVFB_RUN xvfb-run)

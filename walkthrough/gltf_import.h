@@ -8,6 +8,7 @@
 #include <string>
 
 #include "walkthrough/scene_builder.h"
+#include "walkthrough/scene_gltf.h"
 
 namespace inkflow {
 

@@ -1,9 +1,9 @@
 // The 2.5D scene (TVCG 2016 Sec. 4.1): objects cut out of the painting along
 // their outlines (polygons, or scribbled points joined along the painting's
-// edges by Intelligent Scissors), meshed with their edges, lifted by height
-// scribbles (inverse distance weighting, the outline at height 0) and set at
-// their own depths in front of the background, which has them inpainted away;
-// the water is a flow plane at its own depth.
+// edges by Intelligent Scissors, core/scissors_outline.h), meshed with their
+// edges, lifted by height scribbles (core/idw_heights.h) and set at their own
+// depths in front of the background, which has them inpainted away; the
+// water is a flow plane at its own depth. As glTF: walkthrough/scene_gltf.h.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -13,7 +13,6 @@
 
 #include "core/options_schema.h"
 #include "core/project.h"
-#include "walkthrough/gltf_export.h"
 #include "walkthrough/object_mesh.h"
 
 namespace inkflow {
@@ -64,13 +63,5 @@ struct Scene {
 Scene build_scene(const cv::Mat& painting, const std::vector<SceneObjectSpec>& objects,
                   const cv::Mat& water, double water_depth, const SceneOptions& options,
                   const std::string& source);
-
-/// The scene as glTF layers: background (z = 0), flow plane, objects;
-/// x = px * u, y = -py * u, z = (depth + height) * u with u = units_per_pixel.
-/// Moving objects are at their painted places, marked "moving" in extras.
-std::vector<GltfLayer> scene_layers(const Scene& scene, const SceneOptions& options);
-
-/// A default camera: in front of the painting's centre, seeing all of it.
-GltfCamera default_camera(const Scene& scene, const SceneOptions& options);
 
 }  // namespace inkflow

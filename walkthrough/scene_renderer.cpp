@@ -11,6 +11,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "walkthrough/gl_utils.h"
+#include "walkthrough/scene_gltf.h"
 #include "walkthrough/shaders.h"
 #include "walkthrough/stroke_renderer.h"
 

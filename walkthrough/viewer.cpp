@@ -17,46 +17,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "walkthrough/camera_controller.h"
+#include "walkthrough/scene_gltf.h"
 #include "walkthrough/screen_picking.h"
 #include "walkthrough/stroke_renderer.h"
 
 namespace inkflow {
 
 namespace {
-
-/// The walk-through camera: a position, a yaw and pitch (radians), and the
-/// field of view; orbiting turns the position round the target point.
-struct WalkCamera {
-  Vec3 home_position, home_target;
-  double home_fov = 45;
-  Vec3 position;
-  double yaw = 0, pitch = 0, fov = 45, orbit_distance = 1;
-
-  void reset() {
-    position = home_position;
-    const double dx = home_target[0] - position[0], dy = home_target[1] - position[1],
-                 dz = home_target[2] - position[2];
-    orbit_distance = std::sqrt(dx * dx + dy * dy + dz * dz);
-    yaw = std::atan2(dx, -dz);
-    pitch = std::asin(std::clamp(dy / std::max(1e-9, orbit_distance), -1.0, 1.0));
-    fov = home_fov;
-  }
-  Vec3 forward() const {
-    return {std::sin(yaw) * std::cos(pitch), std::sin(pitch), -std::cos(yaw) * std::cos(pitch)};
-  }
-  Vec3 target() const {
-    const Vec3 f = forward();
-    return {position[0] + f[0] * orbit_distance, position[1] + f[1] * orbit_distance,
-            position[2] + f[2] * orbit_distance};
-  }
-  SceneCamera scene_camera(const SceneCamera& base) const {
-    SceneCamera c = base;
-    c.position = position;
-    c.target = target();
-    c.fov_deg = fov;
-    return c;
-  }
-};
 
 cv::Mat read_window(int w, int h) {
   cv::Mat rgba(h, w, CV_8UC4), bgr;
@@ -109,9 +77,10 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
     }
     cv::Mat water_base = water ? water->background.clone() : cv::Mat();
     const SceneCamera base = camera_from(default_camera(scene, so));
-    WalkCamera cam;
-    cam.home_position = base.position, cam.home_target = base.target, cam.home_fov = base.fov_deg;
-    cam.reset();
+    const double speed = 0.02 * std::max(scene.painting.cols, scene.painting.rows) *
+                         so.units_per_pixel;  // scene units a second, per key
+    CameraController cam(base, speed);
+    InputEdges edges;  // every key's and button's presses
     double last_x = 0, last_y = 0;
     glfwGetCursorPos(win, &last_x, &last_y);
     const auto start = std::chrono::steady_clock::now();
@@ -119,16 +88,14 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
     double fps_shown = 0;
     int fps_frames = 0;
     auto fps_since = start;
-    bool full = monitor != nullptr, f11_was = false, p_was = false;
+    bool full = monitor != nullptr;
     // The scribble tool.
-    bool scribbling = false, left_was = false;
+    bool scribbling = false;
     Polyline scribble;
     std::string note;
-    std::vector<int> keys_was(GLFW_KEY_LAST + 1, 0);
-    std::future<std::vector<StrokeMesh>> ahead;  // the next frame's meshes
+    constexpr int kLeftButton = GLFW_KEY_LAST + 1;  // InputEdges id of the left mouse button
+    std::future<std::vector<StrokeMesh>> ahead;     // the next frame's meshes
     double ahead_frame = 0;
-    const double speed = 0.02 * std::max(scene.painting.cols, scene.painting.rows) *
-                         so.units_per_pixel;  // scene units a second, per key
     while (!glfwWindowShouldClose(win)) {
       glfwPollEvents();
       const auto now = std::chrono::steady_clock::now();
@@ -150,12 +117,7 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
         return glfwGetKey(win, key) == GLFW_PRESS ||
                std::find(keys_now.begin(), keys_now.end(), key) != keys_now.end();
       };
-      auto pressed = [&](int key) {  // went down this frame
-        const bool d = down(key);
-        const bool was = keys_was[key] != 0;
-        keys_was[key] = glfwGetKey(win, key) == GLFW_PRESS;
-        return d && !was;
-      };
+      auto pressed = [&](int key) { return edges.pressed(key, down(key)); };
       int ww = 0, wh = 0, fbw = 0, fbh = 0;
       glfwGetWindowSize(win, &ww, &wh);
       glfwGetFramebufferSize(win, &fbw, &fbh);
@@ -165,29 +127,22 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
       const double ddx = mx - last_x, ddy = my - last_y;
       last_x = mx, last_y = my;
       const bool left = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+      const bool left_pressed = edges.pressed(kLeftButton, left);
       if (!io.WantCaptureMouse) {
         if (scribbling) {
-          if (left && !left_was) clicks.push_back({mx, my});
+          if (left_pressed) clicks.push_back({mx, my});
         } else if (left) {
-          cam.yaw += ddx * 0.004;
-          cam.pitch = std::clamp(cam.pitch - ddy * 0.004, -1.5, 1.5);
+          cam.look(ddx, ddy);
         } else if (glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
-          // Orbit round the point ahead: turn, then step back from it.
-          const Vec3 target = cam.target();
-          cam.yaw += ddx * 0.004;
-          cam.pitch = std::clamp(cam.pitch - ddy * 0.004, -1.5, 1.5);
-          const Vec3 f = cam.forward();
-          for (int k = 0; k < 3; ++k) cam.position[k] = target[k] - f[k] * cam.orbit_distance;
+          cam.orbit(ddx, ddy);
         }
-        cam.fov = std::clamp(cam.fov - io.MouseWheel * 2.0, 10.0, 100.0);
+        cam.zoom(io.MouseWheel);
       }
-      left_was = left;
       // Scribble points: the clicked pixel's ray on the painting's plane.
       if (scribbling)
         for (const Vec2& c : clicks) {
           const Vec2 px{c.x * fbw / std::max(1, ww), c.y * fbh / std::max(1, wh)};
-          const auto at =
-              screen_to_painting(cam.scene_camera(base), fbw, fbh, px, 0.0, so.units_per_pixel);
+          const auto at = screen_to_painting(cam.camera(), fbw, fbh, px, 0.0, so.units_per_pixel);
           if (at && at->x >= 0 && at->y >= 0 && at->x <= shown.painting.cols - 1 &&
               at->y <= shown.painting.rows - 1)
             scribble.push_back(*at);
@@ -195,17 +150,11 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
             note = "that point is off the painting";
         }
       if (!io.WantCaptureKeyboard) {
-        const Vec3 f = cam.forward();
-        const Vec3 r{std::cos(cam.yaw), 0, std::sin(cam.yaw)};
-        auto move = [&](const Vec3& d, double s) {
-          for (int k = 0; k < 3; ++k) cam.position[k] += d[k] * s * speed * dt;
+        auto axis = [&](int plus, int minus) {
+          return (down(plus) ? 1.0 : 0.0) - (down(minus) ? 1.0 : 0.0);
         };
-        if (down(GLFW_KEY_W)) move(f, 1);
-        if (down(GLFW_KEY_S)) move(f, -1);
-        if (down(GLFW_KEY_D)) move(r, 1);
-        if (down(GLFW_KEY_A)) move(r, -1);
-        if (down(GLFW_KEY_E)) move({0, 1, 0}, 1);
-        if (down(GLFW_KEY_Q)) move({0, 1, 0}, -1);
+        cam.walk(axis(GLFW_KEY_D, GLFW_KEY_A), axis(GLFW_KEY_E, GLFW_KEY_Q),
+                 axis(GLFW_KEY_W, GLFW_KEY_S), dt);
         if (down(GLFW_KEY_R)) cam.reset();
         const bool esc = pressed(GLFW_KEY_ESCAPE);
         if (esc && scribbling) {
@@ -234,8 +183,7 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
             scribble.clear();
           }
         }
-        const bool f11 = down(GLFW_KEY_F11);
-        if (f11 && !f11_was) {
+        if (pressed(GLFW_KEY_F11)) {
           full = !full;
           GLFWmonitor* m = glfwGetPrimaryMonitor();
           const GLFWvidmode* mode = m ? glfwGetVideoMode(m) : nullptr;
@@ -244,7 +192,6 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
           else
             glfwSetWindowMonitor(win, nullptr, 40, 40, o.width, o.height, 0);
         }
-        f11_was = f11;
       }
       // The water at this moment, then the scene.
       // The meshes are built one frame ahead on a worker thread while GL
@@ -279,7 +226,7 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
       glViewport(0, 0, fw, fh);
       const std::vector<ObjectPose> poses =
           water && water->poses ? water->poses(frame) : std::vector<ObjectPose>{};
-      renderer->draw(cam.scene_camera(base), fw, fh, water_tex ? water_tex->texture() : 0, poses);
+      renderer->draw(cam.camera(), fw, fh, water_tex ? water_tex->texture() : 0, poses);
       // HUD.
       ++fps_frames;
       const double since = std::chrono::duration<double>(now - fps_since).count();
@@ -292,7 +239,7 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
         ImGui::Begin("inkflow", nullptr,
                      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                          ImGuiWindowFlags_NoBackground);
-        ImGui::Text("%.0f fps  frame %.0f  fov %.0f", fps_shown, frame, cam.fov);
+        ImGui::Text("%.0f fps  frame %.0f  fov %.0f", fps_shown, frame, cam.fov());
         ImGui::Text("WASD/QE move, drag look, right-drag orbit, R reset, P shot%s",
                     o.on_scribble ? ", O scribble an object" : "");
         if (scribbling) ImGui::Text("scribble: %d points", static_cast<int>(scribble.size()));
@@ -305,8 +252,7 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
           const double sx = static_cast<double>(ww) / std::max(1, fw),
                        sy = static_cast<double>(wh) / std::max(1, fh);
           for (const Vec2& p : scribble)
-            if (const auto q =
-                    painting_to_screen(cam.scene_camera(base), fw, fh, p, 0.0, so.units_per_pixel))
+            if (const auto q = painting_to_screen(cam.camera(), fw, fh, p, 0.0, so.units_per_pixel))
               pts.emplace_back(static_cast<float>(q->x * sx), static_cast<float>(q->y * sy));
           if (pts.size() >= 2)
             dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(220, 40, 40, 255),
@@ -316,9 +262,8 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
       }
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      const bool p = down(GLFW_KEY_P);
-      if (p && !p_was && !o.screenshot.empty()) write_image(o.screenshot, read_window(fw, fh));
-      p_was = p;
+      if (pressed(GLFW_KEY_P) && !o.screenshot.empty())
+        write_image(o.screenshot, read_window(fw, fh));
       ++stats.frames;
       if (o.max_frames > 0 && stats.frames >= o.max_frames) {
         if (!o.screenshot.empty()) write_image(o.screenshot, read_window(fw, fh));

@@ -18,10 +18,19 @@
 
 namespace inkflow::pipeline {
 
+SceneOptions project_scene_options(const Project& project, const std::string& project_path) {
+  return options_from_json<SceneOptions>(project.scene_options, project_path + ": scene.options");
+}
+
 Project read_project_file(const std::string& path) {
-  return read_project(path, [](const nlohmann::json& section, const OptionsSource& source) {
+  ProjectChecks checks;
+  checks.extraction = [](const nlohmann::json& section, const OptionsSource& source) {
     ExtractOptions().with_json(section, source);
-  });
+  };
+  checks.scene_options = [](const nlohmann::json& section, const OptionsSource& source) {
+    options_from_json<SceneOptions>(section, source);
+  };
+  return read_project(path, checks);
 }
 
 ProjectBoats project_boats(const Project& p, const std::string& path, const cv::Mat& painting,
@@ -57,7 +66,8 @@ ProjectBoats project_boats(const Project& p, const std::string& path, const cv::
           path + ": scene object " + std::to_string(sp.scene_object) + " (" + so.name + ")";
       Polyline outline = so.polygon;
       if (outline.empty()) {
-        outline = scissors_outline(painting, so.scribble, SceneOptions().outline_epsilon, sname);
+        outline = scissors_outline(painting, so.scribble,
+                                   project_scene_options(p, path).outline_epsilon, sname);
       } else {
         for (const Vec2& v : outline)
           if (!(v.x >= 0 && v.y >= 0 && v.x <= painting.cols - 1 && v.y <= painting.rows - 1))

@@ -22,6 +22,7 @@
 #include "core/project.h"
 #include "core/stroke.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "walkthrough/scene_builder.h"
 
 namespace inkflow::pipeline {
 
@@ -29,6 +30,10 @@ namespace inkflow::pipeline {
 /// extraction section checked against ExtractOptions' schema. Throws
 /// InputError naming the file, the line and the key.
 Project read_project_file(const std::string& path);
+
+/// The project's 2.5D scene options ("scene.options", defaults for keys it
+/// leaves out); InputError naming the project for a bad value.
+SceneOptions project_scene_options(const Project& project, const std::string& project_path);
 
 /// A boat of the project (its "objects" entry) and the scene object of the
 /// same name that shows it (when there is one).

@@ -4,14 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "app/pipeline/animation_pipeline.h"
 #include "core/animation/animation_options.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "core/field/build_field.h"
 #include "core/options_schema.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "walkthrough/scene_builder.h"
 
 namespace inkflow {
 namespace {
@@ -33,7 +37,8 @@ TEST(OptionsDoc, ProjectMdTablesAreTheSchemas) {
   const std::vector<std::pair<std::string, std::vector<OptionRow>>> sections = {
       {"extraction", options_table<ExtractOptions>("extraction.")},
       {"field", field_rows()},
-      {"animation", options_table<AnimationOptions>("animation.")}};
+      {"animation", options_table<AnimationOptions>("animation.")},
+      {"scene", options_table<SceneOptions>("scene.options.")}};
   const bool update = std::getenv("INKFLOW_UPDATE_DOCS") != nullptr;
   for (const auto& [name, rows] : sections) {
     const std::string open = "<!-- options:" + name + " -->\n", close = "<!-- /options -->";
@@ -52,6 +57,30 @@ TEST(OptionsDoc, ProjectMdTablesAreTheSchemas) {
     EXPECT_GT(rows.size(), 10u);
   }
   if (update) write_atomically(path, [&](const std::string& tmp) { std::ofstream(tmp) << doc; });
+}
+
+TEST(ProjectFile, SceneOptionsAreReadAndChecked) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "inkflow_scene_options";
+  fs::create_directories(dir);
+  const std::string file = (dir / "p.json").string();
+  std::ofstream(file) << "{\n \"inkflow_project\": 1,\n \"painting\": \"a.png\",\n \"scene\": {\n"
+                         "  \"options\": {\"idw_power\": 3, \"mesh\": {\"max_edge\": 12}}\n }\n}\n";
+  const Project p = pipeline::read_project_file(file);
+  const SceneOptions so = pipeline::project_scene_options(p, file);
+  EXPECT_EQ(so.idw_power, 3);
+  EXPECT_EQ(so.mesh.max_edge, 12);
+  EXPECT_EQ(so.units_per_pixel, SceneOptions().units_per_pixel);
+  std::ofstream(file) << "{\n \"inkflow_project\": 1,\n \"painting\": \"a.png\",\n \"scene\": {\n"
+                         "  \"options\": {\"idw_power\": -1}\n }\n}\n";
+  try {
+    pipeline::read_project_file(file);
+    FAIL() << "a negative idw_power was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 5: scene/options/idw_power: must be > 0"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "tests/fixtures/synthetic_project.h"
+#include "walkthrough/scene_gltf.h"
 
 namespace inkflow {
 namespace {

@@ -60,7 +60,7 @@ TEST(Project, RoundTripKeepsEverything) {
   p.animation.timeline.seed = 7;
   p.animation.texture.mode = "off";
   write_project(p.file, p);
-  const Project q = read_project(p.file, kExtraction);
+  const Project q = read_project(p.file, {kExtraction, {}});
   EXPECT_EQ(q.to_json(), p.to_json());
   EXPECT_EQ(q.resolve(q.painting),
             (fs::path(p.file).parent_path() / "paintings/lake.jpg").string());
@@ -72,7 +72,7 @@ TEST(Project, RoundTripKeepsEverything) {
 void expect_error(const std::string& text, const std::string& must_mention) {
   const std::string path = write_text("bad.json", text);
   try {
-    read_project(path, kExtraction);
+    read_project(path, {kExtraction, {}});
     ADD_FAILURE() << "accepted: " << text;
   } catch (const InputError& e) {
     const std::string what = e.what();

@@ -18,9 +18,10 @@ TEST(ProjectSamples, BundledProjectsReadAsTheyAre) {
     if (!std::filesystem::exists(file)) continue;
     ++found;
     const Project p =
-        read_project(file.string(), [](const nlohmann::json& j, const OptionsSource& source) {
-          ExtractOptions().with_json(j, source);
-        });
+        read_project(file.string(), {[](const nlohmann::json& j, const OptionsSource& source) {
+                                       ExtractOptions().with_json(j, source);
+                                     },
+                                     {}});
     EXPECT_TRUE(std::filesystem::exists(p.resolve(p.painting))) << file;
     const ExtractOptions eo = ExtractOptions().with_json(p.extraction, file.string());
     EXPECT_EQ(eo.to_json(), ExtractOptions().with_json(eo.to_json(), "x").to_json());

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "walkthrough/scene_gltf.h"
 
 namespace inkflow {
 namespace {

@@ -1,6 +1,7 @@
 // The 2.5D scene (issue 5, Sec. 4.1): the background has the objects
 // inpainted; layers sit at depth.
 #include "walkthrough/scene_builder.h"
+#include "walkthrough/scene_gltf.h"
 
 #include <gtest/gtest.h>
 

@@ -3,6 +3,7 @@
 // multiply, no ink lands in the keep-out mask, and a broken shader reports
 // its info log.
 #include "walkthrough/stroke_renderer.h"
+#include "walkthrough/gl_utils.h"
 
 #include <gtest/gtest.h>
 

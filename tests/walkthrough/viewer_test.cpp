@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <opencv2/imgproc.hpp>
 
+#include "walkthrough/scene_gltf.h"
 #include "walkthrough/screen_picking.h"
 
 namespace inkflow {
