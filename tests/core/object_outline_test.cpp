@@ -12,15 +12,12 @@
 #include "core/polygon_mask.h"
 #include "core/regions.h"
 #include "core/scissors_outline.h"
+#include "tests/fixtures/rock_painting.h"
 
 namespace inkflow {
 namespace {
 
-cv::Mat rock_painting() {
-  cv::Mat img(300, 400, CV_8UC3, cv::Scalar(210, 225, 235));
-  cv::ellipse(img, {200, 150}, {100, 70}, 0, 0, 360, cv::Scalar(90, 95, 100), cv::FILLED);
-  return img;
-}
+using test::rock_painting;
 
 /// Distance from p to the ellipse (200, 150), semi-axes 100, 70 (sampled).
 double to_ellipse(const Vec2& p) {

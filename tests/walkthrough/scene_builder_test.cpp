@@ -9,15 +9,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "tests/fixtures/rock_painting.h"
 
 namespace inkflow {
 namespace {
 
-cv::Mat rock_painting() {
-  cv::Mat img(300, 400, CV_8UC3, cv::Scalar(210, 225, 235));
-  cv::ellipse(img, {200, 150}, {100, 70}, 0, 0, 360, cv::Scalar(90, 95, 100), cv::FILLED);
-  return img;
-}
+using test::rock_painting;
 
 TEST(SceneBuilder, ObjectsAreCutOutLiftedAndInpaintedAway) {
   const cv::Mat img = rock_painting();
