@@ -29,7 +29,7 @@ Command add_view_command(CLI::App& app) {
       app.add_subcommand("view", "Walk through a project's 2.5D scene while its water flows");
   struct Args {
     std::string project, size = "1280x720", screenshot = "inkflow_shot.png";
-    bool kiosk = false;
+    bool kiosk = false, headless = false;
     int frames = 0;
     double fps = 30, loop_seconds = 60;
     std::uint64_t seed = 1;
@@ -40,6 +40,9 @@ Command add_view_command(CLI::App& app) {
       ->required();
   cmd->add_option("--size", a->size, "window WxH (default 1280x720)");
   cmd->add_flag("--kiosk", a->kiosk, "full screen, no HUD, loops forever (Esc ignored)");
+  cmd->add_flag("--headless", a->headless,
+                "no window: render --frames frames offscreen (EGL) and save the last as "
+                "--screenshot");
   cmd->add_option("--frames", a->frames, "close after this many frames (0: when closed)");
   cmd->add_option("--screenshot", a->screenshot,
                   "where P (and closing after --frames) saves the view (default inkflow_shot.png)");
@@ -51,6 +54,9 @@ Command add_view_command(CLI::App& app) {
     const cv::Size size = parse_size(a->size, "--size");
     vo.width = size.width, vo.height = size.height;
     if (a->frames < 0) throw InputError("--frames", "must be >= 0");
+    if (a->headless && a->frames == 0)
+      throw InputError("--headless", "needs --frames N (nothing closes a headless viewer)");
+    if (a->headless && a->kiosk) throw InputError("--headless", "cannot be a --kiosk");
     if (!(a->fps > 0 && a->fps <= 240)) throw InputError("--fps", "must lie in (0, 240]");
     if (!(a->loop_seconds > 0 && a->loop_seconds <= 3600))
       throw InputError("--loop-seconds", "must lie in (0, 3600]");
@@ -78,6 +84,7 @@ Command add_view_command(CLI::App& app) {
     const SceneOptions so = glb ? from_glb->options : project_scene_options(*p, a->project);
     const Scene scene = glb ? from_glb->scene : project_scene(*p, a->project, so);
     vo.kiosk = a->kiosk;
+    vo.headless = a->headless;
     vo.fps = a->fps;
     vo.max_frames = a->frames;
     vo.screenshot = a->screenshot;

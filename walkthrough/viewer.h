@@ -38,7 +38,11 @@ struct ScribbleResult {
 
 struct ViewerOptions {
   int width = 1280, height = 720;
-  bool kiosk = false;               ///< full screen, no HUD, Esc ignored, loops forever
+  bool kiosk = false;  ///< full screen, no HUD, Esc ignored, loops forever
+  /// No window: an offscreen EGL context of width x height (as `inkflow
+  /// shot` uses), no display needed; input comes only from script, so set
+  /// max_frames (tests, scripted tours, screenshots on servers).
+  bool headless = false;
   double fps = 30;                  ///< animation frames per second
   int loop_frames = 0;              ///< > 0: the animation's frame count wraps at this
   int max_frames = 0;               ///< > 0: close after this many frames drawn (tests)

@@ -273,6 +273,10 @@ if command -v xvfb-run >/dev/null 2>&1; then
   expect_msg "water stands still"
 fi
 expect 2 "view: a bad size" -- "$bin" view "$tmp/scene.json" --size 10x10
+expect 2 "view: --headless needs --frames" -- "$bin" view "$tmp/scene.json" --headless
+expect_msg "--headless"
+expect 0 "view --headless renders without a display" -- env -u DISPLAY "$bin" view "$tmp/scene.json" --headless --frames 2 --size 320x240 --screenshot "$tmp/out/headless.png"
+[ -s "$tmp/out/headless.png" ] || { echo "FAIL: view --headless saved no screenshot"; fails=$((fails + 1)); }
 printf 'glTF but not really' >"$tmp/out/junk.glb"
 expect 2 "view: a file that is no GLB" -- "$bin" view "$tmp/out/junk.glb" --frames 1
 expect_msg "junk.glb"
