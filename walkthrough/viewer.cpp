@@ -201,6 +201,272 @@ struct ImGuiRun {
   ~ImGuiRun() { ImGui::DestroyContext(); }
 };
 
+/// The viewer over a backend: the scene (replaced when a scribble adds an
+/// object), the water drawn into the flow plane's texture, the camera, the
+/// input (scripted events and the backend's keys and buttons), the scribble
+/// tool and the HUD. One call of frame() is one drawn frame.
+class Viewer {
+ public:
+  Viewer(const Scene& scene, const SceneOptions& so, const WaterSource* water,
+         const ViewerOptions& o, ViewerBackend& win)
+      : so_(so),
+        water_(water),
+        o_(o),
+        win_(win),
+        shown_(scene),
+        renderer_(std::make_unique<SceneRenderer>(shown_, so)),
+        base_(camera_from(default_camera(scene, so))),
+        cam_(base_, kWalkFraction * std::max(scene.painting.cols, scene.painting.rows) *
+                        so.units_per_pixel),
+        last_(win.cursor()),
+        start_(std::chrono::steady_clock::now()),
+        previous_(start_),
+        fps_since_(start_) {
+    if (water && !scene.water.empty()) {
+      const cv::Size fb = win.framebuffer_size();
+      const cv::Size ws = water_texture_size(scene, fb.width, fb.height);
+      water_tex_ = std::make_unique<WaterTexture>(ws.width, ws.height);
+      strokes_ = std::make_unique<StrokeRenderer>(water->painting, water->background,
+                                                  water->obstacles, water->ink_share);
+      strokes_->set_copy_size(ws.width, ws.height);
+    }
+    if (water) water_base_ = water->background.clone();
+  }
+  ~Viewer() {
+    if (ahead_.valid()) ahead_.wait();
+  }
+  Viewer(const Viewer&) = delete;
+  Viewer& operator=(const Viewer&) = delete;
+
+  /// Runs until the backend closes (Esc, the window, or max_frames).
+  ViewerStats run() {
+    while (!win_.should_close()) frame();
+    stats_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return stats_;
+  }
+
+ private:
+  /// Walking crosses a fiftieth of the painting's longer side a second.
+  static constexpr double kWalkFraction = 0.02;
+  static constexpr int kLeftButton = GLFW_KEY_LAST + 1;  ///< InputEdges id of the left button
+
+  /// This frame's input: the keys and clicks the script plays in now.
+  struct Input {
+    std::vector<int> keys;
+    std::vector<Vec2> clicks;  ///< window pixels
+  };
+
+  void frame() {
+    win_.poll();
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(now - previous_).count();
+    previous_ = now;
+    Input in = scripted();
+    mouse(in);
+    place_clicks(in);
+    if (!ImGui::GetIO().WantCaptureKeyboard) keys(in, dt);
+    const double t = std::chrono::duration<double>(now - start_).count();
+    const double f = draw_water(t, dt);
+    draw_scene(f);
+    hud(f, now);
+    if (pressed(GLFW_KEY_P, in) && !o_.screenshot.empty()) screenshot();
+    ++stats_.frames;
+    if (o_.max_frames > 0 && stats_.frames >= o_.max_frames) {
+      if (!o_.screenshot.empty()) screenshot();
+      win_.close();
+    }
+    win_.swap();
+  }
+
+  Input scripted() const {
+    Input in;
+    for (const auto& e : o_.script)
+      if (e.frame == stats_.frames) {
+        if (e.kind == ViewerEvent::Kind::kKey)
+          in.keys.push_back(e.key);
+        else
+          in.clicks.push_back(e.position);
+      }
+    return in;
+  }
+  bool down(int key, const Input& in) const {
+    return win_.key_down(key) || std::find(in.keys.begin(), in.keys.end(), key) != in.keys.end();
+  }
+  bool pressed(int key, const Input& in) { return edges_.pressed(key, down(key, in)); }
+
+  /// Drag looks, right-drag orbits, the wheel zooms; with the scribble tool
+  /// on, a left press is a click.
+  void mouse(Input& in) {
+    const Vec2 m = win_.cursor();
+    const double dx = m.x - last_.x, dy = m.y - last_.y;
+    last_ = m;
+    const bool left = win_.button_down(GLFW_MOUSE_BUTTON_LEFT);
+    const bool left_pressed = edges_.pressed(kLeftButton, left);
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureMouse) return;
+    if (scribbling_) {
+      if (left_pressed) in.clicks.push_back(m);
+    } else if (left) {
+      cam_.look(dx, dy);
+    } else if (win_.button_down(GLFW_MOUSE_BUTTON_RIGHT)) {
+      cam_.orbit(dx, dy);
+    }
+    cam_.zoom(io.MouseWheel);
+  }
+
+  /// Scribble points: each clicked pixel's ray on the painting's plane.
+  void place_clicks(const Input& in) {
+    if (!scribbling_) return;
+    const cv::Size w = win_.window_size(), fb = win_.framebuffer_size();
+    for (const Vec2& c : in.clicks) {
+      const Vec2 px{c.x * fb.width / std::max(1, w.width), c.y * fb.height / std::max(1, w.height)};
+      const auto at =
+          screen_to_painting(cam_.camera(), fb.width, fb.height, px, 0.0, so_.units_per_pixel);
+      if (at && at->x >= 0 && at->y >= 0 && at->x <= shown_.painting.cols - 1 &&
+          at->y <= shown_.painting.rows - 1)
+        scribble_.push_back(*at);
+      else
+        note_ = "that point is off the painting";
+    }
+  }
+
+  /// WASD/QE walk, R resets, Esc drops a scribble or closes, O toggles the
+  /// scribble tool, Backspace undoes a point, Enter cuts the object out, F11
+  /// toggles full screen.
+  void keys(const Input& in, double dt) {
+    auto axis = [&](int plus, int minus) {
+      return (down(plus, in) ? 1.0 : 0.0) - (down(minus, in) ? 1.0 : 0.0);
+    };
+    cam_.walk(axis(GLFW_KEY_D, GLFW_KEY_A), axis(GLFW_KEY_E, GLFW_KEY_Q),
+              axis(GLFW_KEY_W, GLFW_KEY_S), dt);
+    if (down(GLFW_KEY_R, in)) cam_.reset();
+    const bool esc = pressed(GLFW_KEY_ESCAPE, in);
+    if (esc && scribbling_) {
+      scribbling_ = false, scribble_.clear(), note_ = "scribble dropped";
+    } else if (esc && !o_.kiosk) {
+      win_.close();
+    }
+    if (pressed(GLFW_KEY_O, in) && o_.on_scribble && !o_.kiosk) {
+      scribbling_ = !scribbling_;
+      scribble_.clear();
+      note_ = scribbling_ ? "click round an object; Enter cuts it out, Backspace undoes" : "";
+    }
+    if (pressed(GLFW_KEY_BACKSPACE, in) && scribbling_ && !scribble_.empty()) scribble_.pop_back();
+    if (pressed(GLFW_KEY_ENTER, in) && scribbling_) finish_scribble();
+    if (pressed(GLFW_KEY_F11, in)) win_.set_full_screen(!win_.full_screen());
+  }
+
+  void finish_scribble() {
+    if (scribble_.size() < 3) {
+      note_ = "a scribble needs at least 3 points";
+      return;
+    }
+    ScribbleResult res = o_.on_scribble(scribble_);
+    note_ = res.message;
+    std::fprintf(stderr, "view: %s\n", note_.c_str());
+    if (res.scene) {
+      shown_ = std::move(*res.scene);
+      renderer_ = std::make_unique<SceneRenderer>(shown_, so_);
+    }
+    scribbling_ = false;
+    scribble_.clear();
+  }
+
+  /// The water at this moment into the flow plane's texture; returns the
+  /// animation frame shown. The meshes are built one frame ahead on a worker
+  /// thread while GL draws (on CPU GL, the CPU work and the drawing share the
+  /// budget): a frame shows the animation at the time predicted a frame ago.
+  double draw_water(double t, double dt) {
+    auto wrap = [&](double f) {
+      return o_.loop_frames > 0 ? std::fmod(f, static_cast<double>(o_.loop_frames)) : f;
+    };
+    double f = wrap(t * o_.fps);
+    if (o_.max_frames > 0) f = stats_.frames;  // tests: one animation frame per drawn frame
+    if (!water_tex_) return f;
+    std::vector<StrokeMesh> meshes;
+    if (ahead_.valid()) {
+      meshes = ahead_.get();
+      f = ahead_frame_;
+    } else {
+      meshes = water_->meshes(f);
+    }
+    const double step = o_.max_frames > 0 ? 1.0 : std::max(0.0, dt) * o_.fps;
+    ahead_frame_ = o_.max_frames > 0 ? stats_.frames + 1 : wrap(f + step);
+    ahead_ = std::async(std::launch::async, water_->meshes, ahead_frame_);
+    if (water_->texture) {
+      water_->texture(f, water_base_);
+      strokes_->update_background(water_base_, water_->texture_box);
+    }
+    water_tex_->bind();
+    strokes_->draw(meshes, {0, 0, water_->painting.cols, water_->painting.rows});
+    return f;
+  }
+
+  void draw_scene(double f) {
+    const cv::Size fb = win_.framebuffer_size();
+    win_.bind_framebuffer();
+    glViewport(0, 0, fb.width, fb.height);
+    const std::vector<ObjectPose> poses =
+        water_ && water_->poses ? water_->poses(f) : std::vector<ObjectPose>{};
+    renderer_->draw(cam_.camera(), fb.width, fb.height, water_tex_ ? water_tex_->texture() : 0,
+                    poses);
+  }
+
+  void hud(double f, std::chrono::steady_clock::time_point now) {
+    ++fps_frames_;
+    const double since = std::chrono::duration<double>(now - fps_since_).count();
+    if (since >= 0.5) fps_shown_ = fps_frames_ / since, fps_frames_ = 0, fps_since_ = now;
+    ImGui_ImplOpenGL3_NewFrame();
+    win_.imgui_new_frame();
+    ImGui::NewFrame();
+    if (!o_.kiosk) {
+      // The scribble's points on the screen (window pixels).
+      const cv::Size w = win_.window_size(), fb = win_.framebuffer_size();
+      std::vector<Vec2> marks;
+      const double sx = static_cast<double>(w.width) / std::max(1, fb.width),
+                   sy = static_cast<double>(w.height) / std::max(1, fb.height);
+      for (const Vec2& p : scribbling_ ? scribble_ : Polyline{})
+        if (const auto q =
+                painting_to_screen(cam_.camera(), fb.width, fb.height, p, 0.0, so_.units_per_pixel))
+          marks.push_back({q->x * sx, q->y * sy});
+      draw_hud({fps_shown_, f, cam_.fov(), static_cast<bool>(o_.on_scribble), scribbling_,
+                static_cast<int>(scribble_.size()), note_},
+               marks);
+    }
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  }
+
+  void screenshot() const {
+    const cv::Size fb = win_.framebuffer_size();
+    write_image(o_.screenshot, read_window(fb.width, fb.height));
+  }
+
+  const SceneOptions& so_;
+  const WaterSource* water_;
+  const ViewerOptions& o_;
+  ViewerBackend& win_;
+  Scene shown_;
+  std::unique_ptr<SceneRenderer> renderer_;
+  std::unique_ptr<WaterTexture> water_tex_;
+  std::unique_ptr<StrokeRenderer> strokes_;
+  cv::Mat water_base_;
+  SceneCamera base_;
+  CameraController cam_;
+  InputEdges edges_;  ///< every key's and button's presses
+  Vec2 last_;         ///< the cursor at the previous frame
+  std::chrono::steady_clock::time_point start_, previous_, fps_since_;
+  double fps_shown_ = 0;
+  int fps_frames_ = 0;
+  bool scribbling_ = false;  ///< the scribble tool is on
+  Polyline scribble_;
+  std::string note_;
+  std::future<std::vector<StrokeMesh>> ahead_;  ///< the next frame's meshes
+  double ahead_frame_ = 0;
+  ViewerStats stats_;
+};
+
 }  // namespace
 
 ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSource* water,
@@ -211,199 +477,12 @@ ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSo
     win = std::make_unique<HeadlessBackend>(o);
   else
     win = std::make_unique<GlfwBackend>(o);
-  const int W = win->framebuffer_size().width, H = win->framebuffer_size().height;
   ImGui_ImplOpenGL3_Init("#version 330 core");
   struct OpenGl3Shutdown {
     ~OpenGl3Shutdown() { ImGui_ImplOpenGL3_Shutdown(); }
   } imgui_gl;
-  ViewerStats stats;
-  {
-    Scene shown = scene;  // replaced when a scribble adds an object
-    auto renderer = std::make_unique<SceneRenderer>(shown, so);
-    std::unique_ptr<WaterTexture> water_tex;
-    std::unique_ptr<StrokeRenderer> strokes;
-    if (water && !scene.water.empty()) {
-      const cv::Size ws = water_texture_size(scene, W, H);
-      water_tex = std::make_unique<WaterTexture>(ws.width, ws.height);
-      strokes = std::make_unique<StrokeRenderer>(water->painting, water->background,
-                                                 water->obstacles, water->ink_share);
-      strokes->set_copy_size(ws.width, ws.height);
-    }
-    cv::Mat water_base = water ? water->background.clone() : cv::Mat();
-    const SceneCamera base = camera_from(default_camera(scene, so));
-    // Walking crosses a fiftieth of the painting's longer side a second.
-    constexpr double kWalkFraction = 0.02;
-    const double speed = kWalkFraction * std::max(scene.painting.cols, scene.painting.rows) *
-                         so.units_per_pixel;  // scene units a second
-    CameraController cam(base, speed);
-    InputEdges edges;  // every key's and button's presses
-    Vec2 last = win->cursor();
-    const auto start = std::chrono::steady_clock::now();
-    auto previous = start;
-    double fps_shown = 0;
-    int fps_frames = 0;
-    auto fps_since = start;
-    // The scribble tool.
-    bool scribbling = false;
-    Polyline scribble;
-    std::string note;
-    constexpr int kLeftButton = GLFW_KEY_LAST + 1;  // InputEdges id of the left mouse button
-    std::future<std::vector<StrokeMesh>> ahead;     // the next frame's meshes
-    double ahead_frame = 0;
-    while (!win->should_close()) {
-      win->poll();
-      const auto now = std::chrono::steady_clock::now();
-      const double dt = std::chrono::duration<double>(now - previous).count();
-      previous = now;
-      const double t = std::chrono::duration<double>(now - start).count();
-      ImGuiIO& io = ImGui::GetIO();
-      // Events played in this frame (tests, tours).
-      std::vector<int> keys_now;
-      std::vector<Vec2> clicks;
-      for (const auto& e : o.script)
-        if (e.frame == stats.frames) {
-          if (e.kind == ViewerEvent::Kind::kKey)
-            keys_now.push_back(e.key);
-          else
-            clicks.push_back(e.position);
-        }
-      auto down = [&](int key) {
-        return win->key_down(key) ||
-               std::find(keys_now.begin(), keys_now.end(), key) != keys_now.end();
-      };
-      auto pressed = [&](int key) { return edges.pressed(key, down(key)); };
-      const int ww = win->window_size().width, wh = win->window_size().height;
-      const int fbw = win->framebuffer_size().width, fbh = win->framebuffer_size().height;
-      // Camera controls.
-      const Vec2 mouse = win->cursor();
-      const double mx = mouse.x, my = mouse.y, ddx = mx - last.x, ddy = my - last.y;
-      last = mouse;
-      const bool left = win->button_down(GLFW_MOUSE_BUTTON_LEFT);
-      const bool left_pressed = edges.pressed(kLeftButton, left);
-      if (!io.WantCaptureMouse) {
-        if (scribbling) {
-          if (left_pressed) clicks.push_back({mx, my});
-        } else if (left) {
-          cam.look(ddx, ddy);
-        } else if (win->button_down(GLFW_MOUSE_BUTTON_RIGHT)) {
-          cam.orbit(ddx, ddy);
-        }
-        cam.zoom(io.MouseWheel);
-      }
-      // Scribble points: the clicked pixel's ray on the painting's plane.
-      if (scribbling)
-        for (const Vec2& c : clicks) {
-          const Vec2 px{c.x * fbw / std::max(1, ww), c.y * fbh / std::max(1, wh)};
-          const auto at = screen_to_painting(cam.camera(), fbw, fbh, px, 0.0, so.units_per_pixel);
-          if (at && at->x >= 0 && at->y >= 0 && at->x <= shown.painting.cols - 1 &&
-              at->y <= shown.painting.rows - 1)
-            scribble.push_back(*at);
-          else
-            note = "that point is off the painting";
-        }
-      if (!io.WantCaptureKeyboard) {
-        auto axis = [&](int plus, int minus) {
-          return (down(plus) ? 1.0 : 0.0) - (down(minus) ? 1.0 : 0.0);
-        };
-        cam.walk(axis(GLFW_KEY_D, GLFW_KEY_A), axis(GLFW_KEY_E, GLFW_KEY_Q),
-                 axis(GLFW_KEY_W, GLFW_KEY_S), dt);
-        if (down(GLFW_KEY_R)) cam.reset();
-        const bool esc = pressed(GLFW_KEY_ESCAPE);
-        if (esc && scribbling) {
-          scribbling = false, scribble.clear(), note = "scribble dropped";
-        } else if (esc && !o.kiosk) {
-          win->close();
-        }
-        if (pressed(GLFW_KEY_O) && o.on_scribble && !o.kiosk) {
-          scribbling = !scribbling;
-          scribble.clear();
-          note = scribbling ? "click round an object; Enter cuts it out, Backspace undoes" : "";
-        }
-        if (pressed(GLFW_KEY_BACKSPACE) && scribbling && !scribble.empty()) scribble.pop_back();
-        if (pressed(GLFW_KEY_ENTER) && scribbling) {
-          if (scribble.size() < 3) {
-            note = "a scribble needs at least 3 points";
-          } else {
-            ScribbleResult res = o.on_scribble(scribble);
-            note = res.message;
-            std::fprintf(stderr, "view: %s\n", note.c_str());
-            if (res.scene) {
-              shown = std::move(*res.scene);
-              renderer = std::make_unique<SceneRenderer>(shown, so);
-            }
-            scribbling = false;
-            scribble.clear();
-          }
-        }
-        if (pressed(GLFW_KEY_F11)) win->set_full_screen(!win->full_screen());
-      }
-      // The water at this moment, then the scene.
-      // The meshes are built one frame ahead on a worker thread while GL
-      // draws (on CPU GL, the CPU work and the drawing share the budget): a
-      // frame shows the animation at the time predicted for it a frame ago.
-      auto wrap = [&](double f) {
-        return o.loop_frames > 0 ? std::fmod(f, static_cast<double>(o.loop_frames)) : f;
-      };
-      double frame = wrap(t * o.fps);
-      if (o.max_frames > 0) frame = stats.frames;  // tests: one animation frame per drawn frame
-      std::vector<StrokeMesh> meshes;
-      if (water_tex) {
-        if (ahead.valid()) {
-          meshes = ahead.get();
-          frame = ahead_frame;
-        } else {
-          meshes = water->meshes(frame);
-        }
-        const double step = o.max_frames > 0 ? 1.0 : std::max(0.0, dt) * o.fps;
-        ahead_frame = o.max_frames > 0 ? stats.frames + 1 : wrap(frame + step);
-        ahead = std::async(std::launch::async, water->meshes, ahead_frame);
-        if (water->texture) {
-          water->texture(frame, water_base);
-          strokes->update_background(water_base, water->texture_box);
-        }
-        water_tex->bind();
-        strokes->draw(meshes, {0, 0, water->painting.cols, water->painting.rows});
-      }
-      const int fw = win->framebuffer_size().width, fh = win->framebuffer_size().height;
-      win->bind_framebuffer();
-      glViewport(0, 0, fw, fh);
-      const std::vector<ObjectPose> poses =
-          water && water->poses ? water->poses(frame) : std::vector<ObjectPose>{};
-      renderer->draw(cam.camera(), fw, fh, water_tex ? water_tex->texture() : 0, poses);
-      // HUD.
-      ++fps_frames;
-      const double since = std::chrono::duration<double>(now - fps_since).count();
-      if (since >= 0.5) fps_shown = fps_frames / since, fps_frames = 0, fps_since = now;
-      ImGui_ImplOpenGL3_NewFrame();
-      win->imgui_new_frame();
-      ImGui::NewFrame();
-      if (!o.kiosk) {
-        // The scribble's points on the screen (window pixels).
-        std::vector<Vec2> marks;
-        const double sx = static_cast<double>(ww) / std::max(1, fw),
-                     sy = static_cast<double>(wh) / std::max(1, fh);
-        for (const Vec2& p : scribbling ? scribble : Polyline{})
-          if (const auto q = painting_to_screen(cam.camera(), fw, fh, p, 0.0, so.units_per_pixel))
-            marks.push_back({q->x * sx, q->y * sy});
-        draw_hud({fps_shown, frame, cam.fov(), static_cast<bool>(o.on_scribble), scribbling,
-                  static_cast<int>(scribble.size()), note},
-                 marks);
-      }
-      ImGui::Render();
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      if (pressed(GLFW_KEY_P) && !o.screenshot.empty())
-        write_image(o.screenshot, read_window(fw, fh));
-      ++stats.frames;
-      if (o.max_frames > 0 && stats.frames >= o.max_frames) {
-        if (!o.screenshot.empty()) write_image(o.screenshot, read_window(fw, fh));
-        win->close();
-      }
-      win->swap();
-    }
-    if (ahead.valid()) ahead.wait();
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-  return stats;
+  Viewer viewer(scene, so, water, o, *win);
+  return viewer.run();
 }
 
 }  // namespace inkflow
