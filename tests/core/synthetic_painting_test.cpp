@@ -106,5 +106,31 @@ TEST(SynthPainting, NonsenseOptionsAreInputErrors) {
   EXPECT_THROW(generate_synthetic_painting(o), InputError);
 }
 
+TEST(SynthTruth, ReadBackKeepsEveryStrokeValueAndRejectsUnknownStyles) {
+  SynthOptions o;
+  o.seed = 9;
+  o.strokes = 20;
+  o.dry_brush = 0.8;
+  const SynthPainting p = generate_synthetic_painting(o);
+  nlohmann::json j = p.truth.to_json();
+  const SynthTruth back = read_synth_truth(j, "truth.json");
+  ASSERT_EQ(back.strokes.size(), p.truth.strokes.size());
+  int dry = 0;
+  for (std::size_t k = 0; k < back.strokes.size(); ++k) {
+    EXPECT_EQ(back.strokes[k].dry_brush_ratio, p.truth.strokes[k].dry_brush_ratio) << k;
+    EXPECT_EQ(back.strokes[k].style, p.truth.strokes[k].style) << k;
+    dry += p.truth.strokes[k].dry_brush_ratio > 0;
+  }
+  EXPECT_GT(dry, 0);  // the ratio is not trivially 0
+  EXPECT_EQ(options_to_json(back.options), options_to_json(p.truth.options));
+  j["strokes"][0]["style"] = "po-ping";
+  try {
+    read_synth_truth(j, "truth.json");
+    FAIL() << "an unknown style was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("po-ping"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace inkflow
