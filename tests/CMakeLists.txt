@@ -6,6 +6,7 @@ inkflow_add_test(core_tests
           core/atomic_file_test.cpp core/object_outline_test.cpp core/random_stream_test.cpp core/options_schema_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp core/project_test.cpp
           core/animation/pattern_groups_test.cpp core/animation/ink_fading_test.cpp
           core/animation/stroke_timeline_test.cpp core/animation/boat_wake_test.cpp
+          core/animation/texture_flow_test.cpp
   DEPS inkflow::core opencv_imgproc)
 
 # The hand-labelled real set (tests/data/real): a development tool that scores

@@ -1,5 +1,6 @@
 #include "core/animation/texture_flow.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -112,27 +113,51 @@ void TextureFlow::apply(double frame, cv::Mat& image) const {
   const double ta = phase(0.5 * P), tb = phase(0.0);
   const double wa = 1 - std::abs(2 * ta / P - 1), wb = 1 - std::abs(2 * tb / P - 1);
   const double norm_w = std::sqrt(wa * wa + wb * wb);
-  cv::Mat out(box_.size(), CV_32FC3, cv::Scalar(0, 0, 0));
-  for (const auto& [t, w] : {std::pair{ta, wa}, std::pair{tb, wb}}) {
-    if (w <= 0) continue;
-    const double s = t - 0.5 * P;  // frames of travel: sample upstream at p - u s
-    cv::Mat map(box_.size(), CV_32FC2);
-    for (int y = 0; y < box_.height; ++y) {
+  // One pass over the domain: each phase's texture sampled upstream at
+  // p - u s (bilinear, edges replicated), then r = mean + (sum_k w_k ratio_k
+  // - mean sum_k w_k) / sqrt(sum_k w_k^2) and the pixel r * tone.
+  float travel[2] = {0, 0}, weight[2] = {0, 0};
+  int phases = 0;
+  for (const auto& [t, w] : {std::pair{ta, wa}, std::pair{tb, wb}})
+    if (w > 0)
+      travel[phases] = static_cast<float>(t - 0.5 * P), weight[phases++] = static_cast<float>(w);
+  const float wsum = weight[0] + weight[1];
+  const float inv_norm = static_cast<float>(1.0 / norm_w);
+  const int bw = box_.width, bh = box_.height;
+  const float xmax = static_cast<float>(bw - 1), ymax = static_cast<float>(bh - 1);
+  cv::Mat roi = image(box_);
+  cv::parallel_for_(cv::Range(0, bh), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const uchar* d = domain_.ptr<uchar>(y);
       const cv::Vec2f* v = velocity_.ptr<cv::Vec2f>(y);
-      cv::Vec2f* m = map.ptr<cv::Vec2f>(y);
-      for (int x = 0; x < box_.width; ++x)
-        m[x] = {static_cast<float>(x - v[x][0] * s), static_cast<float>(y - v[x][1] * s)};
+      const cv::Vec3f* mean = mean_.ptr<cv::Vec3f>(y);
+      const cv::Vec3f* tone = tone_.ptr<cv::Vec3f>(y);
+      cv::Vec3b* out = roi.ptr<cv::Vec3b>(y);
+      for (int x = 0; x < bw; ++x) {
+        if (!d[x]) continue;
+        float sum[3] = {0, 0, 0};
+        for (int k = 0; k < phases; ++k) {
+          const float sx = std::clamp(static_cast<float>(x) - v[x][0] * travel[k], 0.f, xmax);
+          const float sy = std::clamp(static_cast<float>(y) - v[x][1] * travel[k], 0.f, ymax);
+          const int x0 = std::min(static_cast<int>(sx), bw - 2 < 0 ? 0 : bw - 2);
+          const int y0 = std::min(static_cast<int>(sy), bh - 2 < 0 ? 0 : bh - 2);
+          const int x1 = std::min(x0 + 1, bw - 1), y1 = std::min(y0 + 1, bh - 1);
+          const float fx = sx - x0, fy = sy - y0;
+          const cv::Vec3f* r0 = ratio_.ptr<cv::Vec3f>(y0);
+          const cv::Vec3f* r1 = ratio_.ptr<cv::Vec3f>(y1);
+          for (int c = 0; c < 3; ++c) {
+            const float top = r0[x0][c] + fx * (r0[x1][c] - r0[x0][c]);
+            const float bot = r1[x0][c] + fx * (r1[x1][c] - r1[x0][c]);
+            sum[c] += weight[k] * (top + fy * (bot - top));
+          }
+        }
+        for (int c = 0; c < 3; ++c) {
+          const float r = mean[x][c] + (sum[c] - mean[x][c] * wsum) * inv_norm;
+          out[x][c] = cv::saturate_cast<uchar>(r * tone[x][c]);
+        }
+      }
     }
-    cv::Mat warped;
-    cv::remap(ratio_, warped, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    out += warped * w;
-  }
-  // Keep the texture's contrast about its local mean.
-  cv::Mat r = mean_ + (out - mean_ * (wa + wb)) / norm_w;
-  cv::Mat px = r.mul(tone_);
-  cv::Mat px8;
-  px.convertTo(px8, CV_8UC3);
-  px8.copyTo(image(box_), domain_);
+  });
 }
 
 }  // namespace inkflow

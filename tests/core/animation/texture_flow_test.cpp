@@ -1,0 +1,98 @@
+// The water's texture carried along the field (issue 11 item 2): frame 0 is
+// the painting exactly, the texture travels with the field at its speed,
+// nothing outside the water changes, and a loop closes.
+#include "core/animation/texture_flow.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+#include "core/random_stream.h"
+
+namespace inkflow {
+namespace {
+
+constexpr int kW = 600, kH = 400;
+
+/// Paper with irregular vertical ink lines (so a shift is identifiable).
+cv::Mat ripples() {
+  cv::Mat img(kH, kW, CV_8UC3, cv::Scalar(200, 215, 225));
+  RandomStream rng(stream_key(3, 1));
+  for (int x = 10; x < kW - 10; x += 7 + rng.integer(0, 9))
+    cv::line(img, {x, 0}, {x, kH - 1}, cv::Scalar(120, 130, 140), 1 + rng.integer(0, 1));
+  return img;
+}
+
+cv::Mat water_domain() {
+  cv::Mat d = cv::Mat::zeros(kH, kW, CV_8U);
+  d(cv::Rect(50, 50, 500, 300)).setTo(255);
+  return d;
+}
+
+FlowGrid uniform(double u) {
+  FlowGrid f(32, 32, {0, 0, kW, kH});
+  for (std::size_t c = 0; c < f.size(); ++c) f.u[c] = static_cast<float>(u);
+  return f;
+}
+
+/// Column darkness (255 - grey) averaged over rows 150..250 of x in [a, b).
+std::vector<double> profile(const cv::Mat& img, int a, int b) {
+  cv::Mat g;
+  cv::cvtColor(img, g, cv::COLOR_BGR2GRAY);
+  std::vector<double> p;
+  for (int x = a; x < b; ++x) p.push_back(255 - cv::mean(g(cv::Rect(x, 150, 1, 100)))[0]);
+  return p;
+}
+
+TEST(TextureFlow, FrameZeroIsThePaintingAndTheTextureTravelsWithTheField) {
+  const cv::Mat painting = ripples(), domain = water_domain();
+  TextureFlowOptions o;
+  o.period = 150;
+  const TextureFlow tf(painting, domain, uniform(0.5), 0, o);
+  cv::Mat f0 = painting.clone();
+  tf.apply(0, f0);
+  cv::Mat d;
+  cv::absdiff(f0, painting, d);
+  EXPECT_EQ(cv::countNonZero(d.reshape(1)), 0);
+  // At frame 20 the main phase (weight 0.73) has travelled 20 frames * 0.5 px.
+  cv::Mat f20 = painting.clone();
+  tf.apply(20, f20);
+  const std::vector<double> moved = profile(f20, 200, 400);
+  int best = 0;
+  double best_score = -1e30;
+  for (int shift = -30; shift <= 30; ++shift) {
+    const std::vector<double> ref = profile(painting, 200 - shift, 400 - shift);
+    double score = 0;
+    for (std::size_t k = 0; k < ref.size(); ++k) score += moved[k] * ref[k];
+    if (score > best_score) best_score = score, best = shift;
+  }
+  std::printf("texture flow: frame 20 matches the painting shifted by %d px (expected 10)\n", best);
+  EXPECT_NEAR(best, 10, 1);
+  // Nothing outside the water changes.
+  cv::absdiff(f20, painting, d);
+  cv::Mat outside;
+  cv::extractChannel(d, outside, 0);
+  outside.setTo(0, domain);
+  EXPECT_EQ(cv::countNonZero(outside), 0);
+  EXPECT_GT(cv::countNonZero(d.reshape(1)), 1000);  // it does move
+}
+
+TEST(TextureFlow, ALoopClosesOnAWholeNumberOfPeriods) {
+  const cv::Mat painting = ripples(), domain = water_domain();
+  TextureFlowOptions o;
+  o.period = 150;
+  const TextureFlow tf(painting, domain, uniform(0.5), 400, o);  // 400 / 150: 3 periods of 133.3
+  EXPECT_NEAR(tf.period(), 400.0 / 3, 1e-9);
+  cv::Mat a = painting.clone(), b = painting.clone();
+  tf.apply(0, a);
+  tf.apply(400, b);
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  double worst = 0;
+  cv::minMaxLoc(d.reshape(1), nullptr, &worst);
+  EXPECT_LE(worst, 1.0);
+}
+
+}  // namespace
+}  // namespace inkflow
