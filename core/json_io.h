@@ -23,13 +23,6 @@ double json_number(const nlohmann::json& obj, const std::string& key, const std:
 int json_int(const nlohmann::json& obj, const std::string& key, const std::string& source);
 const nlohmann::json& json_array(const nlohmann::json& obj, const std::string& key,
                                  const std::string& source);
-/// Options from JSON: sets target from obj[key] when obj has the key (types
-/// checked beforehand, e.g. by check_against_schema).
-template <class T>
-void json_take(const nlohmann::json& obj, const char* key, T& target) {
-  if (obj.contains(key)) target = obj.at(key).template get<T>();
-}
-
 /// [[x, y], ...] → points; each must be a pair of finite numbers.
 Polyline json_points(const nlohmann::json& value, const std::string& source);
 nlohmann::json points_to_json(const Polyline& points);

@@ -40,6 +40,7 @@ ProjectBoats project_boats(const Project& p, const std::string& path, const cv::
   auto& sprites = out.sprites;
   cv::Mat& cover = out.cover;
   cover = cv::Mat::zeros(painting.size(), CV_8U);
+  const double outline_epsilon = project_scene_options(p, path).outline_epsilon;
   for (std::size_t k = 0; k < p.objects.size(); ++k) {
     const ProjectObject& ob = p.objects[k];
     const std::string name = path + ": objects " + std::to_string(k) + " (" + ob.name + ")";
@@ -66,8 +67,7 @@ ProjectBoats project_boats(const Project& p, const std::string& path, const cv::
           path + ": scene object " + std::to_string(sp.scene_object) + " (" + so.name + ")";
       Polyline outline = so.polygon;
       if (outline.empty()) {
-        outline = scissors_outline(painting, so.scribble,
-                                   project_scene_options(p, path).outline_epsilon, sname);
+        outline = scissors_outline(painting, so.scribble, outline_epsilon, sname);
       } else {
         for (const Vec2& v : outline)
           if (!(v.x >= 0 && v.y >= 0 && v.x <= painting.cols - 1 && v.y <= painting.rows - 1))

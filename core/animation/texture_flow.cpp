@@ -125,6 +125,7 @@ void TextureFlow::apply(double frame, cv::Mat& image) const {
   const float inv_norm = static_cast<float>(1.0 / norm_w);
   const int bw = box_.width, bh = box_.height;
   const float xmax = static_cast<float>(bw - 1), ymax = static_cast<float>(bh - 1);
+  const int x0max = std::max(0, bw - 2), y0max = std::max(0, bh - 2);  // so x0 + 1 stays inside
   cv::Mat roi = image(box_);
   cv::parallel_for_(cv::Range(0, bh), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
@@ -139,8 +140,8 @@ void TextureFlow::apply(double frame, cv::Mat& image) const {
         for (int k = 0; k < phases; ++k) {
           const float sx = std::clamp(static_cast<float>(x) - v[x][0] * travel[k], 0.f, xmax);
           const float sy = std::clamp(static_cast<float>(y) - v[x][1] * travel[k], 0.f, ymax);
-          const int x0 = std::min(static_cast<int>(sx), bw - 2 < 0 ? 0 : bw - 2);
-          const int y0 = std::min(static_cast<int>(sy), bh - 2 < 0 ? 0 : bh - 2);
+          const int x0 = std::min(static_cast<int>(sx), x0max);
+          const int y0 = std::min(static_cast<int>(sy), y0max);
           const int x1 = std::min(x0 + 1, bw - 1), y1 = std::min(y0 + 1, bh - 1);
           const float fx = sx - x0, fy = sy - y0;
           const cv::Vec3f* r0 = ratio_.ptr<cv::Vec3f>(y0);
