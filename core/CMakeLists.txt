@@ -2,6 +2,7 @@ inkflow_add_library(core
   SOURCES
     atomic_file.cpp bspline.cpp geometry.cpp image_io.cpp json_io.cpp json_lines.cpp
     project.cpp skeletal_deform.cpp stroke_io.cpp options_schema.cpp random_stream.cpp polygon_mask.cpp regions.cpp scissors_outline.cpp idw_heights.cpp
+    video_writer.cpp video_reader.cpp
     synth/synthetic_flow.cpp synth/synthetic_painting.cpp
     field/flow_grid.cpp field/pressure_multigrid.cpp field/stable_fluids.cpp field/initial_field.cpp
     field/singularities.cpp field/circulating_regions.cpp field/arc_strokes.cpp field/harmonic_whirl.cpp field/tensor_smoothing.cpp
@@ -9,4 +10,4 @@ inkflow_add_library(core
     field/laplacian_smoothing.cpp field/build_field.cpp field/field_picture.cpp field/field_io.cpp
   PUBLIC_DEPS opencv_core nlohmann_json::nlohmann_json
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_photo Eigen3::Eigen CGAL::CGAL TBB::tbb
-               OpenImageIO::OpenImageIO)
+               OpenImageIO::OpenImageIO PkgConfig::FFMPEG)

@@ -3,6 +3,8 @@
 
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace inkflow {
 
@@ -16,5 +18,26 @@ void check_output_path(const std::string& path);
 /// an InputError naming path is thrown (the original exception passes through).
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write);
+
+/// Several outputs of one run that appear together or not at all: each is
+/// written to a temporary path beside it; commit() renames them all onto
+/// their paths. Destroyed uncommitted (an exception on the way), it removes
+/// the temporaries and leaves every existing output as it was.
+class OutputSet {
+ public:
+  OutputSet() = default;
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  ~OutputSet();
+  /// Checks path (check_output_path) and returns the temporary path (same
+  /// folder, same extension) to write it to.
+  std::string add(const std::string& path);
+  /// Renames every temporary onto its path. Throws InputError naming the
+  /// first output that is missing or cannot be renamed (the rest are removed).
+  void commit();
+
+ private:
+  std::vector<std::pair<std::string, std::string>> files_;  ///< (temporary, final)
+};
 
 }  // namespace inkflow

@@ -207,8 +207,28 @@ expect 2 "animate: unwritable output" -- "$bin" animate "$tmp/out/proj.json" -o 
 expect_msg "missing_dir"
 expect 2 "animate: nonsense seconds" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/d.mp4" --seconds -3
 expect_absent "$tmp/out/d.mp4"
-expect 2 "animate: not an mp4" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/e.avi"
+expect 2 "animate: not a known video extension" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/e.avi"
+expect_msg "e.avi"
 expect_absent "$tmp/out/e.avi"
+# Several outputs from one render; the size keeps the painting's aspect ratio.
+expect 0 "animate: mp4, webm and a webp preview at once" -- "$bin" animate "$tmp/out/proj.json" \
+  -o "$tmp/out/m.mp4" -o "$tmp/out/m.webm" -o "$tmp/out/m.webp" --seconds 0.5 --fps 10 --size 300x300 --loop
+for f in m.mp4 m.webm m.webp m.mp4.json m.webm.json m.webp.json; do
+  [ -s "$tmp/out/$f" ] || { echo "FAIL: animate wrote no $f"; fails=$((fails + 1)); }
+done
+grep -q '"size": \[' "$tmp/out/m.mp4.json" && grep -q '"content"' "$tmp/out/m.mp4.json" ||
+  { echo "FAIL: the record has no size and content"; fails=$((fails + 1)); }
+grep -q '"keyframe_interval": 5' "$tmp/out/m.mp4.json" || { echo "FAIL: a 5-frame loop should have one keyframe"; fails=$((fails + 1)); }
+expect 2 "animate: nonsense --fit" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/n.mp4" --fit stretch
+expect_msg "--fit"
+expect_absent "$tmp/out/n.mp4"
+expect 2 "animate: nonsense --crf" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/n.mp4" --crf 99
+expect_msg "crf"
+expect_absent "$tmp/out/n.mp4"
+cp "$tmp/out/proj.json" "$tmp/out/keep.json"
+expect 2 "animate: the output is the project it reads" -- "$bin" animate "$tmp/out/keep.json" -o "$tmp/out/keep.json.mp4" -o "$tmp/out/keep.json"
+cmp -s "$tmp/out/proj.json" "$tmp/out/keep.json" || { echo "FAIL: animate replaced its project"; fails=$((fails + 1)); }
+expect_absent "$tmp/out/keep.json.mp4"
 printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "animation": {"timeline": {"max_instances": 1}}\n}\n' >"$tmp/badanim.json"
 expect 2 "animate: nonsense timeline value" -- "$bin" animate "$tmp/badanim.json" -o "$tmp/out/f.mp4"
 expect_msg "max_instances"
