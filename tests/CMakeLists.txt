@@ -73,6 +73,9 @@ find_program(NODE node)
 if(NODE)
   add_test(NAME gltf.validator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough/validate_glb.sh
            $<TARGET_FILE:write_test_glb> ${PROJECT_SOURCE_DIR})
+  add_test(NAME gltf.sample_glb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough/validate_sample_glb.sh
+           $<TARGET_FILE:inkflow> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(gltf.sample_glb PROPERTIES TIMEOUT 300)
 endif()
 
 add_executable(real_score real/real_score_tool.cpp)

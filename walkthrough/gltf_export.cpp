@@ -61,6 +61,59 @@ tinygltf::Value to_value(const nlohmann::json& j) {
   return tinygltf::Value();
 }
 
+/// JPEG quality of opaque layers (the background).
+constexpr int kJpegQuality = 92;
+
+/// The texture pixels the layer's UVs reach, one pixel of margin for
+/// bilinear filtering, clipped to the texture.
+cv::Rect used_texture_rect(const GltfLayer& l) {
+  double u0 = 1, v0 = 1, u1 = 0, v1 = 0;
+  for (const Vec2& t : l.uv)
+    u0 = std::min(u0, t.x), v0 = std::min(v0, t.y), u1 = std::max(u1, t.x), v1 = std::max(v1, t.y);
+  const int W = l.texture.cols, H = l.texture.rows;
+  const int x0 = std::clamp(static_cast<int>(std::floor(u0 * W)) - 1, 0, W - 1);
+  const int y0 = std::clamp(static_cast<int>(std::floor(v0 * H)) - 1, 0, H - 1);
+  const int x1 = std::clamp(static_cast<int>(std::ceil(u1 * W)) + 1, x0 + 1, W);
+  const int y1 = std::clamp(static_cast<int>(std::ceil(v1 * H)) + 1, y0 + 1, H);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+/// A cut-out whose hidden (alpha 0) pixels take the colour of the nearest
+/// visible pixel within a few pixels of the edge (so filtering at the edge
+/// shows no dark halo) and the visible pixels' mean colour farther out (so
+/// PNG packs the hidden area into almost nothing). bgra: CV_8UC4.
+cv::Mat bleed_hidden_colour(const cv::Mat& bgra) {
+  constexpr float kBleed = 4.0f;  // pixels
+  cv::Mat alpha;
+  cv::extractChannel(bgra, alpha, 3);
+  cv::Mat out = bgra.clone();
+  const cv::Mat hidden = alpha == 0;
+  if (cv::countNonZero(hidden) == 0) return out;
+  if (cv::countNonZero(alpha) == 0) {
+    out.setTo(cv::Scalar(0, 0, 0, 0));
+    return out;
+  }
+  const cv::Scalar mean = cv::mean(bgra, alpha > 0);
+  cv::Mat dist, labels;
+  cv::distanceTransform(hidden, dist, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+  // Each label is one visible pixel: its colour.
+  std::vector<cv::Vec4b> colour_of(static_cast<std::size_t>(bgra.total()) + 1);
+  for (int y = 0; y < bgra.rows; ++y)
+    for (int x = 0; x < bgra.cols; ++x)
+      if (!hidden.at<uchar>(y, x)) colour_of[labels.at<int>(y, x)] = bgra.at<cv::Vec4b>(y, x);
+  for (int y = 0; y < bgra.rows; ++y)
+    for (int x = 0; x < bgra.cols; ++x) {
+      if (!hidden.at<uchar>(y, x)) continue;
+      cv::Vec4b c = dist.at<float>(y, x) <= kBleed
+                        ? colour_of[labels.at<int>(y, x)]
+                        : cv::Vec4b(static_cast<uchar>(mean[0]), static_cast<uchar>(mean[1]),
+                                    static_cast<uchar>(mean[2]), 0);
+      c[3] = 0;
+      out.at<cv::Vec4b>(y, x) = c;
+    }
+  return out;
+}
+
 int add_layer(tinygltf::Model& m, const GltfLayer& l) {
   INKFLOW_CHECK(!l.positions.empty() && l.positions.size() == l.uv.size());
   INKFLOW_CHECK(!l.triangles.empty());
@@ -73,8 +126,13 @@ int add_layer(tinygltf::Model& m, const GltfLayer& l) {
       lo[k] = std::min(lo[k], static_cast<double>(static_cast<float>(p[k])));
       hi[k] = std::max(hi[k], static_cast<double>(static_cast<float>(p[k])));
     }
-  for (const auto& t : l.uv)
-    uv.push_back(static_cast<float>(t.x)), uv.push_back(static_cast<float>(t.y));
+  // The texture is cropped to what the UVs reach (the extras' texture_rect
+  // says where the crop lies in the layer's texture, for importers).
+  const cv::Rect crop = used_texture_rect(l);
+  for (const auto& t : l.uv) {
+    uv.push_back(static_cast<float>((t.x * l.texture.cols - crop.x) / crop.width));
+    uv.push_back(static_cast<float>((t.y * l.texture.rows - crop.y) / crop.height));
+  }
   std::vector<std::uint32_t> idx;
   for (const auto& t : l.triangles)
     for (int k : t) {
@@ -93,18 +151,32 @@ int add_layer(tinygltf::Model& m, const GltfLayer& l) {
   const int a_idx =
       accessor(add_view(m, idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
                TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, idx.size());
-  // The texture: a PNG in a buffer view.
-  cv::Mat rgba;
-  if (l.texture.channels() == 4)
-    rgba = l.texture;
-  else
-    cv::cvtColor(l.texture, rgba, cv::COLOR_BGR2BGRA);
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", rgba, png)) throw ProcessingError(l.name + ": PNG encoding failed");
+  // The texture: cut-outs as PNG with their hidden colour bled from the
+  // edge, opaque layers as JPEG.
+  const cv::Mat cropped = l.texture(crop);
+  std::vector<uchar> encoded;
   tinygltf::Image img;
   img.name = l.name;
-  img.mimeType = "image/png";
-  img.bufferView = add_view(m, png.data(), png.size(), 0);
+  if (l.blend) {
+    cv::Mat rgba;
+    if (cropped.channels() == 4)
+      rgba = bleed_hidden_colour(cropped);
+    else
+      cv::cvtColor(cropped, rgba, cv::COLOR_BGR2BGRA);
+    if (!cv::imencode(".png", rgba, encoded, {cv::IMWRITE_PNG_COMPRESSION, 9}))
+      throw ProcessingError(l.name + ": PNG encoding failed");
+    img.mimeType = "image/png";
+  } else {
+    cv::Mat bgr;
+    if (cropped.channels() == 4)
+      cv::cvtColor(cropped, bgr, cv::COLOR_BGRA2BGR);
+    else
+      bgr = cropped;
+    if (!cv::imencode(".jpg", bgr, encoded, {cv::IMWRITE_JPEG_QUALITY, kJpegQuality}))
+      throw ProcessingError(l.name + ": JPEG encoding failed");
+    img.mimeType = "image/jpeg";
+  }
+  img.bufferView = add_view(m, encoded.data(), encoded.size(), 0);
   m.images.push_back(img);
   tinygltf::Texture tex;
   tex.source = static_cast<int>(m.images.size()) - 1;
@@ -117,6 +189,8 @@ int add_layer(tinygltf::Model& m, const GltfLayer& l) {
   mat.pbrMetallicRoughness.roughnessFactor = 1.0;
   mat.alphaMode = l.blend ? "BLEND" : "OPAQUE";
   mat.doubleSided = true;
+  // A painting is not lit: its colours are shown as they are.
+  mat.extensions["KHR_materials_unlit"] = tinygltf::Value(tinygltf::Value::Object());
   m.materials.push_back(mat);
   tinygltf::Primitive prim;
   prim.attributes["POSITION"] = a_pos;
@@ -131,7 +205,10 @@ int add_layer(tinygltf::Model& m, const GltfLayer& l) {
   tinygltf::Node node;
   node.name = l.name;
   node.mesh = static_cast<int>(m.meshes.size()) - 1;
-  if (!l.extras.empty()) node.extras = to_value(l.extras);
+  nlohmann::json extras = l.extras.is_object() ? l.extras : nlohmann::json::object();
+  extras["texture_rect"] = {crop.x, crop.y, crop.width, crop.height};
+  extras["texture_size"] = {l.texture.cols, l.texture.rows};
+  node.extras = to_value(extras);
   m.nodes.push_back(node);
   return static_cast<int>(m.nodes.size()) - 1;
 }
@@ -157,6 +234,7 @@ std::string glb_bytes(const std::vector<GltfLayer>& layers, const GltfCamera& ca
   tinygltf::Model m;
   m.asset.version = "2.0";
   m.asset.generator = "inkflow";
+  m.extensionsUsed.push_back("KHR_materials_unlit");
   m.buffers.resize(1);
   tinygltf::Sampler s;
   s.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;

@@ -2,6 +2,7 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -136,7 +137,27 @@ GlbScene read_glb_scene(const std::string& path) {
     if (prims.empty()) continue;
     const auto& prim = prims[0];
     const std::string layer = "layer \"" + node.name + "\"";
-    const cv::Mat tex = texture_of(m, prim, path, layer);
+    cv::Mat tex = texture_of(m, prim, path, layer);
+    // A cropped texture (gltf_export) goes back to where it lies in the full one.
+    if (ex.is_object() && ex.contains("texture_rect") && ex.contains("texture_size")) {
+      const auto& r = ex["texture_rect"];
+      const auto& sz = ex["texture_size"];
+      const bool ok =
+          r.is_array() && r.size() == 4 && sz.is_array() && sz.size() == 2 &&
+          std::all_of(r.begin(), r.end(), [](const auto& v) { return v.is_number_integer(); }) &&
+          sz[0].is_number_integer() && sz[1].is_number_integer();
+      if (!ok) throw InputError(path, layer + ": texture_rect/texture_size are not integers");
+      const cv::Rect rect(r[0].get<int>(), r[1].get<int>(), r[2].get<int>(), r[3].get<int>());
+      const cv::Size full(sz[0].get<int>(), sz[1].get<int>());
+      if (full.width <= 0 || full.height <= 0 || full.width > 65536 || full.height > 65536 ||
+          rect.x < 0 || rect.y < 0 || rect.width != tex.cols || rect.height != tex.rows ||
+          rect.x + rect.width > full.width || rect.y + rect.height > full.height)
+        throw InputError(path, layer + ": its texture_rect does not fit its texture_size");
+      cv::Mat whole(full, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+      tex.copyTo(whole(rect));
+      tex = whole;
+    }
+    const double z_offset = ex.is_object() ? ex.value("z_offset", 0.0) : 0.0;
     if (kind == "background") {
       cv::cvtColor(tex, sc.background, cv::COLOR_BGRA2BGR);
       sc.painting = sc.background;
@@ -155,7 +176,7 @@ GlbScene read_glb_scene(const std::string& path) {
       const std::vector<double> pos = values(m, prim.attributes.at("POSITION"), path);
       for (std::size_t k = 0; k + 2 < pos.size(); k += 3) {
         ob.mesh.vertices.push_back({pos[k] / u, -pos[k + 1] / u});
-        ob.heights.push_back(pos[k + 2] / u - ob.depth);
+        ob.heights.push_back(pos[k + 2] / u - z_offset - ob.depth);
       }
       if (prim.indices < 0) throw InputError(path, layer + " has no indices");
       const std::vector<double> idx = values(m, prim.indices, path);

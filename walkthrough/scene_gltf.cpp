@@ -6,6 +6,14 @@
 
 namespace inkflow {
 
+namespace {
+// Layers at the same depth would z-fight in other renderers (Blender,
+// three.js): the flow plane lies this far in front of its depth and the
+// objects farther still, in painting pixels (recorded as z_offset).
+constexpr double kFlowPlaneOffset = 0.5;
+constexpr double kObjectOffset = 1.0;
+}  // namespace
+
 std::vector<GltfLayer> scene_layers(const Scene& sc, const SceneOptions& o) {
   const double u = o.units_per_pixel;
   const double W = sc.painting.cols, H = sc.painting.rows;
@@ -32,15 +40,17 @@ std::vector<GltfLayer> scene_layers(const Scene& sc, const SceneOptions& o) {
     cv::Mat tex;
     cv::cvtColor(sc.background, tex, cv::COLOR_BGR2BGRA);
     cv::insertChannel(sc.water, tex, 3);
-    layers.push_back(quad("flow plane", cv::boundingRect(sc.water), sc.water_depth, tex, true));
-    layers.back().extras = {{"kind", "flow plane"}, {"depth", sc.water_depth}};
+    layers.push_back(quad("flow plane", cv::boundingRect(sc.water),
+                          sc.water_depth + kFlowPlaneOffset, tex, true));
+    layers.back().extras = {
+        {"kind", "flow plane"}, {"depth", sc.water_depth}, {"z_offset", kFlowPlaneOffset}};
   }
   for (const auto& ob : sc.objects) {
     GltfLayer l;
     l.name = ob.name;
     for (std::size_t k = 0; k < ob.mesh.vertices.size(); ++k) {
       const Vec2& v = ob.mesh.vertices[k];
-      l.positions.push_back({v.x * u, -v.y * u, (ob.depth + ob.heights[k]) * u});
+      l.positions.push_back({v.x * u, -v.y * u, (ob.depth + ob.heights[k] + kObjectOffset) * u});
       l.uv.push_back({v.x / W, v.y / H});
     }
     // Positive area in painting pixels (y down) is clockwise seen from +z.
@@ -49,8 +59,11 @@ std::vector<GltfLayer> scene_layers(const Scene& sc, const SceneOptions& o) {
     l.blend = true;
     nlohmann::json outline = nlohmann::json::array();
     for (const Vec2& p : ob.outline) outline.push_back({p.x, p.y});
-    l.extras = {
-        {"kind", "object"}, {"depth", ob.depth}, {"outline", outline}, {"moving", ob.moving}};
+    l.extras = {{"kind", "object"},
+                {"depth", ob.depth},
+                {"z_offset", kObjectOffset},
+                {"outline", outline},
+                {"moving", ob.moving}};
     layers.push_back(std::move(l));
   }
   return layers;

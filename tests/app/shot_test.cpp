@@ -100,8 +100,9 @@ TEST(Shot, TwoCamerasGiveParallaxAndTheWaterMoves) {
   const int W = 800, H = 600;
   const cv::Mat a = pipeline::render_shot(s.scene, s.animation.get(), s.options, left, 0, W, H);
   const cv::Mat b = pipeline::render_shot(s.scene, s.animation.get(), s.options, right, 0, W, H);
-  // Screen windows: round the rock, and on the background (the bank, top left).
-  const double rock_shift = shift(a, b, {380, 170, 128, 128});
+  // Screen windows: on the rock (mostly the rock, so its shift is the
+  // strongest peak), and on the background (the bank, top left).
+  const double rock_shift = shift(a, b, {372, 118, 128, 128});
   const double bank_shift = shift(a, b, {40, 20, 128, 64});
   std::printf("parallax: near rock shifts %.1f px, the background %.1f px\n", rock_shift,
               bank_shift);

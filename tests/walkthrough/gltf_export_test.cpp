@@ -46,20 +46,50 @@ TEST(GltfExport, RoundTripsThroughTinygltf) {
         m.buffers[iv.buffer].data.data() + iv.byteOffset + ia.byteOffset);
     for (std::size_t t = 0; t < l.triangles.size(); ++t)
       for (int c = 0; c < 3; ++c) EXPECT_EQ(static_cast<int>(idx[3 * t + c]), l.triangles[t][c]);
-    // The texture decodes to the layer's image, alpha included.
+    // The texture decodes to the layer's image cropped to what the UVs
+    // reach (texture_rect in the node's extras), alpha included; opaque
+    // layers as JPEG, cut-outs as PNG; every material unlit.
     const auto& mat = m.materials[prim.material];
     EXPECT_EQ(mat.alphaMode, l.blend ? "BLEND" : "OPAQUE");
+    EXPECT_TRUE(mat.extensions.count("KHR_materials_unlit")) << l.name;
     const auto& img = m.images[m.textures[mat.pbrMetallicRoughness.baseColorTexture.index].source];
-    ASSERT_EQ(img.width, l.texture.cols);
+    EXPECT_EQ(img.mimeType, l.blend ? "image/png" : "image/jpeg") << l.name;
+    ASSERT_TRUE(m.nodes[i].extras.Has("texture_rect"));
+    const auto& tr = m.nodes[i].extras.Get("texture_rect");
+    const cv::Rect crop(tr.Get(0).GetNumberAsInt(), tr.Get(1).GetNumberAsInt(),
+                        tr.Get(2).GetNumberAsInt(), tr.Get(3).GetNumberAsInt());
+    ASSERT_EQ(img.width, crop.width);
+    ASSERT_EQ(img.height, crop.height);
     ASSERT_EQ(img.component, 4);
-    const int x = 200, y = 150, xo = 5, yo = 5;  // inside the rock / outside it
-    const unsigned char* in = &img.image[4 * (y * img.width + x)];
-    const unsigned char* out = &img.image[4 * (yo * img.width + xo)];
-    const int want_alpha_out = l.texture.channels() == 4 ? 0 : 255;
+    // The UVs, mapped back through the crop, are the layer's.
+    const auto& ua = m.accessors[prim.attributes.at("TEXCOORD_0")];
+    const auto& uvv = m.bufferViews[ua.bufferView];
+    const float* uv = reinterpret_cast<const float*>(m.buffers[uvv.buffer].data.data() +
+                                                     uvv.byteOffset + ua.byteOffset);
+    for (std::size_t k = 0; k < l.uv.size(); ++k) {
+      EXPECT_NEAR((uv[2 * k] * crop.width + crop.x) / l.texture.cols, l.uv[k].x, 1e-6);
+      EXPECT_NEAR((uv[2 * k + 1] * crop.height + crop.y) / l.texture.rows, l.uv[k].y, 1e-6);
+      EXPECT_GE(uv[2 * k], 0.0f);
+      EXPECT_LE(uv[2 * k], 1.0f);
+    }
+    const int x = 200, y = 150;  // inside the rock
+    ASSERT_TRUE(crop.contains({x, y})) << l.name;
+    const unsigned char* in = &img.image[4 * ((y - crop.y) * img.width + (x - crop.x))];
     EXPECT_EQ(in[3], 255);
-    EXPECT_EQ(out[3], want_alpha_out) << l.name;
-    EXPECT_EQ(in[0], l.texture.ptr<uchar>(y)[x * l.texture.channels() + 2]);  // R (BGR source)
+    EXPECT_NEAR(in[0], l.texture.ptr<uchar>(y)[x * l.texture.channels() + 2], l.blend ? 0 : 6);
+    if (l.texture.channels() == 4 && crop.contains({crop.x + 1, crop.y + 1})) {
+      // Hidden pixels keep alpha 0 (their colour is bled from the edge).
+      cv::Mat alpha;
+      cv::extractChannel(l.texture(crop), alpha, 3);
+      int hidden = 0, wrong = 0;
+      for (int yy = 0; yy < crop.height; ++yy)
+        for (int xx = 0; xx < crop.width; ++xx)
+          if (alpha.at<uchar>(yy, xx) == 0)
+            ++hidden, wrong += img.image[4 * (yy * img.width + xx) + 3] != 0;
+      EXPECT_EQ(wrong, 0) << l.name << ": " << hidden << " hidden pixels";
+    }
   }
+  EXPECT_EQ(m.extensionsUsed, std::vector<std::string>{"KHR_materials_unlit"});
   EXPECT_EQ(m.nodes.back().camera, 0);
   EXPECT_EQ(m.cameras[0].type, "perspective");
   EXPECT_TRUE(m.scenes[0].extras.Has("units_per_pixel"));

@@ -50,7 +50,9 @@ TEST(GltfImport, ASceneReadsBackFromItsGlb) {
   EXPECT_EQ(g.scene.background.size(), sc.background.size());
   cv::Mat d;
   cv::absdiff(g.scene.background, sc.background, d);
-  EXPECT_EQ(cv::countNonZero(d.reshape(1)), 0);  // PNG is lossless
+  // The background is a JPEG: close, not exact.
+  EXPECT_LT(cv::mean(d)[0], 1.5);
+  EXPECT_LT(cv::norm(d, cv::NORM_INF), 40);
   EXPECT_EQ(cv::countNonZero(g.scene.water != sc.water), 0);
   EXPECT_NEAR(g.scene.water_depth, 5, 1e-6);
   ASSERT_EQ(g.scene.objects.size(), 2u);
@@ -69,7 +71,14 @@ TEST(GltfImport, ASceneReadsBackFromItsGlb) {
     EXPECT_LT(worst_h, 1e-3);
     EXPECT_EQ(b.mesh.triangles, a.mesh.triangles);
     ASSERT_EQ(b.outline.size(), a.outline.size());
+    // Cut-outs are PNG: the visible pixels and every alpha exact (hidden
+    // pixels' colour is bled from the edge).
     cv::absdiff(a.texture, b.texture, d);
+    cv::Mat alpha_a, alpha_b;
+    cv::extractChannel(a.texture, alpha_a, 3);
+    cv::extractChannel(b.texture, alpha_b, 3);
+    EXPECT_EQ(cv::countNonZero(alpha_a != alpha_b), 0);
+    d.setTo(cv::Scalar::all(0), alpha_a == 0);
     EXPECT_EQ(cv::countNonZero(d.reshape(1)), 0);
   }
   // The camera comes back looking where it looked.

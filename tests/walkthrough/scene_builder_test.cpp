@@ -41,13 +41,18 @@ TEST(SceneBuilder, ObjectsAreCutOutLiftedAndInpaintedAway) {
   ASSERT_EQ(layers.size(), 3u);  // background, flow plane, rock
   EXPECT_EQ(layers[0].name, "background");
   for (const auto& p : layers[0].positions) EXPECT_EQ(p[2], 0.0);
-  for (const auto& p : layers[1].positions) EXPECT_NEAR(p[2], 5 * o.units_per_pixel, 1e-12);
+  // In front of their depths by their z_offset (nothing z-fights in other renderers).
+  const double fz = layers[1].extras.at("z_offset").get<double>();
+  const double oz = layers[2].extras.at("z_offset").get<double>();
+  EXPECT_GT(fz, 0.0);
+  EXPECT_GT(oz, fz);
+  for (const auto& p : layers[1].positions) EXPECT_NEAR(p[2], (5 + fz) * o.units_per_pixel, 1e-12);
   double zmax = 0, zmin = 1e30;
   for (const auto& p : layers[2].positions)
     zmax = std::max(zmax, p[2]), zmin = std::min(zmin, p[2]);
-  EXPECT_NEAR(zmin, 80 * o.units_per_pixel, 1e-9);        // the outline at the object's depth
-  EXPECT_GT(zmax, (80 + 15) * o.units_per_pixel);         // lifted towards the scribble
-  EXPECT_LE(zmax, (80 + 30) * o.units_per_pixel + 1e-9);  // no higher than it
+  EXPECT_NEAR(zmin, (80 + oz) * o.units_per_pixel, 1e-9);      // the outline at the object's depth
+  EXPECT_GT(zmax, (80 + oz + 15) * o.units_per_pixel);         // lifted towards the scribble
+  EXPECT_LE(zmax, (80 + oz + 30) * o.units_per_pixel + 1e-9);  // no higher than it
   // Front faces towards +z.
   for (const auto& t : layers[2].triangles) {
     const auto &a = layers[2].positions[t[0]], &b = layers[2].positions[t[1]],
