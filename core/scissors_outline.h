@@ -14,7 +14,9 @@ namespace inkflow {
 /// Joins points round an object (painting pixels, origin top-left, y down;
 /// >= 3, in order round it) into a closed outline along the painting's
 /// (CV_8UC3 BGR) edges, simplified by epsilon px (cv::approxPolyDP); the
-/// outline's vertices are pixel centres. Throws InputError naming `name`
+/// outline's vertices are pixel centres. The scissors see a window round
+/// the points (their bounds grown by 48 px, or a quarter of their larger
+/// side): the outline stays inside it. Throws InputError naming `name`
 /// for a point off the painting, points that enclose no area, or an outline
 /// that crosses itself.
 Polyline scissors_outline(const cv::Mat& painting, const Polyline& points, double epsilon,
