@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/camera_tour.h"
 #include "app/pipeline/frame_renderer.h"
 #include "app/pipeline/scene_pipeline.h"
 #include "core/animation/boat_wake.h"
@@ -278,5 +279,40 @@ void BM_ViewerFrame(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ViewerFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// One frame of `inkflow tour --path orbit` at 1280x720 (issue 13: >= 5
+/// frames/s on llvmpipe): the camera of the orbit at the frame, the water
+/// drawn into the flow plane's texture, the scene (background, flow plane,
+/// two lifted rocks, the boat) drawn and read back as an image, as the
+/// command does before encoding.
+void BM_TourFrame(benchmark::State& state) {
+  using namespace inkflow;
+  const auto& sc = scene();
+  if (!make_context(state, 16, 16)) return;  // skips without GL
+  Project project = bench_project().project;
+  std::vector<SceneObjectSpec> rocks(2);
+  for (int k = 0; k < 24; ++k) {
+    const double a = 2 * M_PI * k / 24;
+    rocks[0].polygon.push_back({500 + 120 * std::cos(a), 400 + 90 * std::sin(a)});
+    rocks[1].polygon.push_back({1150 + 90 * std::cos(a), 650 + 70 * std::sin(a)});
+  }
+  rocks[0].name = "rock 1", rocks[1].name = "rock 2";
+  rocks[0].heights = {{{{480, 400}, {520, 400}}, 40.0}};
+  project.scene_objects.insert(project.scene_objects.end(), rocks.begin(), rocks.end());
+  const SceneOptions so;
+  const Scene scene3d = pipeline::project_scene(project, bench_project().file, so);
+  const pipeline::CameraTour tour =
+      pipeline::preset_tour(pipeline::TourPath::kOrbit, camera_from(default_camera(scene3d, so)),
+                            scene3d.painting.cols * so.units_per_pixel, 10.0);
+  pipeline::ShotRenderer renderer(scene3d, &sc, so, 1280, 720);
+  int frame = 100;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(renderer.render(tour.at(frame / 30.0), frame));
+    ++frame;
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TourFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

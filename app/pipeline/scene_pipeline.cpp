@@ -89,31 +89,62 @@ std::vector<ObjectPose> moving_poses(const Scene& scene, const AnimationScene* a
   return out;
 }
 
-cv::Mat render_shot(const Scene& scene, const AnimationScene* animation,
-                    const SceneOptions& options, const SceneCamera& camera, double frame, int width,
-                    int height) {
-  HeadlessGlContext gl(width, height);
-  gl.bind();
-  const SceneRenderer renderer(scene, options);
+struct ShotRenderer::Impl {
+  const Scene& scene;
+  const AnimationScene* animation;
+  int width, height;
+  HeadlessGlContext gl;
+  std::unique_ptr<SceneRenderer> renderer;
   std::unique_ptr<WaterTexture> water;
+  std::unique_ptr<StrokeRenderer> strokes;
+  cv::Mat base;  ///< the background with the water's texture at the frame
+
+  Impl(const Scene& s, const AnimationScene* a, int w, int h)
+      : scene(s), animation(a), width(w), height(h), gl(w, h) {}
+};
+
+ShotRenderer::ShotRenderer(const Scene& scene, const AnimationScene* animation,
+                           const SceneOptions& options, int width, int height)
+    : impl_(std::make_unique<Impl>(scene, animation, width, height)) {
+  Impl& m = *impl_;
+  m.gl.bind();
+  m.renderer = std::make_unique<SceneRenderer>(scene, options);
   if (animation && !scene.water.empty()) {
     const cv::Mat& p = animation->painting;
     const cv::Size ws = water_texture_size(scene, width, height);
-    water = std::make_unique<WaterTexture>(ws.width, ws.height);
-    StrokeRenderer strokes(p, animation->background, animation->keep_out, animation->ink_share);
-    strokes.set_copy_size(ws.width, ws.height);
-    if (animation->texture) {
-      cv::Mat base = animation->background.clone();
-      animation->texture->apply(frame, base);
-      strokes.update_background(base, animation->texture->box());
-    }
-    water->bind();
-    strokes.draw(animation->meshes(frame), {0, 0, p.cols, p.rows});
-    gl.bind();
+    m.water = std::make_unique<WaterTexture>(ws.width, ws.height);
+    m.strokes = std::make_unique<StrokeRenderer>(p, animation->background, animation->keep_out,
+                                                 animation->ink_share);
+    m.strokes->set_copy_size(ws.width, ws.height);
+    if (animation->texture) m.base = animation->background.clone();
   }
-  renderer.draw(camera, width, height, water ? water->texture() : 0,
-                moving_poses(scene, animation, frame));
-  return gl.read_pixels();
+}
+
+ShotRenderer::~ShotRenderer() = default;
+
+cv::Mat ShotRenderer::render(const SceneCamera& camera, double frame) {
+  Impl& m = *impl_;
+  m.gl.bind();
+  if (m.water) {
+    const AnimationScene& a = *m.animation;
+    if (a.texture) {
+      a.texture->apply(frame, m.base);
+      m.strokes->update_background(m.base, a.texture->box());
+    }
+    m.water->bind();
+    m.strokes->draw(a.meshes(frame), {0, 0, a.painting.cols, a.painting.rows});
+    m.gl.bind();
+  }
+  m.renderer->draw(camera, m.width, m.height, m.water ? m.water->texture() : 0,
+                   moving_poses(m.scene, m.animation, frame));
+  return m.gl.read_pixels();
+}
+
+cv::Mat render_shot(const Scene& scene, const AnimationScene* animation,
+                    const SceneOptions& options, const SceneCamera& camera, double frame, int width,
+                    int height) {
+  ShotRenderer r(scene, animation, options, width, height);
+  return r.render(camera, frame);
 }
 
 }  // namespace inkflow::pipeline

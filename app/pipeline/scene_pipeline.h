@@ -36,6 +36,26 @@ std::vector<ObjectPose> moving_poses(const Scene& scene, const AnimationScene* a
 ScribbleResult add_scribbled_object(Project& project, const std::string& project_path,
                                     const SceneOptions& options, const Polyline& points);
 
+/// Renders many shots of one scene (tours): one headless GL context, the
+/// scene's layers, the water's texture and the stroke renderer made once.
+/// scene and animation (may be null: the still painting on the water) must
+/// outlive it.
+class ShotRenderer {
+ public:
+  ShotRenderer(const Scene& scene, const AnimationScene* animation, const SceneOptions& options,
+               int width, int height);
+  ~ShotRenderer();
+  ShotRenderer(const ShotRenderer&) = delete;
+  ShotRenderer& operator=(const ShotRenderer&) = delete;
+  /// The scene from camera at frame `frame` of the animation, CV_8UC3 BGR
+  /// width x height. Frames are cheapest in increasing order (the boats' wake).
+  cv::Mat render(const SceneCamera& camera, double frame);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// Renders the scene from camera at frame `frame` of the animation (the
 /// water plane carries the animated strokes) into a width x height BGR image,
 /// headless. animation may be null (the still painting on the water).

@@ -253,6 +253,19 @@ scene_proj() {  # $1: file, $2: the scene objects JSON
 scene_proj "$tmp/scene.json" '[{"name": "rock", "polygon": [[100, 40], [180, 40], [190, 100], [110, 110]], "depth": 50, "heights": [{"path": [[140, 70], [150, 75]], "height": 20}]}, {"name": "isle", "scribble": [[220, 60], [280, 60], [280, 110], [220, 110]], "depth": 30}]'
 expect 0 "scene" -- "$bin" scene "$tmp/scene.json" -o "$tmp/out/scene.glb"
 [ "$(head -c 4 "$tmp/out/scene.glb")" = "glTF" ] || { echo "FAIL: scene wrote no GLB"; fails=$((fails + 1)); }
+# inkflow tour
+expect 0 "tour: an orbit to MP4" -- "$bin" tour "$tmp/scene.json" --path orbit --seconds 0.5 --fps 10 --size 320x180 -o "$tmp/out/tour.mp4"
+[ -s "$tmp/out/tour.mp4" ] && grep -q '"loop": true' "$tmp/out/tour.mp4.json" || { echo "FAIL: tour wrote no looping MP4"; fails=$((fails + 1)); }
+expect 2 "tour: an unknown path" -- "$bin" tour "$tmp/scene.json" --path spiral -o "$tmp/out/t2.mp4"
+expect_msg "spiral"
+expect_absent "$tmp/out/t2.mp4"
+printf '{"keys": [{"time": 0, "camera": [1, -1, 5, 1, -1, 0]},\n {"time": 0.5, "camera": [1, -1, 5]}]}' >"$tmp/badkeys.json"
+expect 2 "tour: a key with three numbers" -- "$bin" tour "$tmp/scene.json" --path "$tmp/badkeys.json" -o "$tmp/out/t3.mp4"
+expect_msg "line 2"
+expect_absent "$tmp/out/t3.mp4"
+printf '{"keys": [{"time": 0, "camera": [1.6, -0.6, 5, 1.6, -0.6, 0]}, {"time": 0.4, "camera": [2, -0.6, 4, 1.6, -0.6, 0], "fov": 40}]}' >"$tmp/keys.json"
+expect 0 "tour: keyframes to PNG frames" -- "$bin" tour "$tmp/scene.json" --path "$tmp/keys.json" --seconds 0 --fps 10 --size 160x90 --frames "$tmp/tourframes"
+[ "$(ls "$tmp/tourframes"/frame_*.png | wc -l)" -eq 4 ] || { echo "FAIL: tour wrote $(ls "$tmp/tourframes" | wc -l) frames, not 4"; fails=$((fails + 1)); }
 scene_proj "$tmp/scene_off.json" '[{"name": "rock", "scribble": [[100, 40], [900, 40], [190, 100]]}]'
 expect 2 "scene: scribble off the painting" -- "$bin" scene "$tmp/scene_off.json" -o "$tmp/out/s1.glb"
 expect_msg "scene object 0 (rock)"
