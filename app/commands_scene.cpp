@@ -20,10 +20,6 @@ using namespace pipeline;
 
 namespace fs = std::filesystem;
 
-namespace {
-constexpr double kGltfFps = 30;  ///< frames per second of the boats' keys
-}  // namespace
-
 Command add_scene_command(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("scene", "Build a project's 2.5D scene and write it as glTF (.glb)");
@@ -39,45 +35,9 @@ Command add_scene_command(CLI::App& app) {
     const Project p = pipeline::read_project_file(a->project);
     const SceneOptions so = project_scene_options(p, a->project);
     const Scene scene = project_scene(p, a->project, so);
-    const cv::Mat& painting = scene.painting;
-    const GltfCamera camera = default_camera(scene, so);
-    // The project, relative to the GLB's folder, so `inkflow view scene.glb`
-    // finds the strokes that animate its water.
-    const fs::path glb_dir = fs::absolute(fs::path(a->out)).parent_path();
-    const std::string project_rel =
-        fs::relative(fs::absolute(fs::path(a->project)), glb_dir).generic_string();
-    nlohmann::json extras = {{"project", project_rel},
-                             {"painting", p.painting},
-                             {"painting_size", {painting.cols, painting.rows}},
-                             {"water_depth", p.water_depth},
-                             {"options", so.to_json()}};
-    std::vector<GltfLayer> layers = scene_layers(scene, so);
-    // Boats: their trips as the node's translation, a key every frame (so the
-    // wrap from an open path's end to its start is a jump of one frame).
-    const ProjectBoats boats = project_boats(p, a->project, painting, kGltfFps);
-    int moving = 0;
-    for (std::size_t b = 0; b < boats.boats.size(); ++b) {
-      const int k = boats.sprites[b].scene_object;
-      if (k < 0) continue;
-      GltfLayer* layer = nullptr;
-      for (auto& l : layers)
-        if (l.extras.value("kind", std::string()) == "object" && l.name == scene.objects[k].name)
-          layer = &l;
-      if (!layer) continue;
-      const BoatMotion motion(boats.boats[b], 0, BoatWakeOptions().fade_frames);
-      const double end = boats.boats[b].start + motion.trip_frames();
-      for (double f = 0;; f += 1) {
-        const double fr = std::min(f, end - 1e-6);
-        const BoatPose pose = motion.at(fr);
-        layer->key_times.push_back(fr / kGltfFps);
-        layer->key_translations.push_back(
-            {pose.offset.x * so.units_per_pixel, -pose.offset.y * so.units_per_pixel, 0.0});
-        if (fr >= end - 1e-6) break;
-      }
-      layer->extras["trip_seconds"] = motion.trip_frames() / kGltfFps;
-      ++moving;
-    }
-    write_glb(a->out, layers, camera, extras);
+    const SceneGlb glb = scene_glb(p, a->project, scene, so, a->out);
+    const int moving = glb.moving;
+    write_glb(a->out, glb.layers, glb.camera, glb.extras);
     std::size_t triangles = 0;
     double min_angle = 180;
     for (const auto& ob : scene.objects) {

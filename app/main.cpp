@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   add(inkflow::app::add_shot_command);
   add(inkflow::app::add_view_command);
   add(inkflow::app::add_tour_command);
+  add(inkflow::app::add_web_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -78,5 +78,14 @@ if(NODE)
   set_tests_properties(gltf.sample_glb PROPERTIES TIMEOUT 300)
 endif()
 
+# The web exhibit in headless Chromium (issue 13).
+add_executable(image_compare app/image_compare_tool.cpp)
+target_link_libraries(image_compare PRIVATE inkflow::core opencv_imgproc)
+if(NODE)
+  add_test(NAME web.exhibit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/web_test.sh $<TARGET_FILE:inkflow>
+           $<TARGET_FILE:image_compare> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(web.exhibit PROPERTIES TIMEOUT 300)
+endif()
+
 add_executable(real_score real/real_score_tool.cpp)
 target_link_libraries(real_score PRIVATE inkflow_real_set opencv_imgcodecs)

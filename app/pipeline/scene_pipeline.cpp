@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "core/error.h"
@@ -11,6 +12,7 @@
 #include "core/polygon_mask.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/headless_gl.h"
+#include "walkthrough/scene_gltf.h"
 #include "walkthrough/stroke_renderer.h"
 
 namespace inkflow::pipeline {
@@ -87,6 +89,51 @@ std::vector<ObjectPose> moving_poses(const Scene& scene, const AnimationScene* a
     out.push_back(pose);
   }
   return out;
+}
+
+SceneGlb scene_glb(const Project& p, const std::string& project_path, const Scene& scene,
+                   const SceneOptions& so, const std::string& glb_path) {
+  namespace fs = std::filesystem;
+  constexpr double kGltfFps = 30;  // frames per second of the boats' keys
+  const cv::Mat& painting = scene.painting;
+  SceneGlb g;
+  g.camera = default_camera(scene, so);
+  // The project, relative to the GLB's folder, so `inkflow view scene.glb`
+  // finds the strokes that animate its water.
+  const fs::path glb_dir = fs::absolute(fs::path(glb_path)).parent_path();
+  const std::string project_rel =
+      fs::relative(fs::absolute(fs::path(project_path)), glb_dir).generic_string();
+  g.extras = {{"project", project_rel},
+              {"painting", p.painting},
+              {"painting_size", {painting.cols, painting.rows}},
+              {"water_depth", p.water_depth},
+              {"options", so.to_json()}};
+  g.layers = scene_layers(scene, so);
+  // Boats: their trips as the node's translation, a key every frame (so the
+  // wrap from an open path's end to its start is a jump of one frame).
+  const ProjectBoats boats = project_boats(p, project_path, painting, kGltfFps);
+  for (std::size_t b = 0; b < boats.boats.size(); ++b) {
+    const int k = boats.sprites[b].scene_object;
+    if (k < 0) continue;
+    GltfLayer* layer = nullptr;
+    for (auto& l : g.layers)
+      if (l.extras.value("kind", std::string()) == "object" && l.name == scene.objects[k].name)
+        layer = &l;
+    if (!layer) continue;
+    const BoatMotion motion(boats.boats[b], 0, BoatWakeOptions().fade_frames);
+    const double end = boats.boats[b].start + motion.trip_frames();
+    for (double f = 0;; f += 1) {
+      const double fr = std::min(f, end - 1e-6);
+      const BoatPose pose = motion.at(fr);
+      layer->key_times.push_back(fr / kGltfFps);
+      layer->key_translations.push_back(
+          {pose.offset.x * so.units_per_pixel, -pose.offset.y * so.units_per_pixel, 0.0});
+      if (fr >= end - 1e-6) break;
+    }
+    layer->extras["trip_seconds"] = motion.trip_frames() / kGltfFps;
+    ++g.moving;
+  }
+  return g;
 }
 
 struct ShotRenderer::Impl {

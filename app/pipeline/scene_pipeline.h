@@ -9,6 +9,7 @@
 
 #include "app/pipeline/animation_pipeline.h"
 #include "core/project.h"
+#include "walkthrough/gltf_export.h"
 #include "walkthrough/scene_builder.h"
 #include "walkthrough/scene_renderer.h"
 #include "walkthrough/viewer.h"
@@ -35,6 +36,20 @@ std::vector<ObjectPose> moving_poses(const Scene& scene, const AnimationScene* a
 /// and says why.
 ScribbleResult add_scribbled_object(Project& project, const std::string& project_path,
                                     const SceneOptions& options, const Polyline& points);
+
+/// The scene as a GLB's contents (what `inkflow scene` and `inkflow web`
+/// write): its layers with the boats' trips as node animations (a key every
+/// 1/30 s), the default camera, and the extras: the project relative to the
+/// GLB's folder (glb_path), the painting, its size, the water depth and the
+/// scene options.
+struct SceneGlb {
+  std::vector<GltfLayer> layers;
+  GltfCamera camera;
+  nlohmann::json extras;
+  int moving = 0;  ///< layers that move along a path
+};
+SceneGlb scene_glb(const Project& project, const std::string& project_path, const Scene& scene,
+                   const SceneOptions& options, const std::string& glb_path);
 
 /// Renders many shots of one scene (tours): one headless GL context, the
 /// scene's layers, the water's texture and the stroke renderer made once.
