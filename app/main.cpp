@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/stage_cache.h"
 
 int main(int argc, char** argv) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
@@ -17,6 +18,10 @@ int main(int argc, char** argv) {
       "builds a flow field from them and animates them."};
   app.set_version_flag("--version", std::string("inkflow ") + INKFLOW_VERSION);
   app.require_subcommand(1);
+  bool no_cache = false;
+  app.add_flag("--no-cache", no_cache,
+               "recompute every stage (the cache of backgrounds and outlines is off; also "
+               "INKFLOW_CACHE=off; its folder: INKFLOW_CACHE_DIR, else ~/.cache/inkflow)");
   std::map<CLI::App*, inkflow::app::Command> commands;
   auto add = [&](auto fn) {
     const std::size_t before = app.get_subcommands({}).size();
@@ -47,6 +52,7 @@ int main(int argc, char** argv) {
               << "\n(run 'inkflow --help' or 'inkflow <command> --help')\n";
     return 2;
   }
+  if (!no_cache) inkflow::stage_cache().enable(inkflow::default_cache_folder());
   try {
     for (auto* sub : app.get_subcommands()) return commands.at(sub)();
   } catch (const inkflow::InputError& e) {

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/regions.h"
+#include "core/stage_cache.h"
 
 namespace inkflow {
 
@@ -19,6 +20,24 @@ Polyline scissors_outline(const cv::Mat& painting, const Polyline& points, doubl
                           const std::string& name) {
   if (points.size() < 3) throw InputError(name, "needs at least 3 points round the object");
   check_points_on_image(points, painting.cols, painting.rows, name);
+  // Cached by the painting's pixels, the points and epsilon (the outline
+  // is checked again below either way).
+  CacheKey key("scissors-v1");  // bump the version when the outline changes
+  key.add(painting).add(epsilon);
+  for (const Vec2& p : points) key.add(p.x).add(p.y);
+  if (auto j = stage_cache().get_json(key); j && j->is_array() && j->size() >= 3) {
+    Polyline cached;
+    bool ok = true;
+    for (const auto& v : *j) {
+      if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
+        ok = false;
+        break;
+      }
+      cached.push_back({v[0].get<double>(), v[1].get<double>()});
+    }
+    if (ok && std::abs(polygon_area(cached)) >= 1.0 && !polygon_self_intersects(cached))
+      return cached;
+  }
   // The scissors work in a window round the points: the outline follows
   // the edges near them, and the features and shortest-path maps of the
   // whole painting would cost seconds a point on a museum scan.
@@ -73,6 +92,9 @@ Polyline scissors_outline(const cv::Mat& painting, const Polyline& points, doubl
     throw InputError(name,
                      "the outline Intelligent Scissors found crosses itself; add points round the "
                      "object");
+  nlohmann::json j = nlohmann::json::array();
+  for (const Vec2& p : outline) j.push_back({p.x, p.y});
+  stage_cache().put_json(key, j);
   return outline;
 }
 

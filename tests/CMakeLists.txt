@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 
 inkflow_add_test(core_tests
   SOURCES core/geometry_test.cpp core/bspline_test.cpp core/stroke_io_test.cpp core/synthetic_painting_test.cpp
-          core/atomic_file_test.cpp core/image_io_test.cpp core/object_outline_test.cpp core/random_stream_test.cpp core/options_schema_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp core/project_test.cpp
+          core/atomic_file_test.cpp core/image_io_test.cpp core/stage_cache_test.cpp core/object_outline_test.cpp core/random_stream_test.cpp core/options_schema_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp core/project_test.cpp
           core/animation/pattern_groups_test.cpp core/animation/ink_fading_test.cpp
           core/animation/stroke_timeline_test.cpp core/animation/boat_wake_test.cpp
           core/animation/texture_flow_test.cpp

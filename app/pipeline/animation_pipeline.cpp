@@ -12,6 +12,7 @@
 #include "core/json_io.h"
 #include "core/polygon_mask.h"
 #include "core/scissors_outline.h"
+#include "core/stage_cache.h"
 #include "core/stroke_io.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/scene_builder.h"
@@ -292,7 +293,19 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   if (!boat_cover.empty()) hole |= boat_cover;
   TextureFillOptions fill;
   fill.seed = sc->options.timeline.seed;
-  sc->background = texture_fill(painting, hole, sc->ink, fill);
+  // The fill is the slowest stage of a short job: cached by its inputs.
+  CacheKey key("background-v1");  // bump the version when texture_fill changes
+  key.add(painting).add(hole).add(sc->ink);
+  for (double v : {fill.inpaint_radius, fill.grain_sigma, static_cast<double>(fill.tile),
+                   fill.min_offset, fill.max_offset, static_cast<double>(fill.seed)})
+    key.add(v);
+  if (auto cached = stage_cache().get(key);
+      cached && cached->size() == painting.size() && cached->type() == painting.type()) {
+    sc->background = *cached;
+  } else {
+    sc->background = texture_fill(painting, hole, sc->ink, fill);
+    stage_cache().put(key, sc->background);
+  }
   sc->hole = hole;
   if (!boats.empty())
     sc->wake = std::make_unique<BoatWake>(f, sc->field.solid, boats,

@@ -4,6 +4,7 @@
 set -u
 bin=$1
 tmp=$(mktemp -d)
+export INKFLOW_CACHE_DIR="$tmp/cache"  # the stage cache, fresh for this run
 trap 'rm -rf "$tmp"' EXIT
 fails=0
 pass=0
@@ -253,6 +254,18 @@ scene_proj() {  # $1: file, $2: the scene objects JSON
 scene_proj "$tmp/scene.json" '[{"name": "rock", "polygon": [[100, 40], [180, 40], [190, 100], [110, 110]], "depth": 50, "heights": [{"path": [[140, 70], [150, 75]], "height": 20}]}, {"name": "isle", "scribble": [[220, 60], [280, 60], [280, 110], [220, 110]], "depth": 30}]'
 expect 0 "scene" -- "$bin" scene "$tmp/scene.json" -o "$tmp/out/scene.glb"
 [ "$(head -c 4 "$tmp/out/scene.glb")" = "glTF" ] || { echo "FAIL: scene wrote no GLB"; fails=$((fails + 1)); }
+# The stage cache: a second shot reads what the first stored; --no-cache stores nothing.
+rm -rf "$tmp/cache"
+expect 0 "shot: first (fills the cache)" -- "$bin" shot "$tmp/scene.json" --size 160x90 -o "$tmp/out/c1.png"
+n1=$(ls "$tmp/cache" | wc -l)
+expect 0 "shot: again (from the cache)" -- "$bin" shot "$tmp/scene.json" --size 160x90 -o "$tmp/out/c2.png"
+n2=$(ls "$tmp/cache" | wc -l)
+[ "$n1" -ge 1 ] && [ "$n1" -eq "$n2" ] || { echo "FAIL: the cache held $n1 entries, then $n2"; fails=$((fails + 1)); }
+cmp -s "$tmp/out/c1.png" "$tmp/out/c2.png" || { echo "FAIL: a cached shot differs"; fails=$((fails + 1)); }
+expect 0 "shot --no-cache" -- "$bin" --no-cache shot "$tmp/scene.json" --size 160x90 -o "$tmp/out/c3.png"
+cmp -s "$tmp/out/c1.png" "$tmp/out/c3.png" || { echo "FAIL: an uncached shot differs"; fails=$((fails + 1)); }
+[ "$(ls "$tmp/cache" | wc -l)" -eq "$n2" ] || { echo "FAIL: --no-cache stored entries"; fails=$((fails + 1)); }
+
 # inkflow tour
 expect 0 "tour: an orbit to MP4" -- "$bin" tour "$tmp/scene.json" --path orbit --seconds 0.5 --fps 10 --size 320x180 -o "$tmp/out/tour.mp4"
 [ -s "$tmp/out/tour.mp4" ] && grep -q '"loop": true' "$tmp/out/tour.mp4.json" || { echo "FAIL: tour wrote no looping MP4"; fails=$((fails + 1)); }

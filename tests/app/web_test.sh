@@ -8,6 +8,7 @@
 set -euo pipefail
 bin=$1 compare=$2 root=$3
 tmp="$(mktemp -d)"
+export INKFLOW_CACHE_DIR="$tmp/cache"
 server=""
 cleanup() { [ -n "$server" ] && kill "$server" 2>/dev/null; rm -rf "$tmp"; }
 trap cleanup EXIT

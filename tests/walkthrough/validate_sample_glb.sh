@@ -5,6 +5,7 @@
 # $1: the inkflow binary, $2: the repository root.
 set -euo pipefail
 out="$(mktemp -d)"
+export INKFLOW_CACHE_DIR="$out/cache"
 trap 'rm -rf "$out"' EXIT
 v="$2/tools/gltf_validator"
 if [ ! -d "$v/node_modules/gltf-validator" ]; then
