@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/progress.h"
+#include "core/video_writer.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/gltf_import.h"
 #include "walkthrough/viewer.h"
@@ -28,7 +29,8 @@ Command add_view_command(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("view", "Walk through a project's 2.5D scene while its water flows");
   struct Args {
-    std::string project, size = "1280x720", screenshot = "inkflow_shot.png";
+    std::string project, size = "1280x720", screenshot = "inkflow_shot.png",
+                         record = "inkflow_recording.mp4";
     bool kiosk = false, headless = false;
     int frames = 0;
     double fps = 30, loop_seconds = 60;
@@ -46,6 +48,9 @@ Command add_view_command(CLI::App& app) {
   cmd->add_option("--frames", a->frames, "close after this many frames (0: when closed)");
   cmd->add_option("--screenshot", a->screenshot,
                   "where P (and closing after --frames) saves the view (default inkflow_shot.png)");
+  cmd->add_option("--record", a->record,
+                  "where V records a video of the view (by extension: .mp4, .webm, .mov, .mkv; "
+                  "default inkflow_recording.mp4)");
   cmd->add_option("--fps", a->fps, "animation frames per second (default 30)");
   cmd->add_option("--loop-seconds", a->loop_seconds, "the animation loops after this (default 60)");
   cmd->add_option("--seed", a->seed, "random seed of the animation (default 1)");
@@ -61,6 +66,12 @@ Command add_view_command(CLI::App& app) {
     if (!(a->loop_seconds > 0 && a->loop_seconds <= 3600))
       throw InputError("--loop-seconds", "must lie in (0, 3600]");
     if (!a->screenshot.empty()) check_output_path(a->screenshot);
+    if (!a->record.empty()) {
+      check_output_path(a->record);
+      video_format_for_path(a->record);
+    }
+    for (const std::string& out : {a->screenshot, a->record})
+      if (!out.empty()) check_not_an_input(out, {a->project});
     // A GLB: its layers as written; its water animated from the project it
     // names (beside it), when that is there.
     const bool glb = fs::path(a->project).extension() == ".glb";
@@ -81,6 +92,9 @@ Command add_view_command(CLI::App& app) {
     }
     std::optional<Project> p;
     if (!project_file.empty()) p = pipeline::read_project_file(project_file);
+    if (p)
+      for (const std::string& out : {a->screenshot, a->record})
+        if (!out.empty()) check_not_an_input(out, {p->resolve(p->painting)});
     const SceneOptions so = glb ? from_glb->options : project_scene_options(*p, a->project);
     const Scene scene = glb ? from_glb->scene : project_scene(*p, a->project, so);
     vo.kiosk = a->kiosk;
@@ -88,6 +102,7 @@ Command add_view_command(CLI::App& app) {
     vo.fps = a->fps;
     vo.max_frames = a->frames;
     vo.screenshot = a->screenshot;
+    vo.recording = a->record;
     vo.loop_frames = static_cast<int>(std::lround(a->loop_seconds * a->fps));
     vo.title = "inkflow - " + a->project;
     std::unique_ptr<AnimationScene> animation;

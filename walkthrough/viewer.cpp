@@ -2,7 +2,9 @@
 #define GLFW_INCLUDE_GLCOREARB
 #include "walkthrough/viewer.h"
 
+#include "core/atomic_file.h"
 #include "core/image_io.h"
+#include "core/video_writer.h"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -43,6 +45,11 @@ struct HudState {
   bool scribbling = false;
   int scribble_points = 0;
   std::string note;
+  std::string camera;      ///< the camera as `inkflow shot` options
+  std::string screenshot;  ///< where P saves ("" = P is off)
+  std::string recording;   ///< where V records ("" = V is off)
+  bool recording_now = false;
+  int recorded = 0;  ///< frames recorded so far
 };
 
 /// The HUD (ImGui, between NewFrame and Render): the frame rate, the frame,
@@ -54,8 +61,16 @@ void draw_hud(const HudState& h, const std::vector<Vec2>& marks) {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                    ImGuiWindowFlags_NoBackground);
   ImGui::Text("%.0f fps  frame %.0f  fov %.0f", h.fps, h.frame, h.fov);
-  ImGui::Text("WASD/QE move, drag look, right-drag orbit, R reset, P shot%s",
-              h.scribble_tool ? ", O scribble an object" : "");
+  ImGui::TextUnformatted(
+      "W/S forward/back  A/D left/right  Q/E down/up  drag: look  right-drag: orbit");
+  ImGui::TextUnformatted("wheel: field of view  R: reset  F11: full screen  Esc: close");
+  if (!h.screenshot.empty()) ImGui::Text("P: screenshot -> %s", h.screenshot.c_str());
+  if (!h.recording.empty() && h.recording_now)
+    ImGui::Text("V: stop recording (%d frames) -> %s", h.recorded, h.recording.c_str());
+  else if (!h.recording.empty())
+    ImGui::Text("V: record a video -> %s", h.recording.c_str());
+  if (h.scribble_tool) ImGui::TextUnformatted("O: scribble an object");
+  ImGui::Text("camera: %s", h.camera.c_str());
   if (h.scribbling) ImGui::Text("scribble: %d points", h.scribble_points);
   if (!h.note.empty()) ImGui::TextUnformatted(h.note.c_str());
   ImGui::End();
@@ -269,13 +284,17 @@ class Viewer {
     const double t = std::chrono::duration<double>(now - start_).count();
     const double f = draw_water(t, dt);
     draw_scene(f);
+    // A recording sees the view without the HUD.
+    if (recorder_) record_frame();
     hud(f, now);
     if (pressed(GLFW_KEY_P, in) && !o_.screenshot.empty()) screenshot();
+    if (pressed(GLFW_KEY_V, in) && !o_.recording.empty() && !o_.kiosk) toggle_recording();
     ++stats_.frames;
     if (o_.max_frames > 0 && stats_.frames >= o_.max_frames) {
       if (!o_.screenshot.empty()) screenshot();
       win_.close();
     }
+    if (win_.should_close() && recorder_) toggle_recording();
     win_.swap();
   }
 
@@ -383,6 +402,9 @@ class Viewer {
     };
     double f = wrap(t * o_.fps);
     if (o_.max_frames > 0) f = stats_.frames;  // tests: one animation frame per drawn frame
+    // Recording: one animation frame per drawn frame, so the video plays
+    // at the animation's speed however slowly the view draws.
+    if (recorder_) f = wrap(record_from_ + recorder_->frames);
     if (!water_tex_) return f;
     std::vector<StrokeMesh> meshes;
     if (ahead_.valid()) {
@@ -391,7 +413,7 @@ class Viewer {
     } else {
       meshes = water_->meshes(f);
     }
-    const double step = o_.max_frames > 0 ? 1.0 : std::max(0.0, dt) * o_.fps;
+    const double step = o_.max_frames > 0 || recorder_ ? 1.0 : std::max(0.0, dt) * o_.fps;
     ahead_frame_ = o_.max_frames > 0 ? stats_.frames + 1 : wrap(f + step);
     ahead_ = std::async(std::launch::async, water_->meshes, ahead_frame_);
     if (water_->texture) {
@@ -430,13 +452,73 @@ class Viewer {
         if (const auto q =
                 painting_to_screen(cam_.camera(), fb.width, fb.height, p, 0.0, so_.units_per_pixel))
           marks.push_back({q->x * sx, q->y * sy});
+      const SceneCamera c = cam_.camera();
+      char camera[160];
+      std::snprintf(camera, sizeof(camera), "--camera %.3f,%.3f,%.3f,%.3f,%.3f,%.3f --fov %.0f",
+                    c.position[0], c.position[1], c.position[2], c.target[0], c.target[1],
+                    c.target[2], c.fov_deg);
       draw_hud({fps_shown_, f, cam_.fov(), static_cast<bool>(o_.on_scribble), scribbling_,
-                static_cast<int>(scribble_.size()), note_},
+                static_cast<int>(scribble_.size()), note_, camera, o_.screenshot, o_.recording,
+                static_cast<bool>(recorder_), recorder_ ? recorder_->frames : 0},
                marks);
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   }
+
+  /// V: starts a recording of the view (H.264, or what the path's
+  /// extension says) or finishes it; the file appears when it is finished.
+  void toggle_recording() {
+    if (recorder_) {
+      try {
+        recorder_->writer.finish();
+        recorder_->outputs.commit();
+        note_ = "recorded " + std::to_string(recorder_->frames) + " frames -> " + o_.recording;
+      } catch (const std::exception& e) {
+        note_ = std::string("recording failed: ") + e.what();
+      }
+      std::fprintf(stderr, "view: %s\n", note_.c_str());
+      recorder_.reset();
+      return;
+    }
+    try {
+      const cv::Size fb = win_.framebuffer_size();
+      recorder_ = std::make_unique<Recorder>(o_.recording, fb.width & ~1, fb.height & ~1, o_.fps);
+      record_from_ = ahead_frame_;
+      note_ = "recording -> " + o_.recording;
+    } catch (const std::exception& e) {
+      recorder_.reset();
+      note_ = std::string("cannot record: ") + e.what();
+      std::fprintf(stderr, "view: %s\n", note_.c_str());
+    }
+  }
+
+  void record_frame() {
+    const cv::Size fb = win_.framebuffer_size();
+    const cv::Mat img = read_window(fb.width, fb.height);
+    const cv::Rect r(0, 0, recorder_->width, recorder_->height);
+    if (img.cols < r.width || img.rows < r.height) return;  // the window shrank
+    try {
+      recorder_->writer.write(img(r).clone());
+      ++recorder_->frames;
+    } catch (const std::exception& e) {
+      note_ = std::string("recording failed: ") + e.what();
+      recorder_.reset();
+    }
+  }
+
+  /// A recording in progress: the file is written beside its path and
+  /// renamed onto it when finished.
+  struct Recorder {
+    Recorder(const std::string& path, int w, int h, double fps)
+        : width(w),
+          height(h),
+          writer(outputs.add(path), video_format_for_path(path), {w, h, fps, 0, false}) {}
+    int width, height;
+    OutputSet outputs;
+    VideoWriter writer;
+    int frames = 0;
+  };
 
   void screenshot() const {
     const cv::Size fb = win_.framebuffer_size();
@@ -462,6 +544,8 @@ class Viewer {
   bool scribbling_ = false;  ///< the scribble tool is on
   Polyline scribble_;
   std::string note_;
+  std::unique_ptr<Recorder> recorder_;          ///< V's recording, while it runs
+  double record_from_ = 0;                      ///< the animation frame it began at
   std::future<std::vector<StrokeMesh>> ahead_;  ///< the next frame's meshes
   double ahead_frame_ = 0;
   ViewerStats stats_;

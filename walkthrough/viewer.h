@@ -2,8 +2,9 @@
 // the 2.5D scene with the water animated by the shared stroke renderer, a
 // walk-through camera (W/A/S/D and Q/E to move, mouse drag to look, right
 // drag to orbit, scroll for the field of view, R to reset), F11 or --kiosk
-// for full screen, P for a screenshot, and an fps counter in a small HUD
-// (Dear ImGui). Esc closes it (not in kiosk mode, which loops forever).
+// for full screen, P for a screenshot, V to record a video of the view, and a
+// HUD (Dear ImGui) with the frame rate, every key, and the camera as `inkflow
+// shot` options. Esc closes it (not in kiosk mode, which loops forever).
 // O starts a scribble: clicks put points round an object on the painting,
 // Backspace takes the last back, Enter finishes it (on_scribble), Esc drops it.
 #pragma once
@@ -43,10 +44,14 @@ struct ViewerOptions {
   /// shot` uses), no display needed; input comes only from script, so set
   /// max_frames (tests, scripted tours, screenshots on servers).
   bool headless = false;
-  double fps = 30;                  ///< animation frames per second
-  int loop_frames = 0;              ///< > 0: the animation's frame count wraps at this
-  int max_frames = 0;               ///< > 0: close after this many frames drawn (tests)
-  std::string screenshot;           ///< written when P is pressed, and when the viewer closes
+  double fps = 30;         ///< animation frames per second
+  int loop_frames = 0;     ///< > 0: the animation's frame count wraps at this
+  int max_frames = 0;      ///< > 0: close after this many frames drawn (tests)
+  std::string screenshot;  ///< written when P is pressed, and when the viewer closes
+  /// V starts and stops recording the view (without the HUD) to this video
+  /// (format by extension; the animation advances one frame per drawn
+  /// frame while it records, so the video plays at fps). "" = V is off.
+  std::string recording;
   std::string title = "inkflow";    ///< window title
   std::vector<ViewerEvent> script;  ///< events played in at their frames
   /// Called when a scribble is finished (Enter with >= 3 points): the points

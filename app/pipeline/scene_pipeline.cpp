@@ -18,8 +18,7 @@
 namespace inkflow::pipeline {
 
 Scene project_scene(const Project& p, const std::string& path, const SceneOptions& options) {
-  if (p.scene_objects.empty())
-    throw InputError(path, "scene.objects is empty: give the objects to lift");
+  // No objects: the painting as one plane (the viewer's scribble tool makes the first).
   const cv::Mat painting = read_image_bgr(p.resolve(p.painting));
   const FlowRegions regions{p.regions, p.polygons};
   validate_regions(regions, painting.cols, painting.rows, path + ": regions", path + ": polygons");

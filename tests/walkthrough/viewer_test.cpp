@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/video_reader.h"
 #include "walkthrough/headless_gl.h"
 #include "walkthrough/scene_gltf.h"
 #include "walkthrough/screen_picking.h"
@@ -106,6 +107,46 @@ TEST(Viewer, HeadlessRunsTheSameScriptWithoutADisplay) {
     GTEST_SKIP() << "no EGL context: " << e.what();
   }
   scribble_round_the_rock(true);
+}
+
+TEST(Viewer, VRecordsAVideoOfTheViewAndAPaintingWithoutObjectsOpens) {
+  try {
+    HeadlessGlContext probe(16, 16);
+  } catch (const ProcessingError& e) {
+    GTEST_SKIP() << "no EGL context: " << e.what();
+  }
+  // No objects: the painting as one plane, and the scribble tool still on.
+  cv::Mat img(240, 320, CV_8UC3, cv::Scalar(210, 225, 235));
+  cv::circle(img, {160, 120}, 50, cv::Scalar(60, 60, 60), cv::FILLED);
+  const SceneOptions so;
+  const Scene scene = build_scene(img, {}, {}, 0, so, "test");
+  EXPECT_TRUE(scene.objects.empty());
+  ViewerOptions o;
+  o.headless = true;
+  o.width = 320, o.height = 240;
+  o.max_frames = 16;
+  o.recording = (std::filesystem::temp_directory_path() / "inkflow_viewer_rec.mp4").string();
+  std::filesystem::remove(o.recording);
+  o.on_scribble = [](const Polyline&) { return ScribbleResult{"no", std::nullopt}; };
+  o.script.push_back({2, ViewerEvent::Kind::kKey, GLFW_KEY_V, {}});
+  o.script.push_back({5, ViewerEvent::Kind::kKey, GLFW_KEY_W, {}});  // the camera moves in
+  o.script.push_back({6, ViewerEvent::Kind::kKey, GLFW_KEY_W, {}});
+  o.script.push_back({12, ViewerEvent::Kind::kKey, GLFW_KEY_V, {}});
+  const ViewerStats st = run_viewer(scene, so, nullptr, o);
+  EXPECT_EQ(st.frames, 16);
+  VideoReader r(o.recording);
+  std::vector<cv::Mat> frames;
+  while (auto f = r.next()) frames.push_back(*f);
+  std::printf("viewer: V ... V recorded %zu frames of %dx%d\n", frames.size(), r.width(),
+              r.height());
+  ASSERT_EQ(frames.size(), 10u);  // frames 2..11
+  EXPECT_EQ(r.width(), 320);
+  // It shows the painting (the dark disc in the middle), not the HUD's black.
+  cv::Mat grey;
+  cv::cvtColor(frames[0], grey, cv::COLOR_BGR2GRAY);
+  EXPECT_LT(grey.at<uchar>(120, 160), 100);
+  EXPECT_GT(grey.at<uchar>(200, 300), 180);
+  std::filesystem::remove(o.recording);
 }
 
 }  // namespace
