@@ -35,7 +35,8 @@ Command add_extract_command(CLI::App& app) {
   cmd->add_option("painting", a->painting, "scanned painting (PNG, JPEG, TIFF, ...)")->required();
   cmd->add_option("-o,--output", a->out, "strokes.json to write")->required();
   cmd->add_option("--region", a->regions,
-                  "flow region x,y,w,h in pixels (repeatable; default: whole image)");
+                  "flow region x,y,w,h in pixels (repeatable; default: whole image)")
+      ->allow_extra_args(false);
   cmd->add_option("--polygon", a->polygon, "JSON file of flow-region polygons [[x,y],...]");
   cmd->add_option("--t-stroke", a->o.fit.t_stroke,
                   "T_stroke: strokes shorter than this get a straight flow path (px, default 60)");
@@ -45,9 +46,10 @@ Command add_extract_command(CLI::App& app) {
                   "drop strokes shorter than this (px, default 8)");
   cmd->add_option("--low", a->o.segmentation.low, "ink grow threshold (0 = automatic)");
   cmd->add_option("--high", a->o.segmentation.high, "ink seed threshold (0 = automatic)");
-  cmd->add_option("--overlay", a->overlay, "overlay PNG of skeletons, flow paths and obstacles");
-  cmd->add_option("--overlay-scale", a->overlay_scale,
-                  "size of the overlay relative to the painting (default 1)");
+  cmd->add_option("--png", a->overlay,
+                  "also write a picture: skeletons, flow paths and obstacles over the painting");
+  cmd->add_option("--png-scale", a->overlay_scale,
+                  "size of the picture relative to the painting (default 1)");
   cmd->add_option("--svg", a->svg, "SVG of skeletons, flow paths and obstacles");
   cmd->add_option("--direction", a->direction,
                   "global flow direction dx,dy, for telling the water's strokes (default 1,0)");
@@ -62,8 +64,8 @@ Command add_extract_command(CLI::App& app) {
     };
     positive(a->o.fit.t_stroke, "--t-stroke");
     positive(a->o.masses.max_stroke_width, "--max-stroke-width");
-    positive(a->overlay_scale, "--overlay-scale");
-    if (a->overlay_scale > 8) throw InputError("--overlay-scale", "must be at most 8");
+    positive(a->overlay_scale, "--png-scale");
+    if (a->overlay_scale > 8) throw InputError("--png-scale", "must be at most 8");
     if (!(a->o.min_stroke_length >= 0)) throw InputError("--min-length", "must be >= 0");
     if (!(a->o.segmentation.low >= 0 && a->o.segmentation.low < 1))
       throw InputError("--low", "must lie in [0, 1)");

@@ -59,6 +59,7 @@ Command add_field_command(CLI::App& app) {
       "field", "Build the flow field of the water from extracted strokes (EXR + LIC picture)");
   struct Args {
     std::string painting, strokes, obstacles, out, png, scribble, region, polygon;
+    std::vector<std::string> regions;
     std::string direction = "1,0", relation = "parallel", grid = "256x256",
                 smooth = "tensor,laplacian", whirls = "auto";
     double png_scale = 1.0;
@@ -66,9 +67,11 @@ Command add_field_command(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("painting", a->painting, "the painting the strokes came from")->required();
-  cmd->add_option("--region", a->region, "flow region x,y,w,h in pixels");
-  cmd->add_option("--polygon", a->polygon,
-                  "JSON file of flow-region polygons (the field covers their bounding box)");
+  cmd->add_option("--region", a->regions,
+                  "flow region x,y,w,h in pixels (repeatable; the field covers the regions' and "
+                  "polygons' bounding box)")
+      ->allow_extra_args(false);
+  cmd->add_option("--polygon", a->polygon, "JSON file of flow-region polygons [[x,y],...]");
   cmd->add_option("--strokes", a->strokes, "strokes.json from inkflow extract")->required();
   cmd->add_option("--obstacles", a->obstacles,
                   "obstacle mask PNG (non-zero = obstacle; default: the strokes' ink masses)");
@@ -89,16 +92,16 @@ Command add_field_command(CLI::App& app) {
   cmd->add_option("--png-scale", a->png_scale, "size of the picture relative to the region");
   return [a]() {
     FieldOptions& o = a->o;
-    if (a->region.empty() == a->polygon.empty())
-      throw InputError("field", "give the flow region as --region x,y,w,h or --polygon FILE");
+    if (a->regions.empty() && a->polygon.empty())
+      throw InputError("field", "give the flow region as --region x,y,w,h and/or --polygon FILE");
     std::optional<Rect> region;
-    std::vector<Polyline> polygons;
-    if (!a->region.empty()) {
-      region = parse_rect(a->region);
-      if (!region) throw InputError("--region " + a->region, "expected x,y,w,h as four integers");
-    } else {
-      polygons = read_polygons_file(a->polygon);
+    FlowRegions flow;
+    for (const auto& r : a->regions) {
+      const auto rect = parse_rect(r);
+      if (!rect) throw InputError("--region " + r, "expected x,y,w,h as four integers");
+      flow.rects.push_back(*rect);
     }
+    if (!a->polygon.empty()) flow.polygons = read_polygons_file(a->polygon);
     o.direction = parse_direction(a->direction);
     o.relation = parse_relation(a->relation, "--relation");
     {
@@ -135,10 +138,10 @@ Command add_field_command(CLI::App& app) {
     for (const auto& p : {a->out, a->png})
       if (!p.empty()) check_output_path(p);
     const cv::Mat painting = read_image_bgr(a->painting);
-    if (!polygons.empty()) {
-      const FlowRegions fr{{}, polygons};
-      validate_regions(fr, painting.cols, painting.rows, a->polygon, a->polygon);
-      const cv::Rect b = cv::boundingRect(region_mask(fr, painting.cols, painting.rows));
+    validate_regions(flow, painting.cols, painting.rows, "--region",
+                     a->polygon.empty() ? "--polygon" : a->polygon);
+    {
+      const cv::Rect b = cv::boundingRect(region_mask(flow, painting.cols, painting.rows));
       region = Rect{b.x, b.y, b.width, b.height};
       a->region = std::to_string(b.x) + "," + std::to_string(b.y) + "," + std::to_string(b.width) +
                   "," + std::to_string(b.height);

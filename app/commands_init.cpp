@@ -34,7 +34,8 @@ Command add_init_command(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("painting", a->painting, "the scanned painting")->required();
-  cmd->add_option("--region", a->regions, "flow region x,y,w,h (repeatable; default: whole image)");
+  cmd->add_option("--region", a->regions, "flow region x,y,w,h (repeatable; default: whole image)")
+      ->allow_extra_args(false);
   cmd->add_option("--polygon", a->polygon, "JSON file of flow-region polygons [[x,y],...]");
   cmd->add_option("--obstacles", a->obstacles, "obstacle mask PNG (non-zero = obstacle)");
   cmd->add_option("--water-png", a->water_png,

@@ -46,7 +46,7 @@ Command add_shot_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "shot", "Render a project's 2.5D scene from a camera at a time, headless, to a PNG");
   struct Args {
-    std::string project, out, camera, size = "1280x720";
+    std::string project, out, camera, camera_px, size = "1280x720";
     double time = 0, fov = 45, fps = 30;
     std::uint64_t seed = 1;
   };
@@ -56,6 +56,9 @@ Command add_shot_command(CLI::App& app) {
   cmd->add_option("--camera", a->camera,
                   "px,py,pz,tx,ty,tz: camera position and target in scene units (x right, y up, "
                   "z towards the viewer; 1 unit = 100 painting px); default: facing the painting");
+  cmd->add_option("--camera-px", a->camera_px,
+                  "px,py,pz,tx,ty,tz: the camera in painting pixels like every other coordinate "
+                  "(x right, y down from the top-left corner, z towards the viewer)");
   cmd->add_option("--time", a->time, "seconds into the animation (default 0: the painting)");
   cmd->add_option("--fps", a->fps, "frames per second of the animation (default 30)");
   cmd->add_option("--fov", a->fov, "vertical field of view, degrees (default 45)");
@@ -79,6 +82,18 @@ Command add_shot_command(CLI::App& app) {
       camera.target = {(*v)[3], (*v)[4], (*v)[5]};
       if (distance(Vec2{(*v)[0], (*v)[1]}, Vec2{(*v)[3], (*v)[4]}) < 1e-9 && (*v)[2] == (*v)[5])
         throw InputError("--camera " + a->camera, "the camera's position is its target");
+    }
+    if (!a->camera_px.empty()) {
+      if (!a->camera.empty())
+        throw InputError("--camera-px", "give the camera once: --camera or --camera-px");
+      const auto v = parse_six(a->camera_px);
+      if (!v)
+        throw InputError("--camera-px " + a->camera_px, "expected six numbers px,py,pz,tx,ty,tz");
+      const double u = so.units_per_pixel;
+      camera.position = {(*v)[0] * u, -(*v)[1] * u, (*v)[2] * u};
+      camera.target = {(*v)[3] * u, -(*v)[4] * u, (*v)[5] * u};
+      if ((*v)[0] == (*v)[3] && (*v)[1] == (*v)[4] && (*v)[2] == (*v)[5])
+        throw InputError("--camera-px " + a->camera_px, "the camera's position is its target");
     }
     camera.fov_deg = a->fov;
     std::unique_ptr<AnimationScene> animation;

@@ -39,6 +39,23 @@ int main(int argc, char** argv) {
   add(inkflow::app::add_view_command);
   add(inkflow::app::add_tour_command);
   add(inkflow::app::add_web_command);
+  // An unknown command is named (CLI11 would only say that one is required).
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.empty() || arg[0] == '-') continue;
+    bool known = false;
+    std::string names;
+    for (const auto* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == arg;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "inkflow: unknown command '" << arg << "' (the commands: " << names
+                << ")\n(run 'inkflow --help')\n";
+      return 2;
+    }
+    break;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -46,9 +46,14 @@ expect 2 "synth nonsense size" -- "$bin" synth -o "$tmp/out/q.png" --size 10x10
 expect_msg "--size"
 expect_absent "$tmp/out/q.png" "$tmp/out/q.png.truth.json"
 
-expect 0 "extract" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/ok.json" --overlay "$tmp/out/ok.png" --svg "$tmp/out/ok.svg"
+expect 0 "extract" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/ok.json" --png "$tmp/out/ok.png" --svg "$tmp/out/ok.svg"
 grep -q '"strokes"' "$tmp/out/ok.json" || { echo "FAIL: strokes.json lacks strokes"; fails=$((fails + 1)); }
 [ -s "$tmp/out/ok.png" ] && [ -s "$tmp/out/ok.svg" ] || { echo "FAIL: overlay or svg missing"; fails=$((fails + 1)); }
+# One vocabulary: --region before the painting does not swallow it, and repeats.
+expect 0 "extract: --region before the painting, twice" -- "$bin" extract --region 0,0,160,120 --region 160,120,160,120 "$tmp/p.png" -o "$tmp/out/two.json"
+grep -q '"regions"' "$tmp/out/two.json" || { echo "FAIL: extract wrote no regions"; fails=$((fails + 1)); }
+expect 2 "an unknown command is named" -- "$bin" extrakt "$tmp/p.png"
+expect_msg "unknown command 'extrakt'"
 
 expect 2 "missing painting" -- "$bin" extract "$tmp/nope.png" -o "$tmp/out/a.json"
 expect_msg "nope.png"
@@ -93,6 +98,8 @@ expect_absent "$tmp/out/i.json"
 # inkflow field
 expect 0 "field --help" -- "$bin" field --help
 expect 0 "field" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --grid 64x48 -o "$tmp/out/f.exr" --png "$tmp/out/f.png"
+expect 0 "field: two regions" -- "$bin" field "$tmp/p.png" --region 0,0,160,240 --region 160,0,160,240 --strokes "$tmp/out/ok.json" --grid 32x24 -o "$tmp/out/f2.exr"
+grep -q "over 0,0,320,240" "$tmp/stdout" || { echo "FAIL: two regions' bounding box is not the field's"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
 [ -s "$tmp/out/f.exr" ] && [ -s "$tmp/out/f.png" ] || { echo "FAIL: field outputs missing"; fails=$((fails + 1)); }
 "$bin" synth -o "$tmp/other.png" --seed 4 --size 400x300 --strokes 8 >/dev/null
 "$bin" extract "$tmp/other.png" -o "$tmp/other.json" >/dev/null 2>&1
@@ -296,15 +303,19 @@ expect_msg "missing_dir"
 
 # inkflow shot
 expect 0 "shot" -- "$bin" shot "$tmp/scene.json" -o "$tmp/out/shot.png" --size 320x240 --time 0.5
+expect 0 "shot --camera-px (painting pixels)" -- "$bin" shot "$tmp/scene.json" -o "$tmp/out/shotpx.png" --size 320x240 --camera-px 160,120,300,160,120,0
+expect 2 "shot: --camera and --camera-px" -- "$bin" shot "$tmp/scene.json" -o "$tmp/out/shotpx2.png" --camera 1,1,5,1,1,0 --camera-px 160,120,300,160,120,0
+expect_msg "--camera-px"
+expect_absent "$tmp/out/shotpx2.png"
 [ -s "$tmp/out/shot.png" ] || { echo "FAIL: shot wrote no PNG"; fails=$((fails + 1)); }
 expect 2 "shot: a bad camera" -- "$bin" shot "$tmp/scene.json" -o "$tmp/out/shot2.png" --camera 1,2,3
 expect_msg "--camera"
 expect_absent "$tmp/out/shot2.png"
 expect 2 "shot: the camera on its target" -- "$bin" shot "$tmp/scene.json" -o "$tmp/out/shot3.png" --camera 1,1,1,1,1,1
 expect_absent "$tmp/out/shot3.png"
-expect 2 "shot: no scene objects" -- "$bin" shot "$tmp/out/proj.json" -o "$tmp/out/shot4.png"
-expect_msg "scene.objects"
-expect_absent "$tmp/out/shot4.png"
+# No scene objects: the painting as one plane (the viewer's scribble tool makes the first).
+expect 0 "shot: no scene objects" -- "$bin" shot "$tmp/out/proj.json" -o "$tmp/out/shot4.png" --size 160x120
+[ -s "$tmp/out/shot4.png" ] || { echo "FAIL: no shot of a project without objects"; fails=$((fails + 1)); }
 
 # inkflow view, under a virtual display when there is one
 if command -v xvfb-run >/dev/null 2>&1; then
