@@ -68,4 +68,14 @@ cv::Size parse_size(const std::string& text, const std::string& option) {
   return {w, h};
 }
 
+std::vector<Rect> parse_regions(const std::vector<std::string>& texts) {
+  std::vector<Rect> out;
+  for (const auto& t : texts) {
+    const auto rect = parse_rect(t);
+    if (!rect) throw InputError("--region " + t, "expected x,y,w,h as four integers");
+    out.push_back(*rect);
+  }
+  return out;
+}
+
 }  // namespace inkflow::app

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/geometry.h"
 
@@ -12,6 +13,10 @@ namespace inkflow::app {
 
 /// Parses "x,y,w,h" (integers, |v| <= 1e9). Returns nullopt on any syntax error.
 std::optional<Rect> parse_rect(const std::string& text);
+
+/// Every --region value ("x,y,w,h"); InputError("--region <text>", ...) for
+/// the first that is not four integers.
+std::vector<Rect> parse_regions(const std::vector<std::string>& texts);
 
 /// Parses "a,b" as two doubles. Returns nullopt on any syntax error or non-finite value.
 std::optional<Vec2> parse_vec2(const std::string& text);

@@ -14,6 +14,7 @@
 #include "app/pipeline/frame_renderer.h"
 #include "app/pipeline/input_checks.h"
 #include "app/pipeline/output_size.h"
+#include "app/pipeline/video_outputs.h"
 #include "app/stderr_progress.h"
 #include "core/animation/background.h"
 #include "core/animation/pattern_groups.h"
@@ -83,16 +84,11 @@ Command add_animate_command(CLI::App& app) {
     if (a->fit != "pad" && a->fit != "fit")
       throw InputError("--fit " + a->fit, "must be pad or fit");
     validate_options(a->video, "animate options");
-    std::vector<VideoFormat> formats;
-    for (const auto& out : a->outs) {
-      check_output_path(out);
-      check_not_an_input(out, {a->project});
-      formats.push_back(video_format_for_path(out));
-    }
+    VideoOutputs::check(a->outs, {a->project});
     if (!a->frames.empty() && fs::exists(a->frames) && !fs::is_directory(a->frames))
       throw InputError("--frames " + a->frames, "exists and is not a folder");
     const Project p = pipeline::read_project_file(a->project);
-    for (const auto& out : a->outs) check_not_an_input(out, {p.resolve(p.painting)});
+    VideoOutputs::check(a->outs, {p.resolve(p.painting)});
     const int frames = std::max(1, static_cast<int>(std::lround(a->seconds * a->fps)));
     std::optional<cv::Size> asked;
     if (!a->size.empty()) asked = parse_size(a->size, "--size");
@@ -115,16 +111,10 @@ Command add_animate_command(CLI::App& app) {
     if (scene->animated_count() == 0 && !scene->texture) std::cout << kBlankWater << "\n";
     FrameRenderer renderer(*scene, frame.content.width, frame.content.height);
     // Every output appears together at the end, or none does.
-    OutputSet outputs;
-    std::vector<std::unique_ptr<VideoWriter>> writers;
-    const VideoClip clip{W, H, a->fps, frames, a->loop};
-    for (std::size_t k = 0; k < a->outs.size(); ++k) {
-      const std::string tmp = outputs.add(a->outs[k]);
-      writers.push_back(std::make_unique<VideoWriter>(tmp, formats[k], clip, a->video));
-    }
+    VideoOutputs videos(a->outs, {W, H, a->fps, frames, a->loop}, a->video);
     for (int f = 0; f < frames; ++f) {
       const cv::Mat img = place_in_frame(renderer.render(f), frame);
-      for (auto& w : writers) w->write(img);
+      videos.write(img);
       if (!a->frames.empty()) {
         char name[32];
         std::snprintf(name, sizeof(name), "frame_%05d.png", f);
@@ -132,7 +122,6 @@ Command add_animate_command(CLI::App& app) {
       }
       if ((f & 7) == 0) progress.report("animate", static_cast<double>(f) / frames);
     }
-    for (auto& w : writers) w->finish();
     progress.report("animate", 1.0);
     // What made the video, so a run can be reproduced: beside each video and
     // in the frames folder.
@@ -144,12 +133,7 @@ Command add_animate_command(CLI::App& app) {
         {"content", {frame.content.x, frame.content.y, frame.content.width, frame.content.height}},
         {"loop", a->loop},
         {"animation", scene->options_json()}};
-    for (std::size_t k = 0; k < a->outs.size(); ++k) {
-      nlohmann::json r = record;
-      r["video"] = writers[k]->record();
-      write_json_file(outputs.add(a->outs[k] + ".json"), r);
-    }
-    outputs.commit();
+    videos.finish(record);
     if (!a->frames.empty())
       write_json_file((fs::path(a->frames) / "animation.json").string(), record);
     int by_motion[4] = {0, 0, 0, 0};

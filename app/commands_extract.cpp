@@ -72,11 +72,7 @@ Command add_extract_command(CLI::App& app) {
     if (!(a->o.segmentation.high >= 0 && a->o.segmentation.high < 1))
       throw InputError("--high", "must lie in [0, 1)");
     FlowRegions regions;
-    for (const auto& r : a->regions) {
-      const auto rect = parse_rect(r);
-      if (!rect) throw InputError("--region " + r, "expected x,y,w,h as four integers");
-      regions.rects.push_back(*rect);
-    }
+    regions.rects = parse_regions(a->regions);
     if (!a->polygon.empty()) regions.polygons = read_polygons_file(a->polygon);
     const Vec2 direction = parse_direction(a->direction);
     const bool across = parse_relation(a->relation, "--relation") == StrokeRelation::kPerpendicular;

@@ -96,11 +96,7 @@ Command add_field_command(CLI::App& app) {
       throw InputError("field", "give the flow region as --region x,y,w,h and/or --polygon FILE");
     std::optional<Rect> region;
     FlowRegions flow;
-    for (const auto& r : a->regions) {
-      const auto rect = parse_rect(r);
-      if (!rect) throw InputError("--region " + r, "expected x,y,w,h as four integers");
-      flow.rects.push_back(*rect);
-    }
+    flow.rects = parse_regions(a->regions);
     if (!a->polygon.empty()) flow.polygons = read_polygons_file(a->polygon);
     o.direction = parse_direction(a->direction);
     o.relation = parse_relation(a->relation, "--relation");

@@ -58,11 +58,7 @@ Command add_init_command(CLI::App& app) {
     };
     p.painting = relative(a->painting);
     FlowRegions regions;
-    for (const auto& r : a->regions) {
-      const auto rect = parse_rect(r);
-      if (!rect) throw InputError("--region " + r, "expected x,y,w,h as four integers");
-      regions.rects.push_back(*rect);
-    }
+    regions.rects = parse_regions(a->regions);
     if (!a->polygon.empty()) regions.polygons = read_polygons_file(a->polygon);
     validate_regions(regions, painting.cols, painting.rows, "--region",
                      a->polygon.empty() ? "--polygon" : a->polygon);

@@ -12,6 +12,7 @@
 #include "app/pipeline/camera_tour.h"
 #include "app/pipeline/input_checks.h"
 #include "app/pipeline/scene_pipeline.h"
+#include "app/pipeline/video_outputs.h"
 #include "app/stderr_progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -63,12 +64,7 @@ Command add_tour_command(CLI::App& app) {
     validate_options(a->video, "tour options");
     const cv::Size size = parse_size(a->size, "--size");
     const int W = size.width & ~1, H = size.height & ~1;
-    std::vector<VideoFormat> formats;
-    for (const auto& out : a->outs) {
-      check_output_path(out);
-      check_not_an_input(out, {a->project, a->path});
-      formats.push_back(video_format_for_path(out));
-    }
+    VideoOutputs::check(a->outs, {a->project, a->path});
     if (!a->frames.empty() && fs::exists(a->frames) && !fs::is_directory(a->frames))
       throw InputError("--frames " + a->frames, "exists and is not a folder");
     const std::optional<TourPath> preset = tour_preset(a->path);
@@ -82,7 +78,7 @@ Command add_tour_command(CLI::App& app) {
       throw InputError("--seconds", "must be > 0 for a preset path");
     }
     const Project p = pipeline::read_project_file(a->project);
-    for (const auto& out : a->outs) check_not_an_input(out, {p.resolve(p.painting)});
+    VideoOutputs::check(a->outs, {p.resolve(p.painting)});
     const SceneOptions so = project_scene_options(p, a->project);
     const Scene scene = project_scene(p, a->project, so);
     SceneCamera start = camera_from(default_camera(scene, so));
@@ -105,15 +101,11 @@ Command add_tour_command(CLI::App& app) {
       fs::create_directories(a->frames, ec);
       if (ec) throw InputError("--frames " + a->frames, "could not be made: " + ec.message());
     }
-    OutputSet outputs;
-    std::vector<std::unique_ptr<VideoWriter>> writers;
-    for (std::size_t k = 0; k < a->outs.size(); ++k)
-      writers.push_back(std::make_unique<VideoWriter>(
-          outputs.add(a->outs[k]), formats[k], VideoClip{W, H, a->fps, frames, loop}, a->video));
+    VideoOutputs videos(a->outs, {W, H, a->fps, frames, loop}, a->video);
     ShotRenderer renderer(scene, animation.get(), so, W, H);
     for (int f = 0; f < frames; ++f) {
       const cv::Mat img = renderer.render(tour.at(f / a->fps), f);
-      for (auto& w : writers) w->write(img);
+      videos.write(img);
       if (!a->frames.empty()) {
         char name[32];
         std::snprintf(name, sizeof(name), "frame_%05d.png", f);
@@ -121,18 +113,12 @@ Command add_tour_command(CLI::App& app) {
       }
       if ((f & 7) == 0) progress.report("tour", static_cast<double>(f) / frames);
     }
-    for (auto& w : writers) w->finish();
     progress.report("tour", 1.0);
     const nlohmann::json record = {
         {"project", a->project}, {"path", a->path}, {"seconds", tour.seconds},
         {"frames", frames},      {"fps", a->fps},   {"size", {W, H}},
         {"loop", loop},          {"seed", a->seed}};
-    for (std::size_t k = 0; k < a->outs.size(); ++k) {
-      nlohmann::json r = record;
-      r["video"] = writers[k]->record();
-      write_json_file(outputs.add(a->outs[k] + ".json"), r);
-    }
-    outputs.commit();
+    videos.finish(record);
     if (!a->frames.empty()) write_json_file((fs::path(a->frames) / "tour.json").string(), record);
     std::cout << "tour: " << a->path << ", " << frames << " frames at " << a->fps << " fps, " << W
               << "x" << H << (loop ? ", looping" : "") << ", " << scene.objects.size() << " objects"

@@ -230,6 +230,25 @@ void BM_BoatWakeStep(benchmark::State& state) {
 }
 BENCHMARK(BM_BoatWakeStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+/// The bench project's 2.5D scene: its boat and two lifted rocks.
+const inkflow::Scene& bench_scene3d() {
+  using namespace inkflow;
+  static const Scene scene = [] {
+    Project project = bench_project().project;
+    std::vector<SceneObjectSpec> rocks(2);
+    for (int k = 0; k < 24; ++k) {
+      const double a = 2 * M_PI * k / 24;
+      rocks[0].polygon.push_back({500 + 120 * std::cos(a), 400 + 90 * std::sin(a)});
+      rocks[1].polygon.push_back({1150 + 90 * std::cos(a), 650 + 70 * std::sin(a)});
+    }
+    rocks[0].name = "rock 1", rocks[1].name = "rock 2";
+    rocks[0].heights = {{{{480, 400}, {520, 400}}, 40.0}};
+    project.scene_objects.insert(project.scene_objects.end(), rocks.begin(), rocks.end());
+    return pipeline::project_scene(project, bench_project().file, SceneOptions());
+  }();
+  return scene;
+}
+
 /// One viewer frame (issue 5): the 300-stroke water, moved by the boat's
 /// wake, drawn into the flow plane's texture, then the project's scene
 /// (background, flow plane, two lifted rocks, the boat) at 1280x720 from an
@@ -240,18 +259,8 @@ void BM_ViewerFrame(benchmark::State& state) {
   const auto& sc = scene();
   const auto gl = make_context(state, 1280, 720);
   if (!gl) return;
-  Project project = bench_project().project;
-  std::vector<SceneObjectSpec> rocks(2);
-  for (int k = 0; k < 24; ++k) {
-    const double a = 2 * M_PI * k / 24;
-    rocks[0].polygon.push_back({500 + 120 * std::cos(a), 400 + 90 * std::sin(a)});
-    rocks[1].polygon.push_back({1150 + 90 * std::cos(a), 650 + 70 * std::sin(a)});
-  }
-  rocks[0].name = "rock 1", rocks[1].name = "rock 2";
-  rocks[0].heights = {{{{480, 400}, {520, 400}}, 40.0}};
-  project.scene_objects.insert(project.scene_objects.end(), rocks.begin(), rocks.end());
   const SceneOptions so;
-  const Scene scene3d = pipeline::project_scene(project, bench_project().file, so);
+  const Scene& scene3d = bench_scene3d();
   const SceneRenderer renderer(scene3d, so);
   const cv::Size ws = water_texture_size(scene3d, 1280, 720);
   WaterTexture tex(ws.width, ws.height);
@@ -289,18 +298,8 @@ void BM_TourFrame(benchmark::State& state) {
   using namespace inkflow;
   const auto& sc = scene();
   if (!make_context(state, 16, 16)) return;  // skips without GL
-  Project project = bench_project().project;
-  std::vector<SceneObjectSpec> rocks(2);
-  for (int k = 0; k < 24; ++k) {
-    const double a = 2 * M_PI * k / 24;
-    rocks[0].polygon.push_back({500 + 120 * std::cos(a), 400 + 90 * std::sin(a)});
-    rocks[1].polygon.push_back({1150 + 90 * std::cos(a), 650 + 70 * std::sin(a)});
-  }
-  rocks[0].name = "rock 1", rocks[1].name = "rock 2";
-  rocks[0].heights = {{{{480, 400}, {520, 400}}, 40.0}};
-  project.scene_objects.insert(project.scene_objects.end(), rocks.begin(), rocks.end());
   const SceneOptions so;
-  const Scene scene3d = pipeline::project_scene(project, bench_project().file, so);
+  const Scene& scene3d = bench_scene3d();
   const pipeline::CameraTour tour =
       pipeline::preset_tour(pipeline::TourPath::kOrbit, camera_from(default_camera(scene3d, so)),
                             scene3d.painting.cols * so.units_per_pixel, 10.0);

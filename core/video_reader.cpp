@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/av_error.h"
 #include "core/error.h"
 
 extern "C" {
@@ -13,16 +14,6 @@ extern "C" {
 }
 
 namespace inkflow {
-
-namespace {
-
-std::string av_error_text(int err) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
-  av_strerror(err, buf, sizeof(buf));
-  return buf;
-}
-
-}  // namespace
 
 struct VideoReader::Impl {
   std::string path;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/av_error.h"
 #include "core/error.h"
 
 extern "C" {
@@ -21,12 +22,6 @@ extern "C" {
 namespace inkflow {
 
 namespace {
-
-std::string av_error_text(int err) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
-  av_strerror(err, buf, sizeof(buf));
-  return buf;
-}
 
 struct FormatInfo {
   const char* muxer;
