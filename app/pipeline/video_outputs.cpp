@@ -10,6 +10,7 @@ void VideoOutputs::check(const std::vector<std::string>& paths,
   for (const auto& p : paths) {
     check_output_path(p);
     check_not_an_input(p, inputs);
+    check_not_an_input(p + ".json", inputs);  // the record written beside it
     video_format_for_path(p);
   }
 }

@@ -17,7 +17,8 @@ namespace inkflow::pipeline {
 class VideoOutputs {
  public:
   /// Checks every path before the work starts: a writable folder, a known
-  /// video extension (video_format_for_path) and none of inputs.
+  /// video extension (video_format_for_path), and neither it nor its record
+  /// (PATH.json) one of inputs.
   /// InputError naming the path otherwise.
   static void check(const std::vector<std::string>& paths, const std::vector<std::string>& inputs);
 

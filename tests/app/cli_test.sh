@@ -237,6 +237,10 @@ cp "$tmp/out/proj.json" "$tmp/out/keep.json"
 expect 2 "animate: the output is the project it reads" -- "$bin" animate "$tmp/out/keep.json" -o "$tmp/out/keep.json.mp4" -o "$tmp/out/keep.json"
 cmp -s "$tmp/out/proj.json" "$tmp/out/keep.json" || { echo "FAIL: animate replaced its project"; fails=$((fails + 1)); }
 expect_absent "$tmp/out/keep.json.mp4"
+cp "$tmp/out/proj.json" "$tmp/out/x.mp4.json"
+expect 2 "animate: the video's record would be the project it reads" -- "$bin" animate "$tmp/out/x.mp4.json" -o "$tmp/out/x.mp4"
+cmp -s "$tmp/out/proj.json" "$tmp/out/x.mp4.json" || { echo "FAIL: animate replaced its project with a record"; fails=$((fails + 1)); }
+expect_absent "$tmp/out/x.mp4"
 printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "animation": {"timeline": {"max_instances": 1}}\n}\n' >"$tmp/badanim.json"
 expect 2 "animate: nonsense timeline value" -- "$bin" animate "$tmp/badanim.json" -o "$tmp/out/f.mp4"
 expect_msg "max_instances"
