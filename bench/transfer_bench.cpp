@@ -1,0 +1,56 @@
+// Poisson blending of a stroke group (issue 14): inkflow's solver against
+// OpenCV's seamlessClone on the same source, target and a 600 x 400 mask of
+// wavy strokes, in the same run.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+
+#include "core/transfer/poisson_blend.h"
+
+namespace {
+
+struct Blend {
+  cv::Mat source, target, omega;
+};
+
+/// 800 x 600 paintings; Ω: 12 wavy strokes closed and grown, spanning 600 x 400.
+const Blend& blend_case() {
+  static const Blend b = [] {
+    Blend c;
+    c.source = cv::Mat(600, 800, CV_8UC3, cv::Scalar(246, 246, 246));
+    c.target = cv::Mat(600, 800, CV_8UC3, cv::Scalar(150, 182, 206));
+    cv::Mat strokes = cv::Mat::zeros(600, 800, CV_8U);
+    for (int k = 0; k < 12; ++k) {
+      std::vector<cv::Point> pts;
+      for (int x = 100; x <= 700; x += 4)
+        pts.emplace_back(x, static_cast<int>(110 + 34 * k + 8 * std::sin(x / 19.0 + k)));
+      cv::polylines(c.source, pts, false, cv::Scalar(70, 75, 80), 3, cv::LINE_AA);
+      cv::polylines(strokes, pts, false, cv::Scalar(255), 5);
+    }
+    c.omega = inkflow::group_mask(strokes, 6);
+    cv::dilate(c.omega, c.omega, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+    return c;
+  }();
+  return b;
+}
+
+void BM_PoissonBlend(benchmark::State& state) {
+  const Blend& c = blend_case();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(inkflow::poisson_blend(c.source, c.target, c.omega));
+}
+BENCHMARK(BM_PoissonBlend)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SeamlessClone(benchmark::State& state) {
+  const Blend& c = blend_case();
+  const cv::Rect box = cv::boundingRect(c.omega);
+  const cv::Point centre(box.x + box.width / 2, box.y + box.height / 2);
+  cv::Mat out;
+  for (auto _ : state)
+    cv::seamlessClone(c.source, c.target, c.omega, centre, out, cv::NORMAL_CLONE);
+}
+BENCHMARK(BM_SeamlessClone)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
