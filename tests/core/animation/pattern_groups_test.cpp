@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
+#include "core/animation/group_picture.h"
 #include "core/animation/snake_advection.h"
 #include "tests/core/animation/test_scenes.h"
 
@@ -76,6 +78,36 @@ TEST(PatternGroups, UngroupedStrokesJoinTheBestMatchingMain) {
   const PatternGroups g = group_strokes(s, f, {});
   ASSERT_EQ(g.groups.size(), 2u);
   EXPECT_EQ(g.group_of[2], 1);
+}
+
+TEST(GroupPicture, EveryGroupIdIsLabelledWhereNoOtherLabelIs) {
+  // Twelve stacked lanes 14 px apart: their middles' labels would collide.
+  const FlowGrid f = uniform({0, 0, 640, 480}, {1, 0});
+  std::vector<SkeletalStroke> s;
+  PatternGroups g;
+  for (int k = 0; k < 12; ++k) {
+    s.push_back(line(k, {100, 100.0 + 14 * k}, {400, 100.0 + 14 * k}));
+    StrokeGroup sg;
+    sg.main = k;
+    g.groups.push_back(sg);
+  }
+  g.group_of.assign(s.size(), -1);
+  const cv::Mat painting(480, 640, CV_8UC3, cv::Scalar(230, 235, 240));
+  const cv::Mat pic = render_group_picture(painting, s, g, f);
+  const auto labels = group_labels(s, g, pic.size(), 1.0);
+  ASSERT_EQ(labels.size(), 12u);
+  const cv::Rect whole(0, 0, pic.cols, pic.rows);
+  for (std::size_t a = 0; a < labels.size(); ++a) {
+    EXPECT_EQ(labels[a].group, static_cast<int>(a));
+    EXPECT_EQ((labels[a].box & whole), labels[a].box) << "label " << a << " leaves the picture";
+    for (std::size_t b = a + 1; b < labels.size(); ++b)
+      EXPECT_EQ((labels[a].box & labels[b].box).area(), 0) << a << " and " << b << " overlap";
+    // The id is drawn there: dark text on the white box.
+    cv::Mat grey;
+    cv::cvtColor(pic(labels[a].box), grey, cv::COLOR_BGR2GRAY);
+    EXPECT_GT(cv::countNonZero(grey < 80), 5) << "label " << a;
+    EXPECT_GT(cv::countNonZero(grey > 240), labels[a].box.area() / 3) << "label " << a;
+  }
 }
 
 TEST(RegistrationError, RigidInvariantAndShapeSensitive) {
