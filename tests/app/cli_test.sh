@@ -277,6 +277,17 @@ expect 0 "shot --no-cache" -- "$bin" --no-cache shot "$tmp/scene.json" --size 16
 cmp -s "$tmp/out/c1.png" "$tmp/out/c3.png" || { echo "FAIL: an uncached shot differs"; fails=$((fails + 1)); }
 [ "$(ls "$tmp/cache" | wc -l)" -eq "$n2" ] || { echo "FAIL: --no-cache stored entries"; fails=$((fails + 1)); }
 
+# inkflow web: bad input leaves no folder behind
+mkdir -p "$tmp/out/full_exhibit" && echo x >"$tmp/out/full_exhibit/keep.txt"
+expect 2 "web: the exhibit folder is not empty" -- "$bin" web "$tmp/scene.json" -o "$tmp/out/full_exhibit"
+expect_msg "full_exhibit"
+[ "$(ls "$tmp/out/full_exhibit")" = "keep.txt" ] || { echo "FAIL: web wrote into a full folder"; fails=$((fails + 1)); }
+expect 2 "web: a missing project" -- "$bin" web "$tmp/nope.json" -o "$tmp/out/ex_missing"
+expect_msg "nope.json"
+expect_absent "$tmp/out/ex_missing"
+expect 2 "web: nonsense --seconds" -- "$bin" web "$tmp/scene.json" -o "$tmp/out/ex_bad" --seconds 0
+expect_absent "$tmp/out/ex_bad"
+
 # inkflow tour
 expect 0 "tour: an orbit to MP4" -- "$bin" tour "$tmp/scene.json" --path orbit --seconds 0.5 --fps 10 --size 320x180 -o "$tmp/out/tour.mp4"
 [ -s "$tmp/out/tour.mp4" ] && grep -q '"loop": true' "$tmp/out/tour.mp4.json" || { echo "FAIL: tour wrote no looping MP4"; fails=$((fails + 1)); }
