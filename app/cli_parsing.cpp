@@ -78,4 +78,40 @@ std::vector<Rect> parse_regions(const std::vector<std::string>& texts) {
   return out;
 }
 
+PlaceArg parse_place(const std::string& text) {
+  const auto parts = split_commas(text);
+  const char* expect = "expected x,y[,scale[,angle]] (pixels, a scale > 0, degrees)";
+  if (parts.size() < 2 || parts.size() > 4) throw InputError("--place " + text, expect);
+  std::vector<double> v;
+  for (const auto& p : parts) {
+    const auto d = parse_double(p);
+    if (!d) throw InputError("--place " + text, expect);
+    v.push_back(*d);
+  }
+  PlaceArg a;
+  a.at = {v[0], v[1]};
+  if (v.size() > 2) a.scale = v[2];
+  if (v.size() > 3) a.angle_deg = v[3];
+  if (!(a.scale > 0)) throw InputError("--place " + text, "the scale must be > 0");
+  return a;
+}
+
+std::vector<int> parse_ids(const std::vector<std::string>& texts, const std::string& option) {
+  std::vector<int> out;
+  for (const auto& t : texts)
+    for (const auto& p : split_commas(t)) {
+      std::size_t used = 0;
+      int id = -1;
+      try {
+        id = std::stoi(p, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != p.size() || id < 0)
+        throw InputError(option + " " + t, "expected group ids: non-negative integers like 0,3,7");
+      out.push_back(id);
+    }
+  return out;
+}
+
 }  // namespace inkflow::app

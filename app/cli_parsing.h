@@ -28,4 +28,19 @@ Vec2 parse_direction(const std::string& text);
 /// "WxH" between 16x16 and 7680x4320; InputError naming option (the flag) otherwise.
 cv::Size parse_size(const std::string& text, const std::string& option);
 
+/// One --place of inkflow transfer: "x,y[,scale[,angle]]" (target pixels,
+/// a scale > 0, degrees clockwise on screen).
+struct PlaceArg {
+  Vec2 at;
+  double scale = 1.0;
+  double angle_deg = 0.0;
+};
+/// InputError("--place TEXT", ...) for bad syntax, a scale <= 0 or a value
+/// that is not finite.
+PlaceArg parse_place(const std::string& text);
+
+/// Non-negative integer ids from "1,2,5" (each text may hold several; the
+/// option may repeat); InputError naming option and the text otherwise.
+std::vector<int> parse_ids(const std::vector<std::string>& texts, const std::string& option);
+
 }  // namespace inkflow::app

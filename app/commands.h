@@ -20,5 +20,6 @@ Command add_shot_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
 Command add_tour_command(CLI::App& app);
 Command add_web_command(CLI::App& app);
+Command add_transfer_command(CLI::App& app);
 
 }  // namespace inkflow::app

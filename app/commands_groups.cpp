@@ -3,7 +3,9 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/input_checks.h"
+#include "app/stderr_progress.h"
 #include "core/animation/group_picture.h"
 #include "core/animation/pattern_groups.h"
 #include "core/atomic_file.h"
@@ -46,13 +48,15 @@ Command add_groups_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "groups", "Group strokes into stroke pattern groups along the field (JSON + picture)");
   struct Args {
-    std::string painting, strokes, field, out, png;
+    std::string painting, strokes, field, project, out, png;
     PatternGroupOptions o;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("painting", a->painting, "the painting")->required();
-  cmd->add_option("--strokes", a->strokes, "strokes.json from inkflow extract")->required();
-  cmd->add_option("--field", a->field, "field.exr from inkflow field")->required();
+  cmd->add_option("painting", a->painting, "the painting (with --strokes and --field)");
+  cmd->add_option("--strokes", a->strokes, "strokes.json from inkflow extract");
+  cmd->add_option("--field", a->field, "field.exr from inkflow field");
+  cmd->add_option("--project", a->project,
+                  "a project instead: the groups inkflow animate moves (the ids transfer takes)");
   cmd->add_option("--t-main", a->o.t_main, "T_main: main-stroke candidates are longer (px, 60)");
   cmd->add_option("--n-stroke", a->o.n_stroke, "N_stroke: grouping mask size (px, 24)");
   cmd->add_option("-o,--output", a->out, "groups.json to write")->required();
@@ -62,6 +66,34 @@ Command add_groups_command(CLI::App& app) {
     if (!(a->o.n_stroke > 0)) throw InputError("--n-stroke", "must be positive");
     for (const auto& p : {a->out, a->png})
       if (!p.empty()) check_output_path(p);
+    if (!a->project.empty()) {
+      if (!a->painting.empty() || !a->strokes.empty() || !a->field.empty())
+        throw InputError("--project", "give a project or a painting with --strokes and --field");
+      check_not_an_input(a->out, {a->project});
+      if (!a->png.empty()) check_not_an_input(a->png, {a->project});
+      const Project p = read_project_file(a->project);
+      StderrProgress progress;
+      const auto sc = prepare_animation(p, a->project, std::nullopt, std::nullopt, progress);
+      nlohmann::json j = sc->groups.to_json();
+      j["params"] = options_to_json(sc->options.groups);
+      j["project"] = a->project;
+      OutputSet outputs;
+      const std::string tmp_json = outputs.add(a->out);
+      const std::string tmp_png = a->png.empty() ? "" : outputs.add(a->png);
+      write_json_file(tmp_json, j);
+      if (!tmp_png.empty())
+        write_image(tmp_png, render_group_picture(sc->painting, sc->strokes.strokes, sc->groups,
+                                                  sc->field.field));
+      outputs.commit();
+      std::cout << sc->groups.groups.size() << " stroke pattern groups (ids 0.."
+                << static_cast<int>(sc->groups.groups.size()) - 1 << "), "
+                << sc->groups.circulating.size() << " circulating groups from "
+                << sc->strokes.strokes.size() << " water strokes of " << a->project << " -> "
+                << a->out << "\n";
+      return 0;
+    }
+    if (a->painting.empty() || a->strokes.empty() || a->field.empty())
+      throw InputError("groups", "give a painting with --strokes and --field, or --project");
     const cv::Mat painting = read_image_bgr(a->painting);
     const StrokeSet set = read_strokes_file(a->strokes);
     check_strokes_fit(set, painting, a->strokes);

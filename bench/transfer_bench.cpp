@@ -43,6 +43,16 @@ void BM_PoissonBlend(benchmark::State& state) {
 }
 BENCHMARK(BM_PoissonBlend)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+/// The same equation as seamlessClone's: each channel guided by its own gradient.
+void BM_PoissonBlendChannels(benchmark::State& state) {
+  const Blend& c = blend_case();
+  inkflow::PoissonBlendOptions o;
+  o.guide = "channels";
+  for (auto _ : state)
+    benchmark::DoNotOptimize(inkflow::poisson_blend(c.source, c.target, c.omega, o));
+}
+BENCHMARK(BM_PoissonBlendChannels)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_SeamlessClone(benchmark::State& state) {
   const Blend& c = blend_case();
   const cv::Rect box = cv::boundingRect(c.omega);

@@ -63,6 +63,7 @@ nlohmann::json project_schema() {
   j["extraction"] = nlohmann::json();
   j["field"] = nlohmann::json();
   j["animation"] = nlohmann::json();
+  j["transfer"] = nlohmann::json();  // a record, read as written
   return j;
 }
 
@@ -98,6 +99,7 @@ nlohmann::json Project::to_json() const {
   f.erase("relation");
   j["field"] = f;
   j["animation"] = options_to_json(animation);
+  if (!transfer.empty()) j["transfer"] = transfer;
   return j;
 }
 
@@ -196,6 +198,11 @@ Project read_project(const std::string& path, const ProjectChecks& checks) {
       p.scribbles.push_back(std::move(s));
     }
   if (j.contains("strokes")) p.strokes = j["strokes"].get<std::string>();
+  if (j.contains("transfer")) {
+    if (!j["transfer"].is_object())
+      throw InputError(doc.where("/transfer"), "expected an object (inkflow transfer's record)");
+    p.transfer = j["transfer"];
+  }
   if (j.contains("scene")) {
     const auto& sc = j["scene"];
     if (sc.contains("water_depth")) p.water_depth = sc["water_depth"].get<double>();

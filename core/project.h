@@ -72,6 +72,10 @@ struct Project {
   nlohmann::json extraction = nlohmann::json::object();
   FieldOptions field;
   AnimationOptions animation;
+  /// How `inkflow transfer` made this project ("transfer": its source, the
+  /// groups, each placement and every option), kept so the run can be
+  /// repeated; read back as written, not used by the stages. Empty = none.
+  nlohmann::json transfer = nlohmann::json::object();
 
   /// A path from the file resolved against the project file's folder.
   std::string resolve(const std::string& relative) const;

@@ -6,7 +6,7 @@ inkflow_add_test(core_tests
           core/atomic_file_test.cpp core/image_io_test.cpp core/stage_cache_test.cpp core/object_outline_test.cpp core/random_stream_test.cpp core/options_schema_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp core/project_test.cpp
           core/animation/pattern_groups_test.cpp core/animation/ink_fading_test.cpp
           core/animation/stroke_timeline_test.cpp core/animation/boat_wake_test.cpp
-          core/animation/texture_flow_test.cpp core/transfer/poisson_blend_test.cpp core/transfer/stroke_transform_test.cpp
+          core/animation/texture_flow_test.cpp core/transfer/poisson_blend_test.cpp core/transfer/stroke_transform_test.cpp core/transfer/group_fill_test.cpp core/transfer/group_transfer_test.cpp
   DEPS inkflow::core opencv_imgproc opencv_imgcodecs opencv_photo OpenImageIO::OpenImageIO)
 
 # The hand-labelled real set (tests/data/real): a development tool that scores

@@ -77,9 +77,42 @@ cv::Mat poisson_blend(const cv::Mat& source, const cv::Mat& target, const cv::Ma
   if (cg.info() != Eigen::Success)
     throw ProcessingError("Poisson blend: the solver could not start");
   Eigen::VectorXd b(n), guess(n);
+  // The guide and the boundary, per channel, as doubles: the values
+  // themselves, or (luminance) the logarithms with every channel guided by
+  // the source's log luminance.
+  const bool luminance = o.guide == "luminance";
+  INKFLOW_CHECK(luminance || o.guide == "channels");
+  std::vector<cv::Mat> src_guide(C), tgt_value(C);
+  {
+    cv::Mat s64, t64, lum;
+    source.convertTo(s64, CV_64F);
+    target.convertTo(t64, CV_64F);
+    std::vector<cv::Mat> sc, tc;
+    cv::split(s64, sc);
+    cv::split(t64, tc);
+    if (luminance) {
+      if (C == 3)
+        lum = 0.114 * sc[0] + 0.587 * sc[1] + 0.299 * sc[2];  // BGR
+      else
+        lum = sc[0];
+      cv::Mat l = lum + 1.0;
+      cv::log(l, l);
+      for (int c = 0; c < C; ++c) {
+        src_guide[c] = l;
+        cv::Mat t = tc[c] + 1.0;
+        cv::log(t, t);
+        tgt_value[c] = t;
+      }
+    } else {
+      src_guide = sc;
+      tgt_value = tc;
+    }
+  }
   for (int c = 0; c < C; ++c) {
-    auto s = [&](int x, int y) { return static_cast<double>(source.ptr<uchar>(y)[x * C + c]); };
-    auto t = [&](int x, int y) { return static_cast<double>(target.ptr<uchar>(y)[x * C + c]); };
+    const cv::Mat& S = src_guide[c];
+    const cv::Mat& T = tgt_value[c];
+    auto s = [&](int x, int y) { return S.at<double>(y, x); };
+    auto t = [&](int x, int y) { return T.at<double>(y, x); };
     for (int k = 0; k < n; ++k) {
       const int x = pixel[k] % W, y = pixel[k] / W;
       double rhs = 0;
@@ -94,14 +127,15 @@ cv::Mat poisson_blend(const cv::Mat& source, const cv::Mat& target, const cv::Ma
         if (index[static_cast<std::size_t>(qy) * W + qx] < 0) rhs += t(qx, qy);
       }
       b[k] = rhs;
-      guess[k] = s(x, y);
+      guess[k] = luminance ? t(x, y) : s(x, y);
     }
     const Eigen::VectorXd I = cg.solveWithGuess(b, guess);
     rep.iterations = std::max(rep.iterations, static_cast<int>(cg.iterations()));
     rep.residual = std::max(rep.residual, cg.error());
     for (int k = 0; k < n; ++k) {
       const int x = pixel[k] % W, y = pixel[k] / W;
-      out.ptr<uchar>(y)[x * C + c] = cv::saturate_cast<uchar>(I[k]);
+      const double v = luminance ? std::exp(I[k]) - 1.0 : I[k];
+      out.ptr<uchar>(y)[x * C + c] = cv::saturate_cast<uchar>(v);
     }
   }
   if (report) *report = rep;

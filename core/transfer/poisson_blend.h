@@ -7,12 +7,20 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "core/options_schema.h"
 
 namespace inkflow {
 
 struct PoissonBlendOptions {
+  /// What guides the blend. "luminance" (the default): every channel is
+  /// solved in the log domain, guided by the gradient of the source's log
+  /// luminance, so ink darkens the target's own paper colour by the source's
+  /// ratios (I_c = paper_c (1 - d)) and takes on its hue. "channels": each
+  /// channel by its own source gradient (Pérez et al.; the source's ink hue
+  /// is kept).
+  std::string guide = "luminance";
   /// Guide each edge by the stronger of the source's and the target's
   /// gradient (keeps the target's own texture where the source is flat).
   bool mixed_gradients = false;
@@ -22,6 +30,12 @@ struct PoissonBlendOptions {
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
   void visit(V& v) {
+    v.choice(
+        "guide", guide, {"luminance", "channels"},
+        {"",
+         {},
+         "luminance: log-luminance gradients, the ink takes the target's colour; channels: each "
+         "channel's own"});
     v("mixed_gradients", mixed_gradients,
       {"", {}, "guide each edge by the stronger of the source's and the target's gradient"});
     v("tolerance", tolerance, {"", Range::above(0), "CG stops at ||r|| <= tolerance * ||b||"});

@@ -64,7 +64,9 @@ Case make_case() {
 TEST(PoissonBlend, MatchesTheSourceGradientsBetterThanSeamlessCloneAndHoldsTheBoundary) {
   const Case c = make_case();
   PoissonBlendReport rep;
-  const cv::Mat ours = poisson_blend(c.source, c.target, c.omega, {}, &rep);
+  PoissonBlendOptions same;  // the equation seamlessClone solves: each channel its own gradient
+  same.guide = "channels";
+  const cv::Mat ours = poisson_blend(c.source, c.target, c.omega, same, &rep);
   // seamlessClone on the same mask: the source's mask's bounding box centre.
   const cv::Rect box = cv::boundingRect(c.omega);
   // (OpenCV puts the mask box's top-left at p - (w / 2, h / 2): the source lands unmoved.)
@@ -104,6 +106,74 @@ TEST(PoissonBlend, MatchesTheSourceGradientsBetterThanSeamlessCloneAndHoldsTheBo
   const double a = cv::sum(src_ink)[0], b = cv::sum(out_ink)[0];
   std::printf("ink mass in Ω: source %.0f, blended %.0f (%.1f %%)\n", a, b, 100 * b / a);
   EXPECT_NEAR(b / a, 1.0, 0.15);
+}
+
+TEST(PoissonBlend, TheLuminanceGuideDarkensTheTargetsOwnPaperColour) {
+  // Blue-grey ink on grey paper into a warm silk: the ink must take the
+  // silk's hue (each channel darkened by the same ratio) and keep its
+  // darkness relative to the paper.
+  Case c = make_case();
+  c.source.setTo(cv::Scalar(236, 226, 220));
+  cv::Mat strokes = cv::Mat::zeros(c.source.size(), CV_8U);
+  for (int k = 0; k < 5; ++k) {
+    std::vector<cv::Point> pts;
+    for (int x = 40; x <= 280; x += 4)
+      pts.emplace_back(x, static_cast<int>(60 + 30 * k + 6 * std::sin(x / 17.0 + k)));
+    cv::polylines(c.source, pts, false, cv::Scalar(120, 96, 80), 5, cv::LINE_8);
+  }
+  PoissonBlendReport rep;
+  const cv::Mat out = poisson_blend(c.source, c.target, c.omega, {}, &rep);
+  // Relative darkness per channel at the ink's cores: 1 - out_c / target_c.
+  cv::Mat core;
+  {
+    cv::Mat g;
+    cv::cvtColor(c.source, g, cv::COLOR_BGR2GRAY);
+    core = (g < 110) & c.omega;
+    cv::erode(core, core, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+  }
+  double dark[3] = {0, 0, 0}, src_dark = 0;
+  int n = 0;
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x) {
+      if (!core.at<uchar>(y, x)) continue;
+      const cv::Vec3b o = out.at<cv::Vec3b>(y, x), t = c.target.at<cv::Vec3b>(y, x),
+                      s = c.source.at<cv::Vec3b>(y, x);
+      for (int ch = 0; ch < 3; ++ch) dark[ch] += 1.0 - (o[ch] + 1.0) / (t[ch] + 1.0);
+      const double ls = 0.114 * s[0] + 0.587 * s[1] + 0.299 * s[2];
+      src_dark += 1.0 - (ls + 1.0) / (0.114 * 236 + 0.587 * 226 + 0.299 * 220 + 1.0);
+      ++n;
+    }
+  ASSERT_GT(n, 500);
+  for (double& d : dark) d /= n;
+  src_dark /= n;
+  std::printf(
+      "luminance guide (%d CG iterations): ink darkens the silk's B,G,R by %.3f %.3f %.3f "
+      "(source ink %.3f of its paper's luminance)\n",
+      rep.iterations, dark[0], dark[1], dark[2], src_dark);
+  for (double d : dark) {
+    EXPECT_NEAR(d, src_dark, 0.04);  // one ratio for every channel: the silk's hue
+  }
+  // The channels guide keeps the source's blue ink instead: the channels'
+  // ratios spread apart.
+  PoissonBlendOptions channels;
+  channels.guide = "channels";
+  const cv::Mat kept = poisson_blend(c.source, c.target, c.omega, channels);
+  double lo = 1, hi = 0;
+  for (int ch = 0; ch < 3; ++ch) {
+    double d = 0;
+    for (int y = 0; y < kept.rows; ++y)
+      for (int x = 0; x < kept.cols; ++x)
+        if (core.at<uchar>(y, x))
+          d +=
+              1.0 - (kept.at<cv::Vec3b>(y, x)[ch] + 1.0) / (c.target.at<cv::Vec3b>(y, x)[ch] + 1.0);
+    lo = std::min(lo, d / n), hi = std::max(hi, d / n);
+  }
+  const double spread =
+      std::max({dark[0], dark[1], dark[2]}) - std::min({dark[0], dark[1], dark[2]});
+  std::printf("spread of the channels' darkening: luminance %.4f, channels %.4f\n", spread,
+              hi - lo);
+  EXPECT_LT(spread, 0.01);
+  EXPECT_GT(hi - lo, 0.04);
 }
 
 TEST(PoissonBlend, MixedGradientsKeepTheTargetsGrain) {
