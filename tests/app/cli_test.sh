@@ -277,6 +277,33 @@ expect 0 "shot --no-cache" -- "$bin" --no-cache shot "$tmp/scene.json" --size 16
 cmp -s "$tmp/out/c1.png" "$tmp/out/c3.png" || { echo "FAIL: an uncached shot differs"; fails=$((fails + 1)); }
 [ "$(ls "$tmp/cache" | wc -l)" -eq "$n2" ] || { echo "FAIL: --no-cache stored entries"; fails=$((fails + 1)); }
 
+# inkflow transfer: groups of one painting onto another (issue 14)
+expect 0 "groups --project lists the ids transfer takes" -- "$bin" groups --project "$tmp/out/proj.json" -o "$tmp/out/pg.json" --png "$tmp/out/pg.png"
+grep -q "ids 0\.\." "$tmp/stdout" && [ -s "$tmp/out/pg.png" ] || { echo "FAIL: groups --project printed no ids or drew no picture"; fails=$((fails + 1)); }
+expect 0 "transfer --place" -- "$bin" transfer --from "$tmp/out/proj.json" --groups 0 --to "$tmp/p.png" --place 160,120,0.9,10 -o "$tmp/out/tp.json"
+[ -s "$tmp/out/tp.json" ] && [ -s "$tmp/out/tp_painting.png" ] && [ -s "$tmp/out/tp_strokes.json" ] || { echo "FAIL: transfer wrote no project, composite or strokes"; fails=$((fails + 1)); }
+grep -q '"transfer"' "$tmp/out/tp.json" || { echo "FAIL: the target project has no transfer record"; fails=$((fails + 1)); }
+expect 0 "animate the transferred project" -- "$bin" animate "$tmp/out/tp.json" --seconds 0.2 --fps 10 --frames "$tmp/out/tpframes"
+expect 2 "transfer: an unknown group id" -- "$bin" transfer --from "$tmp/out/proj.json" --groups 0,999 --to "$tmp/p.png" --place 160,120 -o "$tmp/out/tq.json"
+expect_msg "no group 999"
+expect_absent "$tmp/out/tq.json" "$tmp/out/tq_painting.png" "$tmp/out/tq_strokes.json"
+expect 2 "transfer: a placement off the target" -- "$bin" transfer --from "$tmp/out/proj.json" --groups 0 --to "$tmp/p.png" --place 2,2 -o "$tmp/out/tq.json"
+expect_msg "--place 2,2"
+expect_absent "$tmp/out/tq.json" "$tmp/out/tq_painting.png" "$tmp/out/tq_strokes.json"
+expect 2 "transfer: the source's painting is missing" -- "$bin" transfer --from "$tmp/goneproj.json" --groups 0 --to "$tmp/p.png" --place 160,120 -o "$tmp/out/tq.json"
+expect_msg "gone.png"
+expect_absent "$tmp/out/tq.json" "$tmp/out/tq_painting.png" "$tmp/out/tq_strokes.json"
+printf '[[10,10],[300,200],[300,10],[10,200]]' >"$tmp/bow.json"
+expect 2 "transfer: a fill polygon that crosses itself" -- "$bin" transfer --from "$tmp/out/proj.json" --groups 0 --to "$tmp/p.png" --fill "$tmp/bow.json" -o "$tmp/out/tq.json"
+expect_msg "crosses itself"
+expect_absent "$tmp/out/tq.json" "$tmp/out/tq_painting.png" "$tmp/out/tq_strokes.json"
+expect 2 "transfer: --place and --fill together" -- "$bin" transfer --from "$tmp/out/proj.json" --groups 0 --to "$tmp/p.png" --fill "$tmp/bow.json" --place 160,120 -o "$tmp/out/tq.json"
+expect 2 "transfer: a nonsense --place" -- "$bin" transfer --from "$tmp/out/proj.json" --groups 0 --to "$tmp/p.png" --place 160,120,0 -o "$tmp/out/tq.json"
+expect_msg "scale"
+expect 2 "transfer: the output is the source project" -- "$bin" transfer --from "$tmp/out/proj.json" --groups 0 --to "$tmp/p.png" --place 160,120 -o "$tmp/out/proj.json"
+expect_msg "also an input"
+expect_absent "$tmp/out/tq.json" "$tmp/out/tq_painting.png" "$tmp/out/tq_strokes.json"
+
 # inkflow web: bad input leaves no folder behind
 mkdir -p "$tmp/out/full_exhibit" && echo x >"$tmp/out/full_exhibit/keep.txt"
 expect 2 "web: the exhibit folder is not empty" -- "$bin" web "$tmp/scene.json" -o "$tmp/out/full_exhibit"
