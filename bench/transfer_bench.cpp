@@ -48,6 +48,7 @@ void BM_PoissonBlendChannels(benchmark::State& state) {
   const Blend& c = blend_case();
   inkflow::PoissonBlendOptions o;
   o.guide = "channels";
+  o.darken_only = false;
   for (auto _ : state)
     benchmark::DoNotOptimize(inkflow::poisson_blend(c.source, c.target, c.omega, o));
 }

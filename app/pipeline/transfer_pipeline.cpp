@@ -27,17 +27,28 @@ std::string fmt(double v) {
   return b;
 }
 
-/// The source's flow at a group: its field's mean direction along the
-/// group's skeletons (the project's direction where the field is still).
+/// The direction a group is turned by: the way its strokes run (their
+/// chords, weighted by length and turned to agree with the field there),
+/// so a lake's level ripples stay level where the target's flow is; across
+/// the flow (perpendicular strokes) the field's mean direction along them.
 Vec2 group_direction(const std::vector<SkeletalStroke>& strokes, const FlowGrid& field,
-                     const Vec2& fallback) {
-  Vec2 sum{0, 0};
+                     const Vec2& fallback, bool across) {
+  Vec2 flow{0, 0};
   for (const auto& s : strokes)
     for (const Vec2& p : s.skeleton) {
       const Vec2 u = field.sample(p);
-      if (norm(u) > 1e-9) sum = sum + normalized(u);
+      if (norm(u) > 1e-9) flow = flow + normalized(u);
     }
-  return norm(sum) > 1e-6 ? normalized(sum) : normalized(fallback);
+  flow = norm(flow) > 1e-6 ? normalized(flow) : normalized(fallback);
+  if (across) return flow;
+  Vec2 run{0, 0};
+  for (const auto& s : strokes) {
+    if (s.skeleton.size() < 2) continue;
+    Vec2 chord = s.skeleton.back() - s.skeleton.front();
+    if (dot(chord, flow) < 0) chord = chord * -1.0;
+    run = run + chord;  // longer strokes weigh more
+  }
+  return norm(run) > 1e-6 ? normalized(run) : flow;
 }
 
 /// path relative to the folder of file (for paths written inside it).
@@ -74,7 +85,8 @@ SourceTiles source_tiles(const std::string& project_path, const std::vector<int>
                                     " (see inkflow groups --project)"));
     std::vector<SkeletalStroke> members;
     for (int m : groups[id].members()) members.push_back(strokes[m]);
-    const Vec2 dir = group_direction(members, scene->field.field, out.project.field.direction);
+    const Vec2 dir = group_direction(members, scene->field.field, out.project.field.direction,
+                                     out.project.field.relation == StrokeRelation::kPerpendicular);
     out.tiles.push_back(make_group_tile(id, members, out.painting.size(), dir, options));
   }
   const cv::Mat water = scene->water & scene->region;

@@ -17,38 +17,56 @@ constexpr double kDeg = 180.0 / M_PI;
 
 }  // namespace
 
-WaterFlowDirection::WaterFlowDirection(const cv::Mat& water, double radius) {
+WaterFlowDirection::WaterFlowDirection(const cv::Mat& water, double radius)
+    : radius_(std::max(1, static_cast<int>(std::lround(radius)))) {
   INKFLOW_CHECK(water.type() == CV_8UC1 && radius > 0);
-  cv::Mat inside = water != 0, dist, gx, gy;
-  cv::distanceTransform(inside, dist, cv::DIST_L2, cv::DIST_MASK_5);
-  cv::Sobel(dist, gx, CV_32F, 1, 0, 3);
-  cv::Sobel(dist, gy, CV_32F, 0, 1, 3);
-  cv::Mat w;
-  inside.convertTo(w, CV_32F, 1.0 / 255.0);
-  jxx_ = gx.mul(gx).mul(w);
-  jxy_ = gx.mul(gy).mul(w);
-  jyy_ = gy.mul(gy).mul(w);
-  const int k = 2 * std::max(1, static_cast<int>(std::lround(radius))) + 1;
-  for (cv::Mat* m : {&jxx_, &jxy_, &jyy_})
-    cv::boxFilter(*m, *m, CV_32F, {k, k}, {-1, -1}, true, cv::BORDER_CONSTANT);
+  water_ = water != 0;
+  cv::Mat dist;
+  cv::distanceTransform(water_, dist, cv::DIST_L2, cv::DIST_MASK_5);
+  cv::Sobel(dist, gx_, CV_32F, 1, 0, 3);
+  cv::Sobel(dist, gy_, CV_32F, 0, 1, 3);
 }
 
 Vec2 WaterFlowDirection::at(const Vec2& p, const Vec2& global) const {
   INKFLOW_CHECK(norm(global) > 0);
   const Vec2 g = normalized(global);
-  const int x = std::clamp(static_cast<int>(std::floor(p.x)), 0, jxx_.cols - 1);
-  const int y = std::clamp(static_cast<int>(std::floor(p.y)), 0, jxx_.rows - 1);
-  const double sxx = jxx_.at<float>(y, x), sxy = jxy_.at<float>(y, x), syy = jyy_.at<float>(y, x);
-  const double tr = sxx + syy;
-  if (tr <= 1e-9) return g;
-  const double disc = std::sqrt(std::max(0.0, 0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy));
-  const double coherence = std::clamp(2 * disc / tr, 0.0, 1.0);
-  // The principal axis points across the water; the flow runs along it.
-  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
-  Vec2 along = perp(Vec2{std::cos(theta), std::sin(theta)});
-  if (dot(along, g) < 0) along = along * -1.0;
-  const Vec2 d = coherence * along + (1 - coherence) * g;
-  return norm(d) > 1e-9 ? normalized(d) : g;
+  const int cx = static_cast<int>(std::floor(p.x)), cy = static_cast<int>(std::floor(p.y));
+  const cv::Rect win = cv::Rect(cx - radius_, cy - radius_, 2 * radius_ + 1, 2 * radius_ + 1) &
+                       cv::Rect(0, 0, water_.cols, water_.rows);
+  if (win.area() == 0) return g;
+  const int stride = std::max(1, radius_ / 45);
+  Vec2 d = g;
+  for (int pass = 0; pass < 3; ++pass) {
+    // Banks run along the flow: a boundary the flow would meet head on (a
+    // cap closing the water) is weighted out by (1 - (n . d)^2)^2.
+    double sxx = 0, sxy = 0, syy = 0, wsum = 0;
+    for (int y = win.y; y < win.br().y; y += stride) {
+      const uchar* in = water_.ptr<uchar>(y);
+      const float* gx = gx_.ptr<float>(y);
+      const float* gy = gy_.ptr<float>(y);
+      for (int x = win.x; x < win.br().x; x += stride) {
+        if (!in[x]) continue;
+        const double m = std::hypot(gx[x], gy[x]);
+        if (m < 0.5) continue;  // the ridge between two banks: no direction
+        const double nx = gx[x] / m, ny = gy[x] / m;
+        const double c = nx * d.x + ny * d.y;
+        const double w = (1 - c * c) * (1 - c * c);
+        sxx += w * nx * nx, sxy += w * nx * ny, syy += w * ny * ny, wsum += w;
+      }
+    }
+    const double tr = sxx + syy;
+    if (tr <= 1e-9) return g;
+    const double disc = std::sqrt(std::max(0.0, 0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy));
+    const double coherence = std::clamp(2 * disc / tr, 0.0, 1.0);
+    // The principal axis points across the water; the flow runs along it.
+    const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
+    Vec2 along = perp(Vec2{std::cos(theta), std::sin(theta)});
+    if (dot(along, d) < 0) along = along * -1.0;
+    const Vec2 next = coherence * along + (1 - coherence) * g;
+    if (norm(next) < 1e-9) return g;
+    d = normalized(next);
+  }
+  return d;
 }
 
 Vec2 local_flow_direction(const cv::Mat& water, const Vec2& p, const Vec2& global, double radius) {

@@ -43,11 +43,14 @@ struct GroupFillOptions {
 
 /// The flow direction a water outline suggests (issue 14: the fill's
 /// rotations follow the target's flow): along the banks. The gradient of
-/// the distance to the banks points across the water; its structure tensor,
-/// averaged over a window of half-side radius, gives the across direction
-/// as its principal axis, and the flow is perpendicular to it, turned to
-/// agree with the global direction and leaning to it where the tensor is
-/// isotropic (weight (λ1 - λ2) / (λ1 + λ2): open water, far from any bank).
+/// the distance to the banks points across the water; its structure tensor
+/// over the window of half-side radius round the point gives the across
+/// direction as its principal axis, and the flow is perpendicular to it,
+/// turned to agree with the global direction and leaning to it where the
+/// tensor is isotropic (weight (λ1 - λ2) / (λ1 + λ2): open water). Three
+/// passes, each weighting a gradient n by (1 - (n . d)^2)^2 against the
+/// previous pass's flow d (the first: the global direction), so a boundary
+/// the flow meets head on (the end of a lake) does not turn it.
 class WaterFlowDirection {
  public:
   /// water: CV_8UC1, 255 = water (target pixels); radius > 0, pixels.
@@ -56,7 +59,9 @@ class WaterFlowDirection {
   Vec2 at(const Vec2& p, const Vec2& global) const;
 
  private:
-  cv::Mat jxx_, jxy_, jyy_;  ///< CV_32F, the averaged tensor
+  int radius_;
+  cv::Mat water_;    ///< CV_8UC1, 255 = water
+  cv::Mat gx_, gy_;  ///< CV_32F, the gradient of the distance to the banks
 };
 
 /// WaterFlowDirection(water, radius).at(p, global) (one query).

@@ -134,7 +134,8 @@ cv::Mat poisson_blend(const cv::Mat& source, const cv::Mat& target, const cv::Ma
     rep.residual = std::max(rep.residual, cg.error());
     for (int k = 0; k < n; ++k) {
       const int x = pixel[k] % W, y = pixel[k] / W;
-      const double v = luminance ? std::exp(I[k]) - 1.0 : I[k];
+      double v = luminance ? std::exp(I[k]) - 1.0 : I[k];
+      if (o.darken_only) v = std::min(v, static_cast<double>(target.ptr<uchar>(y)[x * C + c]));
       out.ptr<uchar>(y)[x * C + c] = cv::saturate_cast<uchar>(v);
     }
   }

@@ -24,6 +24,10 @@ struct PoissonBlendOptions {
   /// Guide each edge by the stronger of the source's and the target's
   /// gradient (keeps the target's own texture where the source is flat).
   bool mixed_gradients = false;
+  /// Ink only darkens: no pixel of Ω ends lighter than the target there
+  /// (the source's paper may be lighter between its strokes than round
+  /// them; carried over, that shows as pale streaks on the new paper).
+  bool darken_only = true;
   double tolerance = 1e-5;    ///< conjugate gradients stop at ||r|| <= tolerance * ||b||
   int max_iterations = 2000;  ///< conjugate-gradient iterations at most
 
@@ -38,6 +42,7 @@ struct PoissonBlendOptions {
          "channel's own"});
     v("mixed_gradients", mixed_gradients,
       {"", {}, "guide each edge by the stronger of the source's and the target's gradient"});
+    v("darken_only", darken_only, {"", {}, "no pixel of Ω ends lighter than the target there"});
     v("tolerance", tolerance, {"", Range::above(0), "CG stops at ||r|| <= tolerance * ||b||"});
     v("max_iterations", max_iterations, {"", Range::between(1, 100000), "CG iterations at most"});
   }

@@ -411,10 +411,9 @@ TEST(Transfer, TheBundledBlankLakeIsFilledFromLanYingsRipples) {
   EXPECT_LE(sum.coverage, sum.source_density * 1.05);
   EXPECT_LE(tone_err, 3.0);
   EXPECT_NEAR(out_mass / src_mass, 1.0, 0.15);
-  // Short decoration strokes (31-43 px) lying against their group's long
-  // ones are what extraction misses on the composite (it finds all 8 on
-  // the source): 86 % where the synthetic painting gives 100 %.
-  EXPECT_GE(es.recall, 0.8);
+  // What extraction misses on the composite are short decoration strokes
+  // (30-45 px) lying against their group's long ones.
+  EXPECT_GE(es.recall, 0.9);
   // The lake's project animates: frame 0 is the composite, nothing outside moves.
   const auto scene = pipeline::prepare_animation(p, rq.out, std::nullopt, 1u, np);
   pipeline::FrameRenderer r(*scene, composite.cols, composite.rows);

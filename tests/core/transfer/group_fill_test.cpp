@@ -117,6 +117,35 @@ TEST(GroupFill, TheSeedDecidesEverything) {
   EXPECT_LT(same, 3);
 }
 
+TEST(GroupFill, TheEndsOfAClosedRiverDoNotTurnItsFlow) {
+  // The same bend drawn wholly inside the picture: its two ends are
+  // outline too, met head on by the flow.
+  Polyline river;
+  const Vec2 c{100, 700};
+  for (int k = 0; k <= 30; ++k) {
+    const double a = (-90.0 + 3.0 * k) / kDeg;
+    river.push_back(c + Vec2{480 * std::cos(a), 480 * std::sin(a)});
+  }
+  for (int k = 30; k >= 0; --k) {
+    const double a = (-90.0 + 3.0 * k) / kDeg;
+    river.push_back(c + Vec2{300 * std::cos(a), 300 * std::sin(a)});
+  }
+  const WaterFlowDirection flow(polygon_mask(river, {800, 800}), 90);
+  double worst = 0, mean = 0;
+  int n = 0;
+  for (double deg = -88; deg < 0; deg += 4)
+    for (double r : {310.0, 390.0, 470.0}) {
+      const Vec2 q = c + Vec2{r * std::cos(deg / kDeg), r * std::sin(deg / kDeg)};
+      const Vec2 tangent{-std::sin(deg / kDeg), std::cos(deg / kDeg)};
+      const double e = angle_between_deg(flow.at(q, normalized(Vec2{1, 1})), tangent);
+      worst = std::max(worst, e), mean += e, ++n;
+    }
+  std::printf("closed river: flow off the tangent mean %.1f max %.1f deg (ends included)\n",
+              mean / n, worst);
+  EXPECT_LE(mean / n, 5.0);
+  EXPECT_LE(worst, 16.0);
+}
+
 TEST(GroupFill, LocalDirectionFollowsANarrowBandAndFallsBackToTheGlobalInOpenWater) {
   cv::Mat band = cv::Mat::zeros(400, 400, CV_8U);
   // A band 40 px wide at 30 degrees (clockwise on screen) through the centre.

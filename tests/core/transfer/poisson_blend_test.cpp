@@ -66,6 +66,7 @@ TEST(PoissonBlend, MatchesTheSourceGradientsBetterThanSeamlessCloneAndHoldsTheBo
   PoissonBlendReport rep;
   PoissonBlendOptions same;  // the equation seamlessClone solves: each channel its own gradient
   same.guide = "channels";
+  same.darken_only = false;
   const cv::Mat ours = poisson_blend(c.source, c.target, c.omega, same, &rep);
   // seamlessClone on the same mask: the source's mask's bounding box centre.
   const cv::Rect box = cv::boundingRect(c.omega);
@@ -182,9 +183,10 @@ TEST(PoissonBlend, MixedGradientsKeepTheTargetsGrain) {
   cv::randn(grain, cv::Scalar::all(0), cv::Scalar::all(6));
   cv::add(c.target, grain, c.target, cv::noArray(), CV_8UC3);
   cv::Mat flat(c.source.size(), CV_8UC3, cv::Scalar(246, 246, 246));  // no strokes at all
-  PoissonBlendOptions mixed;
+  PoissonBlendOptions mixed, plain_options;
   mixed.mixed_gradients = true;
-  const cv::Mat plain = poisson_blend(flat, c.target, c.omega);
+  mixed.darken_only = plain_options.darken_only = false;  // the grain goes both ways
+  const cv::Mat plain = poisson_blend(flat, c.target, c.omega, plain_options);
   const cv::Mat kept = poisson_blend(flat, c.target, c.omega, mixed);
   auto energy = [&](const cv::Mat& m) {
     cv::Mat g, lap;
