@@ -7,6 +7,9 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
+#include <filesystem>
+
+#include "app/pipeline/transfer_pipeline.h"
 #include "core/transfer/poisson_blend.h"
 
 namespace {
@@ -63,5 +66,26 @@ void BM_SeamlessClone(benchmark::State& state) {
     cv::seamlessClone(c.source, c.target, c.omega, centre, out, cv::NORMAL_CLONE);
 }
 BENCHMARK(BM_SeamlessClone)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The README's sample as a user runs it: Lan Ying's four ripple groups
+/// tiled over Xie Shichen's bare lake (source prepared, fill, blends,
+/// outputs written).
+void BM_TransferFillSample(benchmark::State& state) {
+  namespace fs = std::filesystem;
+  const std::string root = INKFLOW_SOURCE_DIR;
+  const fs::path out = fs::temp_directory_path() / "inkflow_bench_transfer";
+  fs::create_directories(out);
+  inkflow::pipeline::TransferRequest rq;
+  rq.from = root + "/samples/lanying_lake/project.json";
+  rq.to = root + "/samples/xieshichen_lake/xieshichen_lake_01.jpg";
+  rq.fill = root + "/samples/xieshichen_lake/water.json";
+  rq.groups = {0, 1, 2, 3};
+  rq.out = (out / "project.json").string();
+  inkflow::NullProgress np;
+  int placements = 0;
+  for (auto _ : state) placements = inkflow::pipeline::run_transfer(rq, np).placements;
+  state.counters["placements"] = placements;
+}
+BENCHMARK(BM_TransferFillSample)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 }  // namespace

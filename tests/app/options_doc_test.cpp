@@ -14,6 +14,8 @@
 #include "core/error.h"
 #include "core/field/build_field.h"
 #include "core/options_schema.h"
+#include "core/transfer/group_fill.h"
+#include "core/transfer/group_transfer.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "walkthrough/scene_builder.h"
 
@@ -38,7 +40,9 @@ TEST(OptionsDoc, ProjectMdTablesAreTheSchemas) {
       {"extraction", options_table<ExtractOptions>("extraction.")},
       {"field", field_rows()},
       {"animation", options_table<AnimationOptions>("animation.")},
-      {"scene", options_table<SceneOptions>("scene.options.")}};
+      {"scene", options_table<SceneOptions>("scene.options.")},
+      {"transfer", options_table<GroupTransferOptions>("transfer.options.")},
+      {"transfer_fill", options_table<GroupFillOptions>("transfer.fill_options.")}};
   const bool update = std::getenv("INKFLOW_UPDATE_DOCS") != nullptr;
   for (const auto& [name, rows] : sections) {
     const std::string open = "<!-- options:" + name + " -->\n", close = "<!-- /options -->";
@@ -54,7 +58,7 @@ TEST(OptionsDoc, ProjectMdTablesAreTheSchemas) {
     }
     EXPECT_EQ(have, want) << "docs/project.md's " << name
                           << " table differs from the schema (INKFLOW_UPDATE_DOCS=1 rewrites it)";
-    EXPECT_GT(rows.size(), 10u);
+    EXPECT_GT(rows.size(), name.rfind("transfer", 0) == 0 ? 3u : 10u);
   }
   if (update) write_atomically(path, [&](const std::string& tmp) { std::ofstream(tmp) << doc; });
 }
