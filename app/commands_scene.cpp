@@ -44,8 +44,11 @@ Command add_scene_command(CLI::App& app) {
       triangles += ob.mesh.triangles.size();
       min_angle = std::min(min_angle, ob.mesh.min_angle_deg());
     }
-    std::cout << "scene: " << scene.objects.size() << " objects (" << triangles
-              << " triangles, smallest angle " << min_angle << " deg)"
+    std::cout << "scene: " << scene.objects.size() << " objects"
+              << (triangles == 0
+                      ? std::string()
+                      : " (" + std::to_string(triangles) + " triangles, smallest angle " +
+                            std::to_string(static_cast<int>(min_angle)) + " deg)")
               << (moving == 1  ? ", 1 moving along its path"
                   : moving > 1 ? ", " + std::to_string(moving) + " moving along their paths"
                                : "")
