@@ -152,6 +152,28 @@ void FluidSolver::set_scribbles(std::vector<Scribble> scribbles) {
   }
 }
 
+void FluidSolver::set_force(const FlowGrid& f) {
+  if (f.size() == 0) {
+    force_u_.clear(), force_v_.clear();
+    return;
+  }
+  INKFLOW_CHECK(f.nx == nx_ && f.ny == ny_);
+  force_u_.assign(u_.size(), 0.f);
+  force_v_.assign(v_.size(), 0.f);
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i <= nx_; ++i) {
+      const int a = std::max(i - 1, 0), b = std::min(i, nx_ - 1);
+      force_u_[static_cast<std::size_t>(j) * (nx_ + 1) + i] =
+          0.5f * (f.u[f.index(a, j)] + f.u[f.index(b, j)]);
+    }
+  for (int j = 0; j <= ny_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      const int a = std::max(j - 1, 0), b = std::min(j, ny_ - 1);
+      force_v_[static_cast<std::size_t>(j) * nx_ + i] =
+          0.5f * (f.v[f.index(i, a)] + f.v[f.index(i, b)]);
+    }
+}
+
 void FluidSolver::set_moving_objects(std::vector<MovingObject> objects) {
   objects_ = std::move(objects);
 }
@@ -165,6 +187,10 @@ void FluidSolver::apply_forces() {
   const float dt = static_cast<float>(o_.dt);
   const float kd = std::min(1.0f, dt * static_cast<float>(o_.drive_rate));
   const float ks = std::min(1.0f, dt * static_cast<float>(o_.scribble_rate));
+  if (!force_u_.empty()) {
+    for (std::size_t f = 0; f < u_.size(); ++f) u_[f] += dt * force_u_[f];
+    for (std::size_t f = 0; f < v_.size(); ++f) v_[f] += dt * force_v_[f];
+  }
   if (kd > 0) {
     for (std::size_t f = 0; f < u_.size(); ++f) u_[f] += kd * (drive_u_[f] - u_[f]);
     for (std::size_t f = 0; f < v_.size(); ++f) v_[f] += kd * (drive_v_[f] - v_[f]);

@@ -39,7 +39,7 @@ struct FluidOptions {
     v("diffusion_sweeps", diffusion_sweeps,
       {"", Range::between(0, 1000), "Jacobi sweeps of the implicit diffusion solve"});
     v("vorticity_epsilon", vorticity_epsilon,
-      {"", Range::between(0, 10), "vorticity confinement strength (0 = off)"});
+      {"", Range::between(0, 50), "vorticity confinement strength (0 = off)"});
     v("drive_rate", drive_rate,
       {"1/frame", Range::between(0, 1), "relaxation towards the driving (initial) field"});
     v("scribble_rate", scribble_rate,
@@ -85,6 +85,10 @@ class FluidSolver {
   /// The driving field (cell-centred), e.g. the data-driven initial field.
   void set_drive(const FlowGrid& drive);
   void set_scribbles(std::vector<Scribble> scribbles);
+  /// An external body force (cell-centred, painting pixels per frame²; e.g.
+  /// vortex particles' ε u_vort), added as dt * force every step until
+  /// replaced. An empty grid removes it.
+  void set_force(const FlowGrid& force);
   void set_moving_objects(std::vector<MovingObject> objects);
   /// Replaces the velocity (cell-centred values averaged onto faces), then
   /// enforces the boundaries.
@@ -136,6 +140,7 @@ class FluidSolver {
   std::vector<float> drive_u_, drive_v_;  // face values of the driving field
   std::vector<float> scrib_u_, scrib_v_;  // face target velocities of scribbles
   std::vector<float> scrib_mu_, scrib_mv_;
+  std::vector<float> force_u_, force_v_;  // face values of the external force (empty = none)
   std::vector<MovingObject> objects_;
   std::vector<unsigned char> u_fixed_, v_fixed_;  // faces held at 0 (solids, walls)
   std::vector<float> u_free_, v_free_, fluid_;    // the same as 0/1 multipliers
