@@ -21,5 +21,6 @@ Command add_view_command(CLI::App& app);
 Command add_tour_command(CLI::App& app);
 Command add_web_command(CLI::App& app);
 Command add_transfer_command(CLI::App& app);
+Command add_paint_command(CLI::App& app);
 
 }  // namespace inkflow::app

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   add(inkflow::app::add_init_command);
   add(inkflow::app::add_groups_command);
   add(inkflow::app::add_transfer_command);
+  add(inkflow::app::add_paint_command);
   add(inkflow::app::add_animate_command);
   add(inkflow::app::add_scene_command);
   add(inkflow::app::add_shot_command);

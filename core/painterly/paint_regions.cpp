@@ -32,25 +32,25 @@ int find(std::vector<int>& parent, int a) {
   return a;
 }
 
-/// Merges every segment below min_px into the neighbour it shares the
-/// longest border with, until none is left (or no neighbour remains).
-cv::Mat merge_small(const cv::Mat& labels, int count, double min_px) {
+/// Merges every segment below min_px into the neighbour nearest to it in
+/// mean (filtered) colour, until none is left (or no neighbour remains).
+cv::Mat merge_small(const cv::Mat& labels, const cv::Mat& colours, int count, double min_px) {
   std::vector<int> parent(count);
   std::iota(parent.begin(), parent.end(), 0);
   for (int pass = 0; pass < 8; ++pass) {
     std::vector<double> area(count, 0);
-    std::map<std::pair<int, int>, int> border;
+    std::vector<cv::Vec3d> sum(count, cv::Vec3d(0, 0, 0));
+    std::vector<std::map<int, int>> border(count);  // per root: neighbour root -> shared edges
     for (int y = 0; y < labels.rows; ++y)
       for (int x = 0; x < labels.cols; ++x) {
         const int a = find(parent, labels.at<int>(y, x));
         area[a] += 1;
-        if (x + 1 < labels.cols) {
-          const int b = find(parent, labels.at<int>(y, x + 1));
-          if (a != b) ++border[{std::min(a, b), std::max(a, b)}];
-        }
-        if (y + 1 < labels.rows) {
-          const int b = find(parent, labels.at<int>(y + 1, x));
-          if (a != b) ++border[{std::min(a, b), std::max(a, b)}];
+        const cv::Vec3b c = colours.at<cv::Vec3b>(y, x);
+        sum[a] += cv::Vec3d(c[0], c[1], c[2]);
+        for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}}) {
+          if (x + dx >= labels.cols || y + dy >= labels.rows) continue;
+          const int b = find(parent, labels.at<int>(y + dy, x + dx));
+          if (a != b) ++border[a][b], ++border[b][a];
         }
       }
     std::vector<int> order;
@@ -60,16 +60,25 @@ cv::Mat merge_small(const cv::Mat& labels, int count, double min_px) {
     std::sort(order.begin(), order.end(), [&](int a, int b) { return area[a] < area[b]; });
     bool merged = false;
     for (int r : order) {
-      const int rr = find(parent, r);
-      if (rr != r) continue;  // already merged this pass
-      int best = -1, longest = 0;
-      for (const auto& [k, n] : border) {
-        int other = -1;
-        if (find(parent, k.first) == r && find(parent, k.second) != r) other = k.second;
-        if (find(parent, k.second) == r && find(parent, k.first) != r) other = k.first;
-        if (other >= 0 && n > longest) longest = n, best = find(parent, other);
+      if (find(parent, r) != r) continue;
+      // The neighbour nearest in mean colour (a speckle joins what it sits in).
+      int best = -1;
+      double nearest = 1e300;
+      const cv::Vec3d mine = sum[r] / std::max(1.0, area[r]);
+      for (const auto& [other, n] : border[r]) {
+        const int o = find(parent, other);
+        if (o == r || area[o] <= 0) continue;
+        const double d = cv::norm(mine - sum[o] / area[o]) - 1e-3 * n;
+        if (d < nearest) nearest = d, best = o;
       }
-      if (best >= 0) parent[r] = best, merged = true;
+      if (best < 0) continue;
+      parent[r] = best, merged = true;
+      area[best] += area[r], sum[best] += sum[r];
+      // r's borders are best's now (counts only guide the choice: approximate).
+      for (const auto& [other, n] : border[r]) {
+        const int o = find(parent, other);
+        if (o != best) border[best][o] += n;
+      }
     }
     if (!merged) break;
   }
@@ -110,7 +119,7 @@ RegionLabels mean_shift_regions(const cv::Mat& image, const MeanShiftOptions& o)
       if (labels.at<int>(y, x) < 0) labels.at<int>(y, x) = count;
       ++count;
     }
-  cv::Mat merged = merge_small(labels, count, o.min_area * work.total());
+  cv::Mat merged = merge_small(labels, filtered, count, o.min_area * work.total());
   cv::Mat full;
   if (s < 1)
     cv::resize(merged, full, image.size(), 0, 0, cv::INTER_NEAREST);

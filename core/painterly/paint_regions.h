@@ -1,7 +1,7 @@
 // The regions of a painterly rendering (issue 15), each painted with its own
 // field and strokes: mean-shift colour segments (cv::pyrMeanShiftFiltering,
 // then connected pixels of one filtered colour, tiny segments merged into
-// the neighbour they share most border with), user merges of any set of
+// the neighbour nearest in colour), user merges of any set of
 // them, and regions grown from user seed pixels until bounded by cleaned
 // Sobel values above G. (Boolean mask PNGs, the third source, are read by
 // the caller.)

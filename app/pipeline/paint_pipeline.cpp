@@ -1,0 +1,158 @@
+#include "app/pipeline/paint_pipeline.h"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/field/gradient_field.h"
+#include "core/field/hybrid_field.h"
+#include "core/field/painterly_fluid.h"
+#include "core/field/region_rbf_field.h"
+#include "core/image_io.h"
+#include "core/painterly/bristle_brush.h"
+#include "core/painterly/cleaned_sobel.h"
+#include "core/random_stream.h"
+#include "walkthrough/brush_renderer.h"
+#include "walkthrough/headless_gl.h"
+
+namespace inkflow::pipeline {
+
+PaintRegions paint_regions(const cv::Mat& image, const PaintConfig& c) {
+  PaintRegions out;
+  const std::string where = c.file.empty() ? std::string("paint config") : c.file;
+  out.labels = mean_shift_regions(image, c.globals.segmentation);
+  if (!c.merge.empty()) out.labels = merge_regions(out.labels, c.merge, where + ": merge");
+  out.settings.assign(out.labels.count, c.defaults);
+  const cv::Mat cleaned = cleaned_sobel(image, c.globals.edges);
+  for (std::size_t k = 0; k < c.selectors.size(); ++k) {
+    const RegionSelector& s = c.selectors[k];
+    if (!s.ids.empty()) {
+      for (int id : s.ids) {
+        if (id >= static_cast<int>(out.settings.size()))
+          throw InputError(s.where, "no region " + std::to_string(id) + ": the regions are 0.." +
+                                        std::to_string(out.settings.size() - 1) +
+                                        " (inkflow paint --init draws them)");
+        out.settings[id] = c.settings[k];
+      }
+      continue;
+    }
+    cv::Mat mask;
+    if (!s.seeds.empty()) {
+      mask = grow_region(cleaned, s.seeds, s.g, s.where);
+    } else {
+      mask = read_image_gray(s.mask);
+      if (mask.size() != image.size())
+        throw InputError(s.mask, "is " + std::to_string(mask.cols) + "x" +
+                                     std::to_string(mask.rows) + ", the image is " +
+                                     std::to_string(image.cols) + "x" + std::to_string(image.rows));
+      mask = mask != 0;
+    }
+    if (cv::countNonZero(mask) == 0) throw InputError(s.where, "the region is empty");
+    out.labels.labels.setTo(out.labels.count, mask);
+    ++out.labels.count;
+    out.settings.push_back(c.settings[k]);
+  }
+  return out;
+}
+
+FlowGrid region_field(const cv::Mat& image, const cv::Mat& mask, const RegionPaint& s, double cell,
+                      std::uint64_t seed) {
+  const cv::Rect inner = cv::boundingRect(mask);
+  INKFLOW_CHECK(inner.area() > 0);
+  const int pad = static_cast<int>(2 * cell);
+  const cv::Rect box =
+      cv::Rect(inner.x - pad, inner.y - pad, inner.width + 2 * pad, inner.height + 2 * pad) &
+      cv::Rect(0, 0, image.cols, image.rows);
+  const int nx = std::max(2, static_cast<int>(std::lround(box.width / cell)));
+  const int ny = std::max(2, static_cast<int>(std::lround(box.height / cell)));
+  const Rect r{box.x, box.y, box.width, box.height};
+  auto rbf = [&] {
+    try {
+      return region_rbf_field(mask, nx, ny, r, s.rbf);
+    } catch (const ProcessingError&) {
+      return gradient_normal_field(image, nx, ny, r);  // a sliver: no border to follow
+    }
+  };
+  PainterlyFluidOptions fo = s.fluid;
+  fo.seed = stream_key(seed, fo.seed);
+  if (s.field == "constant") return constant_field(nx, ny, r, s.angle_deg);
+  if (s.field == "gradient") return gradient_normal_field(image, nx, ny, r);
+  if (s.field == "rbf") return rbf();
+  if (s.field == "fluid") return painterly_fluid_field(mask, nx, ny, r, fo);
+  if (s.field == "vortex") {
+    VortexOptions vo = s.vortex;
+    vo.seed = stream_key(seed, vo.seed);
+    return painterly_fluid_field(mask, nx, ny, r, fo, nullptr, &vo);
+  }
+  INKFLOW_CHECK(s.field == "hybrid");
+  const FlowGrid t = rbf();
+  const FlowGrid v = painterly_fluid_field(mask, nx, ny, r, fo, &t);
+  cv::Mat dist;
+  cv::distanceTransform(mask, dist, cv::DIST_L2, cv::DIST_MASK_5);
+  return hybrid_field(t, v, dist, s.hybrid);
+}
+
+PaintResult paint_image(const cv::Mat& image, const PaintConfig& c,
+                        std::optional<std::uint64_t> seed_override, ProgressSink& progress,
+                        bool measure_coverage) {
+  INKFLOW_CHECK(image.type() == CV_8UC3);
+  const std::uint64_t seed = seed_override ? *seed_override : c.globals.seed;
+  PaintResult out;
+  progress.report("regions", 0.0);
+  out.regions = paint_regions(image, c);
+  progress.report("regions", 1.0);
+  const cv::Mat cleaned = cleaned_sobel(image, c.globals.edges);
+  const int n = out.regions.labels.count;
+  for (int k = 0; k < n; ++k) {
+    progress.report("fields and strokes", static_cast<double>(k) / n);
+    const cv::Mat mask = out.regions.labels.labels == k;
+    if (cv::countNonZero(mask) == 0) {
+      out.fields.emplace_back();
+      continue;
+    }
+    const RegionPaint& s = out.regions.settings[k];
+    out.fields.push_back(region_field(image, mask, s, c.globals.cell, stream_key(seed, k)));
+    std::vector<BrushStroke> st =
+        place_strokes(image, out.regions.labels.labels, k, out.fields.back(), cleaned, s.strokes,
+                      stream_key(seed, 0x7061696eULL /* "pain" */));
+    out.strokes.insert(out.strokes.end(), st.begin(), st.end());
+  }
+  progress.report("fields and strokes", 1.0);
+  // A seeded drawing order (no region painted wholly over another).
+  RandomStream rng(stream_key(seed, 0x6f726472ULL /* "ordr" */));
+  for (std::size_t k = out.strokes.size(); k > 1; --k)
+    std::swap(out.strokes[k - 1],
+              out.strokes[static_cast<std::size_t>(rng.integer(0, static_cast<int>(k) - 1))]);
+  progress.report("render", 0.0);
+  HeadlessGlContext gl(image.cols, image.rows);
+  gl.bind();
+  BrushRenderer renderer(bristle_brushes(c.globals.brushes, seed));
+  const Rect view{0, 0, image.cols, image.rows};
+  const cv::Scalar canvas(c.globals.canvas_b, c.globals.canvas_g, c.globals.canvas_r);
+  if (measure_coverage) {
+    renderer.draw(out.strokes, view, canvas, cv::Mat(), true);
+    cv::Mat cov;
+    cv::cvtColor(gl.read_pixels(), cov, cv::COLOR_BGR2GRAY);
+    out.coverage = cv::countNonZero(cov >= 128) / static_cast<double>(cov.total());
+  }
+  renderer.draw(out.strokes, view, canvas, c.globals.source_behind ? image : cv::Mat());
+  out.painting = gl.read_pixels();
+  progress.report("render", 1.0);
+  return out;
+}
+
+StarterConfig starter_paint_config(const cv::Mat& image) {
+  PaintConfig c;
+  StarterConfig out;
+  out.labels = mean_shift_regions(image, c.globals.segmentation);
+  nlohmann::json j = c.to_json();
+  j["regions"] = nlohmann::json::array();
+  for (int k = 0; k < out.labels.count; ++k) {
+    nlohmann::json r = {{"id", k}, {"field", c.defaults.field}};
+    j["regions"].push_back(r);
+  }
+  out.config = j;
+  return out;
+}
+
+}  // namespace inkflow::pipeline

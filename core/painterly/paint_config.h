@@ -1,0 +1,112 @@
+// The paint config (`paint.json`, issue 15): how `inkflow paint` divides an
+// image into regions and paints each with its own field and strokes. Every
+// value is read through the options schema (core/options_schema.h): unknown
+// keys, wrong types and bad values are errors naming the file, the line and
+// the key, and the config in force is written beside every painting.
+//
+//   {"inkflow_paint": 1, "seed": 1, "canvas": [236, 232, 224], ...globals...,
+//    "segmentation": {...}, "merge": [[0, 3], [5, 6, 7]],
+//    "default": {...region settings...},
+//    "regions": [{"id": 2, ...}, {"seed": [[x, y], ...], "g": 10, ...},
+//                {"mask": "cypress.png", ...}]}
+//
+// Mean-shift regions (after merges) keep their ids; seeded and mask regions
+// take the next ids in the order listed and are painted over them.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/field/hybrid_field.h"
+#include "core/field/painterly_fluid.h"
+#include "core/field/region_rbf_field.h"
+#include "core/field/vortex_particles.h"
+#include "core/options_schema.h"
+#include "core/painterly/brush_strokes.h"
+#include "core/painterly/cleaned_sobel.h"
+#include "core/painterly/paint_regions.h"
+
+namespace inkflow {
+
+/// One region's settings.
+struct RegionPaint {
+  /// fluid | vortex (fluid forced by vortex particles) | rbf | hybrid | gradient | constant.
+  std::string field = "gradient";
+  double angle_deg = 45.0;  ///< the constant field's angle (clockwise on screen from +x)
+  PainterlyFluidOptions fluid;
+  VortexOptions vortex;
+  RegionRbfOptions rbf;
+  HybridOptions hybrid;
+  StrokeStyle strokes;
+  /// Animation: a stroke is repainted when the SSD between its colour and
+  /// the image's under it exceeds this (per channel, [0, 1] units; 0 = never).
+  double recolour_ssd = 0.01;
+
+  template <class V>
+  void visit(V& v) {
+    v.choice("field", field, {"fluid", "vortex", "rbf", "hybrid", "gradient", "constant"},
+             {"", {}, "the region's field kind"});
+    v("angle_deg", angle_deg, {"deg", Range::between(-360, 360), "the constant field's angle"});
+    v("fluid", fluid, {"", {}, "the fluid (fluid, vortex, hybrid)"});
+    v("vortex", vortex, {"", {}, "vortex particles (vortex)"});
+    v("rbf", rbf, {"", {}, "the RBF field's control points (rbf, hybrid)"});
+    v("hybrid", hybrid, {"", {}, "the hybrid blend (hybrid)"});
+    v("strokes", strokes, {"", {}, "the region's strokes"});
+    v("recolour_ssd", recolour_ssd,
+      {"", Range::between(0, 3), "animation: repaint a stroke when its colour SSD exceeds this"});
+  }
+};
+
+/// Everything but the regions list (those are read by read_paint_config).
+struct PaintGlobals {
+  std::uint64_t seed = 1;  ///< every random choice (overridden by --seed)
+  int canvas_r = 236, canvas_g = 232, canvas_b = 224;  ///< the canvas colour under the strokes
+  bool source_behind = false;                          ///< draw the source image under the strokes
+  double cell = 4.0;                                   ///< field grid cell, px
+  int brushes = 6;                                     ///< procedural bristle brushes made
+  CleanedSobelOptions edges;
+  MeanShiftOptions segmentation;
+
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, {"", {}, "every random choice"});
+    v("canvas_r", canvas_r, {"", Range::between(0, 255), "canvas colour, red"});
+    v("canvas_g", canvas_g, {"", Range::between(0, 255), "canvas colour, green"});
+    v("canvas_b", canvas_b, {"", Range::between(0, 255), "canvas colour, blue"});
+    v("source_behind", source_behind, {"", {}, "draw the source image under the strokes"});
+    v("cell", cell, {"px", Range::between(1, 256), "field grid cell"});
+    v("brushes", brushes, {"", Range::between(1, 64), "procedural bristle brushes made"});
+    v("edges", edges, {"", {}, "the cleaned Sobel values (clipping, region growing)"});
+    v("segmentation", segmentation, {"", {}, "mean-shift regions"});
+  }
+};
+
+/// How a listed region is chosen.
+struct RegionSelector {
+  std::vector<int> ids;          ///< mean-shift ids (after merges), or
+  std::vector<cv::Point> seeds;  ///< seed pixels of a grown region (with g), or
+  double g = 10.0;               ///< growth bound on the cleaned Sobel values
+  std::string mask;              ///< a mask PNG (resolved path; non-zero = the region)
+  std::string where;             ///< "paint.json: line 12: regions/3", for messages
+};
+
+struct PaintConfig {
+  PaintGlobals globals;
+  std::vector<std::vector<int>> merge;  ///< sets of mean-shift ids joined into one
+  RegionPaint defaults;                 ///< regions not listed (and the base of listed ones)
+  std::vector<RegionSelector> selectors;
+  std::vector<RegionPaint> settings;  ///< one per selector
+  std::string file;                   ///< where it was read from ("" = made in code)
+
+  /// The config as JSON (every value, the regions' resolved mask paths).
+  nlohmann::json to_json() const;
+};
+
+/// Reads a paint config. Throws InputError naming the file, the line and
+/// the key for an unknown key, a wrong type or a bad value; mask paths are
+/// resolved against the file's folder.
+PaintConfig read_paint_config(const std::string& path);
+
+}  // namespace inkflow
