@@ -21,18 +21,29 @@ PaintRegions paint_regions(const cv::Mat& image, const PaintConfig& c) {
   PaintRegions out;
   const std::string where = c.file.empty() ? std::string("paint config") : c.file;
   out.labels = mean_shift_regions(image, c.globals.segmentation);
+  // Ids in the config are the mean-shift ids (as --init draws them); after
+  // the merges each maps to the id of the region it joined.
+  const int segments = out.labels.count;
+  std::vector<cv::Point> first(segments, cv::Point(-1, -1));
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      cv::Point& f = first[out.labels.labels.at<int>(y, x)];
+      if (f.x < 0) f = {x, y};
+    }
   if (!c.merge.empty()) out.labels = merge_regions(out.labels, c.merge, where + ": merge");
+  std::vector<int> now(segments);
+  for (int k = 0; k < segments; ++k) now[k] = out.labels.labels.at<int>(first[k]);
   out.settings.assign(out.labels.count, c.defaults);
   const cv::Mat cleaned = cleaned_sobel(image, c.globals.edges);
   for (std::size_t k = 0; k < c.selectors.size(); ++k) {
     const RegionSelector& s = c.selectors[k];
     if (!s.ids.empty()) {
       for (int id : s.ids) {
-        if (id >= static_cast<int>(out.settings.size()))
+        if (id >= segments)
           throw InputError(s.where, "no region " + std::to_string(id) + ": the regions are 0.." +
-                                        std::to_string(out.settings.size() - 1) +
+                                        std::to_string(segments - 1) +
                                         " (inkflow paint --init draws them)");
-        out.settings[id] = c.settings[k];
+        out.settings[now[id]] = c.settings[k];
       }
       continue;
     }

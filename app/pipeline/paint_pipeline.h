@@ -20,7 +20,8 @@ namespace inkflow::pipeline {
 
 /// The regions the config asks for over image (CV_8UC3): mean-shift
 /// segments with the merges applied, then each listed seed or mask region
-/// painted over them with the next id. settings[k] holds region k's
+/// painted over them with the next id. A listed id is a mean-shift id (as
+/// `paint --init` draws it): after a merge it names the merged region. settings[k] holds region k's
 /// settings (the config's default for regions not listed). Throws
 /// InputError naming the config entry (an unknown id in a merge or a
 /// region, a seed off the image, a mask of another size or empty).

@@ -82,9 +82,21 @@ Polyline trace_spine(const Vec2& centre, double length, const FlowGrid& field,
         d = normalized(d);
         if (dot(d, prev) < 0) d = d * -1.0;  // the field is an orientation: keep going on
       }
-      const Vec2 q = p + std::min(step, 0.5 * length - travelled) * d;
-      if (q.x < 0 || q.y < 0 || q.x >= labels.cols || q.y >= labels.rows) break;
-      if (labels.at<int>(static_cast<int>(q.y), static_cast<int>(q.x)) != region) break;
+      auto inside = [&](const Vec2& q) {
+        return q.x >= 0 && q.y >= 0 && q.x < labels.cols && q.y < labels.rows &&
+               labels.at<int>(static_cast<int>(q.y), static_cast<int>(q.x)) == region;
+      };
+      const double h = std::min(step, 0.5 * length - travelled);
+      const Vec2 q = p + h * d;
+      if (!inside(q)) {
+        // Up to the region's border: the furthest of a half and a quarter step.
+        for (double f : {0.5, 0.25})
+          if (inside(p + f * h * d)) {
+            pts.push_back(p + f * h * d);
+            break;
+          }
+        break;
+      }
       const float v = at_float(cleaned, q);
       if (st.clip == "edge") {
         if (v > prev_v + 1e-4f)

@@ -10,8 +10,9 @@
 //    "regions": [{"id": 2, ...}, {"seed": [[x, y], ...], "g": 10, ...},
 //                {"mask": "cypress.png", ...}]}
 //
-// Mean-shift regions (after merges) keep their ids; seeded and mask regions
-// take the next ids in the order listed and are painted over them.
+// Ids are the mean-shift regions' (as `paint --init` draws them; a merged
+// set is named by any of its ids); seeded and mask regions are painted over
+// them in the order listed.
 #pragma once
 
 #include <cstdint>

@@ -109,7 +109,8 @@ RegionLabels mean_shift_regions(const cv::Mat& image, const MeanShiftOptions& o)
     for (int x = 0; x < work.cols; ++x) {
       if (labels.at<int>(y, x) >= 0) continue;
       cv::Rect box;
-      const int flags = 4 | cv::FLOODFILL_MASK_ONLY | cv::FLOODFILL_FIXED_RANGE | (255 << 8);
+      const int flags =
+          4 | cv::FLOODFILL_MASK_ONLY | (255 << 8);  // floating range: a gradient is one segment
       cv::floodFill(filtered, mask, {x, y}, cv::Scalar(), &box, tol, tol, flags);
       const cv::Mat now = mask(cv::Rect(1, 1, work.cols, work.rows));
       for (int yy = box.y; yy < box.y + box.height; ++yy)

@@ -16,11 +16,12 @@
 namespace inkflow {
 
 struct MeanShiftOptions {
-  double spatial_radius = 10;   ///< pyrMeanShiftFiltering's sp, pixels of the working image
-  double colour_radius = 24;    ///< its sr, colour units
-  int work_width = 640;         ///< segment a copy at most this wide (labels scaled back)
-  double colour_tolerance = 8;  ///< filtered colours within this (per channel) are one segment
-  double min_area = 0.004;      ///< segments smaller than this fraction of the image are merged
+  double spatial_radius = 8;  ///< pyrMeanShiftFiltering's sp, pixels of the working image
+  double colour_radius = 24;  ///< its sr, colour units
+  int work_width = 480;       ///< segment a copy at most this wide (labels scaled back)
+  double colour_tolerance =
+      3;                    ///< neighbours within this (per channel) of each other join a segment
+  double min_area = 0.004;  ///< segments smaller than this fraction of the image are merged
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -30,7 +31,7 @@ struct MeanShiftOptions {
     v("work_width", work_width,
       {"px", Range::between(64, 100000), "segment a copy at most this wide"});
     v("colour_tolerance", colour_tolerance,
-      {"", Range::at_least(0), "filtered colours within this per channel are one segment"});
+      {"", Range::at_least(0), "neighbours within this per channel join one segment"});
     v("min_area", min_area,
       {"", Range::between(0, 0.5), "segments smaller than this fraction of the image merge"});
   }
