@@ -12,6 +12,7 @@
 #include "app/stderr_progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/field/field_picture.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
 
@@ -25,7 +26,7 @@ Command add_paint_command(CLI::App& app) {
       "Paint an image with region-wise fluid, vortex, RBF and hybrid fields and brush "
       "strokes (--init: a starter paint.json)");
   struct Args {
-    std::string image, config, out, regions, size;
+    std::string image, config, out, regions, size, field_png;
     bool init = false;
     std::optional<std::uint64_t> seed;
   };
@@ -38,10 +39,12 @@ Command add_paint_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "seed of every random choice (default: the config's)");
   cmd->add_option("--size", a->size, "output WxH (the image is scaled to it first)");
   cmd->add_option("--regions", a->regions, "a picture of the regions with their ids");
+  cmd->add_option("--field-png", a->field_png, "a LIC picture of the regions' fields");
   return [a]() {
     std::vector<std::string> inputs{a->image, a->config};
     check_not_an_input(a->out, inputs);
     if (!a->regions.empty()) check_not_an_input(a->regions, inputs);
+    if (!a->field_png.empty()) check_not_an_input(a->field_png, inputs);
     cv::Mat image = read_image_bgr(a->image);
     if (!a->size.empty()) {
       const cv::Size s = parse_size(a->size, "--size");
@@ -50,6 +53,9 @@ Command add_paint_command(CLI::App& app) {
     OutputSet outputs;
     const std::string tmp_out = outputs.add(a->out);
     const std::string tmp_regions = a->regions.empty() ? "" : outputs.add(a->regions);
+    const std::string tmp_field = a->field_png.empty() ? "" : outputs.add(a->field_png);
+    if (a->init && !tmp_field.empty())
+      throw InputError("--field-png", "draws a painting's fields: not with --init");
     if (a->init) {
       if (!a->config.empty()) throw InputError("--init", "writes a config: give no -c");
       const StarterConfig s = starter_paint_config(image);
@@ -74,6 +80,10 @@ Command add_paint_command(CLI::App& app) {
     write_json_file(tmp_record, rec);
     write_image(tmp_out, r.painting);
     if (!tmp_regions.empty()) write_image(tmp_regions, region_picture(image, r.regions.labels));
+    if (!tmp_field.empty())
+      write_image(tmp_field,
+                  render_field_picture(image, combined_field(r, image.size(), config.globals.cell),
+                                       {}, {}, {}));
     outputs.commit();
     std::cout << "paint: " << r.regions.labels.count << " regions, " << r.strokes.size()
               << " strokes, " << image.cols << "x" << image.rows << " -> " << a->out << "\n";

@@ -141,7 +141,7 @@ void BrushRenderer::draw(const std::vector<BrushStroke>& strokes, const Rect& vi
   };
   for (const BrushStroke& s : strokes) {
     BrushStroke t = s;
-    t.spine = thinned(s.spine, std::max(2.0, 0.75 * s.width));
+    t.spine = thinned(s.spine, std::max(3.0, 1.5 * s.width));
     const std::vector<Vec2> st = stroke_strip(t);
     const std::size_t n = st.size() / 2;
     if (n < 2) continue;

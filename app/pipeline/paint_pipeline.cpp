@@ -152,6 +152,25 @@ PaintResult paint_image(const cv::Mat& image, const PaintConfig& c,
   return out;
 }
 
+FlowGrid combined_field(const PaintResult& r, cv::Size size, double cell) {
+  const int nx = std::max(2, static_cast<int>(std::lround(size.width / cell)));
+  const int ny = std::max(2, static_cast<int>(std::lround(size.height / cell)));
+  FlowGrid g(nx, ny, {0, 0, size.width, size.height});
+  const cv::Mat& l = r.regions.labels.labels;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Vec2 c = g.cell_centre(i, j);
+      const int k = l.at<int>(std::min(static_cast<int>(c.y), size.height - 1),
+                              std::min(static_cast<int>(c.x), size.width - 1));
+      if (k >= 0 && k < static_cast<int>(r.fields.size()) && r.fields[k].size() > 0) {
+        Vec2 u = r.fields[k].sample(c);
+        if (norm(u) > 1e-9) u = normalized(u);
+        g.set(i, j, u);
+      }
+    }
+  return g;
+}
+
 StarterConfig starter_paint_config(const cv::Mat& image) {
   PaintConfig c;
   StarterConfig out;

@@ -51,6 +51,10 @@ PaintResult paint_image(const cv::Mat& image, const PaintConfig& config,
                         std::optional<std::uint64_t> seed, ProgressSink& progress,
                         bool measure_coverage = false);
 
+/// The regions' fields as one grid over the image (cells of cell px, each
+/// taking the field of its region at its centre), for a LIC picture.
+FlowGrid combined_field(const PaintResult& result, cv::Size image, double cell);
+
 /// A starter config for image: its mean-shift regions (segmentation
 /// defaults), every region painted with the defaults. Returns the config
 /// as JSON and the regions (for the labelled picture).

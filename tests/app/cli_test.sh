@@ -304,6 +304,31 @@ expect 2 "transfer: the output is the source project" -- "$bin" transfer --from 
 expect_msg "also an input"
 expect_absent "$tmp/out/tq.json" "$tmp/out/tq_painting.png" "$tmp/out/tq_strokes.json"
 
+# inkflow paint (issue 15)
+expect 0 "paint --init" -- "$bin" paint "$tmp/p.png" --init -o "$tmp/out/paint.json" --regions "$tmp/out/paint_regions.png"
+grep -q '"inkflow_paint"' "$tmp/out/paint.json" && [ -s "$tmp/out/paint_regions.png" ] || { echo "FAIL: paint --init wrote no config or no region picture"; fails=$((fails + 1)); }
+expect 0 "paint" -- "$bin" paint "$tmp/p.png" -c "$tmp/out/paint.json" -o "$tmp/out/painted.png" --seed 4 --field-png "$tmp/out/painted_field.png"
+[ -s "$tmp/out/painted.png" ] && [ -s "$tmp/out/painted.png.json" ] && [ -s "$tmp/out/painted_field.png" ] || { echo "FAIL: paint wrote no painting, record or field picture"; fails=$((fails + 1)); }
+printf 'not an image' >"$tmp/junk.png"
+expect 2 "paint: an unreadable image" -- "$bin" paint "$tmp/junk.png" -c "$tmp/out/paint.json" -o "$tmp/out/pq.png"
+expect_msg "junk.png"
+expect_absent "$tmp/out/pq.png" "$tmp/out/pq.png.json"
+printf '{"inkflow_paint": 1,\n "regions": [{"seed": [[5000, 3]]}]}' >"$tmp/seedoff.json"
+expect 2 "paint: a seed pixel off the image" -- "$bin" paint "$tmp/p.png" -c "$tmp/seedoff.json" -o "$tmp/out/pq.png"
+expect_msg "off the image"
+expect_absent "$tmp/out/pq.png" "$tmp/out/pq.png.json"
+printf '{"inkflow_paint": 1,\n "merge": [[0, 999]]}' >"$tmp/mergebad.json"
+expect 2 "paint: an unknown region id in a merge" -- "$bin" paint "$tmp/p.png" -c "$tmp/mergebad.json" -o "$tmp/out/pq.png"
+expect_msg "no region 999"
+expect_absent "$tmp/out/pq.png" "$tmp/out/pq.png.json"
+printf '{"inkflow_paint": 1,\n "default": {"strokes": {"spacing": -3}}}' >"$tmp/cfgbad.json"
+expect 2 "paint: a config error names the key and the line" -- "$bin" paint "$tmp/p.png" -c "$tmp/cfgbad.json" -o "$tmp/out/pq.png"
+expect_msg "line 2"
+expect_msg "spacing"
+expect_absent "$tmp/out/pq.png" "$tmp/out/pq.png.json"
+expect 2 "paint: the output is the image" -- "$bin" paint "$tmp/p.png" -c "$tmp/out/paint.json" -o "$tmp/p.png"
+expect_msg "also an input"
+
 # inkflow web: bad input leaves no folder behind
 mkdir -p "$tmp/out/full_exhibit" && echo x >"$tmp/out/full_exhibit/keep.txt"
 expect 2 "web: the exhibit folder is not empty" -- "$bin" web "$tmp/scene.json" -o "$tmp/out/full_exhibit"

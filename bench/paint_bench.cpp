@@ -1,0 +1,65 @@
+// Painterly rendering (issue 15): 6,000 textured curved strokes drawn at
+// 640 x 480 by the GL brush renderer (headless EGL; llvmpipe here), and the
+// whole paint of the bundled Starry Night (regions, fields, strokes, render).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "app/pipeline/paint_pipeline.h"
+#include "core/image_io.h"
+#include "core/painterly/bristle_brush.h"
+#include "core/random_stream.h"
+#include "walkthrough/brush_renderer.h"
+#include "walkthrough/headless_gl.h"
+
+namespace {
+
+using namespace inkflow;
+
+/// 6,000 curved strokes over 640 x 480: arcs 20-40 px long, 4-7 px wide.
+std::vector<BrushStroke> curved_strokes() {
+  std::vector<BrushStroke> out;
+  RandomStream rng(3);
+  for (int k = 0; k < 6000; ++k) {
+    BrushStroke s;
+    s.width = rng.uniform(4, 7);
+    s.colour = cv::Vec3f(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()),
+                         static_cast<float>(rng.uniform()));
+    s.brush = k % 6;
+    const Vec2 c{rng.uniform(0, 640), rng.uniform(0, 480)};
+    const double a0 = rng.uniform(0, 2 * M_PI), len = rng.uniform(20, 40), r = 30;
+    for (int i = 0; i <= 16; ++i) {
+      const double a = a0 + (i - 8) * len / 16 / r;
+      s.spine.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)} * 0.3 +
+                        Vec2{(i - 8) * len / 16, 0});
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+void BM_BrushRender6000(benchmark::State& state) {
+  HeadlessGlContext gl(640, 480);
+  gl.bind();
+  BrushRenderer r(bristle_brushes(6, 1));
+  const auto strokes = curved_strokes();
+  for (auto _ : state) {
+    r.draw(strokes, {0, 0, 640, 480}, cv::Scalar(230, 230, 230));
+    gl.finish();
+  }
+  state.counters["vertices"] = static_cast<double>(r.last_vertices());
+}
+BENCHMARK(BM_BrushRender6000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_PaintStarryNight(benchmark::State& state) {
+  const std::string dir = std::string(INKFLOW_SOURCE_DIR) + "/samples/starry_night";
+  const cv::Mat img = read_image_bgr(dir + "/starry_night.jpg");
+  const PaintConfig c = read_paint_config(dir + "/paint.json");
+  NullProgress np;
+  std::size_t strokes = 0;
+  for (auto _ : state) strokes = pipeline::paint_image(img, c, std::nullopt, np).strokes.size();
+  state.counters["strokes"] = static_cast<double>(strokes);
+}
+BENCHMARK(BM_PaintStarryNight)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+}  // namespace
