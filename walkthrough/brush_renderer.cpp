@@ -29,16 +29,19 @@ namespace {
 constexpr int kFloats = 9;  // position 2, uv 2, colour 3, alpha 1, layer 1
 
 /// Spine points at most `spacing` apart are merged: a strip of few quads.
-Polyline thinned(const Polyline& spine, double spacing) {
-  if (spine.size() <= 2) return spine;
-  Polyline out{spine.front()};
+void thinned(const Polyline& spine, double spacing, Polyline& out) {
+  out.clear();
+  if (spine.size() <= 2) {
+    out = spine;
+    return;
+  }
+  out.push_back(spine.front());
   double run = 0;
   for (std::size_t k = 1; k + 1 < spine.size(); ++k) {
     run += distance(spine[k], spine[k - 1]);
     if (run >= spacing) out.push_back(spine[k]), run = 0;
   }
   out.push_back(spine.back());
-  return out;
 }
 
 }  // namespace
@@ -139,13 +142,16 @@ void BrushRenderer::draw(const std::vector<BrushStroke>& strokes, const Rect& vi
     d.insert(d.end(), {static_cast<float>(p.x), static_cast<float>(p.y), u, v, s.colour[2],
                        s.colour[1], s.colour[0], static_cast<float>(s.alpha), layer});
   };
+  d.reserve(strokes.size() * 8 * 6 * kFloats);
+  Polyline spine;
+  std::vector<Vec2> st;
+  std::vector<float> u;
   for (const BrushStroke& s : strokes) {
-    BrushStroke t = s;
-    t.spine = thinned(s.spine, std::max(3.0, 1.5 * s.width));
-    const std::vector<Vec2> st = stroke_strip(t);
+    thinned(s.spine, std::max(3.0, 1.5 * s.width), spine);
+    stroke_strip(spine, s.width, s.centre, st);
     const std::size_t n = st.size() / 2;
     if (n < 2) continue;
-    std::vector<float> u(n, 0.f);
+    u.assign(n, 0.f);
     double total = 0;
     for (std::size_t k = 1; k < n; ++k)
       total += distance(0.5 * (st[2 * k] + st[2 * k + 1]), 0.5 * (st[2 * k - 2] + st[2 * k - 1])),

@@ -1,6 +1,7 @@
 #include "app/pipeline/paint_pipeline.h"
 
 #include <algorithm>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -34,7 +35,8 @@ PaintRegions paint_regions(const cv::Mat& image, const PaintConfig& c) {
   std::vector<int> now(segments);
   for (int k = 0; k < segments; ++k) now[k] = out.labels.labels.at<int>(first[k]);
   out.settings.assign(out.labels.count, c.defaults);
-  const cv::Mat cleaned = cleaned_sobel(image, c.globals.edges);
+  out.cleaned = cleaned_sobel(image, c.globals.edges);
+  const cv::Mat& cleaned = out.cleaned;
   for (std::size_t k = 0; k < c.selectors.size(); ++k) {
     const RegionSelector& s = c.selectors[k];
     if (!s.ids.empty()) {
@@ -112,22 +114,28 @@ PaintResult paint_image(const cv::Mat& image, const PaintConfig& c,
   progress.report("regions", 0.0);
   out.regions = paint_regions(image, c);
   progress.report("regions", 1.0);
-  const cv::Mat cleaned = cleaned_sobel(image, c.globals.edges);
+  const cv::Mat& cleaned = out.regions.cleaned;
   const int n = out.regions.labels.count;
-  for (int k = 0; k < n; ++k) {
-    progress.report("fields and strokes", static_cast<double>(k) / n);
-    const cv::Mat mask = out.regions.labels.labels == k;
-    if (cv::countNonZero(mask) == 0) {
-      out.fields.emplace_back();
-      continue;
-    }
-    const RegionPaint& s = out.regions.settings[k];
-    out.fields.push_back(region_field(image, mask, s, c.globals.cell, stream_key(seed, k)));
-    std::vector<BrushStroke> st =
-        place_strokes(image, out.regions.labels.labels, k, out.fields.back(), cleaned, s.strokes,
-                      stream_key(seed, 0x7061696eULL /* "pain" */));
-    out.strokes.insert(out.strokes.end(), st.begin(), st.end());
-  }
+  // Regions are independent: their fields and strokes in parallel (each
+  // region's random choices come from its own stream, so the result does
+  // not depend on the threads), gathered in region order.
+  out.fields.assign(n, FlowGrid());
+  std::vector<std::vector<BrushStroke>> per(n);
+  progress.report("fields and strokes", 0.0);
+  cv::parallel_for_(
+      cv::Range(0, n),
+      [&](const cv::Range& range) {
+        for (int k = range.start; k < range.end; ++k) {
+          const cv::Mat mask = out.regions.labels.labels == k;
+          if (cv::countNonZero(mask) == 0) continue;
+          const RegionPaint& s = out.regions.settings[k];
+          out.fields[k] = region_field(image, mask, s, c.globals.cell, stream_key(seed, k));
+          per[k] = place_strokes(image, out.regions.labels.labels, k, out.fields[k], cleaned,
+                                 s.strokes, stream_key(seed, 0x7061696eULL /* "pain" */));
+        }
+      },
+      n);
+  for (auto& st : per) out.strokes.insert(out.strokes.end(), st.begin(), st.end());
   progress.report("fields and strokes", 1.0);
   // A seeded drawing order (no region painted wholly over another).
   RandomStream rng(stream_key(seed, 0x6f726472ULL /* "ordr" */));

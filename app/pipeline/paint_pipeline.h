@@ -28,6 +28,7 @@ namespace inkflow::pipeline {
 struct PaintRegions {
   RegionLabels labels;
   std::vector<RegionPaint> settings;
+  cv::Mat cleaned;  ///< the image's cleaned Sobel values (CV_32F), for clipping
 };
 PaintRegions paint_regions(const cv::Mat& image, const PaintConfig& config);
 

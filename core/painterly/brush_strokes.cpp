@@ -151,21 +151,26 @@ std::vector<BrushStroke> place_strokes(const cv::Mat& image, const cv::Mat& labe
   return out;
 }
 
-std::vector<Vec2> stroke_strip(const BrushStroke& s) {
-  std::vector<Vec2> out;
-  const auto& sp = s.spine;
+void stroke_strip(const Polyline& sp, double width, const Vec2& centre, std::vector<Vec2>& out) {
+  out.clear();
   if (sp.size() < 2) {
     // A stroke clipped to its centre: a square dab.
-    const Vec2 c = sp.empty() ? s.centre : sp[0], h{0.5 * s.width, 0}, v{0, 0.5 * s.width};
-    return {c - h - v, c - h + v, c + h - v, c + h + v};
+    const Vec2 c = sp.empty() ? centre : sp[0], h{0.5 * width, 0}, v{0, 0.5 * width};
+    out = {c - h - v, c - h + v, c + h - v, c + h + v};
+    return;
   }
   for (std::size_t k = 0; k < sp.size(); ++k) {
     const Vec2 a = sp[k > 0 ? k - 1 : 0], b = sp[std::min(k + 1, sp.size() - 1)];
     const Vec2 t = norm(b - a) > 1e-9 ? normalized(b - a) : Vec2{1, 0};
-    const Vec2 n = perp(t) * (0.5 * s.width);
+    const Vec2 n = perp(t) * (0.5 * width);
     out.push_back(sp[k] + n);
     out.push_back(sp[k] - n);
   }
+}
+
+std::vector<Vec2> stroke_strip(const BrushStroke& s) {
+  std::vector<Vec2> out;
+  stroke_strip(s.spine, s.width, s.centre, out);
   return out;
 }
 

@@ -102,4 +102,9 @@ std::vector<BrushStroke> place_strokes(const cv::Mat& image, const cv::Mat& labe
 /// points ±width/2 along the spine's normal (left, right, left, right, ...).
 std::vector<Vec2> stroke_strip(const BrushStroke& stroke);
 
+/// The same for a spine and a width into out (cleared first; reused by
+/// renderers drawing many strokes). centre: the dab's place when the spine
+/// has fewer than 2 points.
+void stroke_strip(const Polyline& spine, double width, const Vec2& centre, std::vector<Vec2>& out);
+
 }  // namespace inkflow

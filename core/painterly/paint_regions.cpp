@@ -15,15 +15,21 @@ namespace {
 RegionLabels renumber(const cv::Mat& labels) {
   RegionLabels out;
   out.labels = cv::Mat(labels.size(), CV_32S);
-  std::map<int, int> id;
-  for (int y = 0; y < labels.rows; ++y)
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(labels, &lo, &hi);
+  INKFLOW_CHECK(lo >= 0);
+  std::vector<int> id(static_cast<std::size_t>(hi) + 1, -1);
+  int next = 0;
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* in = labels.ptr<int>(y);
+    int* o = out.labels.ptr<int>(y);
     for (int x = 0; x < labels.cols; ++x) {
-      const int l = labels.at<int>(y, x);
-      auto it = id.find(l);
-      if (it == id.end()) it = id.emplace(l, static_cast<int>(id.size())).first;
-      out.labels.at<int>(y, x) = it->second;
+      int& v = id[in[x]];
+      if (v < 0) v = next++;
+      o[x] = v;
     }
-  out.count = static_cast<int>(id.size());
+  }
+  out.count = next;
   return out;
 }
 
