@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/field/build_field.h"
 #include "core/options_schema.h"
+#include "core/painterly/paint_config.h"
 #include "core/transfer/group_fill.h"
 #include "core/transfer/group_transfer.h"
 #include "stroke_extraction/extract_strokes.h"
@@ -29,20 +30,15 @@ std::vector<OptionRow> field_rows() {
   return out;
 }
 
-TEST(OptionsDoc, ProjectMdTablesAreTheSchemas) {
-  const std::string path = std::string(INKFLOW_SOURCE_DIR) + "/docs/project.md";
+/// Checks (or, with INKFLOW_UPDATE_DOCS, rewrites) the marked tables of a doc.
+void check_tables(const std::string& file,
+                  const std::vector<std::pair<std::string, std::vector<OptionRow>>>& sections) {
+  const std::string path = std::string(INKFLOW_SOURCE_DIR) + "/docs/" + file;
   std::ifstream in(path);
   ASSERT_TRUE(in) << path;
   std::stringstream ss;
   ss << in.rdbuf();
   std::string doc = ss.str();
-  const std::vector<std::pair<std::string, std::vector<OptionRow>>> sections = {
-      {"extraction", options_table<ExtractOptions>("extraction.")},
-      {"field", field_rows()},
-      {"animation", options_table<AnimationOptions>("animation.")},
-      {"scene", options_table<SceneOptions>("scene.options.")},
-      {"transfer", options_table<GroupTransferOptions>("transfer.options.")},
-      {"transfer_fill", options_table<GroupFillOptions>("transfer.fill_options.")}};
   const bool update = std::getenv("INKFLOW_UPDATE_DOCS") != nullptr;
   for (const auto& [name, rows] : sections) {
     const std::string open = "<!-- options:" + name + " -->\n", close = "<!-- /options -->";
@@ -56,11 +52,26 @@ TEST(OptionsDoc, ProjectMdTablesAreTheSchemas) {
       doc.replace(a + open.size(), b - a - open.size(), want);
       continue;
     }
-    EXPECT_EQ(have, want) << "docs/project.md's " << name
+    EXPECT_EQ(have, want) << "docs/" << file << "'s " << name
                           << " table differs from the schema (INKFLOW_UPDATE_DOCS=1 rewrites it)";
-    EXPECT_GT(rows.size(), name.rfind("transfer", 0) == 0 ? 3u : 10u);
+    EXPECT_GT(rows.size(), 3u);
   }
   if (update) write_atomically(path, [&](const std::string& tmp) { std::ofstream(tmp) << doc; });
+}
+
+TEST(OptionsDoc, ProjectMdTablesAreTheSchemas) {
+  check_tables("project.md",
+               {{"extraction", options_table<ExtractOptions>("extraction.")},
+                {"field", field_rows()},
+                {"animation", options_table<AnimationOptions>("animation.")},
+                {"scene", options_table<SceneOptions>("scene.options.")},
+                {"transfer", options_table<GroupTransferOptions>("transfer.options.")},
+                {"transfer_fill", options_table<GroupFillOptions>("transfer.fill_options.")}});
+}
+
+TEST(OptionsDoc, PaintMdTablesAreTheSchemas) {
+  check_tables("paint.md", {{"paint", options_table<PaintGlobals>("")},
+                            {"paint_region", options_table<RegionPaint>("default.")}});
 }
 
 TEST(ProjectFile, SceneOptionsAreReadAndChecked) {

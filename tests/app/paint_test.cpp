@@ -122,6 +122,11 @@ TEST(BrushRenderer, AStrokeLandsOnItsSpineInItsColour) {
   EXPECT_GT(mid[2], 150);  // red
   EXPECT_LT(mid[0], 120);
   EXPECT_EQ(off, cv::Vec3b(255, 255, 255));
+  // With the source behind, the canvas is the source (no stroke over it).
+  cv::Mat src(100, 200, CV_8UC3);
+  cv::randu(src, cv::Scalar::all(0), cv::Scalar::all(255));
+  r.draw({}, {0, 0, 200, 100}, cv::Scalar(255, 255, 255), src);
+  EXPECT_LE(cv::norm(gl.read_pixels(), src, cv::NORM_INF), 1.0);
   // The coverage pass is white where the stroke is, black elsewhere.
   r.draw({s}, {0, 0, 200, 100}, cv::Scalar(255, 255, 255), cv::Mat(), true);
   const cv::Mat cov = gl.read_pixels();
