@@ -1,0 +1,98 @@
+#include "core/field/horn_schunck.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "core/error.h"
+
+namespace inkflow {
+
+namespace {
+
+cv::Mat to_grey(const cv::Mat& m) {
+  cv::Mat g;
+  if (m.type() == CV_8UC3)
+    cv::cvtColor(m, g, cv::COLOR_BGR2GRAY);
+  else
+    g = m;
+  cv::Mat f;
+  g.convertTo(f, CV_32F);
+  return f;
+}
+
+/// b warped back by the flow: b(x + u(x)), bilinear, edges replicated.
+cv::Mat warp(const cv::Mat& b, const cv::Mat& u, const cv::Mat& v) {
+  cv::Mat mx(b.size(), CV_32F), my(b.size(), CV_32F);
+  for (int y = 0; y < b.rows; ++y)
+    for (int x = 0; x < b.cols; ++x) {
+      mx.at<float>(y, x) = x + u.at<float>(y, x);
+      my.at<float>(y, x) = y + v.at<float>(y, x);
+    }
+  cv::Mat out;
+  cv::remap(b, out, mx, my, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  return out;
+}
+
+void solve_level(const cv::Mat& a, const cv::Mat& b, cv::Mat& u, cv::Mat& v,
+                 const HornSchunckOptions& o) {
+  // Horn–Schunck's neighbour average: 1/6 at the edges, 1/12 at the corners.
+  const cv::Mat avg = (cv::Mat_<float>(3, 3) << 1.f / 12, 1.f / 6, 1.f / 12, 1.f / 6, 0.f, 1.f / 6,
+                       1.f / 12, 1.f / 6, 1.f / 12);
+  const float a2 = static_cast<float>(o.alpha * o.alpha);
+  for (int w = 0; w < o.warps; ++w) {
+    const cv::Mat bw = warp(b, u, v);
+    cv::Mat ax, ay, bx, by;
+    cv::Sobel(a, ax, CV_32F, 1, 0, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
+    cv::Sobel(a, ay, CV_32F, 0, 1, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
+    cv::Sobel(bw, bx, CV_32F, 1, 0, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
+    cv::Sobel(bw, by, CV_32F, 0, 1, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
+    const cv::Mat ix = 0.5 * (ax + bx), iy = 0.5 * (ay + by);
+    // Linearised round the current flow (u0, v0): I_x u + I_y v + c = 0.
+    const cv::Mat c = (bw - a) - ix.mul(u) - iy.mul(v);
+    cv::Mat den = ix.mul(ix) + iy.mul(iy) + a2;
+    cv::Mat ub, vb;
+    for (int it = 0; it < o.iterations; ++it) {
+      cv::filter2D(u, ub, CV_32F, avg, {-1, -1}, 0, cv::BORDER_REPLICATE);
+      cv::filter2D(v, vb, CV_32F, avg, {-1, -1}, 0, cv::BORDER_REPLICATE);
+      const cv::Mat r = (ix.mul(ub) + iy.mul(vb) + c) / den;
+      u = ub - ix.mul(r);
+      v = vb - iy.mul(r);
+    }
+  }
+}
+
+}  // namespace
+
+cv::Mat horn_schunck_flow(const cv::Mat& a_in, const cv::Mat& b_in, const HornSchunckOptions& o) {
+  INKFLOW_CHECK(a_in.size() == b_in.size() && !a_in.empty());
+  cv::Mat a = to_grey(a_in), b = to_grey(b_in);
+  if (o.sigma > 0) {
+    cv::GaussianBlur(a, a, {0, 0}, o.sigma);
+    cv::GaussianBlur(b, b, {0, 0}, o.sigma);
+  }
+  std::vector<cv::Mat> pa{a}, pb{b};
+  for (int l = 1; l < o.levels; ++l) {
+    if (std::min(pa.back().cols, pa.back().rows) < 32) break;
+    cv::Mat da, db;
+    cv::pyrDown(pa.back(), da);
+    cv::pyrDown(pb.back(), db);
+    pa.push_back(da);
+    pb.push_back(db);
+  }
+  cv::Mat u = cv::Mat::zeros(pa.back().size(), CV_32F), v = u.clone();
+  for (int l = static_cast<int>(pa.size()) - 1; l >= 0; --l) {
+    if (u.size() != pa[l].size()) {
+      cv::resize(u, u, pa[l].size(), 0, 0, cv::INTER_LINEAR);
+      cv::resize(v, v, pa[l].size(), 0, 0, cv::INTER_LINEAR);
+      u *= 2.0, v *= 2.0;
+    }
+    solve_level(pa[l], pb[l], u, v, o);
+  }
+  cv::Mat out;
+  cv::merge(std::vector<cv::Mat>{u, v}, out);
+  return out;
+}
+
+}  // namespace inkflow
