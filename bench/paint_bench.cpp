@@ -8,6 +8,7 @@
 #include "app/pipeline/paint_pipeline.h"
 #include "core/image_io.h"
 #include "core/painterly/bristle_brush.h"
+#include "core/painterly/density_control.h"
 #include "core/random_stream.h"
 #include "walkthrough/brush_renderer.h"
 #include "walkthrough/headless_gl.h"
@@ -61,5 +62,26 @@ void BM_PaintStarryNight(benchmark::State& state) {
   state.counters["strokes"] = static_cast<double>(strokes);
 }
 BENCHMARK(BM_PaintStarryNight)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+/// One frame's density control over 10,000 strokes at 640 x 360: Halton
+/// centres jittered, so some pairs are close and some triangles large.
+void BM_DensityControl10000(benchmark::State& state) {
+  std::vector<Vec2> pts;
+  std::vector<double> ages;
+  RandomStream rng(9);
+  for (const Vec2& h : halton_points(10000))
+    pts.push_back({h.x * 640 + rng.uniform(-2, 2), h.y * 360 + rng.uniform(-2, 2)}),
+        ages.push_back(rng.uniform(0, 100));
+  for (auto& p : pts) p.x = std::clamp(p.x, 0.0, 639.9), p.y = std::clamp(p.y, 0.0, 359.9);
+  DensityOptions o;
+  o.max_area = 40;
+  std::size_t edits = 0;
+  for (auto _ : state) {
+    const DensityEdit e = density_control(pts, ages, {640, 360}, o);
+    edits = e.inserted.size() + e.removed.size();
+  }
+  state.counters["edits"] = static_cast<double>(edits);
+}
+BENCHMARK(BM_DensityControl10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
