@@ -47,10 +47,14 @@ DensityEdit density_control(const std::vector<Vec2>& centres, const std::vector<
   DensityEdit out;
   std::vector<char> gone(centres.size(), 0);
   const double d2 = o.min_distance * o.min_distance;
-  // Deletions: the closest pairs are Delaunay edges; rebuild until none is left.
+  // Deletions: the closest pairs are Delaunay edges. One triangulation,
+  // the losers removed from it, its edges scanned again until none is close.
+  Delaunay dt = triangulate(centres, gone, image);
+  std::vector<Delaunay::Vertex_handle> handle(centres.size());
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+    if (v->info() >= 0) handle[v->info()] = v;
   for (int round = 0; round < 16; ++round) {
-    const Delaunay dt = triangulate(centres, gone, image);
-    bool any = false;
+    std::vector<int> losers;
     for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
       const auto a = e->first->vertex(Delaunay::cw(e->second));
       const auto b = e->first->vertex(Delaunay::ccw(e->second));
@@ -63,14 +67,14 @@ DensityEdit density_control(const std::vector<Vec2>& centres, const std::vector<
       else
         loser = ages[i] < ages[j] ? i : ages[j] < ages[i] ? j : std::max(i, j);
       gone[loser] = 1;
-      any = true;
+      losers.push_back(loser);
     }
-    if (!any) break;
+    if (losers.empty()) break;
+    for (int k : losers) dt.remove(handle[k]);
   }
   for (std::size_t k = 0; k < centres.size(); ++k)
     if (gone[k]) out.removed.push_back(static_cast<int>(k));
-  // Insertions: circumcentres of the large triangles, into the live triangulation.
-  Delaunay dt = triangulate(centres, gone, image);
+  // Insertions: circumcentres of the large triangles, into the same triangulation.
   const double W = image.width, H = image.height;
   for (int round = 0; round < o.max_rounds; ++round) {
     // Each large triangle's circumcentre (pulled inside the image); when that
