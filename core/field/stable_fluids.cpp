@@ -85,20 +85,26 @@ FluidSolver::FluidSolver(int nx, int ny, const Rect& region,
   for (auto* a : {&w_, &aw_, &fx_, &fy_}) a->assign(solid_.size(), 0.f);
 }
 
-void FluidSolver::set_drive(const FlowGrid& d) {
+void FluidSolver::cells_to_faces(const FlowGrid& d, std::vector<float>& fu,
+                                 std::vector<float>& fv) const {
   INKFLOW_CHECK(d.nx == nx_ && d.ny == ny_);
+  fu.assign(u_.size(), 0.f);
+  fv.assign(v_.size(), 0.f);
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i <= nx_; ++i) {
       const int a = std::max(i - 1, 0), b = std::min(i, nx_ - 1);
-      drive_u_[static_cast<std::size_t>(j) * (nx_ + 1) + i] =
+      fu[static_cast<std::size_t>(j) * (nx_ + 1) + i] =
           0.5f * (d.u[d.index(a, j)] + d.u[d.index(b, j)]);
     }
   for (int j = 0; j <= ny_; ++j)
     for (int i = 0; i < nx_; ++i) {
       const int a = std::max(j - 1, 0), b = std::min(j, ny_ - 1);
-      drive_v_[static_cast<std::size_t>(j) * nx_ + i] =
-          0.5f * (d.v[d.index(i, a)] + d.v[d.index(i, b)]);
+      fv[static_cast<std::size_t>(j) * nx_ + i] = 0.5f * (d.v[d.index(i, a)] + d.v[d.index(i, b)]);
     }
+}
+
+void FluidSolver::set_drive(const FlowGrid& d) {
+  cells_to_faces(d, drive_u_, drive_v_);
 }
 
 void FluidSolver::set_velocity(const FlowGrid& d) {
@@ -157,21 +163,7 @@ void FluidSolver::set_force(const FlowGrid& f) {
     force_u_.clear(), force_v_.clear();
     return;
   }
-  INKFLOW_CHECK(f.nx == nx_ && f.ny == ny_);
-  force_u_.assign(u_.size(), 0.f);
-  force_v_.assign(v_.size(), 0.f);
-  for (int j = 0; j < ny_; ++j)
-    for (int i = 0; i <= nx_; ++i) {
-      const int a = std::max(i - 1, 0), b = std::min(i, nx_ - 1);
-      force_u_[static_cast<std::size_t>(j) * (nx_ + 1) + i] =
-          0.5f * (f.u[f.index(a, j)] + f.u[f.index(b, j)]);
-    }
-  for (int j = 0; j <= ny_; ++j)
-    for (int i = 0; i < nx_; ++i) {
-      const int a = std::max(j - 1, 0), b = std::min(j, ny_ - 1);
-      force_v_[static_cast<std::size_t>(j) * nx_ + i] =
-          0.5f * (f.v[f.index(i, a)] + f.v[f.index(i, b)]);
-    }
+  cells_to_faces(f, force_u_, force_v_);
 }
 
 void FluidSolver::set_moving_objects(std::vector<MovingObject> objects) {

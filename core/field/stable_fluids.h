@@ -150,6 +150,8 @@ class FluidSolver {
   double last_change_ = 0;
 
   void apply_forces();
+  /// Cell-centred values averaged onto the faces (u: (nx + 1) * ny, v: nx * (ny + 1)).
+  void cells_to_faces(const FlowGrid& cells, std::vector<float>& fu, std::vector<float>& fv) const;
   void divergence_into(std::vector<float>& d, float scale) const;
   void confine_vorticity();
   void diffuse();

@@ -95,6 +95,23 @@ std::vector<int> all_groups(const test::SyntheticProject& sp) {
   return ids;
 }
 
+/// The transferred strokes as the extraction tests' truth (centreline, width).
+std::vector<SynthStroke> as_truth(const std::vector<SkeletalStroke>& strokes) {
+  std::vector<SynthStroke> truth;
+  for (const auto& s : strokes) {
+    SynthStroke ts;
+    ts.id = s.id;
+    ts.centreline = resample_polyline(s.skeleton, 1.0);
+    const std::vector<double> arc = cumulative_arc_length(s.skeleton);
+    for (const Vec2& q : ts.centreline) {
+      const PolylineProjection pr = project_onto_polyline(q, s.skeleton, arc);
+      ts.width.push_back(s.width[std::min(pr.segment, s.width.size() - 1)]);
+    }
+    truth.push_back(std::move(ts));
+  }
+  return truth;
+}
+
 TEST(Transfer, PlacedGroupsKeepTheirInkTakeThePapersToneAndExtractAgain) {
   std::vector<int> ids;
   const Transferred t = run("place", [&](pipeline::TransferRequest& rq) {
@@ -160,19 +177,7 @@ TEST(Transfer, PlacedGroupsKeepTheirInkTakeThePapersToneAndExtractAgain) {
   }
   // Extraction on the composite, scored as the extraction tests score:
   // the transferred strokes are the truth.
-  std::vector<SynthStroke> truth;
-  for (const auto& s : moved.strokes) {
-    SynthStroke ts;
-    ts.id = s.id;
-    ts.centreline = resample_polyline(s.skeleton, 1.0);
-    const std::vector<double> arc = cumulative_arc_length(s.skeleton);
-    for (const Vec2& q : ts.centreline) {
-      const PolylineProjection pr = project_onto_polyline(q, s.skeleton, arc);
-      const std::size_t k = std::min(pr.segment, s.width.size() - 1);
-      ts.width.push_back(s.width[k]);
-    }
-    truth.push_back(std::move(ts));
-  }
+  const std::vector<SynthStroke> truth = as_truth(moved.strokes);
   const StrokeSet found = extract_strokes(composite, {p.regions, p.polygons},
                                           ExtractOptions().with_json(p.extraction, t.project));
   const testing::ExtractionScore sc = testing::score_extraction(truth, found.strokes);
@@ -251,23 +256,6 @@ TEST(Transfer, FillTilesTheWaterPolygonNoDenserThanTheSource) {
   // The record holds what repeats the run.
   EXPECT_EQ(p.transfer["fill_options"]["seed"].get<int>(), 5);
   EXPECT_EQ(static_cast<int>(p.transfer["placements"].size()), t.summary.placements);
-}
-
-/// The transferred strokes as the extraction tests' truth (centreline, width).
-std::vector<SynthStroke> as_truth(const std::vector<SkeletalStroke>& strokes) {
-  std::vector<SynthStroke> truth;
-  for (const auto& s : strokes) {
-    SynthStroke ts;
-    ts.id = s.id;
-    ts.centreline = resample_polyline(s.skeleton, 1.0);
-    const std::vector<double> arc = cumulative_arc_length(s.skeleton);
-    for (const Vec2& q : ts.centreline) {
-      const PolylineProjection pr = project_onto_polyline(q, s.skeleton, arc);
-      ts.width.push_back(s.width[std::min(pr.segment, s.width.size() - 1)]);
-    }
-    truth.push_back(std::move(ts));
-  }
-  return truth;
 }
 
 TEST(Transfer, TheBundledBlankLakeIsFilledFromLanYingsRipples) {
