@@ -1,5 +1,6 @@
 #include "core/video_reader.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/av_error.h"
@@ -57,6 +58,17 @@ VideoReader::VideoReader(const std::string& path) : impl_(std::make_unique<Impl>
 }
 
 VideoReader::~VideoReader() = default;
+
+int VideoReader::frame_count() const {
+  const AVStream* st = impl_->fmt->streams[impl_->stream];
+  if (st->nb_frames > 0) return static_cast<int>(st->nb_frames);
+  const double f = fps();
+  if (st->duration > 0 && f > 0)
+    return static_cast<int>(std::lround(st->duration * av_q2d(st->time_base) * f));
+  if (impl_->fmt->duration > 0 && f > 0)
+    return static_cast<int>(std::lround(impl_->fmt->duration / double(AV_TIME_BASE) * f));
+  return 0;
+}
 
 std::optional<cv::Mat> VideoReader::next() {
   Impl& m = *impl_;

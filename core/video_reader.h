@@ -29,6 +29,9 @@ class VideoReader {
   int height() const;
   /// Frames per second (the stream's average rate; 0 when unknown).
   double fps() const;
+  /// Frames the container says the stream holds (its frame count, else its
+  /// duration times fps, rounded); 0 when it says neither.
+  int frame_count() const;
   /// The codec's name ("h264", "vp9", ...).
   std::string codec() const;
   /// The stream's colour tags as "primaries/transfer/matrix/range" in

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
 
@@ -43,6 +44,45 @@ struct PainterlyFluidOptions {
     v("barrier", barrier, {"", {}, "the region's border stops the flow (else ignored)"});
     v("seed", seed, {"", {}, "the initial noise"});
   }
+};
+
+/// A region's fluid over time (painterly animation, issue 16): made as
+/// painterly_fluid_field starts it, then stepped once per frame. Not
+/// copyable (owns the solver).
+class PainterlyFluid {
+ public:
+  /// As painterly_fluid_field, without the steps.
+  PainterlyFluid(const cv::Mat& mask, int nx, int ny, const Rect& region,
+                 const PainterlyFluidOptions& options, const FlowGrid* drive = nullptr,
+                 const VortexOptions* vortices = nullptr);
+  ~PainterlyFluid();
+  PainterlyFluid(const PainterlyFluid&) = delete;
+  PainterlyFluid& operator=(const PainterlyFluid&) = delete;
+
+  /// One step of one frame: the vortex particles' force, the solver's step,
+  /// then the particles move (when advected).
+  void step();
+  /// The velocity at the cell centres, px/frame; 0 outside the mask.
+  FlowGrid field() const;
+  /// A new mask (a region re-grown or read for this frame; same size): the
+  /// solver is rebuilt on its solids from the current velocity (projected),
+  /// the particles pushed back inside. No-op when the solids are the same.
+  void set_mask(const cv::Mat& mask);
+
+  /// The state a checkpoint holds: face velocities, pressure, particles.
+  struct State {
+    std::vector<float> u, v, p;
+    std::vector<VortexParticle> particles;
+  };
+  State state() const;
+  /// Restores a state() of a fluid made with the same arguments.
+  /// INKFLOW_CHECKs the sizes.
+  void set_state(const State& state);
+  const std::vector<VortexParticle>& particles() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// The region's fluid field on nx x ny cells over region (painting

@@ -121,6 +121,9 @@ class FluidSolver {
   const std::vector<float>& v_faces() const { return v_; }
   std::vector<float>& u_faces() { return u_; }
   std::vector<float>& v_faces() { return v_; }
+  /// The pressure the next projection starts from (cells; checkpoints).
+  const std::vector<float>& pressure() const { return p_; }
+  std::vector<float>& pressure() { return p_; }
   const std::vector<unsigned char>& solid() const { return solid_; }
   int nx() const { return nx_; }
   int ny() const { return ny_; }

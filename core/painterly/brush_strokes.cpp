@@ -27,7 +27,15 @@ float at_float(const cv::Mat& m, const Vec2& p) {
   return m.at<float>(y, x);
 }
 
-cv::Vec3f bilinear_colour(const cv::Mat& image, const Vec2& p) {
+Vec2 rotate_deg(const Vec2& d, double deg) {
+  const double a = deg * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+  return {c * d.x - s * d.y, s * d.x + c * d.y};
+}
+
+}  // namespace
+
+cv::Vec3f image_colour(const cv::Mat& image, const Vec2& p) {
+  INKFLOW_CHECK(image.type() == CV_8UC3 && !image.empty());
   const double x = std::clamp(p.x - 0.5, 0.0, image.cols - 1.0);
   const double y = std::clamp(p.y - 0.5, 0.0, image.rows - 1.0);
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
@@ -43,12 +51,25 @@ cv::Vec3f bilinear_colour(const cv::Mat& image, const Vec2& p) {
   return c;
 }
 
-Vec2 rotate_deg(const Vec2& d, double deg) {
-  const double a = deg * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
-  return {c * d.x - s * d.y, s * d.x + c * d.y};
+BrushStroke draw_stroke(const Vec2& centre, int region, const StrokeStyle& st, RandomStream& rng) {
+  BrushStroke s;
+  s.centre = centre;
+  s.region = region;
+  s.brush = st.brush;
+  s.width = rng.uniform(st.width_min, std::max(st.width_min, st.width_max));
+  s.length = rng.uniform(st.length_min, std::max(st.length_min, st.length_max));
+  s.d_intensity = rng.uniform(-st.intensity_jitter, st.intensity_jitter);
+  for (int k = 0; k < 3; ++k)
+    s.d_colour[k] = static_cast<float>(rng.uniform(-st.colour_jitter, st.colour_jitter));
+  s.d_angle = rng.uniform(-st.angle_jitter_deg, st.angle_jitter_deg);
+  return s;
 }
 
-}  // namespace
+void set_base_colour(BrushStroke& s, const cv::Vec3f& base) {
+  for (int k = 0; k < 3; ++k)
+    s.colour[k] =
+        std::clamp(base[k] + static_cast<float>(s.d_intensity) + s.d_colour[k], 0.0f, 1.0f);
+}
 
 std::vector<Vec2> halton_points(int n, const Vec2& offset) {
   std::vector<Vec2> out;
@@ -131,20 +152,8 @@ std::vector<BrushStroke> place_strokes(const cv::Mat& image, const cv::Mat& labe
   for (const Vec2& h : halton_points(n, offset)) {
     const Vec2 c{box.x + h.x * box.width, box.y + h.y * box.height};
     if (labels.at<int>(static_cast<int>(c.y), static_cast<int>(c.x)) != region) continue;
-    BrushStroke s;
-    s.centre = c;
-    s.region = region;
-    s.brush = st.brush;
-    s.width = rng.uniform(st.width_min, std::max(st.width_min, st.width_max));
-    s.length = rng.uniform(st.length_min, std::max(st.length_min, st.length_max));
-    s.d_intensity = rng.uniform(-st.intensity_jitter, st.intensity_jitter);
-    for (int k = 0; k < 3; ++k)
-      s.d_colour[k] = static_cast<float>(rng.uniform(-st.colour_jitter, st.colour_jitter));
-    s.d_angle = rng.uniform(-st.angle_jitter_deg, st.angle_jitter_deg);
-    const cv::Vec3f base = bilinear_colour(image, c);
-    for (int k = 0; k < 3; ++k)
-      s.colour[k] =
-          std::clamp(base[k] + static_cast<float>(s.d_intensity) + s.d_colour[k], 0.0f, 1.0f);
+    BrushStroke s = draw_stroke(c, region, st, rng);
+    set_base_colour(s, image_colour(image, c));
     s.spine = trace_spine(c, s.length, field, labels, region, cleaned, st, s.d_angle);
     out.push_back(std::move(s));
   }

@@ -17,6 +17,7 @@
 #include "core/field/flow_grid.h"
 #include "core/geometry.h"
 #include "core/options_schema.h"
+#include "core/random_stream.h"
 
 namespace inkflow {
 
@@ -80,6 +81,19 @@ struct BrushStroke {
 /// The first n points of the 2D Halton sequence (bases 2 and 3) in [0, 1)²,
 /// shifted by offset modulo 1 (Cranley–Patterson rotation).
 std::vector<Vec2> halton_points(int n, const Vec2& offset = {0, 0});
+
+/// The image's colour (CV_8UC3) at p (painting pixels; bilinear between
+/// pixel centres, clamped at the border), BGR in [0, 1].
+cv::Vec3f image_colour(const cv::Mat& image, const Vec2& p);
+
+/// A new stroke of region at centre: width, length and its constant deltas
+/// drawn from style with rng (in that order); no colour and no spine yet.
+BrushStroke draw_stroke(const Vec2& centre, int region, const StrokeStyle& style,
+                        RandomStream& rng);
+
+/// s.colour = base (BGR in [0, 1], the image's colour under the stroke) plus
+/// the stroke's intensity and colour deltas, clamped to [0, 1].
+void set_base_colour(BrushStroke& s, const cv::Vec3f& base);
 
 /// A stroke's centre line through field from centre: forward and backward
 /// in steps of half a cell until length / 2 each way or clipped. labels

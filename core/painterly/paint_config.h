@@ -28,6 +28,7 @@
 #include "core/painterly/brush_strokes.h"
 #include "core/painterly/cleaned_sobel.h"
 #include "core/painterly/paint_regions.h"
+#include "core/painterly/stroke_animation.h"
 
 namespace inkflow {
 
@@ -42,8 +43,14 @@ struct RegionPaint {
   HybridOptions hybrid;
   StrokeStyle strokes;
   /// Animation: a stroke is repainted when the SSD between its colour and
-  /// the image's under it exceeds this (per channel, [0, 1] units; 0 = never).
-  double recolour_ssd = 0.01;
+  /// the image's under it exceeds this (summed over channels, [0, 1] units;
+  /// 0 = never; -1 = by the field: 0.12 for fluids, 0.01 for the rest).
+  double recolour_ssd = -1;
+  /// recolour_ssd in force.
+  double recolour_threshold() const {
+    if (recolour_ssd >= 0) return recolour_ssd;
+    return field == "fluid" || field == "vortex" || field == "hybrid" ? 0.12 : 0.01;
+  }
 
   template <class V>
   void visit(V& v) {
@@ -56,7 +63,9 @@ struct RegionPaint {
     v("hybrid", hybrid, {"", {}, "the hybrid blend (hybrid)"});
     v("strokes", strokes, {"", {}, "the region's strokes"});
     v("recolour_ssd", recolour_ssd,
-      {"", Range::between(0, 3), "animation: repaint a stroke when its colour SSD exceeds this"});
+      {"", Range::between(-1, 3),
+       "animation: repaint a stroke when its colour SSD exceeds this (-1: 0.12 for fluids, "
+       "0.01 else)"});
   }
 };
 
@@ -69,6 +78,7 @@ struct PaintGlobals {
   int brushes = 6;                                     ///< procedural bristle brushes made
   CleanedSobelOptions edges;
   MeanShiftOptions segmentation;
+  StrokeAnimationOptions animation;  ///< how `paint` animates (video, or --frames N)
 
   template <class V>
   void visit(V& v) {
@@ -81,6 +91,7 @@ struct PaintGlobals {
     v("brushes", brushes, {"", Range::between(1, 64), "procedural bristle brushes made"});
     v("edges", edges, {"", {}, "the cleaned Sobel values (clipping, region growing)"});
     v("segmentation", segmentation, {"", {}, "mean-shift regions"});
+    v("animation", animation, {"", {}, "animation: stroke motion, fades, density control"});
   }
 };
 
