@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "app/pipeline/paint_animation.h"
 #include "app/pipeline/paint_pipeline.h"
 #include "core/image_io.h"
 #include "core/painterly/bristle_brush.h"
@@ -83,5 +84,27 @@ void BM_DensityControl10000(benchmark::State& state) {
   state.counters["edits"] = static_cast<double>(edits);
 }
 BENCHMARK(BM_DensityControl10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// One whole frame of the bundled clip's painterly animation at 640 x 360
+/// (issue 16): the sky re-grown and its fluid stepped, Horn-Schunck flow for
+/// the rest, advection, density control, fades, recolouring, re-tracing and
+/// the GL render with read-back. Frames 1..47 of the clip are decoded once.
+void BM_PaintAnimationFrame(benchmark::State& state) {
+  const std::string dir = std::string(INKFLOW_SOURCE_DIR) + "/samples/bunny_clip";
+  const PaintConfig config = read_paint_config(dir + "/paint.json");
+  pipeline::PaintFrames frames(dir + "/big_buck_bunny_clip_640x360.mp4", std::nullopt, 48);
+  std::vector<cv::Mat> clip;
+  for (int f = 0; f < 48; ++f) clip.push_back(frames.frame(f).clone());
+  const std::vector<cv::Mat> none(config.selectors.size());
+  pipeline::PaintAnimator a(config, 3, false, frames.size(), frames.identity());
+  a.paint(clip[0], none);
+  int f = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(a.paint(clip[f], none));
+    f = f % 47 + 1;  // 40 iterations: frames 1..40 in order
+  }
+  state.counters["strokes"] = static_cast<double>(a.stroke_count());
+}
+BENCHMARK(BM_PaintAnimationFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(40);
 
 }  // namespace

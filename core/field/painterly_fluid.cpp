@@ -100,6 +100,7 @@ void PainterlyFluid::step() {
   if (!m.particles.empty())
     m.solver->set_force(vortex_force(m.particles, m.nx, m.ny, m.region, m.vortices->epsilon,
                                      m.vortices->core_radius));
+  m.solver->clear_scratch();  // the step depends on the state alone (checkpoints)
   m.solver->step();
   if (!m.particles.empty() && m.vortices->advect)
     step_vortex_particles(m.particles, m.solver->velocity(), m.dist, m.mask, 1.0, *m.vortices);

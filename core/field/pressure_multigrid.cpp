@@ -227,6 +227,12 @@ std::vector<float> PressureMultigrid::apply(const std::vector<float>& p) const {
   return res;
 }
 
+void PressureMultigrid::clear_work() const {
+  for (auto& v : work_) std::fill(v.begin(), v.end(), 0.f);
+  for (const auto& l : levels_)
+    for (auto* v : {&l->x, &l->b, &l->r, &l->tmp}) std::fill(v->begin(), v->end(), 0.f);
+}
+
 PressureSolveReport PressureMultigrid::solve(const std::vector<float>& rhs,
                                              std::vector<float>& p) const {
   const Level& l = *levels_[0];

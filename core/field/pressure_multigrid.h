@@ -73,6 +73,9 @@ class PressureMultigrid {
 
   /// (A p) for tests: nx * ny values.
   std::vector<float> apply(const std::vector<float>& p) const;
+  /// Zeroes every work array (levels and CG vectors), so a solve depends
+  /// only on its arguments (checkpointed runs resume identically).
+  void clear_work() const;
 
   const PressureSolveOptions& options() const { return options_; }
 

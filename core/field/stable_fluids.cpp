@@ -461,6 +461,14 @@ PressureSolveReport FluidSolver::project() {
   return last_projection_;
 }
 
+void FluidSolver::clear_scratch() {
+  for (auto* a :
+       {&u_tmp_, &v_tmp_, &rhs_, &u_prev_, &v_prev_, &w_, &aw_, &fx_, &fy_, &row_a_, &row_b_})
+    std::fill(a->begin(), a->end(), 0.f);
+  std::fill(row_slow_.begin(), row_slow_.end(), 0);
+  pressure_solver_.clear_work();
+}
+
 void FluidSolver::step() {
   apply_forces();
   confine_vorticity();

@@ -102,6 +102,10 @@ class FluidSolver {
   /// Makes the velocity divergence-free with no flow into solids or walls.
   /// The pressure solve starts from the previous step's pressure.
   PressureSolveReport project();
+  /// Zeroes every scratch array of the solver and its pressure solve: the
+  /// next step depends only on the velocity, pressure and settings (what a
+  /// checkpoint holds).
+  void clear_scratch();
   /// Forgets the previous pressure (the next projection starts cold).
   void clear_pressure() { std::fill(p_.begin(), p_.end(), 0.f); }
 

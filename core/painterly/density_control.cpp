@@ -2,7 +2,10 @@
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,8 +33,20 @@ Delaunay triangulate(const std::vector<Vec2>& pts, const std::vector<char>& gone
   for (const auto& [x, y] : {std::pair{0, 0}, std::pair{image.width, 0}, std::pair{0, image.height},
                              std::pair{image.width, image.height}})
     in.emplace_back(Point(x, y), kCorner);
+  // Hilbert order without CGAL's random shuffle (which draws from a global
+  // generator, so a run's triangulation, and with co-circular points its
+  // edits, would depend on what ran before: checkpointed runs must resume
+  // identically), each point located from the last one inserted.
+  CGAL::hilbert_sort(in.begin(), in.end(),
+                     CGAL::Spatial_sort_traits_adapter_2<
+                         Kernel, CGAL::First_of_pair_property_map<std::pair<Point, int>>>());
   Delaunay dt;
-  dt.insert(in.begin(), in.end());  // spatially sorted
+  Delaunay::Face_handle hint;
+  for (const auto& [p, id] : in) {
+    const Delaunay::Vertex_handle v = dt.insert(p, hint);
+    v->info() = id;
+    hint = v->face();
+  }
   return dt;
 }
 

@@ -329,6 +329,31 @@ expect_absent "$tmp/out/pq.png" "$tmp/out/pq.png.json"
 expect 2 "paint: the output is the image" -- "$bin" paint "$tmp/p.png" -c "$tmp/out/paint.json" -o "$tmp/p.png"
 expect_msg "also an input"
 
+# inkflow paint animating (issue 16): a still for N frames, checkpoints, resume
+expect 0 "paint: a still animated" -- "$bin" paint "$tmp/p.png" -c "$tmp/out/paint.json" --frames 6 -o "$tmp/out/anim.mp4" --png-frames "$tmp/out/anim_frames" --checkpoint-every 3
+[ -s "$tmp/out/anim.mp4" ] && [ -s "$tmp/out/anim.mp4.json" ] && [ -s "$tmp/out/anim_frames/frame_000005.png" ] && [ -s "$tmp/out/anim.mp4.checkpoints/frame_000003.ckpt" ] || { echo "FAIL: paint animation wrote no video, frames or checkpoint"; fails=$((fails + 1)); }
+expect 0 "paint: resume from a checkpoint" -- "$bin" paint "$tmp/p.png" -c "$tmp/out/paint.json" --frames 6 --resume "$tmp/out/anim.mp4.checkpoints/frame_000003.ckpt" --png-frames "$tmp/out/anim_resumed"
+for f in 3 4 5; do
+  cmp -s "$tmp/out/anim_frames/frame_00000$f.png" "$tmp/out/anim_resumed/frame_00000$f.png" || { echo "FAIL: resumed frame $f differs"; fails=$((fails + 1)); }
+done
+[ ! -e "$tmp/out/anim_resumed/frame_000002.png" ] || { echo "FAIL: resume painted frames before its checkpoint"; fails=$((fails + 1)); }
+expect 2 "paint: a checkpoint from another run" -- "$bin" paint "$tmp/p.png" -c "$tmp/out/paint.json" --frames 6 --seed 9 --resume "$tmp/out/anim.mp4.checkpoints/frame_000003.ckpt" -o "$tmp/out/other.mp4"
+expect_msg "frame_000003.ckpt"
+expect_msg "seed"
+expect_absent "$tmp/out/other.mp4"
+expect 2 "paint: a still without --frames" -- "$bin" paint "$tmp/p.png" -c "$tmp/out/paint.json" -o "$tmp/out/nof.mp4"
+expect_msg "--frames"
+expect_absent "$tmp/out/nof.mp4"
+echo "not a video" >"$tmp/junk.mp4"
+expect 2 "paint: an unreadable video" -- "$bin" paint "$tmp/junk.mp4" -c "$tmp/out/paint.json" -o "$tmp/out/junkv.mp4"
+expect_msg "junk.mp4"
+expect_absent "$tmp/out/junkv.mp4"
+cp "$tmp/p.png" "$tmp/m_00.png" && cp "$tmp/p.png" "$tmp/m_01.png"
+printf '{"inkflow_paint": 1, "regions": [{"mask": "m_%%02d.png", "field": "fluid"}]}\n' >"$tmp/seqbad.json"
+expect 2 "paint: a mask sequence of another length" -- "$bin" paint "$tmp/p.png" -c "$tmp/seqbad.json" --frames 6 -o "$tmp/out/seqbad.mp4"
+expect_msg "sequence of 2"
+expect_absent "$tmp/out/seqbad.mp4"
+
 # inkflow web: bad input leaves no folder behind
 mkdir -p "$tmp/out/full_exhibit" && echo x >"$tmp/out/full_exhibit/keep.txt"
 expect 2 "web: the exhibit folder is not empty" -- "$bin" web "$tmp/scene.json" -o "$tmp/out/full_exhibit"
