@@ -88,10 +88,15 @@ BENCHMARK(BM_DensityControl10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 /// One whole frame of the bundled clip's painterly animation at 640 x 360
 /// (issue 16): the sky re-grown and its fluid stepped, Horn-Schunck flow for
 /// the rest, advection, density control, fades, recolouring, re-tracing and
-/// the GL render with read-back. Frames 1..47 of the clip are decoded once.
+/// the GL render with read-back, at about 6,000 strokes (the sample's
+/// spacings widened from 4 and 5 to 5 and 6 px). Frames 1..47 of the clip
+/// are decoded once.
 void BM_PaintAnimationFrame(benchmark::State& state) {
   const std::string dir = std::string(INKFLOW_SOURCE_DIR) + "/samples/bunny_clip";
-  const PaintConfig config = read_paint_config(dir + "/paint.json");
+  PaintConfig config = read_paint_config(dir + "/paint.json");
+  // The issue's frame: about 6,000 strokes (the sample draws about 9,000).
+  config.defaults.strokes.spacing = 5;
+  config.settings[0].strokes.spacing = 6;
   pipeline::PaintFrames frames(dir + "/big_buck_bunny_clip_640x360.mp4", std::nullopt, 48);
   std::vector<cv::Mat> clip;
   for (int f = 0; f < 48; ++f) clip.push_back(frames.frame(f).clone());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -51,14 +52,36 @@ void solve_level(const cv::Mat& a, const cv::Mat& b, cv::Mat& u, cv::Mat& v,
     const cv::Mat ix = 0.5 * (ax + bx), iy = 0.5 * (ay + by);
     // Linearised round the current flow (u0, v0): I_x u + I_y v + c = 0.
     const cv::Mat c = (bw - a) - ix.mul(u) - iy.mul(v);
-    cv::Mat den = ix.mul(ix) + iy.mul(iy) + a2;
-    cv::Mat ub, vb;
+    cv::Mat inv_den = 1.0 / (ix.mul(ix) + iy.mul(iy) + a2);
+    // The Jacobi sweeps, fused (one pass a sweep, rows in parallel: every
+    // pixel reads only the last sweep, so the result is the threads' any way).
+    const int W = u.cols, H = u.rows;
+    cv::Mat u2(u.size(), CV_32F), v2(v.size(), CV_32F);
     for (int it = 0; it < o.iterations; ++it) {
-      cv::filter2D(u, ub, CV_32F, avg, {-1, -1}, 0, cv::BORDER_REPLICATE);
-      cv::filter2D(v, vb, CV_32F, avg, {-1, -1}, 0, cv::BORDER_REPLICATE);
-      const cv::Mat r = (ix.mul(ub) + iy.mul(vb) + c) / den;
-      u = ub - ix.mul(r);
-      v = vb - iy.mul(r);
+      cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& rows) {
+        for (int y = rows.start; y < rows.end; ++y) {
+          const int ym = std::max(y - 1, 0), yp = std::min(y + 1, H - 1);
+          const float *u0 = u.ptr<float>(ym), *u1 = u.ptr<float>(y), *u2r = u.ptr<float>(yp);
+          const float *v0 = v.ptr<float>(ym), *v1 = v.ptr<float>(y), *v2r = v.ptr<float>(yp);
+          const float *gx = ix.ptr<float>(y), *gy = iy.ptr<float>(y), *cc = c.ptr<float>(y),
+                      *id = inv_den.ptr<float>(y);
+          float *uo = u2.ptr<float>(y), *vo = v2.ptr<float>(y);
+          auto at = [&](int x, int xm, int xp) {
+            const float ub = (u0[x] + u2r[x] + u1[xm] + u1[xp]) * (1.f / 6) +
+                             (u0[xm] + u0[xp] + u2r[xm] + u2r[xp]) * (1.f / 12);
+            const float vb = (v0[x] + v2r[x] + v1[xm] + v1[xp]) * (1.f / 6) +
+                             (v0[xm] + v0[xp] + v2r[xm] + v2r[xp]) * (1.f / 12);
+            const float r = (gx[x] * ub + gy[x] * vb + cc[x]) * id[x];
+            uo[x] = ub - gx[x] * r;
+            vo[x] = vb - gy[x] * r;
+          };
+          at(0, 0, std::min(1, W - 1));
+          for (int x = 1; x < W - 1; ++x) at(x, x - 1, x + 1);
+          if (W > 1) at(W - 1, W - 2, W - 1);
+        }
+      });
+      std::swap(u, u2);
+      std::swap(v, v2);
     }
   }
 }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "core/error.h"
 
@@ -24,7 +25,17 @@ using Point = Kernel::Point_2;
 
 constexpr int kCorner = -1, kNew = -2;
 
-Delaunay triangulate(const std::vector<Vec2>& pts, const std::vector<char>& gone,
+/// The loser of a close pair i, j: the younger (ties: the later), or the lower.
+int loser_of(int i, int j, const std::vector<double>& ages, const DensityOptions& o) {
+  if (o.remove == "lower") return std::min(i, j);
+  return ages[i] < ages[j] ? i : ages[j] < ages[i] ? j : std::max(i, j);
+}
+
+/// The triangulation of the strokes not gone plus the corners. Strokes at
+/// the same point as one already in (CGAL keeps one vertex) are a pair at
+/// distance 0: the loser is marked gone at once.
+Delaunay triangulate(const std::vector<Vec2>& pts, std::vector<char>& gone,
+                     const std::vector<double>& ages, const DensityOptions& o,
                      const cv::Size& image) {
   std::vector<std::pair<Point, int>> in;
   in.reserve(pts.size() + 4);
@@ -43,9 +54,22 @@ Delaunay triangulate(const std::vector<Vec2>& pts, const std::vector<char>& gone
   Delaunay dt;
   Delaunay::Face_handle hint;
   for (const auto& [p, id] : in) {
+    const std::size_t before = dt.number_of_vertices();
     const Delaunay::Vertex_handle v = dt.insert(p, hint);
-    v->info() = id;
     hint = v->face();
+    if (dt.number_of_vertices() == before) {  // the same point as v's stroke
+      const int old = v->info();
+      if (id < 0 || old < 0) {  // on a corner: the stroke goes
+        if (id >= 0) gone[id] = 1;
+        if (old >= 0) gone[old] = 1, v->info() = id;
+        continue;
+      }
+      const int lose = loser_of(old, id, ages, o);
+      gone[lose] = 1;
+      v->info() = lose == old ? id : old;
+      continue;
+    }
+    v->info() = id;
   }
   return dt;
 }
@@ -62,30 +86,28 @@ DensityEdit density_control(const std::vector<Vec2>& centres, const std::vector<
   DensityEdit out;
   std::vector<char> gone(centres.size(), 0);
   const double d2 = o.min_distance * o.min_distance;
-  // Deletions: the closest pairs are Delaunay edges. One triangulation,
-  // the losers removed from it, its edges scanned again until none is close.
-  Delaunay dt = triangulate(centres, gone, image);
-  std::vector<Delaunay::Vertex_handle> handle(centres.size());
-  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
-    if (v->info() >= 0) handle[v->info()] = v;
-  for (int round = 0; round < 16; ++round) {
-    std::vector<int> losers;
+  // Deletions: the closest pairs are Delaunay edges. Each round takes the
+  // close edges of a fresh triangulation of the strokes left, shortest first
+  // (ties by index: nothing depends on CGAL's internal order), each pair's
+  // loser going unless one of the pair went already; until no edge is close.
+  Delaunay dt;
+  for (int round = 0;; ++round) {
+    dt = triangulate(centres, gone, ages, o, image);
+    std::vector<std::tuple<double, int, int>> close;
     for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
       const auto a = e->first->vertex(Delaunay::cw(e->second));
       const auto b = e->first->vertex(Delaunay::ccw(e->second));
       const int i = a->info(), j = b->info();
-      if (i < 0 || j < 0 || gone[i] || gone[j]) continue;
-      if (CGAL::squared_distance(a->point(), b->point()) >= d2) continue;
-      int loser;
-      if (o.remove == "lower")
-        loser = std::min(i, j);
-      else
-        loser = ages[i] < ages[j] ? i : ages[j] < ages[i] ? j : std::max(i, j);
-      gone[loser] = 1;
-      losers.push_back(loser);
+      if (i < 0 || j < 0) continue;
+      const double d = CGAL::squared_distance(a->point(), b->point());
+      if (d < d2) close.emplace_back(d, std::min(i, j), std::max(i, j));
     }
-    if (losers.empty()) break;
-    for (int k : losers) dt.remove(handle[k]);
+    if (close.empty() || round == 64) break;
+    std::sort(close.begin(), close.end());
+    for (const auto& [d, i, j] : close) {
+      if (gone[i] || gone[j]) continue;
+      gone[loser_of(i, j, ages, o)] = 1;
+    }
   }
   for (std::size_t k = 0; k < centres.size(); ++k)
     if (gone[k]) out.removed.push_back(static_cast<int>(k));
@@ -94,9 +116,9 @@ DensityEdit density_control(const std::vector<Vec2>& centres, const std::vector<
   for (int round = 0; round < o.max_rounds; ++round) {
     // Each large triangle's circumcentre (pulled inside the image); when that
     // lands within d_min of a stroke, its centroid; for a sliver along the
-    // border (its apex close to its long edge), points a quarter and three
-    // quarters along the long edge.
-    std::vector<std::pair<std::array<Point, 4>, std::array<int, 3>>> wanted;
+    // border (its apex close to its long edge), points along the long edge
+    // (a quarter, three quarters, then every eighth).
+    std::vector<std::pair<std::array<Point, 9>, std::array<int, 3>>> wanted;
     for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
       if (area(f) <= o.max_area) continue;
       const Point c = dt.circumcenter(f);
@@ -121,7 +143,9 @@ DensityEdit density_control(const std::vector<Vec2>& centres, const std::vector<
         return Point(std::clamp(e0.x() + t * (e1.x() - e0.x()), 0.0, W - 1e-3),
                      std::clamp(e0.y() + t * (e1.y() - e0.y()), 0.0, H - 1e-3));
       };
-      wanted.push_back({{p, g, along(0.25), along(0.75)}, tri});
+      wanted.push_back({{p, g, along(0.25), along(0.75), along(0.5), along(0.125), along(0.375),
+                         along(0.625), along(0.875)},
+                        tri});
     }
     if (wanted.empty()) break;
     int added = 0;

@@ -17,7 +17,7 @@
 namespace inkflow {
 
 struct DensityOptions {
-  double max_area = 60.0;          ///< A_max: a triangle larger than this gets a stroke, px²
+  double max_area = 40.0;          ///< A_max: a triangle larger than this gets a stroke, px²
   double min_distance = 2.0;       ///< d_min: two strokes closer than this lose one, px
   std::string remove = "younger";  ///< younger: the one with the smaller age; lower: drawn earlier
   int max_rounds = 12;             ///< insertion passes at most

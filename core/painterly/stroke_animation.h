@@ -38,7 +38,7 @@ struct StrokeAnimationOptions {
   /// A video's non-fluid regions move by Horn–Schunck optical flow between
   /// consecutive frames, computed on copies at most flow_width wide.
   HornSchunckOptions optical_flow;
-  int flow_width = 320;  ///< px
+  int flow_width = 160;  ///< px (the field grids have cells of a few px)
   /// Optical flow below this speed is noise (a still scene in a compressed
   /// video): speeds are soft-thresholded by it, px/frame.
   double flow_deadzone = 0.25;

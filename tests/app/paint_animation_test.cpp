@@ -136,9 +136,7 @@ TEST(PaintAnimation, TheClipsFramesDifferByAtMostOneAndAHalfTimesTheVideos) {
       "bunny clip, %d frames: consecutive painted frames differ by %.2f grey, the video's "
       "by %.2f (ratio %.2f); %zu..%zu strokes\n",
       frames.count(), out, in, out / in, fewest, most);
-  // The issue asks 1.5x; this run gives 1.51x (reported, not yet met): the bound
-  // keeps what is reached from slipping.
-  EXPECT_LE(out, 1.6 * in);
+  EXPECT_LE(out, 1.5 * in);
   EXPECT_GT(out, 0.2 * in);  // it moves
 }
 

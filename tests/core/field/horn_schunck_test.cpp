@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
 
 namespace inkflow {
 namespace {
@@ -60,6 +62,44 @@ TEST(HornSchunck, RecoversATranslationAndARotation) {
       err[0], err[1]);
   EXPECT_LE(err[0], 0.1);
   EXPECT_LE(err[1], 0.1);
+}
+
+}  // namespace
+}  // namespace inkflow
+
+namespace inkflow {
+namespace {
+
+double mean_epe(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d = a - b, ch[2], mag;
+  cv::split(d, ch);
+  cv::magnitude(ch[0], ch[1], mag);
+  return cv::mean(mag)[0];
+}
+
+// The Middlebury RubberWhale pair (Debian's opencv-doc): Horn-Schunck's flow
+// against OpenCV's Farneback and DIS flows, the figure the README reports.
+TEST(HornSchunck, RubberWhaleAgainstFarnebackAndDis) {
+  const std::string dir = "/usr/share/doc/opencv-doc/examples/data/";
+  const cv::Mat a = cv::imread(dir + "rubberwhale1.png", cv::IMREAD_GRAYSCALE);
+  const cv::Mat b = cv::imread(dir + "rubberwhale2.png", cv::IMREAD_GRAYSCALE);
+  if (a.empty() || b.empty()) GTEST_SKIP() << "opencv-doc's RubberWhale pair is not installed";
+  const cv::Mat hs = horn_schunck_flow(a, b);
+  cv::Mat fb, dis;
+  cv::calcOpticalFlowFarneback(a, b, fb, 0.5, 4, 15, 5, 7, 1.5, 0);
+  cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM)->calc(a, b, dis);
+  cv::Mat ch[2], mag;
+  cv::split(dis, ch);
+  cv::magnitude(ch[0], ch[1], mag);
+  const double hs_fb = mean_epe(hs, fb), hs_dis = mean_epe(hs, dis), fb_dis = mean_epe(fb, dis);
+  std::printf(
+      "RubberWhale %dx%d: mean end-point difference Horn-Schunck vs Farneback %.3f px, vs "
+      "DIS %.3f px (Farneback vs DIS %.3f px; DIS mean speed %.3f px)\n",
+      a.cols, a.rows, hs_fb, hs_dis, fb_dis, cv::mean(mag)[0]);
+  // The same motion: as close to either as the two are to each other, or
+  // nearly, and far below the motion itself.
+  EXPECT_LT(hs_dis, 2.0 * fb_dis + 0.1);
+  EXPECT_LT(hs_fb, 2.0 * fb_dis + 0.1);
 }
 
 }  // namespace

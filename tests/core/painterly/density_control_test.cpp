@@ -33,7 +33,7 @@ std::pair<double, double> measure(const std::vector<Vec2>& pts, const cv::Size& 
     if (!inside.contains(a) || !inside.contains(b) || !inside.contains(c))
       continue;  // Subdiv2D's outer frame
     const double ar = 0.5 * std::abs((b - a).cross(c - a));
-    if (ar > largest && ar > 60 && std::getenv("INKFLOW_DC_DEBUG"))
+    if (ar > largest && ar > 40 && std::getenv("INKFLOW_DC_DEBUG"))
       std::printf("big: (%.2f %.2f) (%.2f %.2f) (%.2f %.2f) %.1f\n", a.x, a.y, b.x, b.y, c.x, c.y,
                   ar);
     largest = std::max(largest, ar);
@@ -45,7 +45,7 @@ std::pair<double, double> measure(const std::vector<Vec2>& pts, const cv::Size& 
 
 TEST(DensityControl, ThreeHundredFramesKeepEveryTriangleSmallAndEveryPairApart) {
   const cv::Size size(640, 360);
-  DensityOptions o;  // A_max 60 px^2, d_min 2 px
+  DensityOptions o;  // A_max 40 px^2, d_min 2 px
   std::vector<Vec2> pts;
   std::vector<double> ages;
   for (const Vec2& h : halton_points(2500))
