@@ -66,6 +66,12 @@ int paint_animation(const Args& a) {
   if (!a.size.empty()) size = parse_size(a.size, "--size");
   PaintFrames frames(a.image, size, a.frames);
   const cv::Size S = frames.size();
+  for (const std::string& o : outs)
+    if (video_format_for_path(o) != VideoFormat::kFfv1 &&
+        video_format_for_path(o) != VideoFormat::kWebp && (S.width % 2 || S.height % 2))
+      throw InputError(o, std::string(video_format_name(video_format_for_path(o))) +
+                              " needs an even width and height, not " + std::to_string(S.width) +
+                              "x" + std::to_string(S.height) + " (choose --size)");
   const std::uint64_t seed = a.seed ? *a.seed : config.globals.seed;
   std::vector<std::unique_ptr<MaskFrames>> masks(config.selectors.size());
   for (std::size_t k = 0; k < config.selectors.size(); ++k)

@@ -9,7 +9,8 @@
 namespace inkflow::app {
 
 /// Draws a bar on stderr when it is a terminal, else a line per stage at 0%,
-/// 50% and 100%.
+/// 50% and 100%; once a stage is a few percent along, both show its
+/// estimated time left ("ETA 1:23").
 class StderrProgress final : public ProgressSink {
  public:
   StderrProgress();
@@ -21,6 +22,7 @@ class StderrProgress final : public ProgressSink {
   std::string last_stage_;
   int last_step_ = -1;
   bool open_line_ = false;
+  double stage_start_ = 0;  ///< seconds (steady clock) when the stage began
 };
 
 }  // namespace inkflow::app

@@ -50,7 +50,8 @@ Delaunay triangulate(const std::vector<Vec2>& pts, std::vector<char>& gone,
   // identically), each point located from the last one inserted.
   CGAL::hilbert_sort(in.begin(), in.end(),
                      CGAL::Spatial_sort_traits_adapter_2<
-                         Kernel, CGAL::First_of_pair_property_map<std::pair<Point, int>>>());
+                         Kernel, CGAL::First_of_pair_property_map<std::pair<Point, int>>>(),
+                     CGAL::Hilbert_sort_middle_policy());
   Delaunay dt;
   Delaunay::Face_handle hint;
   for (const auto& [p, id] : in) {
@@ -86,29 +87,52 @@ DensityEdit density_control(const std::vector<Vec2>& centres, const std::vector<
   DensityEdit out;
   std::vector<char> gone(centres.size(), 0);
   const double d2 = o.min_distance * o.min_distance;
-  // Deletions: the closest pairs are Delaunay edges. Each round takes the
-  // close edges of a fresh triangulation of the strokes left, shortest first
-  // (ties by index: nothing depends on CGAL's internal order), each pair's
-  // loser going unless one of the pair went already; until no edge is close.
-  Delaunay dt;
-  for (int round = 0;; ++round) {
-    dt = triangulate(centres, gone, ages, o, image);
-    std::vector<std::tuple<double, int, int>> close;
-    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-      const auto a = e->first->vertex(Delaunay::cw(e->second));
-      const auto b = e->first->vertex(Delaunay::ccw(e->second));
-      const int i = a->info(), j = b->info();
-      if (i < 0 || j < 0) continue;
-      const double d = CGAL::squared_distance(a->point(), b->point());
-      if (d < d2) close.emplace_back(d, std::min(i, j), std::max(i, j));
-    }
-    if (close.empty() || round == 64) break;
-    std::sort(close.begin(), close.end());
-    for (const auto& [d, i, j] : close) {
-      if (gone[i] || gone[j]) continue;
-      gone[loser_of(i, j, ages, o)] = 1;
+  // Deletions: every pair closer than d_min, found on a grid of d_min cells
+  // (exact: such a pair shares a cell or neighbouring ones), shortest first
+  // (ties by index: nothing depends on a container's order), each pair's
+  // loser going unless one of the pair went already; again until none is
+  // left (a stroke gone can leave a pair it was not part of).
+  if (o.min_distance > 0) {
+    const double cell = o.min_distance;
+    const int gw = std::max(1, static_cast<int>(std::ceil(image.width / cell)));
+    const int gh = std::max(1, static_cast<int>(std::ceil(image.height / cell)));
+    auto cell_of = [&](const Vec2& p) {
+      const int cx = std::clamp(static_cast<int>(std::floor(p.x / cell)), 0, gw - 1);
+      const int cy = std::clamp(static_cast<int>(std::floor(p.y / cell)), 0, gh - 1);
+      return std::pair{cx, cy};
+    };
+    std::vector<int> head, next(centres.size());
+    for (int round = 0; round < 64; ++round) {
+      head.assign(static_cast<std::size_t>(gw) * gh, -1);
+      for (int k = static_cast<int>(centres.size()) - 1; k >= 0; --k) {
+        if (gone[k]) continue;
+        const auto [cx, cy] = cell_of(centres[k]);
+        const std::size_t c = static_cast<std::size_t>(cy) * gw + cx;
+        next[k] = head[c];
+        head[c] = k;
+      }
+      std::vector<std::tuple<double, int, int>> close;
+      for (std::size_t i = 0; i < centres.size(); ++i) {
+        if (gone[i]) continue;
+        const auto [cx, cy] = cell_of(centres[i]);
+        for (int y = std::max(0, cy - 1); y <= std::min(gh - 1, cy + 1); ++y)
+          for (int x = std::max(0, cx - 1); x <= std::min(gw - 1, cx + 1); ++x)
+            for (int j = head[static_cast<std::size_t>(y) * gw + x]; j >= 0; j = next[j]) {
+              if (j <= static_cast<int>(i)) continue;
+              const Vec2 d = centres[j] - centres[i];
+              const double dd = d.x * d.x + d.y * d.y;
+              if (dd < d2) close.emplace_back(dd, static_cast<int>(i), j);
+            }
+      }
+      if (close.empty()) break;
+      std::sort(close.begin(), close.end());
+      for (const auto& [d, i, j] : close) {
+        if (gone[i] || gone[j]) continue;
+        gone[loser_of(i, j, ages, o)] = 1;
+      }
     }
   }
+  Delaunay dt = triangulate(centres, gone, ages, o, image);
   for (std::size_t k = 0; k < centres.size(); ++k)
     if (gone[k]) out.removed.push_back(static_cast<int>(k));
   // Insertions: circumcentres of the large triangles, into the same triangulation.
