@@ -524,7 +524,16 @@ struct PaintAnimator::Impl {
     gl->bind();
     std::vector<BrushStroke> draw;
     draw.reserve(anim->strokes().size());
-    for (const AnimatedStroke& a : anim->strokes()) draw.push_back(a.stroke);
+    // A still's unmoving regions are drawn over the moving ones (each in
+    // its own order), so a fluid's strokes never move over them.
+    auto unmoving = [&](const BrushStroke& s) {
+      return still && config.globals.animation.still_on_top && s.region >= 0 &&
+             s.region < regions && !fluid_kind[s.region];
+    };
+    for (const AnimatedStroke& a : anim->strokes())
+      if (!unmoving(a.stroke)) draw.push_back(a.stroke);
+    for (const AnimatedStroke& a : anim->strokes())
+      if (unmoving(a.stroke)) draw.push_back(a.stroke);
     const cv::Scalar canvas(config.globals.canvas_b, config.globals.canvas_g,
                             config.globals.canvas_r);
     renderer->draw(draw, {0, 0, size.width, size.height}, canvas,

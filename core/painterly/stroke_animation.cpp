@@ -219,7 +219,11 @@ StrokeFrameReport StrokeAnimation::step(const StrokeFrame& f) {
     if (next[k].fade >= 0) {
       live.push_back(static_cast<int>(k));
       centres.push_back(next[k].stroke.centre);
-      ages.push_back(next[k].stroke.age);
+      // A stroke whose region does not move counts as the oldest: of a
+      // close pair it stays, so still regions keep their strokes.
+      const int r = next[k].stroke.region;
+      const bool still = r < 0 || r >= static_cast<int>(regions) || !f.motion[r].moving();
+      ages.push_back(next[k].stroke.age + (still ? 1e9 : 0.0));
     }
   const DensityEdit edit = density_control(centres, ages, f.image.size(), o_.density);
   std::vector<unsigned char> drop(next.size(), 0);

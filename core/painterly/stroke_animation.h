@@ -35,6 +35,10 @@ struct StrokeAnimationOptions {
   /// A re-traced spine is approached by this fraction a frame (1 = at once):
   /// its shape eases into a changing field instead of jumping.
   double spine_relax = 0.05;
+  /// A still's unmoving regions are drawn over its moving ones, so fluid
+  /// strokes never move over them (frame 0 then differs from the still
+  /// painting's drawing order near their borders).
+  bool still_on_top = true;
   /// A video's non-fluid regions move by Horn–Schunck optical flow between
   /// consecutive frames, computed on copies at most flow_width wide.
   HornSchunckOptions optical_flow;
@@ -58,6 +62,8 @@ struct StrokeAnimationOptions {
     v("retrace", retrace, {"", {}, "strokes that moved re-trace their spines"});
     v("spine_relax", spine_relax,
       {"", Range::between(0.01, 1), "a re-traced spine is approached by this fraction a frame"});
+    v("still_on_top", still_on_top,
+      {"", {}, "a still's unmoving regions are drawn over its moving ones"});
     v("optical_flow", optical_flow, {"", {}, "Horn-Schunck flow of a video's non-fluid regions"});
     v("flow_width", flow_width,
       {"px", Range::between(16, 100000), "optical flow on copies at most this wide"});

@@ -85,7 +85,7 @@ TEST(PaintAnimation, AStillsNonFluidRegionsHoldStillWhileItsSkyMoves) {
   const std::vector<cv::Mat> none(s.config.selectors.size());
   PaintAnimator a(s.config, 1, true, s.image.size(), "starry");
   std::vector<cv::Mat> frames;
-  for (int f = 0; f < 24; ++f) frames.push_back(a.paint(s.image, none));
+  for (int f = 0; f < 72; ++f) frames.push_back(a.paint(s.image, none));
   cv::Mat still = cv::Mat::zeros(s.image.size(), CV_8U);
   const std::vector<bool> fluid = a.fluid_regions();
   for (int k = 0; k < static_cast<int>(fluid.size()); ++k)
@@ -96,18 +96,19 @@ TEST(PaintAnimation, AStillsNonFluidRegionsHoldStillWhileItsSkyMoves) {
   cv::Mat inner;
   cv::erode(still, inner, cv::getStructuringElement(cv::MORPH_ELLIPSE, {25, 25}));
   double still_mad = 0, inner_mad = 0, fluid_mad = 0;
-  for (int f = 1; f < 24; ++f) {
-    still_mad += mean_abs_diff(frames[f - 1], frames[f], still) / 23;
-    inner_mad += mean_abs_diff(frames[f - 1], frames[f], inner) / 23;
-    fluid_mad += mean_abs_diff(frames[f - 1], frames[f], still == 0) / 23;
+  const int n = static_cast<int>(frames.size());
+  for (int f = 1; f < n; ++f) {
+    still_mad += mean_abs_diff(frames[f - 1], frames[f], still) / (n - 1);
+    inner_mad += mean_abs_diff(frames[f - 1], frames[f], inner) / (n - 1);
+    fluid_mad += mean_abs_diff(frames[f - 1], frames[f], still == 0) / (n - 1);
   }
   std::printf(
-      "still animation, 24 frames: consecutive frames differ by %.3f grey in the "
+      "still animation, %d frames: consecutive frames differ by %.3f grey in the "
       "non-fluid regions (%.1f%% of the picture), %.3f grey 12 px inside them, %.2f grey "
       "in the fluid ones\n",
-      still_mad, 100.0 * cv::countNonZero(still) / still.total(), inner_mad, fluid_mad);
+      n, still_mad, 100.0 * cv::countNonZero(still) / still.total(), inner_mad, fluid_mad);
   EXPECT_LE(inner_mad, 0.5);
-  EXPECT_LE(still_mad, 2.0);
+  EXPECT_LE(still_mad, 0.5);
   EXPECT_GT(fluid_mad, 1.0);
 }
 
