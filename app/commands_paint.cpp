@@ -61,11 +61,12 @@ int paint_animation(const Args& a) {
   if (a.fps && !(*a.fps > 0 && *a.fps <= 1000)) throw InputError("--fps", "must be in (0, 1000]");
   if (!a.png_frames.empty() && fs::exists(a.png_frames) && !fs::is_directory(a.png_frames))
     throw InputError("--png-frames " + a.png_frames, "exists and is not a folder");
-  const PaintConfig config = read_paint_config(a.config);
+  PaintConfig config = read_paint_config(a.config);
   std::optional<cv::Size> size;
   if (!a.size.empty()) size = parse_size(a.size, "--size");
   PaintFrames frames(a.image, size, a.frames);
   const cv::Size S = frames.size();
+  scale_seed_pixels(config, frames.native_size(), S);
   for (const std::string& o : outs)
     if (video_format_for_path(o) != VideoFormat::kFfv1 &&
         video_format_for_path(o) != VideoFormat::kWebp && (S.width % 2 || S.height % 2))
@@ -204,6 +205,7 @@ Command add_paint_command(CLI::App& app) {
     if (!a->regions.empty()) check_not_an_input(a->regions, inputs);
     if (!a->field_png.empty()) check_not_an_input(a->field_png, inputs);
     cv::Mat image = read_image_bgr(a->image);
+    const cv::Size native = image.size();
     if (!a->size.empty()) {
       const cv::Size s = parse_size(a->size, "--size");
       cv::resize(image, image, s, 0, 0, cv::INTER_AREA);
@@ -225,7 +227,8 @@ Command add_paint_command(CLI::App& app) {
       return 0;
     }
     if (a->config.empty()) throw InputError("paint", "give the paint config with -c paint.json");
-    const PaintConfig config = read_paint_config(a->config);
+    PaintConfig config = read_paint_config(a->config);
+    scale_seed_pixels(config, native, image.size());
     StderrProgress progress;
     const PaintResult r = paint_image(image, config, a->seed, progress);
     // The config in force beside the painting.

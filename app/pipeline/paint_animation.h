@@ -47,6 +47,8 @@ class PaintFrames {
   int source_count() const { return source_count_; }
   double fps() const { return fps_; }
   cv::Size size() const { return size_; }
+  /// The input's own size (before --size).
+  cv::Size native_size() const { return native_; }
   /// Frame index (CV_8UC3 of size()); indices must not go backwards.
   /// Throws InputError naming the video when it ends early or is corrupt.
   cv::Mat frame(int index);

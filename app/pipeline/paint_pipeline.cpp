@@ -61,6 +61,16 @@ cv::Mat overlay_regions(const RegionPlan& plan, const std::vector<cv::Mat>& mask
   return labels;
 }
 
+void scale_seed_pixels(PaintConfig& c, cv::Size from, cv::Size to) {
+  if (from == to || from.area() == 0) return;
+  const double sx = static_cast<double>(to.width) / from.width;
+  const double sy = static_cast<double>(to.height) / from.height;
+  for (RegionSelector& s : c.selectors)
+    for (cv::Point& p : s.seeds)
+      p = {std::min(to.width - 1, static_cast<int>((p.x + 0.5) * sx)),
+           std::min(to.height - 1, static_cast<int>((p.y + 0.5) * sy))};
+}
+
 cv::Mat fit_mask(const cv::Mat& mask, cv::Size size, const std::string& name) {
   if (mask.size() == size) return mask;
   // The image was scaled (--size): a mask of its shape is scaled with it.

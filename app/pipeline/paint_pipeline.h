@@ -52,6 +52,10 @@ cv::Mat overlay_regions(const RegionPlan& plan, const std::vector<cv::Mat>& mask
 cv::Mat overlay_mask(const RegionSelector& selector, const cv::Mat& cleaned,
                      const cv::Mat& mask_image = cv::Mat());
 
+/// The config's seed pixels (given in the input image's pixels) moved to an
+/// image scaled from `from` to `to` (--size).
+void scale_seed_pixels(PaintConfig& config, cv::Size from, cv::Size to);
+
 /// mask (CV_8UC1) at size: as it is, or scaled (nearest) when it has the
 /// image's shape at another size (the image was scaled). Throws InputError
 /// naming name for another shape.

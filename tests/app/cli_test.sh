@@ -341,6 +341,14 @@ expect 2 "paint: a checkpoint from another run" -- "$bin" paint "$tmp/p.png" -c 
 expect_msg "frame_000003.ckpt"
 expect_msg "seed"
 expect_absent "$tmp/out/other.mp4"
+# A video cut at a checkpoint: the resumed job paints the same frames.
+clip="$2/samples/bunny_clip/big_buck_bunny_clip_640x360.mp4"
+expect 0 "paint: a video with a checkpoint" -- "$bin" paint "$clip" -c "$2/samples/bunny_clip/paint.json" --size 320x180 --frames 6 --png-frames "$tmp/out/clip_frames" --checkpoint-every 3 --checkpoint-dir "$tmp/out/clip_ckpt"
+expect 0 "paint: the video resumed" -- "$bin" paint "$clip" -c "$2/samples/bunny_clip/paint.json" --size 320x180 --frames 6 --png-frames "$tmp/out/clip_resumed" --resume "$tmp/out/clip_ckpt/frame_000003.ckpt" -o "$tmp/out/clip_resumed.mp4"
+for f in 3 4 5; do
+  cmp -s "$tmp/out/clip_frames/frame_00000$f.png" "$tmp/out/clip_resumed/frame_00000$f.png" || { echo "FAIL: resumed video frame $f differs"; fails=$((fails + 1)); }
+done
+[ -s "$tmp/out/clip_resumed.mp4" ] || { echo "FAIL: the resumed job wrote no video"; fails=$((fails + 1)); }
 expect 2 "paint: an odd size for H.264" -- "$bin" paint "$tmp/p.png" -c "$tmp/out/paint.json" --frames 2 --size 161x120 -o "$tmp/out/odd.mp4"
 expect_msg "odd.mp4"
 expect_msg "even"
