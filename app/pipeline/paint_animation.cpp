@@ -667,7 +667,6 @@ void PaintAnimator::resume(const std::vector<std::uint8_t>& bytes, const std::st
     for (const json& x : j["first_masks"])
       fm.push_back(x.is_null() ? cv::Mat() : png_mat(x, cv::IMREAD_GRAYSCALE));
     m.start(first, fm, false);
-    m.first_masks = fm;
     m.prev = png_mat(j["prev"], cv::IMREAD_COLOR);
     cv::Mat labels16 = png_mat(j["labels"], cv::IMREAD_UNCHANGED);
     labels16.convertTo(m.labels_out, CV_32S);

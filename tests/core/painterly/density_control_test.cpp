@@ -10,38 +10,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/painterly/brush_strokes.h"
+#include "tests/core/painterly/delaunay_measure.h"
 
 namespace inkflow {
 namespace {
 
-/// Largest triangle and closest pair, by OpenCV's own Delaunay (Subdiv2D).
-std::pair<double, double> measure(const std::vector<Vec2>& pts, const cv::Size& size) {
-  cv::Subdiv2D sub(cv::Rect(-1, -1, size.width + 3, size.height + 3));
-  for (const auto& p : pts)
-    sub.insert(cv::Point2f(static_cast<float>(p.x), static_cast<float>(p.y)));
-  for (const auto& c :
-       {cv::Point2f(0, 0), cv::Point2f(static_cast<float>(size.width), 0),
-        cv::Point2f(0, static_cast<float>(size.height)),
-        cv::Point2f(static_cast<float>(size.width), static_cast<float>(size.height))})
-    sub.insert(c);
-  std::vector<cv::Vec6f> tris;
-  sub.getTriangleList(tris);
-  double largest = 0, closest = 1e9;
-  const cv::Rect2f inside(-0.5f, -0.5f, size.width + 1.f, size.height + 1.f);
-  for (const auto& t : tris) {
-    const cv::Point2f a(t[0], t[1]), b(t[2], t[3]), c(t[4], t[5]);
-    if (!inside.contains(a) || !inside.contains(b) || !inside.contains(c))
-      continue;  // Subdiv2D's outer frame
-    const double ar = 0.5 * std::abs((b - a).cross(c - a));
-    if (ar > largest && ar > 40 && std::getenv("INKFLOW_DC_DEBUG"))
-      std::printf("big: (%.2f %.2f) (%.2f %.2f) (%.2f %.2f) %.1f\n", a.x, a.y, b.x, b.y, c.x, c.y,
-                  ar);
-    largest = std::max(largest, ar);
-    for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}})
-      closest = std::min(closest, static_cast<double>(cv::norm(p - q)));
-  }
-  return {largest, closest};
-}
+using testing::delaunay_measure;
 
 TEST(DensityControl, ThreeHundredFramesKeepEveryTriangleSmallAndEveryPairApart) {
   const cv::Size size(640, 360);
@@ -74,7 +48,7 @@ TEST(DensityControl, ThreeHundredFramesKeepEveryTriangleSmallAndEveryPairApart) 
     inserted += static_cast<long>(e.inserted.size());
     removed += static_cast<long>(e.removed.size());
     pts = std::move(next), ages = std::move(next_ages);
-    const auto [largest, closest] = measure(pts, size);
+    const auto [largest, closest] = delaunay_measure(pts, size);
     worst_area = std::max(worst_area, largest), worst_gap = std::min(worst_gap, closest);
   }
   std::printf(

@@ -13,37 +13,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/field/gradient_field.h"
+#include "tests/core/painterly/delaunay_measure.h"
 
 namespace inkflow {
 namespace {
 
-/// Largest triangle (with the image corners) and closest pair, by OpenCV's
-/// Delaunay (Subdiv2D), independent of the CGAL triangulation under test.
-std::pair<double, double> measure(const std::vector<Vec2>& pts, const cv::Size& size) {
-  cv::Subdiv2D sub(cv::Rect(-1, -1, size.width + 3, size.height + 3));
-  for (const auto& p : pts)
-    sub.insert(cv::Point2f(static_cast<float>(p.x), static_cast<float>(p.y)));
-  for (const auto& c :
-       {cv::Point2f(0, 0), cv::Point2f(static_cast<float>(size.width), 0),
-        cv::Point2f(0, static_cast<float>(size.height)),
-        cv::Point2f(static_cast<float>(size.width), static_cast<float>(size.height))})
-    sub.insert(c);
-  std::vector<cv::Vec6f> tris;
-  sub.getTriangleList(tris);
-  double largest = 0, closest = 1e9;
-  const cv::Rect2f inside(-0.5f, -0.5f, size.width + 1.f, size.height + 1.f);
-  for (const auto& t : tris) {
-    const cv::Point2f a(t[0], t[1]), b(t[2], t[3]), c(t[4], t[5]);
-    if (!inside.contains(a) || !inside.contains(b) || !inside.contains(c)) continue;
-    largest = std::max(largest, 0.5 * std::abs((b - a).cross(c - a)));
-    for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
-      const bool corner_p = (p.x == 0 || p.x == size.width) && (p.y == 0 || p.y == size.height);
-      const bool corner_q = (q.x == 0 || q.x == size.width) && (q.y == 0 || q.y == size.height);
-      if (!corner_p && !corner_q) closest = std::min(closest, static_cast<double>(cv::norm(p - q)));
-    }
-  }
-  return {largest, closest};
-}
+using testing::delaunay_measure;
 
 /// A frame of two regions (left and right halves) of a smooth colour ramp.
 StrokeFrame two_regions(cv::Size size) {
@@ -116,7 +91,7 @@ TEST(StrokeAnimation, ThreeHundredFramesKeepDensityAndFadeByOneKthAFrame) {
     for (const auto& [id, a] : alpha)  // gone: its alpha went to 0 this frame
       if (!now.count(id)) worst_alpha = std::max(worst_alpha, a);
     alpha = std::move(now);
-    const auto [largest, closest] = measure(anim.live_centres(), size);
+    const auto [largest, closest] = delaunay_measure(anim.live_centres(), size);
     worst_area = std::max(worst_area, largest), worst_gap = std::min(worst_gap, closest);
   }
   std::printf(
