@@ -7,6 +7,7 @@
 #include "app/cli_parsing.h"
 #include "app/commands.h"
 #include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/edit_pipeline.h"
 #include "app/pipeline/input_checks.h"
 #include "app/pipeline/scene_pipeline.h"
 #include "app/stderr_progress.h"
@@ -16,6 +17,7 @@
 #include "core/progress.h"
 #include "core/video_writer.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "walkthrough/flow_editor.h"
 #include "walkthrough/gltf_import.h"
 #include "walkthrough/viewer.h"
 
@@ -25,18 +27,62 @@ using namespace pipeline;
 
 namespace fs = std::filesystem;
 
+namespace {
+
+struct ViewArgs {
+  std::string project, size = "1280x720", screenshot = "inkflow_shot.png",
+                       record = "inkflow_recording.mp4";
+  bool kiosk = false, headless = false, edit = false;
+  std::string script;
+  int frames = 0;
+  double fps = 30, loop_seconds = 60;
+  std::uint64_t seed = 1;
+};
+
+/// --edit: the flow editor on the project (issue 17).
+int run_editor(const ViewArgs& a, bool screenshot_given) {
+  if (fs::path(a.project).extension() == ".glb")
+    throw InputError(a.project, "--edit edits a project file, not a scene.glb");
+  if (a.kiosk) throw InputError("--edit", "cannot be a --kiosk");
+  if (a.frames < 0) throw InputError("--frames", "must be >= 0");
+  if (a.headless && a.frames == 0)
+    throw InputError("--headless", "needs --frames N (nothing closes a headless editor)");
+  FlowEditorOptions eo;
+  const cv::Size size = parse_size(a.size, "--size");
+  eo.width = size.width, eo.height = size.height;
+  eo.headless = a.headless;
+  eo.max_frames = a.frames;
+  eo.seed = a.seed;
+  if (screenshot_given) {
+    check_output_path(a.screenshot);
+    eo.screenshot = a.screenshot;
+  }
+  if (!a.script.empty()) eo.script = read_editor_script(a.script);
+  const Project p = pipeline::read_project_file(a.project);
+  if (screenshot_given) check_not_an_input(a.screenshot, {a.project, p.resolve(p.painting)});
+  // Screenshots the script asks for are outputs too.
+  for (const EditorEvent& e : eo.script)
+    if (e.kind == EditorEvent::Kind::kScreenshot) {
+      check_output_path(e.path);
+      check_not_an_input(e.path, {a.project, p.resolve(p.painting), a.script});
+    }
+  StderrProgress progress;
+  const auto session = open_edit_session(p, a.project, progress);
+  eo.title = "inkflow edit - " + a.project;
+  const FlowEditorReport r = run_flow_editor(*session, eo);
+  std::cout << "view --edit: " << r.frames << " frames in " << r.seconds << " s (" << r.fps()
+            << " fps), " << r.updates << " field updates (mean "
+            << (r.updates ? 1000 * r.update_seconds / r.updates : 0) << " ms), " << r.saves
+            << " saves" << (session->history().modified() ? "; unsaved edits dropped" : "") << "\n";
+  return 0;
+}
+
+}  // namespace
+
 Command add_view_command(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("view", "Walk through a project's 2.5D scene while its water flows");
-  struct Args {
-    std::string project, size = "1280x720", screenshot = "inkflow_shot.png",
-                         record = "inkflow_recording.mp4";
-    bool kiosk = false, headless = false;
-    int frames = 0;
-    double fps = 30, loop_seconds = 60;
-    std::uint64_t seed = 1;
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<ViewArgs>();
   cmd->add_option("project", a->project,
                   "project.json (its \"scene\" section), or a scene.glb `inkflow scene` wrote")
       ->required();
@@ -46,15 +92,23 @@ Command add_view_command(CLI::App& app) {
                 "no window: render --frames frames offscreen (EGL) and save the last as "
                 "--screenshot");
   cmd->add_option("--frames", a->frames, "close after this many frames (0: when closed)");
-  cmd->add_option("--screenshot", a->screenshot,
-                  "where P (and closing after --frames) saves the view (default inkflow_shot.png)");
+  cmd->add_flag("--edit", a->edit,
+                "edit the project's flow by hand: regions, masks, scribbles, whirls, smoothing, "
+                "speed (docs/edit.md); Save writes the project file");
+  cmd->add_option("--script", a->script,
+                  "--edit: play mouse, key and panel events from this JSON file (docs/edit.md)");
+  auto* shot_opt = cmd->add_option(
+      "--screenshot", a->screenshot,
+      "where P (and closing after --frames) saves the view (default inkflow_shot.png)");
   cmd->add_option("--record", a->record,
                   "where V records a video of the view (by extension: .mp4, .webm, .mov, .mkv; "
                   "default inkflow_recording.mp4)");
   cmd->add_option("--fps", a->fps, "animation frames per second (default 30)");
   cmd->add_option("--loop-seconds", a->loop_seconds, "the animation loops after this (default 60)");
   cmd->add_option("--seed", a->seed, "random seed of the animation (default 1)");
-  return [a]() {
+  return [a, shot_opt]() {
+    if (a->edit) return run_editor(*a, shot_opt->count() > 0);
+    if (!a->script.empty()) throw InputError("--script", "plays into the editor: add --edit");
     ViewerOptions vo;
     const cv::Size size = parse_size(a->size, "--size");
     vo.width = size.width, vo.height = size.height;

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/json_lines.h"
+#include "core/polygon_mask.h"
 
 namespace inkflow {
 
@@ -41,6 +42,23 @@ nlohmann::json scribble_json(const Scribble& s) {
   return {{"path", points_to_json(s.path)}, {"speed", s.speed}, {"radius", s.radius}};
 }
 
+nlohmann::json brush_json(const MaskStroke& b) {
+  return {{"path", points_to_json(b.path)}, {"radius", b.radius}, {"erase", b.erase}};
+}
+
+nlohmann::json brushes_json(const std::vector<MaskStroke>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& b : v) a.push_back(brush_json(b));
+  return a;
+}
+
+nlohmann::json whirl_json(const CirculatingRegion& w) {
+  return {{"centre", {w.centre.x, w.centre.y}},
+          {"radius", w.radius},
+          {"spin", w.spin > 0 ? "clockwise" : "counterclockwise"},
+          {"radiant", w.radiant}};
+}
+
 /// The schema every project is checked against: a full default project,
 /// with one example element in each list.
 nlohmann::json project_schema() {
@@ -52,6 +70,13 @@ nlohmann::json project_schema() {
   j["water"]["polygons"] = j["polygons"];
   j["objects"] = nlohmann::json::array({object_json(ProjectObject{})});
   j["scribbles"] = nlohmann::json::array({scribble_json(Scribble{})});
+  MaskStroke brush;
+  brush.path = {{0, 0}};
+  j["water"]["brush"] = nlohmann::json::array({brush_json(brush)});
+  j["obstacles"]["brush"] = j["water"]["brush"];
+  j["freeze"]["polygons"] = j["polygons"];
+  j["freeze"]["brush"] = j["water"]["brush"];
+  j["whirls"] = nlohmann::json::array({whirl_json(CirculatingRegion{})});
   SceneObjectSpec example;
   example.heights.push_back({});
   j["scene"]["objects"] = nlohmann::json::array({scene_object_json(example)});
@@ -79,16 +104,26 @@ nlohmann::json Project::to_json() const {
   for (const auto& p : polygons) j["polygons"].push_back(points_to_json(p));
   j["water"] = {{"polygons", nlohmann::json::array()}};
   for (const auto& p : water_polygons) j["water"]["polygons"].push_back(points_to_json(p));
+  if (!water_brush.empty()) j["water"]["brush"] = brushes_json(water_brush);
   j["obstacles"] = {{"mask", obstacle_mask},
                     {"polygons", nlohmann::json::array()},
                     {"extracted", extracted_obstacles}};
   for (const auto& p : obstacle_polygons) j["obstacles"]["polygons"].push_back(points_to_json(p));
+  if (!obstacle_brush.empty()) j["obstacles"]["brush"] = brushes_json(obstacle_brush);
+  if (!freeze_polygons.empty() || !freeze_brush.empty()) {
+    j["freeze"] = {{"polygons", nlohmann::json::array()}, {"brush", brushes_json(freeze_brush)}};
+    for (const auto& p : freeze_polygons) j["freeze"]["polygons"].push_back(points_to_json(p));
+  }
   j["direction"] = {field.direction.x, field.direction.y};
   j["relation"] = to_string(field.relation);
   j["objects"] = nlohmann::json::array();
   for (const auto& o : objects) j["objects"].push_back(object_json(o));
   j["scribbles"] = nlohmann::json::array();
   for (const auto& s : scribbles) j["scribbles"].push_back(scribble_json(s));
+  if (!whirls.empty()) {
+    j["whirls"] = nlohmann::json::array();
+    for (const auto& w : whirls) j["whirls"].push_back(whirl_json(w));
+  }
   j["strokes"] = strokes;
   j["scene"] = {{"objects", nlohmann::json::array()}, {"water_depth", water_depth}};
   if (!scene_options.empty()) j["scene"]["options"] = scene_options;
@@ -143,8 +178,60 @@ Project read_project(const std::string& path, const ProjectChecks& checks) {
     for (std::size_t k = 0; k < j["water"]["polygons"].size(); ++k)
       p.water_polygons.push_back(
           points(j["water"]["polygons"][k], "/water/polygons/" + std::to_string(k)));
+  // Brush strokes: a path of at least one point and a positive radius.
+  auto brushes = [&](const nlohmann::json& list, const std::string& ptr) {
+    std::vector<MaskStroke> out;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const auto& v = list[k];
+      const std::string at = ptr + "/" + std::to_string(k);
+      MaskStroke b;
+      if (!v.contains("path")) throw InputError(doc.where(at), "needs a \"path\"");
+      b.path = points(v["path"], at + "/path");
+      if (b.path.empty()) throw InputError(doc.where(at + "/path"), "needs at least 1 point");
+      if (v.contains("radius")) b.radius = v["radius"].get<double>();
+      if (!(b.radius > 0 && b.radius <= 10000))
+        throw InputError(doc.where(at + "/radius"), "must lie in (0, 10000] pixels");
+      if (v.contains("erase")) b.erase = v["erase"].get<bool>();
+      out.push_back(std::move(b));
+    }
+    return out;
+  };
+  if (j.contains("water") && j["water"].contains("brush"))
+    p.water_brush = brushes(j["water"]["brush"], "/water/brush");
+  if (j.contains("freeze")) {
+    const auto& f = j["freeze"];
+    if (f.contains("polygons"))
+      for (std::size_t k = 0; k < f["polygons"].size(); ++k)
+        p.freeze_polygons.push_back(
+            points(f["polygons"][k], "/freeze/polygons/" + std::to_string(k)));
+    if (f.contains("brush")) p.freeze_brush = brushes(f["brush"], "/freeze/brush");
+  }
+  if (j.contains("whirls"))
+    for (std::size_t k = 0; k < j["whirls"].size(); ++k) {
+      const auto& v = j["whirls"][k];
+      const std::string ptr = "/whirls/" + std::to_string(k);
+      CirculatingRegion w;
+      if (!v.contains("centre")) throw InputError(doc.where(ptr), "needs a \"centre\"");
+      const Polyline c = points(nlohmann::json::array({v["centre"]}), ptr + "/centre");
+      w.centre = c[0];
+      if (!v.contains("radius")) throw InputError(doc.where(ptr), "needs a \"radius\"");
+      w.radius = v["radius"].get<double>();
+      if (!(w.radius >= 2 && w.radius <= 10000))
+        throw InputError(doc.where(ptr + "/radius"), "must lie in [2, 10000] pixels");
+      if (v.contains("spin")) {
+        const std::string spin = v["spin"].get<std::string>();
+        if (spin != "clockwise" && spin != "counterclockwise")
+          throw InputError(
+              doc.where(ptr + "/spin"),
+              "expected \"clockwise\" or \"counterclockwise\", found \"" + spin + "\"");
+        w.spin = spin == "clockwise" ? 1 : -1;
+      }
+      if (v.contains("radiant")) w.radiant = v["radiant"].get<bool>();
+      p.whirls.push_back(w);
+    }
   if (j.contains("obstacles")) {
     const auto& o = j["obstacles"];
+    if (o.contains("brush")) p.obstacle_brush = brushes(o["brush"], "/obstacles/brush");
     if (o.contains("mask")) p.obstacle_mask = o["mask"].get<std::string>();
     if (o.contains("extracted")) p.extracted_obstacles = o["extracted"].get<bool>();
     if (o.contains("polygons"))
@@ -249,6 +336,21 @@ Project read_project(const std::string& path, const ProjectChecks& checks) {
     p.extraction = j["extraction"];
   }
   return p;
+}
+
+cv::Mat project_freeze_mask(const Project& p, cv::Size size) {
+  if (p.freeze_polygons.empty() && p.freeze_brush.empty()) return {};
+  cv::Mat m = polygons_mask(p.freeze_polygons, size);
+  paint_brush(m, p.freeze_brush);
+  return m;
+}
+
+FieldEdits project_field_edits(const Project& p, cv::Size size) {
+  FieldEdits e;
+  e.scribbles = p.scribbles;
+  e.whirls = p.whirls;
+  e.freeze = project_freeze_mask(p, size);
+  return e;
 }
 
 void write_project(const std::string& path, const Project& project) {

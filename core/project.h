@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/animation/animation_options.h"
+#include "core/brush_mask.h"
 #include "core/field/build_field.h"
 #include "core/geometry.h"
 #include "core/options_schema.h"
@@ -54,11 +55,21 @@ struct Project {
   /// The water, drawn by the user (painting pixels): overrides the water
   /// that identification estimates inside the regions. Empty = estimate it.
   std::vector<Polyline> water_polygons;
+  /// The water corrected by hand (issue 17): brush strokes painted over the
+  /// estimated (or drawn) water, in order; erasing strokes take water away.
+  std::vector<MaskStroke> water_brush;
   std::string obstacle_mask;                ///< "" = none (relative path)
   std::vector<Polyline> obstacle_polygons;  ///< painting pixels
-  bool extracted_obstacles = true;          ///< also use the ink masses extraction finds
+  std::vector<MaskStroke> obstacle_brush;   ///< painted (and erased) after the mask and polygons
+  /// Where the water is frozen (its velocity 0; issue 17): polygons, then
+  /// brush strokes painted and erased in order.
+  std::vector<Polyline> freeze_polygons;
+  std::vector<MaskStroke> freeze_brush;
+  bool extracted_obstacles = true;  ///< also use the ink masses extraction finds
   std::vector<ProjectObject> objects;
   std::vector<Scribble> scribbles;
+  /// Whirls and radiant centres placed by hand (Sec. 5.2), painting pixels.
+  std::vector<CirculatingRegion> whirls;
   std::string strokes;                         ///< cached strokes.json ("" = extract at run time)
   std::vector<SceneObjectSpec> scene_objects;  ///< the 2.5D scene's objects
   double water_depth = 0;                      ///< the flow plane's depth, painting pixels
@@ -81,6 +92,14 @@ struct Project {
   std::string resolve(const std::string& relative) const;
   nlohmann::json to_json() const;
 };
+
+/// The freeze mask of a project: its polygons and brush strokes, CV_8UC1 of
+/// size (255 = frozen); empty when it has none.
+cv::Mat project_freeze_mask(const Project& project, cv::Size size);
+
+/// The project's hand-made field edits (scribbles, whirls, freeze mask over
+/// a painting of size) as build_field takes them.
+FieldEdits project_field_edits(const Project& project, cv::Size size);
 
 /// Checks a section of a project file that core cannot read itself (the
 /// extraction options); throws InputError at source for a bad value.

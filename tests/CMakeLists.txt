@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 
 inkflow_add_test(core_tests
   SOURCES core/geometry_test.cpp core/bspline_test.cpp core/stroke_io_test.cpp core/synthetic_painting_test.cpp
-          core/atomic_file_test.cpp core/image_io_test.cpp core/stage_cache_test.cpp core/object_outline_test.cpp core/random_stream_test.cpp core/options_schema_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp core/project_test.cpp
+          core/atomic_file_test.cpp core/image_io_test.cpp core/stage_cache_test.cpp core/object_outline_test.cpp core/random_stream_test.cpp core/options_schema_test.cpp core/field/stable_fluids_test.cpp core/field/field_stages_test.cpp core/project_test.cpp core/project_edit_test.cpp
           core/animation/pattern_groups_test.cpp core/animation/ink_fading_test.cpp
           core/animation/stroke_timeline_test.cpp core/animation/boat_wake_test.cpp
           core/animation/texture_flow_test.cpp core/transfer/poisson_blend_test.cpp core/transfer/stroke_transform_test.cpp core/transfer/group_fill_test.cpp core/transfer/group_transfer_test.cpp
@@ -64,7 +64,7 @@ target_link_libraries(video_score PRIVATE inkflow::core opencv_imgproc)
 # The whole pipeline as the app runs it (extraction + field + animation + GL renderer).
 inkflow_add_test(app_tests
   SOURCES app/animate_test.cpp app/shot_test.cpp app/boat_test.cpp app/real_paintings_test.cpp
-          app/cli_parsing_test.cpp app/options_doc_test.cpp app/video_test.cpp app/tour_test.cpp app/transfer_test.cpp app/paint_test.cpp app/paint_animation_test.cpp
+          app/cli_parsing_test.cpp app/options_doc_test.cpp app/video_test.cpp app/tour_test.cpp app/transfer_test.cpp app/paint_test.cpp app/paint_animation_test.cpp app/edit_test.cpp
           stroke_extraction/extraction_scoring.cpp
   DEPS inkflow::pipeline inkflow::cli inkflow_test_projects inkflow_real_set opencv_imgproc opencv_video opencv_imgcodecs opencv_photo)
 

@@ -20,23 +20,14 @@
 
 #include "core/error.h"
 #include "walkthrough/camera_controller.h"
-#include "walkthrough/headless_gl.h"
 #include "walkthrough/scene_gltf.h"
 #include "walkthrough/screen_picking.h"
 #include "walkthrough/stroke_renderer.h"
+#include "walkthrough/window_backend.h"
 
 namespace inkflow {
 
 namespace {
-
-cv::Mat read_window(int w, int h) {
-  cv::Mat rgba(h, w, CV_8UC4), bgr;
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
-  cv::flip(rgba, rgba, 0);
-  cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
-  return bgr;
-}
 
 /// What the HUD shows.
 struct HudState {
@@ -84,138 +75,6 @@ void draw_hud(const HudState& h, const std::vector<Vec2>& marks) {
   for (const ImVec2& q : pts) dl->AddCircleFilled(q, 4.0f, IM_COL32(220, 40, 40, 255));
 }
 
-/// Where the viewer draws and what input it reads: a GLFW window, or
-/// headless (an offscreen EGL context, input only from the script).
-class ViewerBackend {
- public:
-  virtual ~ViewerBackend() = default;
-  virtual bool should_close() const = 0;
-  virtual void close() = 0;
-  virtual void poll() = 0;
-  virtual bool key_down(int key) const = 0;        ///< GLFW key codes
-  virtual bool button_down(int button) const = 0;  ///< GLFW mouse buttons
-  virtual Vec2 cursor() const = 0;                 ///< window pixels
-  virtual cv::Size window_size() const = 0;
-  virtual cv::Size framebuffer_size() const = 0;
-  /// Binds the frame's framebuffer as the draw target.
-  virtual void bind_framebuffer() const = 0;
-  virtual void swap() = 0;
-  virtual void set_full_screen(bool full) = 0;
-  /// ImGui's platform side of a new frame.
-  virtual void imgui_new_frame() = 0;
-  virtual bool full_screen() const = 0;
-};
-
-class GlfwBackend final : public ViewerBackend {
- public:
-  explicit GlfwBackend(const ViewerOptions& o) : o_(o) {
-    if (!glfwInit())
-      throw ProcessingError("viewer: GLFW cannot start (no display? try xvfb-run or --headless)");
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    GLFWmonitor* monitor = o.kiosk ? glfwGetPrimaryMonitor() : nullptr;
-    int W = o.width, H = o.height;
-    if (monitor) {
-      const GLFWvidmode* mode = glfwGetVideoMode(monitor);
-      W = mode->width, H = mode->height;
-    }
-    win_ = glfwCreateWindow(W, H, o.title.c_str(), monitor, nullptr);
-    if (!win_) {
-      glfwTerminate();
-      throw ProcessingError(
-          "viewer: no OpenGL 3.3 core window (no display? try xvfb-run or --headless)");
-    }
-    full_ = monitor != nullptr;
-    glfwMakeContextCurrent(win_);
-    glfwSwapInterval(0);
-    ImGui_ImplGlfw_InitForOpenGL(win_, true);
-  }
-  ~GlfwBackend() override {
-    ImGui_ImplGlfw_Shutdown();
-    glfwDestroyWindow(win_);
-    glfwTerminate();
-  }
-  bool should_close() const override { return glfwWindowShouldClose(win_); }
-  void close() override { glfwSetWindowShouldClose(win_, GLFW_TRUE); }
-  void poll() override { glfwPollEvents(); }
-  bool key_down(int key) const override { return glfwGetKey(win_, key) == GLFW_PRESS; }
-  bool button_down(int b) const override { return glfwGetMouseButton(win_, b) == GLFW_PRESS; }
-  Vec2 cursor() const override {
-    double x = 0, y = 0;
-    glfwGetCursorPos(win_, &x, &y);
-    return {x, y};
-  }
-  cv::Size window_size() const override {
-    int w = 0, h = 0;
-    glfwGetWindowSize(win_, &w, &h);
-    return {w, h};
-  }
-  cv::Size framebuffer_size() const override {
-    int w = 0, h = 0;
-    glfwGetFramebufferSize(win_, &w, &h);
-    return {w, h};
-  }
-  void bind_framebuffer() const override { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
-  void swap() override { glfwSwapBuffers(win_); }
-  void set_full_screen(bool full) override {
-    full_ = full;
-    GLFWmonitor* m = glfwGetPrimaryMonitor();
-    const GLFWvidmode* mode = m ? glfwGetVideoMode(m) : nullptr;
-    if (full && mode)
-      glfwSetWindowMonitor(win_, m, 0, 0, mode->width, mode->height, mode->refreshRate);
-    else
-      glfwSetWindowMonitor(win_, nullptr, 40, 40, o_.width, o_.height, 0);
-  }
-  bool full_screen() const override { return full_; }
-  void imgui_new_frame() override { ImGui_ImplGlfw_NewFrame(); }
-
- private:
-  const ViewerOptions& o_;
-  GLFWwindow* win_ = nullptr;
-  bool full_ = false;
-};
-
-/// No display: Mesa's EGL surfaceless context (as `inkflow shot` uses), a
-/// width x height framebuffer, no physical input (the script plays it in).
-class HeadlessBackend final : public ViewerBackend {
- public:
-  explicit HeadlessBackend(const ViewerOptions& o) : gl_(o.width, o.height) { gl_.bind(); }
-  bool should_close() const override { return closed_; }
-  void close() override { closed_ = true; }
-  void poll() override {}
-  bool key_down(int) const override { return false; }
-  bool button_down(int) const override { return false; }
-  Vec2 cursor() const override { return {0, 0}; }
-  cv::Size window_size() const override { return {gl_.width(), gl_.height()}; }
-  cv::Size framebuffer_size() const override { return window_size(); }
-  void bind_framebuffer() const override { gl_.bind(); }
-  void swap() override { gl_.finish(); }
-  void set_full_screen(bool) override {}
-  bool full_screen() const override { return false; }
-  void imgui_new_frame() override {
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(static_cast<float>(gl_.width()), static_cast<float>(gl_.height()));
-    io.DeltaTime = 1.0f / 30.0f;
-  }
-
- private:
-  HeadlessGlContext gl_;
-  bool closed_ = false;
-};
-
-/// ImGui's context and its OpenGL renderer for the run (created after the
-/// backend's context is current; the backend's platform side is its own).
-struct ImGuiRun {
-  ImGuiRun() {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;
-  }
-  ~ImGuiRun() { ImGui::DestroyContext(); }
-};
-
 /// The viewer over a backend: the scene (replaced when a scribble adds an
 /// object), the water drawn into the flow plane's texture, the camera, the
 /// input (scripted events and the backend's keys and buttons), the scribble
@@ -223,7 +82,7 @@ struct ImGuiRun {
 class Viewer {
  public:
   Viewer(const Scene& scene, const SceneOptions& so, const WaterSource* water,
-         const ViewerOptions& o, ViewerBackend& win)
+         const ViewerOptions& o, WindowBackend& win)
       : so_(so),
         water_(water),
         o_(o),
@@ -528,7 +387,7 @@ class Viewer {
   const SceneOptions& so_;
   const WaterSource* water_;
   const ViewerOptions& o_;
-  ViewerBackend& win_;
+  WindowBackend& win_;
   Scene shown_;
   std::unique_ptr<SceneRenderer> renderer_;
   std::unique_ptr<WaterTexture> water_tex_;
@@ -556,11 +415,11 @@ class Viewer {
 ViewerStats run_viewer(const Scene& scene, const SceneOptions& so, const WaterSource* water,
                        const ViewerOptions& o) {
   ImGuiRun imgui;  // destroyed last: the backend shuts its ImGui platform side down first
-  std::unique_ptr<ViewerBackend> win;
+  std::unique_ptr<WindowBackend> win;
   if (o.headless)
-    win = std::make_unique<HeadlessBackend>(o);
+    win = make_headless_window(o.width, o.height);
   else
-    win = std::make_unique<GlfwBackend>(o);
+    win = make_glfw_window(WindowSpec{o.width, o.height, o.kiosk, o.title});
   ImGui_ImplOpenGL3_Init("#version 330 core");
   struct OpenGl3Shutdown {
     ~OpenGl3Shutdown() { ImGui_ImplOpenGL3_Shutdown(); }

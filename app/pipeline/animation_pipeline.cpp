@@ -114,6 +114,17 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   } else {
     out.strokes = extract_strokes(painting, regions, options, &progress);
   }
+  // The water corrected by hand: brush strokes over the drawn or estimated water.
+  if (!p.water_brush.empty()) {
+    if (drawn.empty()) {
+      StrokeSet estimate = out.strokes;
+      drawn = identify_water_strokes(painting, region, estimate, p.field.direction, across,
+                                     options.water, {})
+                  .water.clone();
+    }
+    paint_brush(drawn, p.water_brush);
+    drawn &= region;
+  }
   // A cached file's water flags stand: it is identified on a copy for the water only.
   StrokeSet copy;
   StrokeSet& identified = cached ? (copy = out.strokes) : out.strokes;
@@ -217,11 +228,13 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
              st.end());
   }
   if (p.extracted_obstacles) mask |= obstacle_mask_from_strokes(sc->strokes);
+  paint_brush(mask, p.obstacle_brush);  // painted and erased by hand, last
   if (!boat_cover.empty()) mask.setTo(0, boat_cover);
   sc->obstacles = mask;
   const cv::Rect rb = cv::boundingRect(sc->region);
   const Rect field_rect{rb.x, rb.y, rb.width, rb.height};
-  sc->field = build_field(sc->strokes, field_rect, mask, p.scribbles, p.field, progress);
+  sc->field = build_field(sc->strokes, field_rect, mask, project_field_edits(p, painting.size()),
+                          p.field, progress);
   const auto& strokes = sc->strokes.strokes;
   sc->groups = group_strokes(strokes, sc->field.field, sc->field.regions, sc->options.groups);
   // Where streaming strokes must not go: obstacles, circulating regions and

@@ -117,20 +117,62 @@ void bank_boundary_layer(FlowGrid& f, const std::vector<unsigned char>& bank, do
     }
 }
 
+/// Weight of the nearest scribble at each cell centre: 1 - distance /
+/// radius, 0 beyond every scribble's radius.
+std::vector<float> scribble_cell_weights(const FlowGrid& g,
+                                         const std::vector<Scribble>& scribbles) {
+  std::vector<float> w(g.size(), 0.f);
+  for (const Scribble& s : scribbles) {
+    if (s.path.size() < 2 || !(s.radius > 0)) continue;
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const Vec2 q = g.cell_centre(i, j);
+        double best = 1e300;
+        for (std::size_t k = 0; k + 1 < s.path.size(); ++k) {
+          const Vec2 a = s.path[k], d = s.path[k + 1] - a;
+          const double l2 = dot(d, d);
+          const double t = l2 > 0 ? std::clamp(dot(q - a, d) / l2, 0.0, 1.0) : 0.0;
+          const Vec2 e = q - (a + d * t);
+          best = std::min(best, dot(e, e));
+        }
+        const double d = std::sqrt(best);
+        if (d < s.radius) {
+          float& c = w[g.index(i, j)];
+          c = std::max(c, static_cast<float>(1 - d / s.radius));
+        }
+      }
+  }
+  return w;
+}
+
+/// The options stage 1 (initial field, singularities, circulating regions)
+/// depends on.
+nlohmann::json stage_one_key(const FieldOptions& o) {
+  return {{"grid", {o.nx, o.ny}},
+          {"direction", {o.direction.x, o.direction.y}},
+          {"relation", to_string(o.relation)},
+          {"whirls", o.whirls},
+          {"strength_after_projection", o.strength_after_projection},
+          {"initial", options_to_json(o.initial)},
+          {"singularities", options_to_json(o.singularities)},
+          {"circulation", options_to_json(o.circulation)},
+          {"arcs", options_to_json(o.arcs)}};
+}
+
 }  // namespace
 
-FieldResult build_field(const StrokeSet& strokes, const Rect& region, const cv::Mat& mask,
-                        const std::vector<Scribble>& scribbles, const FieldOptions& o,
-                        ProgressSink& progress) {
+FieldBuilder::FieldBuilder(const StrokeSet& strokes, const Rect& region, const cv::Mat& mask,
+                           const FieldOptions& o, ProgressSink& progress)
+    : region_(region), key_(stage_one_key(o)) {
   INKFLOW_CHECK(o.nx >= 2 && o.ny >= 2);
   INKFLOW_CHECK(!region.empty());
-  FieldResult r;
+  FieldResult& r = base_;
   r.solid = rasterize_obstacles(mask, o.nx, o.ny, region);
   r.banks = bank_cells(r.solid, o.nx, o.ny);
   // The obstacles that are walls of the projection.
-  std::vector<unsigned char> walls = r.solid;
+  walls_ = r.solid;
   if (o.bank_layer > 0)
-    for (std::size_t c = 0; c < walls.size(); ++c) walls[c] = r.solid[c] && !r.banks[c];
+    for (std::size_t c = 0; c < walls_.size(); ++c) walls_[c] = r.solid[c] && !r.banks[c];
   progress.report("field", 0.0);
   r.initial = build_initial_field(strokes.strokes, o.nx, o.ny, region, r.solid, o.direction,
                                   o.relation, o.initial);
@@ -157,37 +199,53 @@ FieldResult build_field(const StrokeSet& strokes, const Rect& region, const cv::
   }
   progress.report("field", 0.2);
   // The drive: the initial field, or its directions at speed S_field.
-  FlowGrid drive = r.initial.field;
-  std::vector<float> strength(drive.size(), 1.f);
+  drive_ = r.initial.field;
+  strength_.assign(drive_.size(), 1.f);
   if (o.strength_after_projection) {
     const double s_field = o.initial.strength_scale;
-    for (std::size_t c = 0; c < drive.size(); ++c) {
-      const double m = std::hypot(drive.u[c], drive.v[c]);
+    for (std::size_t c = 0; c < drive_.size(); ++c) {
+      const double m = std::hypot(drive_.u[c], drive_.v[c]);
       if (m <= 0) continue;
-      strength[c] = static_cast<float>(m / s_field);
-      drive.u[c] = static_cast<float>(drive.u[c] / m * s_field);
-      drive.v[c] = static_cast<float>(drive.v[c] / m * s_field);
+      strength_[c] = static_cast<float>(m / s_field);
+      drive_.u[c] = static_cast<float>(drive_.u[c] / m * s_field);
+      drive_.v[c] = static_cast<float>(drive_.v[c] / m * s_field);
     }
   }
-  FlowGrid field = drive;
+}
+
+bool FieldBuilder::compatible(const FieldOptions& o) const {
+  return stage_one_key(o) == key_;
+}
+
+FieldResult FieldBuilder::build(const FieldEdits& edits, const FieldOptions& o,
+                                ProgressSink& progress, bool warm, int max_steps) {
+  INKFLOW_CHECK(compatible(o));
+  FieldResult r = base_;
+  for (const CirculatingRegion& w : edits.whirls) r.regions.push_back(w);
+  // Cells under a scribble take its direction and speed as the user drew
+  // them: no smoothing towards V_global, no strength of the strokes.
+  const std::vector<float> scribbled = scribble_cell_weights(drive_, edits.scribbles);
+  FlowGrid field = drive_;
   if (o.navier_stokes) {
-    FluidSolver fs(o.nx, o.ny, region, walls, open_sides_for(o.direction), o.fluid);
-    fs.set_drive(drive);
-    fs.set_velocity(drive);
-    fs.set_scribbles(scribbles);
+    FluidSolver fs(o.nx, o.ny, region_, walls_, open_sides_for(o.direction), o.fluid);
+    fs.set_drive(drive_);
+    fs.set_velocity(warm && last_.size() == drive_.size() ? last_ : drive_);
+    fs.set_scribbles(edits.scribbles);
     struct Sub final : ProgressSink {
       ProgressSink& p;
       explicit Sub(ProgressSink& q) : p(q) {}
       void report(std::string_view, double f) override { p.report("field", 0.2 + 0.6 * f); }
     } sub(progress);
-    r.fluid_steps = fs.run_to_steady_state(o.steady_tolerance, o.max_steps, sub);
+    r.fluid_steps =
+        fs.run_to_steady_state(o.steady_tolerance, max_steps >= 0 ? max_steps : o.max_steps, sub);
     field = fs.velocity();
+    last_ = field;
   }
   progress.report("field", 0.8);
   const std::vector<unsigned char> circ = circulating_mask(field, r.regions);
-  if (o.whirls) synthesize_circulating_field(field, r.regions, r.solid, o.whirl);
+  if (!r.regions.empty()) synthesize_circulating_field(field, r.regions, r.solid, o.whirl);
   std::vector<unsigned char> skip(field.size(), 0);
-  for (std::size_t c = 0; c < skip.size(); ++c) skip[c] = r.solid[c] || circ[c];
+  for (std::size_t c = 0; c < skip.size(); ++c) skip[c] = r.solid[c] || circ[c] || scribbled[c] > 0;
   if (o.tensor_smoothing) tensor_smooth(field, o.direction, skip, o.tensor);
   progress.report("field", 0.9);
   if (o.laplacian_smoothing)
@@ -195,14 +253,30 @@ FieldResult build_field(const StrokeSet& strokes, const Rect& region, const cv::
   if (o.strength_after_projection)
     for (std::size_t c = 0; c < field.size(); ++c) {
       if (circ[c]) continue;  // whirls have their own speed
-      field.u[c] *= strength[c];
-      field.v[c] *= strength[c];
+      const float s = strength_[c] + scribbled[c] * (1.f - strength_[c]);
+      field.u[c] *= s;
+      field.v[c] *= s;
     }
   if (o.bank_layer > 0) bank_boundary_layer(field, r.banks, o.bank_layer);
+  // Frozen water stands still; the global speed scales the rest.
+  const std::vector<unsigned char> frozen =
+      edits.freeze.empty() ? std::vector<unsigned char>()
+                           : rasterize_obstacles(edits.freeze, o.nx, o.ny, region_);
+  for (std::size_t c = 0; c < field.size(); ++c) {
+    const float k = !frozen.empty() && frozen[c] ? 0.f : static_cast<float>(o.speed);
+    field.u[c] *= k;
+    field.v[c] *= k;
+  }
   r.singularities = find_singularities(field, false, r.solid, o.singularities);
   r.field = std::move(field);
   progress.report("field", 1.0);
   return r;
+}
+
+FieldResult build_field(const StrokeSet& strokes, const Rect& region, const cv::Mat& mask,
+                        const FieldEdits& edits, const FieldOptions& o, ProgressSink& progress) {
+  FieldBuilder b(strokes, region, mask, o, progress);
+  return b.build(edits, o, progress);
 }
 
 }  // namespace inkflow

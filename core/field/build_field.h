@@ -51,6 +51,9 @@ struct FieldOptions {
   /// non-uniform drive would make the projection bend the stream to even out
   /// its speed. false = drive with the full initial field.
   bool strength_after_projection = true;
+  /// The global speed (issue 17's slider): every final velocity, whirls
+  /// included, is multiplied by this.
+  double speed = 1.0;
   double steady_tolerance = 1e-3;  ///< pixels per frame per step
   int max_steps = 400;
   InitialFieldOptions initial;
@@ -102,6 +105,8 @@ struct FieldOptions {
       {"",
        {},
        "the initial field's strength scales the final speeds instead of driving the solver"});
+    v("speed", speed,
+      {"", Range::between(0, 20), "global speed: every final velocity is multiplied by this"});
     v("steady_tolerance", steady_tolerance,
       {"px/frame", Range::above(0), "the steady state is reached below this change per step"});
     v("max_steps", max_steps,
@@ -130,13 +135,60 @@ struct FieldResult {
   nlohmann::json to_json() const;  ///< everything but the grids
 };
 
+/// What a user adds to the field by hand (Sec. 5.1–5.2; issue 17's editor):
+/// scribbles that drive the Navier–Stokes stage, whirls and radiant centres
+/// placed at will (added to those found, even with "whirls": "none"), and
+/// where the water is frozen (its velocity 0).
+struct FieldEdits {
+  FieldEdits() = default;
+  /// Scribbles only (what `inkflow field --scribble` gives).
+  FieldEdits(std::vector<Scribble> s) : scribbles(std::move(s)) {}  // NOLINT: implicit
+  std::vector<Scribble> scribbles;
+  std::vector<CirculatingRegion> whirls;  ///< painting pixels
+  cv::Mat freeze;                         ///< painting-sized CV_8UC1, non-zero = frozen; or empty
+};
+
 /// Builds the field. strokes: painting pixels; region: the flow region
 /// rectangle (painting pixels); obstacle_mask: painting-sized CV_8UC1 (non-zero
 /// = obstacle) or empty. Scribbles and moving objects drive the Navier–Stokes
-/// stage (Sec. 5.1). Progress goes to progress.
+/// stage (Sec. 5.1); hand-placed whirls join the circulating regions (Sec.
+/// 5.2); cells under a scribble keep its direction and speed through the
+/// smoothing (Sec. 5.3); frozen cells end at 0; every speed is multiplied by
+/// options.speed. Progress goes to progress.
 FieldResult build_field(const StrokeSet& strokes, const Rect& region, const cv::Mat& obstacle_mask,
-                        const std::vector<Scribble>& scribbles, const FieldOptions& options,
+                        const FieldEdits& edits, const FieldOptions& options,
                         ProgressSink& progress);
+
+/// The field of one painting built again and again while its edits change
+/// (issue 17: live editing). The stages that depend only on the strokes, the
+/// obstacles and stage-1 options (the initial field, its singularities and
+/// circulating regions, the drive) are computed once by the constructor;
+/// each build() runs the Navier–Stokes stage, from the previous build's
+/// velocity when warm (a small edit then settles in a few steps), and the
+/// stages after it. build(edits, o) cold is exactly build_field(..., edits, o).
+class FieldBuilder {
+ public:
+  /// Arguments as build_field's.
+  FieldBuilder(const StrokeSet& strokes, const Rect& region, const cv::Mat& obstacle_mask,
+               const FieldOptions& options, ProgressSink& progress);
+  /// Whether options share this builder's stage-1 options (grid,
+  /// direction, relation, whirl detection, initial, singularities,
+  /// circulation, arcs, strength_after_projection): only such options can be built.
+  bool compatible(const FieldOptions& options) const;
+  /// The field with edits. warm: start the solver from the previous build's
+  /// velocity; max_steps >= 0 caps its steps (-1: options.max_steps).
+  FieldResult build(const FieldEdits& edits, const FieldOptions& options, ProgressSink& progress,
+                    bool warm = false, int max_steps = -1);
+
+ private:
+  Rect region_;
+  nlohmann::json key_;
+  FieldResult base_;  ///< stage 1
+  std::vector<unsigned char> walls_;
+  FlowGrid drive_;
+  std::vector<float> strength_;
+  FlowGrid last_;  ///< the previous build's solver velocity
+};
 
 /// Painting-sized obstacle mask from the stroke set's ink masses (their outlines filled).
 cv::Mat obstacle_mask_from_strokes(const StrokeSet& strokes);

@@ -442,5 +442,35 @@ printf 'glTF but not really' >"$tmp/out/junk.glb"
 expect 2 "view: a file that is no GLB" -- "$bin" view "$tmp/out/junk.glb" --frames 1
 expect_msg "junk.glb"
 
+# inkflow view --edit: the flow editor, headless, played from a script (issue 17).
+cp "$tmp/scene.json" "$tmp/edit.json"
+cat >"$tmp/edit_events.json" <<'JSON'
+{"events": [{"frame": 1, "panel": "tool", "value": "whirl"},
+ {"frame": 2, "mouse": "down", "at": [160, 120]}, {"frame": 3, "mouse": "move", "at": [190, 120]},
+ {"frame": 4, "mouse": "up", "at": [190, 130]}, {"frame": 5, "key": "s", "ctrl": true},
+ {"frame": 6, "screenshot": "SHOT"}, {"frame": 7, "panel": "quit"}]}
+JSON
+sed -i "s|SHOT|$tmp/out/edit_shot.png|" "$tmp/edit_events.json"
+expect 0 "view --edit: a scripted whirl, saved" -- env -u DISPLAY "$bin" view "$tmp/edit.json" --edit --headless --frames 20 --size 640x360 --script "$tmp/edit_events.json"
+grep -q '"whirls"' "$tmp/edit.json" || { echo "FAIL: view --edit saved no whirl"; fails=$((fails + 1)); }
+[ -s "$tmp/out/edit_shot.png" ] || { echo "FAIL: view --edit wrote no screenshot"; fails=$((fails + 1)); }
+expect 2 "view --edit: a missing script" -- "$bin" view "$tmp/edit.json" --edit --headless --frames 2 --script "$tmp/nope_events.json"
+expect_msg "nope_events.json"
+printf '{"events": [{"frame": 1, "mouse": "drag", "at": [1, 2]}]}' >"$tmp/bad_events.json"
+expect 2 "view --edit: a script with a bad event" -- "$bin" view "$tmp/edit.json" --edit --headless --frames 2 --script "$tmp/bad_events.json"
+expect_msg "events[0]: mouse"
+printf '{"events": [{"frame": -3, "panel": "undo"}]}' >"$tmp/bad_events2.json"
+expect 2 "view --edit: a script with a negative frame" -- "$bin" view "$tmp/edit.json" --edit --headless --frames 2 --script "$tmp/bad_events2.json"
+expect_msg "frame"
+printf '{"events": [{"frame": 1, "screenshot": "%s"}]}' "$tmp/edit.json" >"$tmp/bad_events3.json"
+expect 2 "view --edit: a scripted screenshot onto the project" -- "$bin" view "$tmp/edit.json" --edit --headless --frames 2 --script "$tmp/bad_events3.json"
+expect_msg "edit.json"
+expect 2 "view: --script without --edit" -- "$bin" view "$tmp/edit.json" --script "$tmp/edit_events.json" --headless --frames 2
+expect_msg "--edit"
+expect 2 "view --edit: a GLB" -- "$bin" view "$tmp/out/scene.glb" --edit --headless --frames 2
+expect_msg "scene.glb"
+expect 2 "view --edit: --headless needs --frames" -- "$bin" view "$tmp/edit.json" --edit --headless
+expect_msg "--headless"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

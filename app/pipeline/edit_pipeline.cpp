@@ -1,0 +1,62 @@
+#include "app/pipeline/edit_pipeline.h"
+
+#include <memory>
+
+#include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/input_checks.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/stroke_io.h"
+#include "stroke_extraction/extract_strokes.h"
+#include "stroke_extraction/water_strokes.h"
+
+namespace inkflow::pipeline {
+
+std::unique_ptr<EditSession> open_edit_session(const Project& p, const std::string& path,
+                                               ProgressSink& progress) {
+  EditInputs in;
+  in.painting = read_image_bgr(p.resolve(p.painting));
+  const cv::Mat painting = in.painting;
+  validate_regions(FlowRegions{p.regions, p.polygons}, painting.cols, painting.rows,
+                   path + ": regions", path + ": polygons");
+  const ExtractOptions options = ExtractOptions().with_json(p.extraction, path);
+  const std::string cached = p.strokes.empty() ? "" : p.resolve(p.strokes);
+  // The project's own regions are extracted now (with progress); regions
+  // drawn in the editor later, when they are drawn (the session outlives
+  // progress).
+  auto extract = [painting, options, cached](const FlowRegions& regions, ProgressSink* prog) {
+    if (!cached.empty()) {
+      StrokeSet s = read_strokes_file(cached);
+      check_strokes_fit(s, painting, cached);
+      return s;
+    }
+    FlowRegions r = regions;
+    if (r.rects.empty() && r.polygons.empty()) r.rects = {{0, 0, painting.cols, painting.rows}};
+    return extract_strokes(painting, r, options, prog);
+  };
+  const FlowRegions first{p.regions, p.polygons};
+  auto first_strokes = std::make_shared<const StrokeSet>(extract(first, &progress));
+  in.strokes = [extract, first, first_strokes](const FlowRegions& regions) {
+    if (regions.rects == first.rects && regions.polygons == first.polygons) return *first_strokes;
+    return extract(regions, nullptr);
+  };
+  const Vec2 direction = p.field.direction;
+  const bool across = p.field.relation == StrokeRelation::kPerpendicular;
+  // As strokes_and_water: a cached file's water flags stand (the water is
+  // identified on a copy), extracted strokes take the identification's.
+  const bool keep_flags = !cached.empty();
+  in.identify = [painting, options, direction, across, keep_flags](
+                    const StrokeSet& strokes, const cv::Mat& region, const cv::Mat& drawn) {
+    IdentifiedWater out;
+    out.strokes = strokes;
+    StrokeSet copy = strokes;
+    out.water = identify_water_strokes(painting, region, keep_flags ? copy : out.strokes, direction,
+                                       across, options.water, drawn)
+                    .water;
+    return out;
+  };
+  auto s = std::make_unique<EditSession>(std::move(in), p, path);
+  return s;
+}
+
+}  // namespace inkflow::pipeline

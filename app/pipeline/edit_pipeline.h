@@ -1,0 +1,23 @@
+// The interactive editor's model for a project file (issue 17): the same
+// strokes, water identification and field the `animate` pipeline builds
+// (strokes_and_water, build_field), behind core's EditSession, so the
+// editor shows the field `inkflow animate` will use.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/edit_session.h"
+#include "core/progress.h"
+#include "core/project.h"
+
+namespace inkflow::pipeline {
+
+/// An edit session of the project read from path: its painting, strokes
+/// extracted inside its regions (or its cached strokes file), water
+/// identified as `animate` identifies it. Throws InputError naming the
+/// project for a bad painting, regions or strokes file.
+std::unique_ptr<EditSession> open_edit_session(const Project& project, const std::string& path,
+                                               ProgressSink& progress);
+
+}  // namespace inkflow::pipeline
