@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(inkflow_bench extract_bench.cpp field_bench.cpp animate_bench.cpp transfer_bench.cpp paint_bench.cpp)
+add_executable(inkflow_bench extract_bench.cpp field_bench.cpp animate_bench.cpp transfer_bench.cpp paint_bench.cpp edit_bench.cpp)
 target_link_libraries(inkflow_bench PRIVATE inkflow::pipeline inkflow_test_projects benchmark::benchmark opencv_photo)
 target_compile_definitions(inkflow_bench PRIVATE INKFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 inkflow_target_defaults(inkflow_bench)

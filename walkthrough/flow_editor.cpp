@@ -132,6 +132,7 @@ class FlowEditor {
  private:
   // ---- one frame -------------------------------------------------------------------------
   void frame() {
+    const auto t0 = std::chrono::steady_clock::now();
     win_.poll();
     const std::vector<const EditorEvent*> events = scripted();
     ImGui_ImplOpenGL3_NewFrame();
@@ -172,6 +173,8 @@ class FlowEditor {
       win_.close();
     }
     win_.swap();
+    report_.frame_seconds.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     prev_left_ = left_, prev_right_ = right_;
     wheel_ = 0;
   }
@@ -604,8 +607,15 @@ class FlowEditor {
       --q.age;
       const bool out =
           q.at.x < r.x || q.at.y < r.y || q.at.x >= r.x + r.width || q.at.y >= r.y + r.height;
-      if (out || q.age <= 0 || norm(v) < 1e-3) q = {{ux(rng_), uy(rng_)}, life(rng_)};
+      if (out || q.age <= 0 || norm(v) < 1e-3 || !in_region(q.at))
+        q = {{ux(rng_), uy(rng_)}, life(rng_)};
     }
+  }
+
+  bool in_region(const Vec2& p) const {
+    const cv::Mat& m = shown_.region;
+    const int x = static_cast<int>(p.x), y = static_cast<int>(p.y);
+    return !m.empty() && x >= 0 && y >= 0 && x < m.cols && y < m.rows && m.at<uchar>(y, x) != 0;
   }
 
   // ---- drawing --------------------------------------------------------------------------------
@@ -728,6 +738,7 @@ class FlowEditor {
     if (top <= 0) return;
     for (double y = r.y + step / 2; y < r.y + r.height; y += step)
       for (double x = r.x + step / 2; x < r.x + r.width; x += step) {
+        if (!in_region({x, y})) continue;
         Vec2 v = f.sample({x, y}) / top;
         if (norm(v) > 2) v = v * (2 / norm(v));
         const Vec2 from = to_window({x, y});

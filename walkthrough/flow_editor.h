@@ -69,6 +69,9 @@ struct FlowEditorReport {
   double update_seconds = 0;  ///< their total time
   double max_update_seconds = 0;
   int saves = 0;
+  /// Each frame's wall time, seconds (drawing, input and, with a script, the
+  /// field updates of its edits).
+  std::vector<double> frame_seconds;
   FlowGrid field;                  ///< the last field shown
   std::vector<std::string> notes;  ///< what the status line said, in order
   double fps() const { return seconds > 0 ? frames / seconds : 0; }
