@@ -69,6 +69,11 @@ int run_editor(const ViewArgs& a, bool screenshot_given) {
   StderrProgress progress;
   const auto session = open_edit_session(p, a.project, progress);
   eo.title = "inkflow edit - " + a.project;
+  eo.fps = a.fps;
+  const int loop = static_cast<int>(std::lround(a.loop_seconds * a.fps));
+  eo.animate = [path = a.project, loop, seed = a.seed, fps = a.fps](const Project& q) {
+    return editor_animation(q, path, loop, seed, fps);
+  };
   const FlowEditorReport r = run_flow_editor(*session, eo);
   std::cout << "view --edit: " << r.frames << " frames in " << r.seconds << " s (" << r.fps()
             << " fps), " << r.updates << " field updates (mean "

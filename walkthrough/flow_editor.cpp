@@ -17,6 +17,8 @@
 #include "core/image_io.h"
 #include "core/json_io.h"
 #include "walkthrough/camera_controller.h"
+#include "walkthrough/scene_renderer.h"
+#include "walkthrough/stroke_renderer.h"
 
 namespace inkflow {
 
@@ -118,11 +120,13 @@ class FlowEditor {
   }
   ~FlowEditor() {
     if (pending_.valid()) pending_.wait();
+    if (preparing_.valid()) preparing_.wait();
   }
 
   FlowEditorReport run() {
     while (!win_.should_close()) frame();
     if (pending_.valid()) pending_.wait();
+    if (preparing_.valid()) preparing_.wait();
     report_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     report_.field = shown_.field.field;
@@ -154,7 +158,10 @@ class FlowEditor {
     if (!script_ && !io.WantCaptureKeyboard) window_keys();
     request(false);
     collect();
+    request_animation();
+    collect_animation();
     advance_particles();
+    draw_water();
     draw_canvas();
     ImGui::Render();
     const cv::Size fb = win_.framebuffer_size();
@@ -294,6 +301,14 @@ class FlowEditor {
       if (!need(v.is_number() && v.get<double>() >= 0 && v.get<double>() <= 20)) return;
       const double k = v.get<double>();
       edit("speed", [&](Project& p) { p.field.speed = k; });
+    } else if (name == "play") {
+      if (!need(v.is_boolean())) return;
+      if (v.get<bool>() && !o_.animate) {
+        note("no animation here");
+        return;
+      }
+      playing_ = v.get<bool>();
+      play_from_ = frame_;
     } else if (name == "undo") {
       if (s_.history().undo()) note("undone");
     } else if (name == "redo") {
@@ -612,6 +627,67 @@ class FlowEditor {
     }
   }
 
+  // ---- the animation ---------------------------------------------------------------------------
+  /// While playing, prepares the animation of the current project when it
+  /// changed and no gesture drags (in the frame with a script).
+  void request_animation() {
+    if (!playing_ || gesture_ || preparing_.valid()) return;
+    const std::string key = s_.history().project().to_json().dump();
+    if (key == animated_) return;
+    animated_ = key;
+    const Project p = s_.history().project();
+    const auto make = o_.animate;
+    note("preparing the animation");
+    if (script_) {
+      std::promise<std::shared_ptr<const AnimatedWater>> done;
+      try {
+        done.set_value(make(p));
+      } catch (...) {
+        done.set_exception(std::current_exception());
+      }
+      preparing_ = done.get_future();
+    } else {
+      preparing_ = std::async(std::launch::async, [make, p]() { return make(p); });
+    }
+  }
+
+  void collect_animation() {
+    if (!preparing_.valid() ||
+        preparing_.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+      return;
+    try {
+      water_ = preparing_.get();
+      const cv::Mat& im = water_->source.painting;
+      const double k = std::min(1.0, 2048.0 / std::max(im.cols, im.rows));
+      const int w = std::max(1, static_cast<int>(im.cols * k)),
+                h = std::max(1, static_cast<int>(im.rows * k));
+      water_tex_ = std::make_unique<WaterTexture>(w, h);
+      strokes_ = std::make_unique<StrokeRenderer>(
+          im, water_->source.background, water_->source.obstacles, water_->source.ink_share);
+      if (w != im.cols) strokes_->set_copy_size(w, h);
+      water_base_ = water_->source.background.clone();
+      note("playing");
+    } catch (const std::exception& e) {
+      water_.reset();
+      note(std::string("the animation failed: ") + e.what());
+    }
+  }
+
+  /// This frame's water into its texture (one animation frame per drawn
+  /// frame with a script, else by the clock).
+  void draw_water() {
+    if (!playing_ || !water_ || !water_tex_) return;
+    const double f = script_ ? frame_ - play_from_ : now() * o_.fps;
+    const WaterSource& src = water_->source;
+    if (src.texture) {
+      src.texture(f, water_base_);
+      strokes_->update_background(water_base_, src.texture_box);
+    }
+    water_tex_->bind();
+    strokes_->draw(src.meshes(f), {0, 0, src.painting.cols, src.painting.rows});
+    win_.bind_framebuffer();
+  }
+
   bool in_region(const Vec2& p) const {
     const cv::Mat& m = shown_.region;
     const int x = static_cast<int>(p.x), y = static_cast<int>(p.y);
@@ -625,7 +701,11 @@ class FlowEditor {
     const cv::Mat& im = s_.painting();
     const Vec2 a = to_window({0, 0}),
                b = to_window({static_cast<double>(im.cols), static_cast<double>(im.rows)});
-    dl->AddImage(painting_tex_.id(), iv(a), iv(b));
+    if (playing_ && water_tex_)  // the FBO's rows run bottom-up
+      dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(water_tex_->texture())),
+                   iv(a), iv(b), ImVec2(0, 1), ImVec2(1, 0));
+    else
+      dl->AddImage(painting_tex_.id(), iv(a), iv(b));
     if (o_.bare) return;
     dl->AddImage(masks_tex_.id(), iv(a), iv(b));
     const Rect& r = shown_.field_rect;
@@ -781,6 +861,11 @@ class FlowEditor {
     speed_drag_ = ImGui::IsItemActive();
     if (ImGui::IsItemDeactivatedAfterEdit()) panel("speed", speed_ui_);
     if (ImGui::Checkbox("show water", &sw)) panel("show_water", sw);
+    if (o_.animate) {
+      bool pl = playing_;
+      ImGui::SameLine();
+      if (ImGui::Checkbox("play", &pl)) panel("play", pl);
+    }
     for (const auto& [ov, n] : kOverlays) {
       if (ImGui::RadioButton(n, overlay_ == ov)) panel("overlay", n);
       if (ov != Overlay::kNone) ImGui::SameLine();
@@ -863,6 +948,15 @@ class FlowEditor {
   EditView shown_;
   bool overlay_dirty_ = true;
   Texture painting_tex_, masks_tex_, lic_tex_;
+  // The animation.
+  bool playing_ = false;
+  int play_from_ = 0;
+  std::string animated_;
+  std::future<std::shared_ptr<const AnimatedWater>> preparing_;
+  std::shared_ptr<const AnimatedWater> water_;
+  std::unique_ptr<WaterTexture> water_tex_;
+  std::unique_ptr<StrokeRenderer> strokes_;
+  cv::Mat water_base_;
   std::vector<Particle> particles_;
   FlowEditorReport report_;
 };

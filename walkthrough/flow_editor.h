@@ -19,6 +19,7 @@
 
 #include "core/edit_session.h"
 #include "core/field/flow_grid.h"
+#include "walkthrough/viewer.h"
 
 namespace inkflow {
 
@@ -45,6 +46,13 @@ struct EditorEvent {
 /// InputError naming the file, the event and the key for anything else.
 std::vector<EditorEvent> read_editor_script(const std::string& path);
 
+/// The water of one project animated (the `animate` pipeline's strokes,
+/// background and moving texture), and whatever keeps it alive.
+struct AnimatedWater {
+  WaterSource source;
+  std::shared_ptr<const void> owner;
+};
+
 struct FlowEditorOptions {
   int width = 1280, height = 720;  ///< window pixels
   /// No window: an offscreen EGL context; input only from script; set max_frames.
@@ -60,6 +68,11 @@ struct FlowEditorOptions {
   bool bare = false;
   int particles = 1500;    ///< drifting particles of the particle overlay
   std::uint64_t seed = 1;  ///< their random starts
+  /// Prepares the stroke animation of a project (the app's animate
+  /// pipeline; may take seconds): "play" shows it over the painting and
+  /// prepares it again when the project changes. Empty: "play" is off.
+  std::function<std::shared_ptr<const AnimatedWater>(const Project& project)> animate;
+  double fps = 30;  ///< the animation's frames per second
 };
 
 struct FlowEditorReport {

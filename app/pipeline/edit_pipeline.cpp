@@ -59,4 +59,26 @@ std::unique_ptr<EditSession> open_edit_session(const Project& p, const std::stri
   return s;
 }
 
+std::shared_ptr<const AnimatedWater> editor_animation(const Project& p, const std::string& path,
+                                                      int loop_frames, std::uint64_t seed,
+                                                      double fps) {
+  NullProgress np;
+  std::shared_ptr<const AnimationScene> an = prepare_animation(p, path, loop_frames, seed, np, fps);
+  auto w = std::make_shared<AnimatedWater>();
+  WaterSource& src = w->source;
+  src.painting = an->painting;
+  src.background = an->background;
+  src.obstacles = an->keep_out;
+  src.ink_share = an->ink_share;
+  const AnimationScene* scene = an.get();
+  src.meshes = [scene](double frame) { return scene->meshes(frame); };
+  if (an->texture) {
+    const TextureFlow* tf = an->texture.get();
+    src.texture = [tf](double frame, cv::Mat& bg) { tf->apply(frame, bg); };
+    src.texture_box = tf->box();
+  }
+  w->owner = an;
+  return w;
+}
+
 }  // namespace inkflow::pipeline

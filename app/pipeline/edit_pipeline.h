@@ -10,6 +10,7 @@
 #include "core/edit_session.h"
 #include "core/progress.h"
 #include "core/project.h"
+#include "walkthrough/flow_editor.h"
 
 namespace inkflow::pipeline {
 
@@ -19,5 +20,11 @@ namespace inkflow::pipeline {
 /// project for a bad painting, regions or strokes file.
 std::unique_ptr<EditSession> open_edit_session(const Project& project, const std::string& path,
                                                ProgressSink& progress);
+
+/// The editor's "play": the project's water animated by the animate pipeline
+/// (prepare_animation with loop_frames, seed and fps), as the viewer shows it.
+std::shared_ptr<const AnimatedWater> editor_animation(const Project& project,
+                                                      const std::string& path, int loop_frames,
+                                                      std::uint64_t seed, double fps);
 
 }  // namespace inkflow::pipeline

@@ -289,3 +289,45 @@ TEST(FlowEditor, TheScreenshotShowsTheWhirlWhereItWasPlacedOverTheDarkenedOutsid
 
 }  // namespace
 }  // namespace inkflow
+
+namespace inkflow {
+namespace {
+
+TEST(FlowEditor, PlayShowsThePaintingAtFrameZeroAndThenTheWaterMoving) {
+  Editing e = open_synthetic("inkflow_edit_play");
+  const fs::path dir = fs::temp_directory_path() / "inkflow_edit_play";
+  const std::string before = (dir / "before.png").string(), at0 = (dir / "at0.png").string(),
+                    later = (dir / "later.png").string();
+  auto shot = [](int frame, const std::string& path) {
+    EditorEvent s;
+    s.frame = frame, s.kind = EditorEvent::Kind::kScreenshot, s.path = path;
+    return s;
+  };
+  std::vector<EditorEvent> s = {shot(1, before), panel(2, "play", true), shot(2, at0),
+                                shot(62, later)};
+  FlowEditorOptions o;
+  o.headless = true;
+  o.bare = true;  // the painting (or its water) alone
+  o.max_frames = 64;
+  o.script = s;
+  const std::string file = e.sp.file;
+  o.animate = [file](const Project& p) { return pipeline::editor_animation(p, file, 0, 1, 30); };
+  run_flow_editor(*e.session, o);
+  const cv::Mat b = read_image_bgr(before), z = read_image_bgr(at0), l = read_image_bgr(later);
+  cv::Mat d0, d1;
+  cv::absdiff(b, z, d0);
+  cv::absdiff(z, l, d1);
+  const cv::Scalar m0 = cv::mean(d0), m1 = cv::mean(d1);
+  cv::Mat moved;
+  cv::transform(d1, moved, cv::Matx13f(1, 1, 1));
+  const int n = cv::countNonZero(moved > 30);
+  std::printf(
+      "play: frame 0 vs the painting %.3f grey (mean abs); frame 60 vs frame 0 %.3f grey, "
+      "%d pixels by more than 10 a channel\n",
+      (m0[0] + m0[1] + m0[2]) / 3, (m1[0] + m1[1] + m1[2]) / 3, n);
+  EXPECT_LT((m0[0] + m0[1] + m0[2]) / 3, 0.5);
+  EXPECT_GT(n, 300);
+}
+
+}  // namespace
+}  // namespace inkflow
