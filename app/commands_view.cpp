@@ -33,7 +33,7 @@ struct ViewArgs {
   std::string project, size = "1280x720", screenshot = "inkflow_shot.png",
                        record = "inkflow_recording.mp4";
   bool kiosk = false, headless = false, edit = false;
-  std::string script;
+  std::string script, transfer_to, transfer_out;
   int frames = 0;
   double fps = 30, loop_seconds = 60;
   std::uint64_t seed = 1;
@@ -67,6 +67,20 @@ int run_editor(const ViewArgs& a, bool screenshot_given) {
       check_not_an_input(e.path, {a.project, p.resolve(p.painting), a.script});
     }
   StderrProgress progress;
+  if (!a.transfer_to.empty() || !a.transfer_out.empty()) {
+    if (a.transfer_to.empty() || a.transfer_out.empty())
+      throw InputError(a.transfer_to.empty() ? "--transfer-out" : "--transfer-to",
+                       "give both --transfer-to TARGET and --transfer-out PROJECT");
+    check_output_path(a.transfer_out);
+    check_not_an_input(a.transfer_out, {a.project, p.resolve(p.painting), a.transfer_to});
+    const TransferEditInputs in =
+        transfer_edit_inputs(a.project, a.transfer_to, a.transfer_out, progress);
+    eo.title = "inkflow transfer - " + a.project + " -> " + a.transfer_to;
+    const TransferEditReport r = run_transfer_editor(in, eo);
+    std::cout << "view --edit --transfer-to: " << r.run.frames << " frames, " << r.groups.size()
+              << " groups picked, " << r.places.size() << " places, " << r.writes << " writes\n";
+    return 0;
+  }
   const auto session = open_edit_session(p, a.project, progress);
   eo.title = "inkflow edit - " + a.project;
   eo.fps = a.fps;
@@ -100,6 +114,11 @@ Command add_view_command(CLI::App& app) {
   cmd->add_flag("--edit", a->edit,
                 "edit the project's flow by hand: regions, masks, scribbles, whirls, smoothing, "
                 "speed (docs/edit.md); Save writes the project file");
+  cmd->add_option("--transfer-to", a->transfer_to,
+                  "--edit: pick the project's stroke groups and place them on this painting "
+                  "(a live Poisson-blended preview); needs --transfer-out");
+  cmd->add_option("--transfer-out", a->transfer_out,
+                  "--transfer-to: the target project Write makes (inkflow transfer's outputs)");
   cmd->add_option("--script", a->script,
                   "--edit: play mouse, key and panel events from this JSON file (docs/edit.md)");
   auto* shot_opt = cmd->add_option(

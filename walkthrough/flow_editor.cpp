@@ -62,42 +62,6 @@ const char* name_of(const std::vector<std::pair<E, const char*>>& list, E e) {
   return "";
 }
 
-/// A GL texture holding an RGBA copy of a BGR(A) image.
-class Texture {
- public:
-  Texture() = default;
-  ~Texture() {
-    if (id_) glDeleteTextures(1, &id_);
-  }
-  Texture(const Texture&) = delete;
-  Texture& operator=(const Texture&) = delete;
-  void upload(const cv::Mat& image) {
-    cv::Mat rgba;
-    if (image.channels() == 3)
-      cv::cvtColor(image, rgba, cv::COLOR_BGR2RGBA);
-    else
-      cv::cvtColor(image, rgba, cv::COLOR_BGRA2RGBA);
-    if (!id_) glGenTextures(1, &id_);
-    glBindTexture(GL_TEXTURE_2D, id_);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.cols, rgba.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 rgba.data);
-  }
-  ImTextureID id() const { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(id_)); }
-  bool empty() const { return id_ == 0; }
-
- private:
-  GLuint id_ = 0;
-};
-
-ImVec2 iv(const Vec2& v) {
-  return ImVec2(static_cast<float>(v.x), static_cast<float>(v.y));
-}
-
 /// The masks over the painting (BGRA, painting-sized): outside the flow
 /// regions darkened, water tinted blue, obstacles red, frozen water cyan.
 cv::Mat mask_overlay(const EditView& v, bool show_water) {
@@ -947,7 +911,7 @@ class FlowEditor {
   std::future<EditView> pending_;
   EditView shown_;
   bool overlay_dirty_ = true;
-  Texture painting_tex_, masks_tex_, lic_tex_;
+  ImageTexture painting_tex_, masks_tex_, lic_tex_;
   // The animation.
   bool playing_ = false;
   int play_from_ = 0;

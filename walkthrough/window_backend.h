@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "core/geometry.h"
@@ -63,5 +64,42 @@ struct ImGuiRun {
   }
   ~ImGuiRun() { ImGui::DestroyContext(); }
 };
+
+/// A GL texture holding an RGBA copy of a BGR(A) image.
+class ImageTexture {
+ public:
+  ImageTexture() = default;
+  ~ImageTexture() {
+    if (id_) glDeleteTextures(1, &id_);
+  }
+  ImageTexture(const ImageTexture&) = delete;
+  ImageTexture& operator=(const ImageTexture&) = delete;
+  void upload(const cv::Mat& image) {
+    cv::Mat rgba;
+    if (image.channels() == 3)
+      cv::cvtColor(image, rgba, cv::COLOR_BGR2RGBA);
+    else
+      cv::cvtColor(image, rgba, cv::COLOR_BGRA2RGBA);
+    if (!id_) glGenTextures(1, &id_);
+    glBindTexture(GL_TEXTURE_2D, id_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.cols, rgba.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 rgba.data);
+  }
+  ImTextureID id() const { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(id_)); }
+  bool empty() const { return id_ == 0; }
+
+ private:
+  GLuint id_ = 0;
+};
+
+/// A painting point as ImGui's vector.
+inline ImVec2 iv(const Vec2& v) {
+  return ImVec2(static_cast<float>(v.x), static_cast<float>(v.y));
+}
 
 }  // namespace inkflow

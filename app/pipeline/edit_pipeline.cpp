@@ -4,6 +4,7 @@
 
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/input_checks.h"
+#include "app/pipeline/transfer_pipeline.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/stroke_io.h"
@@ -79,6 +80,56 @@ std::shared_ptr<const AnimatedWater> editor_animation(const Project& p, const st
   }
   w->owner = an;
   return w;
+}
+
+namespace {
+
+std::vector<TransferPlace> as_places(const std::vector<TransferPlaceSpec>& places) {
+  std::vector<TransferPlace> out;
+  for (const auto& q : places) {
+    TransferPlace t;
+    t.at = q.at, t.scale = q.scale, t.angle_deg = q.angle_deg;
+    char text[96];
+    std::snprintf(text, sizeof(text), "%.2f,%.2f,%.4g,%.4g", q.at.x, q.at.y, q.scale, q.angle_deg);
+    t.text = text;
+    out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+TransferEditInputs transfer_edit_inputs(const std::string& source_project,
+                                        const std::string& target, const std::string& out,
+                                        ProgressSink& progress) {
+  TransferEditInputs in;
+  in.target = read_image_bgr(target);  // a bad target is named before the source's work
+  auto src = std::make_shared<const SourceTiles>(
+      source_tiles(source_project, {}, GroupTransferOptions{}, progress));
+  in.source = src->painting;
+  in.tiles = src->tiles;
+  const cv::Mat tgt = in.target;
+  in.preview = [src, tgt](const std::vector<int>& groups,
+                          const std::vector<TransferPlaceSpec>& places) {
+    std::vector<GroupTile> tiles;
+    for (int id : groups) tiles.push_back(src->tiles.at(static_cast<std::size_t>(id)));
+    const auto placements = placements_for(tiles, as_places(places), tgt.size());
+    return transfer_groups(src->painting, tiles, placements, tgt).composite;
+  };
+  in.write = [source_project, target, out](const std::vector<int>& groups,
+                                           const std::vector<TransferPlaceSpec>& places) {
+    TransferRequest rq;
+    rq.from = source_project;
+    rq.groups = groups;
+    rq.to = target;
+    rq.places = as_places(places);
+    rq.out = out;
+    NullProgress np;
+    const TransferSummary sum = run_transfer(rq, np);
+    return "wrote " + out + " (" + std::to_string(sum.strokes) + " strokes in " +
+           std::to_string(sum.placements) + " placements) and " + sum.composite;
+  };
+  return in;
 }
 
 }  // namespace inkflow::pipeline

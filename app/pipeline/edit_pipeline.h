@@ -11,6 +11,7 @@
 #include "core/progress.h"
 #include "core/project.h"
 #include "walkthrough/flow_editor.h"
+#include "walkthrough/transfer_editor.h"
 
 namespace inkflow::pipeline {
 
@@ -26,5 +27,13 @@ std::unique_ptr<EditSession> open_edit_session(const Project& project, const std
 std::shared_ptr<const AnimatedWater> editor_animation(const Project& project,
                                                       const std::string& path, int loop_frames,
                                                       std::uint64_t seed, double fps);
+
+/// The transfer editor's inputs: every group of the source project as a
+/// tile (source_tiles), the target painting, a preview that places and
+/// blends them as `inkflow transfer` does (placements_for, transfer_groups)
+/// and a write that runs `inkflow transfer`'s job (run_transfer) into out.
+TransferEditInputs transfer_edit_inputs(const std::string& source_project,
+                                        const std::string& target, const std::string& out,
+                                        ProgressSink& progress);
 
 }  // namespace inkflow::pipeline

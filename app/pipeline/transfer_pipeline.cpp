@@ -75,7 +75,10 @@ SourceTiles source_tiles(const std::string& project_path, const std::vector<int>
   out.painting = scene->painting;
   const auto& groups = scene->groups.groups;
   const auto& strokes = scene->strokes.strokes;
-  for (int id : ids) {
+  std::vector<int> chosen = ids;
+  if (chosen.empty())
+    for (int k = 0; k < static_cast<int>(groups.size()); ++k) chosen.push_back(k);
+  for (int id : chosen) {
     if (id < 0 || id >= static_cast<int>(groups.size()))
       throw InputError(
           "--groups",
@@ -94,6 +97,34 @@ SourceTiles source_tiles(const std::string& project_path, const std::vector<int>
   const cv::Mat ink = stroke_mask(strokes, out.painting.size(), 0) & water;
   out.density = water_px > 0 ? cv::countNonZero(ink) / water_px : 0;
   return out;
+}
+
+std::vector<GroupPlacement> placements_for(const std::vector<GroupTile>& tiles,
+                                           const std::vector<TransferPlace>& places,
+                                           const cv::Size& target) {
+  std::vector<GroupPlacement> placements;
+  if (tiles.empty()) return placements;
+  // The chosen groups move together about their common centre.
+  Vec2 about{0, 0};
+  double area = 0;
+  for (const auto& t : tiles) about = about + t.omega_area * t.centre, area += t.omega_area;
+  about = about * (1.0 / area);
+  for (const auto& p : places) {
+    Similarity s;
+    s.about = about;
+    s.to = p.at;
+    s.scale = p.scale;
+    s.angle_deg = p.angle_deg;
+    for (std::size_t t = 0; t < tiles.size(); ++t) {
+      if (!place_omega(tiles[t], s, target))
+        throw InputError("--place " + p.text,
+                         "puts group " + std::to_string(tiles[t].id) + " off the target (" +
+                             std::to_string(target.width) + "x" + std::to_string(target.height) +
+                             "): its footprint must lie inside with a pixel to spare");
+      placements.push_back({static_cast<int>(t), s});
+    }
+  }
+  return placements;
 }
 
 TransferSummary run_transfer(const TransferRequest& rq, ProgressSink& progress) {
@@ -147,26 +178,7 @@ TransferSummary run_transfer(const TransferRequest& rq, ProgressSink& progress) 
   Vec2 target_dir = rq.direction ? normalized(*rq.direction) : source_dir;
   double fill_coverage = 0;
   if (!rq.places.empty()) {
-    // The chosen groups move together about their common centre.
-    Vec2 about{0, 0};
-    double area = 0;
-    for (const auto& t : src.tiles) about = about + t.omega_area * t.centre, area += t.omega_area;
-    about = about * (1.0 / area);
-    for (const auto& p : rq.places) {
-      Similarity s;
-      s.about = about;
-      s.to = p.at;
-      s.scale = p.scale;
-      s.angle_deg = p.angle_deg;
-      for (std::size_t t = 0; t < src.tiles.size(); ++t) {
-        if (!place_omega(src.tiles[t], s, target.size()))
-          throw InputError("--place " + p.text,
-                           "puts group " + std::to_string(src.tiles[t].id) + " off the target (" +
-                               std::to_string(target.cols) + "x" + std::to_string(target.rows) +
-                               "): its footprint must lie inside with a pixel to spare");
-        placements.push_back({static_cast<int>(t), s});
-      }
-    }
+    placements = placements_for(src.tiles, rq.places, target.size());
     if (!rq.direction)
       target_dir = Similarity{{}, {}, 1.0, rq.places[0].angle_deg}.apply_direction(source_dir);
   } else {

@@ -50,8 +50,9 @@ struct TransferSummary {
 
 /// The source project's groups as tiles, ready to be placed: prepares the
 /// source as `inkflow animate` does (the same strokes, field and groups,
-/// so the ids are `inkflow groups --project`'s). ids: the chosen groups;
-/// InputError naming --groups for an id the source does not have.
+/// so the ids are `inkflow groups --project`'s). ids: the chosen groups
+/// (empty: every group, in id order); InputError naming --groups for an id
+/// the source does not have.
 struct SourceTiles {
   std::vector<GroupTile> tiles;  ///< in ids' order
   cv::Mat painting;              ///< the source painting, CV_8UC3
@@ -60,6 +61,14 @@ struct SourceTiles {
 };
 SourceTiles source_tiles(const std::string& project_path, const std::vector<int>& ids,
                          const GroupTransferOptions& options, ProgressSink& progress);
+
+/// Where each tile lands for each place: the tiles move together about
+/// their common centre (weighted by Ω's area) to place.at, scaled and
+/// rotated; one GroupPlacement per tile per place, in that order. Throws
+/// InputError naming the place when a tile's Ω would leave the target.
+std::vector<GroupPlacement> placements_for(const std::vector<GroupTile>& tiles,
+                                           const std::vector<TransferPlace>& places,
+                                           const cv::Size& target);
 
 /// Runs the whole job. All three outputs (the target project, its strokes
 /// file beside it, the composite) appear together or not at all. InputError

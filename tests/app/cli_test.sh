@@ -472,5 +472,13 @@ expect_msg "scene.glb"
 expect 2 "view --edit: --headless needs --frames" -- "$bin" view "$tmp/edit.json" --edit --headless
 expect_msg "--headless"
 
+expect 2 "view --edit --transfer-to needs --transfer-out" -- "$bin" view "$tmp/edit.json" --edit --headless --frames 2 --transfer-to "$tmp/p.png"
+expect_msg "--transfer-out"
+expect 2 "view --edit --transfer-out onto the project" -- "$bin" view "$tmp/edit.json" --edit --headless --frames 2 --transfer-to "$tmp/p.png" --transfer-out "$tmp/edit.json"
+expect_msg "edit.json"
+expect 2 "view --edit --transfer-to a missing target" -- "$bin" view "$tmp/edit.json" --edit --headless --frames 2 --transfer-to "$tmp/nope_target.png" --transfer-out "$tmp/out/t.json"
+expect_msg "nope_target.png"
+expect_absent "$tmp/out/t.json"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -331,3 +331,79 @@ TEST(FlowEditor, PlayShowsThePaintingAtFrameZeroAndThenTheWaterMoving) {
 
 }  // namespace
 }  // namespace inkflow
+
+#include "app/pipeline/transfer_pipeline.h"
+#include "walkthrough/transfer_editor.h"
+
+namespace inkflow {
+namespace {
+
+/// The bundled samples: Lan Ying's ripple groups onto Xie Shichen's bare lake.
+TEST(TransferEditor, PlacesPickedGroupsLiveAndWritesWhatTheTransferCommandWrites) {
+  const std::string root = INKFLOW_SOURCE_DIR;
+  const fs::path dir = fs::temp_directory_path() / "inkflow_edit_transfer";
+  fs::create_directories(dir);
+  const std::string from = root + "/samples/lanying_lake/project.json";
+  const std::string to = root + "/samples/xieshichen_lake/xieshichen_lake_01.jpg";
+  const std::string out = (dir / "edited.json").string();
+  NullProgress np;
+  const TransferEditInputs in = pipeline::transfer_edit_inputs(from, to, out, np);
+  ASSERT_GE(in.tiles.size(), 2u);
+  using K = EditorEvent::Kind;
+  std::vector<EditorEvent> s = {panel(1, "group", 0), panel(2, "group", 1)};
+  int frame = 3;
+  // Click to place at (700, 400); drag the place to (800, 450); scale, turn, write.
+  drag(s, frame, {{700, 400}, {700, 400}});
+  drag(s, frame, {{700, 400}, {750, 430}, {800, 450}});
+  s.push_back(panel(frame++, "scale", 0.9));
+  s.push_back(panel(frame++, "angle", 10));
+  s.push_back(panel(frame++, "write"));
+  // Then undo the angle, the scale and the move: the place is back where it was clicked.
+  for (int k = 0; k < 3; ++k) s.push_back(key(frame++, "z", true));
+  s.push_back(panel(frame++, "quit"));
+  FlowEditorOptions o;
+  o.headless = true;
+  o.max_frames = frame + 5;
+  o.script = s;
+  const TransferEditReport rep = run_transfer_editor(in, o);
+  EXPECT_EQ(rep.writes, 1);
+  EXPECT_EQ(rep.groups, (std::vector<int>{0, 1}));
+  ASSERT_EQ(rep.places.size(), 1u);
+  EXPECT_NEAR(rep.places[0].at.x, 700, 1e-6);
+  EXPECT_NEAR(rep.places[0].at.y, 400, 1e-6);
+  EXPECT_DOUBLE_EQ(rep.places[0].scale, 1.0);
+  // The command with the same groups and place writes the same project and composite.
+  pipeline::TransferRequest rq;
+  rq.from = from, rq.to = to, rq.groups = {0, 1};
+  rq.places = {{{800, 450}, 0.9, 10, "800,450,0.9,10"}};
+  rq.out = (dir / "command.json").string();
+  pipeline::run_transfer(rq, np);
+  const Project a = read_project(out), b = read_project(rq.out);
+  EXPECT_EQ(a.transfer["placements"].dump(), b.transfer["placements"].dump());
+  EXPECT_EQ(a.transfer["groups"].dump(), b.transfer["groups"].dump());
+  const cv::Mat ca = read_image_bgr((dir / "edited_painting.png").string());
+  const cv::Mat cb = read_image_bgr((dir / "command_painting.png").string());
+  cv::Mat d;
+  cv::absdiff(ca, cb, d);
+  double most = 0;
+  cv::minMaxLoc(d.reshape(1), nullptr, &most);
+  // The live preview at the written place was that composite too.
+  const cv::Mat live = in.preview({0, 1}, {{{800, 450}, 0.9, 10}});
+  cv::Mat dl;
+  cv::absdiff(live, cb, dl);
+  double live_most = 0;
+  cv::minMaxLoc(dl.reshape(1), nullptr, &live_most);
+  cv::Mat changed;
+  cv::absdiff(cb, in.target, changed);
+  std::printf(
+      "transfer editor: %zu groups, composite vs the command's: max %.0f grey, live preview "
+      "vs it: max %.0f; %d target pixels changed by the blend; %d previews\n",
+      in.tiles.size(), most, live_most, cv::countNonZero(changed.reshape(1) > 3), rep.run.updates);
+  EXPECT_EQ(most, 0);
+  EXPECT_EQ(live_most, 0);
+  EXPECT_GT(cv::countNonZero(changed.reshape(1) > 3), 500);
+  (void)K::kMouseDown;
+}
+
+}  // namespace
+}  // namespace inkflow
