@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/edit_pipeline.h"
+#include "app/pipeline/paint_edit_pipeline.h"
 #include "app/pipeline/input_checks.h"
 #include "app/pipeline/scene_pipeline.h"
 #include "app/stderr_progress.h"
@@ -33,7 +34,7 @@ struct ViewArgs {
   std::string project, size = "1280x720", screenshot = "inkflow_shot.png",
                        record = "inkflow_recording.mp4";
   bool kiosk = false, headless = false, edit = false;
-  std::string script, transfer_to, transfer_out;
+  std::string script, transfer_to, transfer_out, image;
   int frames = 0;
   double fps = 30, loop_seconds = 60;
   std::uint64_t seed = 1;
@@ -58,6 +59,20 @@ int run_editor(const ViewArgs& a, bool screenshot_given) {
     eo.screenshot = a.screenshot;
   }
   if (!a.script.empty()) eo.script = read_editor_script(a.script);
+  if (!a.image.empty()) {  // the painterly editor: the file is a paint config
+    if (screenshot_given) check_not_an_input(a.screenshot, {a.project, a.image});
+    for (const EditorEvent& e : eo.script)
+      if (e.kind == EditorEvent::Kind::kScreenshot) {
+        check_output_path(e.path);
+        check_not_an_input(e.path, {a.project, a.image, a.script});
+      }
+    const PaintEditInputs in = paint_edit_inputs(a.project, a.image);
+    eo.title = "inkflow paint edit - " + a.project;
+    const PaintEditReport r = run_paint_editor(in, eo);
+    std::cout << "view --edit --image: " << r.run.frames << " frames, " << r.renders
+              << " paintings, " << r.run.saves << " saves\n";
+    return 0;
+  }
   const Project p = pipeline::read_project_file(a.project);
   if (screenshot_given) check_not_an_input(a.screenshot, {a.project, p.resolve(p.painting)});
   // Screenshots the script asks for are outputs too.
@@ -119,6 +134,8 @@ Command add_view_command(CLI::App& app) {
                   "(a live Poisson-blended preview); needs --transfer-out");
   cmd->add_option("--transfer-out", a->transfer_out,
                   "--transfer-to: the target project Write makes (inkflow transfer's outputs)");
+  cmd->add_option("--image", a->image,
+                  "--edit with a paint.json: the image it paints (the painterly editor)");
   cmd->add_option("--script", a->script,
                   "--edit: play mouse, key and panel events from this JSON file (docs/edit.md)");
   auto* shot_opt = cmd->add_option(

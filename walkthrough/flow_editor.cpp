@@ -967,6 +967,8 @@ EditorEvent event_from_json(const nlohmann::json& e, const std::string& src) {
       throw InputError(src + ": mouse",
                        "expected \"down\", \"move\" or \"up\", found \"" + m + "\"");
     position(ev);
+    if (e.contains("ctrl")) ev.ctrl = json_bool(e, "ctrl", src);
+    if (e.contains("shift")) ev.shift = json_bool(e, "shift", src);
     if (e.contains("button")) {
       const std::string b = json_string(e, "button", src);
       if (b != "left" && b != "right")

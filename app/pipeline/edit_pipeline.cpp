@@ -1,10 +1,12 @@
 #include "app/pipeline/edit_pipeline.h"
 
+#include <filesystem>
 #include <memory>
 
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/input_checks.h"
 #include "app/pipeline/transfer_pipeline.h"
+#include "core/json_io.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/stroke_io.h"
@@ -12,6 +14,8 @@
 #include "stroke_extraction/water_strokes.h"
 
 namespace inkflow::pipeline {
+
+namespace fs = std::filesystem;
 
 std::unique_ptr<EditSession> open_edit_session(const Project& p, const std::string& path,
                                                ProgressSink& progress) {

@@ -110,6 +110,8 @@ PaintRegions paint_regions(const cv::Mat& image, const PaintConfig& c) {
   out.labels.labels = overlay_regions(plan, masks);
   out.labels.count = static_cast<int>(plan.settings.size());
   out.settings = plan.settings;
+  out.base_count = plan.base.count;
+  out.overlays = plan.overlays;
   return out;
 }
 

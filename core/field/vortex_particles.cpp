@@ -35,6 +35,13 @@ std::vector<VortexParticle> seed_vortex_particles(const cv::Mat& mask, const Vor
   INKFLOW_CHECK(mask.type() == CV_8UC1);
   std::vector<VortexParticle> out;
   const cv::Rect box = cv::boundingRect(mask != 0);
+  if (!o.particles.empty()) {
+    for (const VortexParticle& q : o.particles) {
+      const int x = static_cast<int>(q.position.x), y = static_cast<int>(q.position.y);
+      if (x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<uchar>(y, x)) out.push_back(q);
+    }
+    return out;
+  }
   if (box.area() == 0 || o.count <= 0) return out;
   RandomStream rng(stream_key(o.seed, 0x766f7274ULL /* "vort" */));
   for (int tries = 0; static_cast<int>(out.size()) < o.count && tries < 100000; ++tries) {

@@ -34,6 +34,10 @@ struct VortexOptions {
   double repulsion_power = 2;       ///< n
   double border_repulsion = 400.0;  ///< the same push away from the region's border
   std::uint64_t seed = 1;           ///< the particles' places and signs
+  /// Particles placed by hand (the paint config's region "particles", issue
+  /// 17's editor): when given, they are the region's particles (those inside
+  /// it) instead of count pseudorandom ones. Not a schema key: a list.
+  std::vector<VortexParticle> particles;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -64,7 +68,7 @@ FlowGrid vortex_force(const std::vector<VortexParticle>& particles, int nx, int 
 
 /// count particles at pseudorandom places inside mask (CV_8UC1, non-zero =
 /// the region), from options.seed; signs alternate when mixed_signs. An
-/// empty mask gives none.
+/// empty mask gives none. With options.particles given: those inside mask.
 std::vector<VortexParticle> seed_vortex_particles(const cv::Mat& mask,
                                                   const VortexOptions& options);
 

@@ -1,5 +1,6 @@
 #include "core/painterly/paint_config.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/error.h"
@@ -29,13 +30,35 @@ nlohmann::json PaintConfig::to_json() const {
       r["g"] = s.g;
     }
     if (!s.mask.empty()) r["mask"] = s.mask;
+    if (!settings[k].vortex.particles.empty()) {
+      r["particles"] = nlohmann::json::array();
+      for (const auto& q : settings[k].vortex.particles)
+        r["particles"].push_back({q.position.x, q.position.y, q.strength});
+    }
     j["regions"].push_back(r);
   }
   return j;
 }
 
+namespace {
+PaintConfig config_from_document(const JsonDocument& doc);
+}  // namespace
+
 PaintConfig read_paint_config(const std::string& path) {
-  const JsonDocument doc = read_json_document(path);
+  return config_from_document(read_json_document(path));
+}
+
+PaintConfig paint_config_from_json(const nlohmann::json& config, const std::string& path) {
+  JsonDocument doc;
+  doc.path = path;
+  doc.value = config;
+  return config_from_document(doc);
+}
+
+namespace {
+
+PaintConfig config_from_document(const JsonDocument& doc) {
+  const std::string& path = doc.path;
   const nlohmann::json& j = doc.value;
   if (!j.is_object()) throw InputError(doc.where(""), "a paint config is a JSON object");
   if (!j.contains(kVersionKey) || !j[kVersionKey].is_number_integer() ||
@@ -121,13 +144,31 @@ PaintConfig read_paint_config(const std::string& path) {
         throw InputError(doc.where(ptr),
                          "choose the region by one of \"id\", \"ids\", \"seed\" or \"mask\"");
       nlohmann::json rest = r;
-      for (const char* key : {"id", "ids", "seed", "g", "mask"}) rest.erase(key);
+      for (const char* key : {"id", "ids", "seed", "g", "mask", "particles"}) rest.erase(key);
       c.selectors.push_back(sel);
       c.settings.push_back(
           options_from_json<RegionPaint>(rest, OptionsSource(doc, ptr), c.defaults));
+      if (r.contains("particles")) {
+        const auto& ps = r["particles"];
+        const std::string pp = ptr + "/particles";
+        if (!ps.is_array() || ps.size() > 10000)
+          throw InputError(doc.where(pp), "expected at most 10000 particles [[x, y, strength], ...]");
+        for (const auto& q : ps) {
+          if (!q.is_array() || q.size() != 3 || !q[0].is_number() || !q[1].is_number() ||
+              !q[2].is_number())
+            throw InputError(doc.where(pp), "a particle is [x, y, strength] (numbers)");
+          const VortexParticle v{{q[0].get<double>(), q[1].get<double>()}, q[2].get<double>()};
+          if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) ||
+              !(std::abs(v.strength) <= 1e6))
+            throw InputError(doc.where(pp), "a particle's place is finite and |strength| <= 1e6");
+          c.settings.back().vortex.particles.push_back(v);
+        }
+      }
     }
   }
   return c;
 }
+
+}  // namespace
 
 }  // namespace inkflow

@@ -96,6 +96,9 @@ struct PaintGlobals {
 };
 
 /// How a listed region is chosen.
+/// A listed region's entry may hold "particles": [[x, y, strength], ...],
+/// vortex particles placed by hand (painting pixels, Γ in px²/frame, > 0
+/// clockwise on screen); they become its vortex.particles.
 struct RegionSelector {
   std::vector<int> ids;          ///< mean-shift ids (after merges), or
   std::vector<cv::Point> seeds;  ///< seed pixels of a grown region (with g), or
@@ -120,5 +123,9 @@ struct PaintConfig {
 /// the key for an unknown key, a wrong type or a bad value; mask paths are
 /// resolved against the file's folder.
 PaintConfig read_paint_config(const std::string& path);
+
+/// The same from JSON made in code (the editor's edits): messages name path
+/// and the key (no lines); mask paths resolve against path's folder.
+PaintConfig paint_config_from_json(const nlohmann::json& config, const std::string& path);
 
 }  // namespace inkflow
