@@ -20,13 +20,13 @@ namespace {
 
 using Kind = EditorEvent::Kind;
 
-const std::vector<std::string> kFieldKinds = {"fluid",    "vortex",   "rbf",
-                                              "hybrid",   "gradient", "constant"};
+const std::vector<std::string> kFieldKinds = {"fluid",  "vortex",   "rbf",
+                                              "hybrid", "gradient", "constant"};
 
 /// The region a click chose: a listed seed or mask region (selector), or a
 /// mean-shift region (its merge set of ids).
 struct Selection {
-  int overlay = -1;     ///< the selector of a seed or mask region, or -1
+  int overlay = -1;      ///< the selector of a seed or mask region, or -1
   std::vector<int> ids;  ///< the mean-shift ids (sorted) when overlay < 0
   bool empty() const { return overlay < 0 && ids.empty(); }
 };
@@ -185,7 +185,8 @@ class PaintEditor {
 
   /// The selector of sel in c (made, with the defaults, when none lists it).
   int selector_of(PaintConfig& c, const Selection& sel, bool make) const {
-    if (sel.overlay >= 0) return sel.overlay < static_cast<int>(c.selectors.size()) ? sel.overlay : -1;
+    if (sel.overlay >= 0)
+      return sel.overlay < static_cast<int>(c.selectors.size()) ? sel.overlay : -1;
     for (std::size_t k = 0; k < c.selectors.size(); ++k)
       for (int id : c.selectors[k].ids)
         if (std::binary_search(sel.ids.begin(), sel.ids.end(), id)) return static_cast<int>(k);
@@ -467,19 +468,20 @@ class PaintEditor {
 
   void draw_canvas() {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    const Vec2 a = to_window({0, 0}),
-               b = to_window({static_cast<double>(in_.image.cols),
-                              static_cast<double>(in_.image.rows)});
+    const Vec2 a = to_window({0, 0}), b = to_window({static_cast<double>(in_.image.cols),
+                                                     static_cast<double>(in_.image.rows)});
     dl->AddImage(painting_tex_.empty() ? image_tex_.id() : painting_tex_.id(), iv(a), iv(b));
     if (show_outlines_ && !outlines_tex_.empty()) dl->AddImage(outlines_tex_.id(), iv(a), iv(b));
     for (std::size_t k = 0; k < config_.settings.size(); ++k)
       for (std::size_t i = 0; i < config_.settings[k].vortex.particles.size(); ++i) {
         const VortexParticle& q = config_.settings[k].vortex.particles[i];
-        const bool sel = chosen_.selector == static_cast<int>(k) &&
-                         chosen_.index == static_cast<int>(i);
+        const bool sel =
+            chosen_.selector == static_cast<int>(k) && chosen_.index == static_cast<int>(i);
         const Vec2 c = to_window(q.position);
-        const float r = static_cast<float>(std::clamp(std::sqrt(std::abs(q.strength)) / 2, 4.0, 30.0));
-        const ImU32 col = q.strength > 0 ? IM_COL32(255, 120, 40, 255) : IM_COL32(60, 170, 255, 255);
+        const float r =
+            static_cast<float>(std::clamp(std::sqrt(std::abs(q.strength)) / 2, 4.0, 30.0));
+        const ImU32 col =
+            q.strength > 0 ? IM_COL32(255, 120, 40, 255) : IM_COL32(60, 170, 255, 255);
         dl->AddCircle(iv(c), r, col, 24, sel ? 3.0f : 1.5f);
         dl->AddCircleFilled(iv(c), 3, col);
       }
@@ -532,8 +534,7 @@ class PaintEditor {
     ImGui::SetNextWindowPos(ImVec2(8, static_cast<float>(ws.height) - 74), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(static_cast<float>(ws.width) - 16, 0), ImGuiCond_Always);
     ImGui::Begin("Paint history", nullptr,
-                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                     ImGuiWindowFlags_NoTitleBar);
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoTitleBar);
     ImGui::BeginDisabled(undo_.empty());
     if (ImGui::Button("Undo")) panel("undo", {});
     ImGui::EndDisabled();

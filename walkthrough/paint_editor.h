@@ -21,8 +21,8 @@ namespace inkflow {
 
 /// One painting of a config and where its regions are.
 struct PaintPreview {
-  cv::Mat painting;  ///< CV_8UC3, the image's size
-  cv::Mat labels;    ///< CV_32S, each pixel's region (paint_regions)
+  cv::Mat painting;           ///< CV_8UC3, the image's size
+  cv::Mat labels;             ///< CV_32S, each pixel's region (paint_regions)
   int base_count = 0;         ///< regions below this are mean-shift regions (after merges)
   std::vector<int> overlays;  ///< region base_count + j is the config's selector overlays[j]
 };

@@ -30,7 +30,7 @@ struct PaintRegions {
   std::vector<RegionPaint> settings;
   int base_count = 0;         ///< regions below this are the mean-shift ones (after merges)
   std::vector<int> overlays;  ///< region base_count + j is the config's selector overlays[j]
-  cv::Mat cleaned;  ///< the image's cleaned Sobel values (CV_32F), for clipping
+  cv::Mat cleaned;            ///< the image's cleaned Sobel values (CV_32F), for clipping
 };
 PaintRegions paint_regions(const cv::Mat& image, const PaintConfig& config);
 

@@ -38,7 +38,8 @@ std::vector<VortexParticle> seed_vortex_particles(const cv::Mat& mask, const Vor
   if (!o.particles.empty()) {
     for (const VortexParticle& q : o.particles) {
       const int x = static_cast<int>(q.position.x), y = static_cast<int>(q.position.y);
-      if (x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<uchar>(y, x)) out.push_back(q);
+      if (x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<uchar>(y, x))
+        out.push_back(q);
     }
     return out;
   }

@@ -152,7 +152,8 @@ PaintConfig config_from_document(const JsonDocument& doc) {
         const auto& ps = r["particles"];
         const std::string pp = ptr + "/particles";
         if (!ps.is_array() || ps.size() > 10000)
-          throw InputError(doc.where(pp), "expected at most 10000 particles [[x, y, strength], ...]");
+          throw InputError(doc.where(pp),
+                           "expected at most 10000 particles [[x, y, strength], ...]");
         for (const auto& q : ps) {
           if (!q.is_array() || q.size() != 3 || !q[0].is_number() || !q[1].is_number() ||
               !q[2].is_number())

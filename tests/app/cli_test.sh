@@ -480,5 +480,16 @@ expect 2 "view --edit --transfer-to a missing target" -- "$bin" view "$tmp/edit.
 expect_msg "nope_target.png"
 expect_absent "$tmp/out/t.json"
 
+root="$2"
+cp "$root/samples/bunny_meadow/paint.json" "$tmp/meadow_paint.json"
+printf '{"events": [{"frame": 1, "mouse": "down", "at": [300, 60]}, {"frame": 2, "mouse": "up", "at": [300, 60]}, {"frame": 3, "panel": "field", "value": "constant"}, {"frame": 4, "panel": "save"}, {"frame": 5, "panel": "quit"}]}' >"$tmp/paint_events.json"
+expect 0 "view --edit --image: the painterly editor, scripted" -- env -u DISPLAY "$bin" view "$tmp/meadow_paint.json" --edit --image "$root/samples/bunny_meadow/bunny_meadow.jpg" --headless --frames 10 --size 640x360 --script "$tmp/paint_events.json"
+grep -q '"constant"' "$tmp/meadow_paint.json" || { echo "FAIL: the painterly editor saved no change"; fails=$((fails + 1)); }
+expect 2 "view --edit --image: a missing image" -- "$bin" view "$tmp/meadow_paint.json" --edit --image "$tmp/nope_photo.jpg" --headless --frames 2
+expect_msg "nope_photo.jpg"
+printf '{"inkflow_paint": 1, "cell": "big"}' >"$tmp/bad_paint.json"
+expect 2 "view --edit --image: a bad paint config" -- "$bin" view "$tmp/bad_paint.json" --edit --image "$root/samples/bunny_meadow/bunny_meadow.jpg" --headless --frames 2
+expect_msg "bad_paint.json"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
