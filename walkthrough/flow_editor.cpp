@@ -332,6 +332,7 @@ class FlowEditor {
   // ---- gestures on the painting ---------------------------------------------------------------
   void drop_gesture() {
     gesture_ = false;
+    grab_ = {};
     drag_.clear();
     polygon_.clear();
   }
@@ -344,6 +345,14 @@ class FlowEditor {
     if (wheel_ != 0 && canvas) zoom(wheel_, mouse_);
     last_mouse_ = mouse_;
     if (pressed && canvas) {
+      // With the region tools, a press on a rectangle's corner or a
+      // polygon's vertex drags it (released: one edit).
+      if ((tool_ == Tool::kRect || tool_ == Tool::kPolygon) && polygon_.empty() &&
+          grab_vertex(mouse_)) {
+        gesture_ = true;
+        drag_ = {{p, now()}};
+        return;
+      }
       if (tool_ == Tool::kPolygon) {
         if (polygon_.size() >= 3 && norm(p - polygon_.front()) * scale_ < 8)
           finish_polygon();
@@ -398,8 +407,64 @@ class FlowEditor {
     return b;
   }
 
+  /// The rectangle corner or polygon vertex within 8 window pixels of w.
+  bool grab_vertex(const Vec2& w) {
+    const Project& p = s_.history().project();
+    double best = 8;
+    grab_ = {};
+    for (std::size_t k = 0; k < p.regions.size(); ++k) {
+      const Rect& r = p.regions[k];
+      const Vec2 c[4] = {{1.0 * r.x, 1.0 * r.y},
+                         {1.0 * (r.x + r.width), 1.0 * r.y},
+                         {1.0 * (r.x + r.width), 1.0 * (r.y + r.height)},
+                         {1.0 * r.x, 1.0 * (r.y + r.height)}};
+      for (int q = 0; q < 4; ++q)
+        if (const double d = norm(to_window(c[q]) - w); d < best)
+          best = d, grab_ = {static_cast<int>(k), -1, q};
+    }
+    for (std::size_t k = 0; k < p.polygons.size(); ++k)
+      for (std::size_t q = 0; q < p.polygons[k].size(); ++q)
+        if (const double d = norm(to_window(p.polygons[k][q]) - w); d < best)
+          best = d, grab_ = {-1, static_cast<int>(k), static_cast<int>(q)};
+    return grab_.rect >= 0 || grab_.polygon >= 0;
+  }
+
+  /// The project with the grabbed vertex at to (painting pixels).
+  void move_vertex(Project& p, const Vec2& to) const {
+    const Vec2 at = clamp_to_painting(to);
+    if (grab_.rect >= 0) {
+      Rect& r = p.regions[grab_.rect];
+      // The corner opposite the grabbed one stays.
+      const int q = grab_.vertex;
+      const double ox = (q == 0 || q == 3) ? r.x + r.width : r.x;
+      const double oy = (q == 0 || q == 1) ? r.y + r.height : r.y;
+      const int x0 = static_cast<int>(std::floor(std::min(ox, at.x)));
+      const int y0 = static_cast<int>(std::floor(std::min(oy, at.y)));
+      const int x1 = static_cast<int>(std::ceil(std::max(ox, at.x)));
+      const int y1 = static_cast<int>(std::ceil(std::max(oy, at.y)));
+      r = {x0, y0, std::max(8, x1 - x0), std::max(8, y1 - y0)};
+    } else if (grab_.polygon >= 0) {
+      p.polygons[grab_.polygon][grab_.vertex] = at;
+    }
+  }
+
   void finish_gesture() {
     gesture_ = false;
+    if (grab_.rect >= 0 || grab_.polygon >= 0) {
+      const Vec2 to = drag_.back().position;
+      Project moved = s_.history().project();
+      move_vertex(moved, to);
+      if (grab_.polygon >= 0 && polygon_self_intersects(moved.polygons[grab_.polygon])) {
+        note("the polygon would cross itself: not moved");
+      } else {
+        const bool rect = grab_.rect >= 0;
+        edit(rect ? "flow rectangle edited" : "flow polygon edited",
+             [&](Project& q) { move_vertex(q, to); });
+      }
+      grab_ = {};
+      drag_.clear();
+      return;
+    }
     switch (tool_) {
       case Tool::kScribble:
         if (const auto sc = scribble_now())
@@ -514,13 +579,15 @@ class FlowEditor {
   void request(bool first) {
     const Project p = with_gesture();
     // A drag's updates are capped: its release asks again for the full field.
-    const std::string key = p.to_json().dump() + (gesture_ ? " (dragging)" : "");
+    const bool live =
+        gesture_ && grab_.rect < 0 && grab_.polygon < 0 &&
+        (tool_ == Tool::kScribble || tool_ == Tool::kWhirl || tool_ == Tool::kRadiant);
+    const std::string key = p.to_json().dump() + (live ? " (dragging)" : "");
     if (!first && key == requested_) return;
     if (pending_.valid()) return;  // the next frame asks again
     requested_ = key;
-    const bool dragging = gesture_;
     const bool warm = !first;
-    const int steps = dragging ? o_.drag_steps : -1;
+    const int steps = live ? o_.drag_steps : -1;
     EditSession* s = &s_;
     auto job = [s, p, warm, steps]() { return s->view(p, warm, steps); };
     if (script_ || first) {
@@ -697,7 +764,17 @@ class FlowEditor {
     for (const CirculatingRegion& w : p.whirls) draw_whirl(dl, w, IM_COL32(255, 230, 0, 255));
     // The gesture in progress.
     const ImU32 live = IM_COL32(120, 255, 120, 255);
-    if (gesture_ && !drag_.empty()) {
+    if (gesture_ && !drag_.empty() && (grab_.rect >= 0 || grab_.polygon >= 0)) {
+      Project moved = p;
+      move_vertex(moved, drag_.back().position);
+      if (grab_.rect >= 0) {
+        const Rect& q = moved.regions[grab_.rect];
+        dl->AddRect(iv(to_window({1.0 * q.x, 1.0 * q.y})),
+                    iv(to_window({1.0 * (q.x + q.width), 1.0 * (q.y + q.height)})), live, 0, 0, 2);
+      } else {
+        draw_line(dl, moved.polygons[grab_.polygon], live, true);
+      }
+    } else if (gesture_ && !drag_.empty()) {
       if (tool_ == Tool::kScribble) {
         if (const auto sc = scribble_now()) draw_scribble(dl, *sc, live);
       } else if (tool_ == Tool::kWhirl || tool_ == Tool::kRadiant) {
@@ -903,6 +980,11 @@ class FlowEditor {
   float speed_ui_ = 1;
   bool speed_drag_ = false;
   bool gesture_ = false;
+  /// The region vertex a drag holds: a rectangle's corner (0..3 from the
+  /// top left, clockwise) or a polygon's vertex.
+  struct Grab {
+    int rect = -1, polygon = -1, vertex = -1;
+  } grab_;
   std::vector<DragSample> drag_;
   Polyline polygon_;
   std::string status_ = "ready";

@@ -407,3 +407,45 @@ TEST(TransferEditor, PlacesPickedGroupsLiveAndWritesWhatTheTransferCommandWrites
 
 }  // namespace
 }  // namespace inkflow
+
+namespace inkflow {
+namespace {
+
+TEST(FlowEditor, ARectanglesCornerAndAPolygonsVertexDragAndUndo) {
+  Editing e = open_synthetic("inkflow_edit_vertex");
+  const Rect r0 = e.sp.project.regions.at(0);
+  const Vec2 c{r0.x + 0.5 * r0.width, r0.y + 0.5 * r0.height};
+  std::vector<EditorEvent> s = {panel(0, "tool", "polygon")};
+  int frame = 1;
+  // A triangle by clicks and Enter, then its first vertex dragged 20 px left.
+  using K = EditorEvent::Kind;
+  const Polyline tri = {c + Vec2{-60, -40}, c + Vec2{40, -40}, c + Vec2{0, 40}};
+  for (const Vec2& v : tri) {
+    s.push_back(mouse(frame++, K::kMouseDown, v));
+    s.push_back(mouse(frame++, K::kMouseUp, v));
+  }
+  s.push_back(key(frame++, "enter", false));
+  drag(s, frame, {tri[0], tri[0] + Vec2{-10, 0}, tri[0] + Vec2{-20, 0}});
+  // The project's rectangle: its bottom-right corner dragged in by (30, 20).
+  s.push_back(panel(frame++, "tool", "rectangle"));
+  const Vec2 br{1.0 * (r0.x + r0.width), 1.0 * (r0.y + r0.height)};
+  drag(s, frame, {br, br - Vec2{15, 10}, br - Vec2{30, 20}});
+  const FlowEditorReport rep = run(*e.session, s, frame);
+  const Project& p = e.session->history().project();
+  ASSERT_EQ(p.polygons.size(), 1u);
+  EXPECT_NEAR(p.polygons[0][0].x, tri[0].x - 20, 0.01);
+  EXPECT_NEAR(p.polygons[0][0].y, tri[0].y, 0.01);
+  ASSERT_EQ(p.regions.size(), 1u);
+  EXPECT_EQ(p.regions[0].x, r0.x);
+  EXPECT_EQ(p.regions[0].y, r0.y);
+  EXPECT_NEAR(p.regions[0].width, r0.width - 30, 1);
+  EXPECT_NEAR(p.regions[0].height, r0.height - 20, 1);
+  EXPECT_EQ(e.session->history().undo_label(), "flow rectangle edited");
+  ASSERT_TRUE(e.session->history().undo());
+  EXPECT_EQ(e.session->history().project().regions[0], r0);
+  EXPECT_EQ(e.session->history().undo_label(), "flow polygon edited");
+  (void)rep;
+}
+
+}  // namespace
+}  // namespace inkflow
