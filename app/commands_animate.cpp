@@ -88,7 +88,7 @@ Command add_animate_command(CLI::App& app) {
     if (!a->frames.empty() && fs::exists(a->frames) && !fs::is_directory(a->frames))
       throw InputError("--frames " + a->frames, "exists and is not a folder");
     const Project p = pipeline::read_project_file(a->project);
-    VideoOutputs::check(a->outs, {p.resolve(p.painting)});
+    VideoOutputs::check(a->outs, project_inputs(p, a->project));
     const int frames = std::max(1, static_cast<int>(std::lround(a->seconds * a->fps)));
     std::optional<cv::Size> asked;
     if (!a->size.empty()) asked = parse_size(a->size, "--size");

@@ -132,7 +132,11 @@ Command add_field_command(CLI::App& app) {
     if (!(a->png_scale > 0 && a->png_scale <= 8))
       throw InputError("--png-scale", "must lie in (0, 8]");
     for (const auto& p : {a->out, a->png})
-      if (!p.empty()) check_output_path(p);
+      if (!p.empty()) {
+        check_output_path(p);
+        check_not_an_input(p, {a->painting, a->strokes, a->obstacles, a->scribble, a->polygon});
+      }
+    if (a->out == a->png) throw InputError(a->out, "is both -o and --png; give two paths");
     const cv::Mat painting = read_image_bgr(a->painting);
     validate_regions(flow, painting.cols, painting.rows, "--region",
                      a->polygon.empty() ? "--polygon" : a->polygon);

@@ -65,7 +65,10 @@ Command add_groups_command(CLI::App& app) {
     if (!(a->o.t_main >= 0)) throw InputError("--t-main", "must be >= 0");
     if (!(a->o.n_stroke > 0)) throw InputError("--n-stroke", "must be positive");
     for (const auto& p : {a->out, a->png})
-      if (!p.empty()) check_output_path(p);
+      if (!p.empty()) {
+        check_output_path(p);
+        check_not_an_input(p, {a->project, a->painting, a->strokes, a->field});
+      }
     if (!a->project.empty()) {
       if (!a->painting.empty() || !a->strokes.empty() || !a->field.empty())
         throw InputError("--project", "give a project or a painting with --strokes and --field");

@@ -49,6 +49,9 @@ Command add_init_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->out, "project.json to write")->required();
   return [a]() {
     check_output_path(a->out);
+    // Never over an input (issue 18): the painting, the mask, the polygon files.
+    const std::vector<std::string> inputs{a->painting, a->obstacles, a->polygon, a->water_polygon};
+    check_not_an_input(a->out, inputs);
     const cv::Mat painting = read_image_bgr(a->painting);
     Project p;
     p.file = a->out;
@@ -94,6 +97,7 @@ Command add_init_command(CLI::App& app) {
           (fs::path(a->out).parent_path() / (fs::path(a->out).stem().string() + ".strokes.json"))
               .string();
       check_output_path(strokes);
+      check_not_an_input(strokes, inputs);
       StrokeSet set = w.strokes;
       set.painting = a->painting;
       write_strokes_file(strokes, set);

@@ -4,6 +4,7 @@
 
 #include "app/commands.h"
 #include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/input_checks.h"
 #include "app/pipeline/scene_pipeline.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -33,6 +34,7 @@ Command add_scene_command(CLI::App& app) {
     check_output_path(a->out);
     if (fs::path(a->out).extension() != ".glb") throw InputError(a->out, "must end in .glb");
     const Project p = pipeline::read_project_file(a->project);
+    check_not_an_input(a->out, project_inputs(p, a->project));
     const SceneOptions so = project_scene_options(p, a->project);
     const Scene scene = project_scene(p, a->project, so);
     const SceneGlb glb = scene_glb(p, a->project, scene, so, a->out);

@@ -72,6 +72,7 @@ Command add_shot_command(CLI::App& app) {
     const cv::Size size = parse_size(a->size, "--size");
     const int W = size.width, H = size.height;
     const Project p = pipeline::read_project_file(a->project);
+    check_not_an_input(a->out, project_inputs(p, a->project));
     const SceneOptions so = project_scene_options(p, a->project);
     const Scene scene = project_scene(p, a->project, so);
     SceneCamera camera = camera_from(default_camera(scene, so));

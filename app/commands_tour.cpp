@@ -78,7 +78,7 @@ Command add_tour_command(CLI::App& app) {
       throw InputError("--seconds", "must be > 0 for a preset path");
     }
     const Project p = pipeline::read_project_file(a->project);
-    VideoOutputs::check(a->outs, {p.resolve(p.painting)});
+    VideoOutputs::check(a->outs, project_inputs(p, a->project));
     const SceneOptions so = project_scene_options(p, a->project);
     const Scene scene = project_scene(p, a->project, so);
     SceneCamera start = camera_from(default_camera(scene, so));

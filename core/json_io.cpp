@@ -10,6 +10,33 @@
 
 namespace inkflow {
 
+int json_nesting_depth(const std::string& text, int* line_of_deepest) {
+  int depth = 0, deepest = 0, line = 1;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > deepest) {
+        deepest = depth;
+        if (line_of_deepest) *line_of_deepest = line;
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 nlohmann::json read_json_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path, "file does not exist");
@@ -18,6 +45,12 @@ nlohmann::json read_json_file(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
+  // Hostile files (issue 18): every reader of a parsed document recurses,
+  // so the nesting is bounded before anything parses it.
+  int line = 0;
+  if (json_nesting_depth(text, &line) > kMaxJsonDepth)
+    throw InputError(path, "nests arrays and objects deeper than " + std::to_string(kMaxJsonDepth) +
+                               " levels (at line " + std::to_string(line) + ")");
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {

@@ -13,6 +13,13 @@ namespace inkflow {
 /// naming the line and column for a syntax error.
 nlohmann::json read_json_file(const std::string& path);
 
+/// The deepest nesting of arrays and objects in JSON text (strings skipped);
+/// line_of_deepest (optional) gets the line where it is first reached.
+int json_nesting_depth(const std::string& text, int* line_of_deepest = nullptr);
+
+/// The deepest nesting read_json_file accepts (projects nest about 6 deep).
+inline constexpr int kMaxJsonDepth = 64;
+
 /// Writes JSON (indented) to path atomically: temp file, then rename.
 /// Throws InputError when the path cannot be written.
 void write_json_file(const std::string& path, const nlohmann::json& value, int indent = 1);

@@ -267,8 +267,14 @@ Project read_project(const std::string& path, const ProjectChecks& checks) {
       if (v.contains("duration")) ob.duration = v["duration"].get<double>();
       if (v.contains("radius")) ob.radius = v["radius"].get<double>();
       if (v.contains("loop")) ob.loop = v["loop"].get<bool>();
-      if (!(ob.duration > 0)) throw InputError(doc.where(ptr + "/duration"), "must be positive");
-      if (!(ob.radius > 0)) throw InputError(doc.where(ptr + "/radius"), "must be positive");
+      // Bounded (issue 18): a tiny duration or a huge radius made huge speeds
+      // and integer overflows in the solver.
+      if (!(ob.duration >= 0.01 && ob.duration <= 1e6))
+        throw InputError(doc.where(ptr + "/duration"), "must lie in [0.01, 1000000] seconds");
+      if (!(ob.radius > 0 && ob.radius <= 10000))
+        throw InputError(doc.where(ptr + "/radius"), "must lie in (0, 10000] pixels");
+      if (!(std::abs(ob.start) <= 1e6))
+        throw InputError(doc.where(ptr + "/start"), "must lie in [-1000000, 1000000] seconds");
       p.objects.push_back(std::move(ob));
     }
   if (j.contains("scribbles"))
@@ -281,7 +287,10 @@ Project read_project(const std::string& path, const ProjectChecks& checks) {
       if (s.path.size() < 2) throw InputError(doc.where(ptr + "/path"), "needs at least 2 points");
       if (v.contains("speed")) s.speed = v["speed"].get<double>();
       if (v.contains("radius")) s.radius = v["radius"].get<double>();
-      if (!(s.radius > 0)) throw InputError(doc.where(ptr + "/radius"), "must be positive");
+      if (!(s.radius > 0 && s.radius <= 10000))
+        throw InputError(doc.where(ptr + "/radius"), "must lie in (0, 10000] pixels");
+      if (!(std::abs(s.speed) <= 100))
+        throw InputError(doc.where(ptr + "/speed"), "must lie in [-100, 100] pixels per frame");
       p.scribbles.push_back(std::move(s));
     }
   if (j.contains("strokes")) p.strokes = j["strokes"].get<std::string>();

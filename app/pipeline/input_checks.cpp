@@ -46,6 +46,10 @@ std::vector<Polyline> read_polygons_file(const std::string& path) {
   return out;
 }
 
+std::vector<std::string> project_inputs(const Project& p, const std::string& path) {
+  return {path, p.resolve(p.painting), p.resolve(p.strokes), p.resolve(p.obstacle_mask)};
+}
+
 void check_not_an_input(const std::string& output, const std::vector<std::string>& inputs) {
   if (output.empty()) return;
   for (const auto& in : inputs) {

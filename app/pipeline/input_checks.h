@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/project.h"
 #include "core/stroke.h"
 
 namespace inkflow::pipeline {
@@ -23,6 +24,10 @@ std::vector<Polyline> read_polygons_file(const std::string& path);
 /// Throws InputError(output, "is also an input (...); give another path")
 /// when output names the same file as one of inputs (empty names skipped).
 void check_not_an_input(const std::string& output, const std::vector<std::string>& inputs);
+
+/// Every file a project run reads (issue 18: no output may be one of them):
+/// the project file itself, its painting, cached strokes and obstacle mask.
+std::vector<std::string> project_inputs(const Project& project, const std::string& path);
 
 /// What the commands say when a region holds no water strokes (issue 11).
 inline constexpr const char* kBlankWater =

@@ -491,5 +491,48 @@ printf '{"inkflow_paint": 1, "cell": "big"}' >"$tmp/bad_paint.json"
 expect 2 "view --edit --image: a bad paint config" -- "$bin" view "$tmp/bad_paint.json" --edit --image "$root/samples/bunny_meadow/bunny_meadow.jpg" --headless --frames 2
 expect_msg "bad_paint.json"
 
+# Issue 18: no output is an input, through a link too; nothing is written.
+mkdir -p "$tmp/same"
+cp "$tmp/p.png" "$tmp/same/p.png"
+ln -s "$tmp/same/p.png" "$tmp/same/link.png"
+"$bin" extract "$tmp/same/p.png" -o "$tmp/same/s.json" >/dev/null 2>&1
+cp "$tmp/out/proj.json" "$tmp/same/proj.json"
+sed -i "s|\"painting\": \"[^\"]*\"|\"painting\": \"p.png\"|" "$tmp/same/proj.json"
+sum_before=$(cat "$tmp/same/p.png" "$tmp/same/s.json" "$tmp/same/proj.json" | md5sum)
+expect 2 "init -o the painting" -- "$bin" init "$tmp/same/p.png" --region 0,0,320,240 -o "$tmp/same/p.png"
+expect_msg "is also an input"
+expect 2 "init -o a link to the painting" -- "$bin" init "$tmp/same/p.png" --region 0,0,320,240 -o "$tmp/same/link.png"
+expect_msg "is also an input"
+expect 2 "field -o the painting" -- "$bin" field "$tmp/same/p.png" --region 0,0,320,240 --strokes "$tmp/same/s.json" -o "$tmp/same/p.png"
+expect_msg "is also an input"
+expect 2 "field --png the painting" -- "$bin" field "$tmp/same/p.png" --region 0,0,320,240 --strokes "$tmp/same/s.json" -o "$tmp/same/f.exr" --png "$tmp/same/link.png"
+expect_msg "is also an input"
+expect 2 "groups -o the strokes" -- "$bin" groups "$tmp/same/p.png" --strokes "$tmp/same/s.json" --field "$tmp/same/f.exr" -o "$tmp/same/s.json"
+expect_msg "is also an input"
+expect 2 "shot -o the painting" -- "$bin" shot "$tmp/same/proj.json" -o "$tmp/same/p.png"
+expect_msg "is also an input"
+cp "$tmp/same/proj.json" "$tmp/same/x.mp4.json"
+expect 2 "animate x.mp4.json -o x.mp4 (its record would replace the project)" -- "$bin" animate "$tmp/same/x.mp4.json" -o "$tmp/same/x.mp4" --seconds 0.2
+expect_msg "is also an input"
+sum_after=$(cat "$tmp/same/p.png" "$tmp/same/s.json" "$tmp/same/proj.json" | md5sum)
+[ "$sum_before" = "$sum_after" ] || { echo "FAIL: an input changed"; fails=$((fails + 1)); }
+[ -e "$tmp/same/f.exr" ] && { echo "FAIL: field wrote f.exr though --png was refused"; fails=$((fails + 1)); }
+[ -e "$tmp/same/x.mp4" ] && { echo "FAIL: animate wrote x.mp4 though refused"; fails=$((fails + 1)); }
+
+deep=$(printf '%*s' 100000 '' | tr ' ' '['); undeep=$(printf '%*s' 100000 '' | tr ' ' ']')
+printf '{"inkflow_project": 1, "painting": "p.png", "regions": %s%s}' "$deep" "$undeep" >"$tmp/deep.json"
+expect 2 "animate: a project nested 100000 deep" -- "$bin" animate "$tmp/deep.json" -o "$tmp/out/deep.mp4"
+expect_msg "deeper than 64"
+expect_absent "$tmp/out/deep.mp4"
+
+printf '{"inkflow_project": 1, "painting": "p.png", "regions": [[0, 0, 320, 240]], "scribbles": [{"path": [[10, 10], [200, 200]], "speed": 1e30}]}' >"$tmp/fast.json"
+expect 2 "animate: a scribble with a huge speed" -- "$bin" animate "$tmp/fast.json" -o "$tmp/out/fast.mp4" --seconds 0.1
+expect_msg "scribbles/0/speed"
+expect_absent "$tmp/out/fast.mp4"
+printf '{"inkflow_project": 1, "painting": "p.png", "regions": [[0, 0, 320, 240]], "objects": [{"path": [[10, 10], [200, 200]], "duration": 1e-9, "radius": 1e9}]}' >"$tmp/tiny.json"
+expect 2 "animate: an object with a tiny duration" -- "$bin" animate "$tmp/tiny.json" -o "$tmp/out/tiny.mp4" --seconds 0.1
+expect_msg "objects/0/duration"
+expect_absent "$tmp/out/tiny.mp4"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -50,5 +50,22 @@ TEST(JsonIo, SyntaxErrorNamesLine) {
   fs::remove_all(dir);
 }
 
+TEST(JsonIo, NestingDeeperThanTheLimitIsRefusedBeforeParsing) {
+  EXPECT_EQ(json_nesting_depth(R"({"a": [[1], {"b": "[[[[["}]})"), 3);  // strings skipped
+  const fs::path dir = temp_dir();
+  const fs::path f = dir / "deep.json";
+  // 100,000 arrays deep (issue 18: a stack overflow before).
+  std::ofstream(f) << std::string(100000, '[') << std::string(100000, ']');
+  try {
+    read_json_file(f.string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("deeper than 64"), std::string::npos) << e.what();
+  }
+  std::ofstream(f) << std::string(kMaxJsonDepth, '[') << std::string(kMaxJsonDepth, ']');
+  EXPECT_NO_THROW(read_json_file(f.string()));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace inkflow
