@@ -83,6 +83,8 @@ Command add_extract_command(CLI::App& app) {
         check_output_path(p);
         check_not_an_input(p, {a->painting, a->polygon, a->water_polygon});
       }
+    check_picture_output(a->overlay);
+    check_picture_output(a->water_png);
     const cv::Mat painting = read_image_bgr(a->painting);
     validate_regions(regions, painting.cols, painting.rows, "--region",
                      a->polygon.empty() ? "--polygon" : a->polygon);
@@ -98,21 +100,24 @@ Command add_extract_command(CLI::App& app) {
     const WaterIdentification id =
         identify_water_strokes(painting, region_mask(regions, painting.cols, painting.rows), set,
                                direction, across, a->o.water, drawn);
-    if (!a->water_png.empty()) write_image(a->water_png, id.water);
-    write_strokes_file(a->out, set);
+    // All outputs or none (issue 18): each to a temporary, renamed together.
+    OutputSet outputs;
+    if (!a->water_png.empty()) write_image(outputs.add(a->water_png), id.water);
+    write_strokes_file(outputs.add(a->out), set);
     if (!a->overlay.empty()) {
       OverlayOptions oo;
       oo.scale = a->overlay_scale;
-      write_image(a->overlay, render_stroke_overlay(painting, set, oo));
+      write_image(outputs.add(a->overlay), render_stroke_overlay(painting, set, oo));
     }
     if (!a->svg.empty()) {
       const std::string svg = render_stroke_svg(set);
-      write_atomically(a->svg, [&](const std::string& tmp) {
-        std::ofstream f(tmp);
-        f << svg;
-        if (!f) throw InputError(a->svg, "could not be written");
-      });
+      const std::string tmp = outputs.add(a->svg);
+      std::ofstream f(tmp);
+      f << svg;
+      f.close();
+      if (!f) throw InputError(a->svg, "could not be written");
     }
+    outputs.commit();
     std::cout << "extracted " << set.strokes.size() << " strokes (" << id.water_strokes
               << " water, " << set.strokes.size() - id.water_strokes << " still) and "
               << set.obstacles.size() << " obstacle candidates from " << a->painting << " -> "

@@ -137,6 +137,7 @@ Command add_field_command(CLI::App& app) {
         check_not_an_input(p, {a->painting, a->strokes, a->obstacles, a->scribble, a->polygon});
       }
     if (a->out == a->png) throw InputError(a->out, "is both -o and --png; give two paths");
+    check_picture_output(a->png);
     const cv::Mat painting = read_image_bgr(a->painting);
     validate_regions(flow, painting.cols, painting.rows, "--region",
                      a->polygon.empty() ? "--polygon" : a->polygon);
@@ -171,13 +172,15 @@ Command add_field_command(CLI::App& app) {
                              {"region", {region->x, region->y, region->width, region->height}},
                              {"options", o.to_json()},
                              {"result", r.to_json()}};
-    write_field_exr(a->out, r.field, params);
+    OutputSet outputs;  // both or neither (issue 18)
+    write_field_exr(outputs.add(a->out), r.field, params);
     if (!a->png.empty()) {
       FieldPictureOptions po;
       po.scale = a->png_scale;
-      write_image(a->png,
+      write_image(outputs.add(a->png),
                   render_field_picture(painting, r.field, r.solid, r.singularities, r.regions, po));
     }
+    outputs.commit();
     std::cout << "field " << o.nx << "x" << o.ny << " over " << a->region << ": "
               << r.regions.size() << " circulating regions, " << r.singularities.size()
               << " singular points, " << r.fluid_steps << " Navier-Stokes steps -> " << a->out

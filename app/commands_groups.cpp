@@ -69,6 +69,7 @@ Command add_groups_command(CLI::App& app) {
         check_output_path(p);
         check_not_an_input(p, {a->project, a->painting, a->strokes, a->field});
       }
+    check_picture_output(a->png);
     if (!a->project.empty()) {
       if (!a->painting.empty() || !a->strokes.empty() || !a->field.empty())
         throw InputError("--project", "give a project or a painting with --strokes and --field");
@@ -101,15 +102,21 @@ Command add_groups_command(CLI::App& app) {
     const StrokeSet set = read_strokes_file(a->strokes);
     check_strokes_fit(set, painting, a->strokes);
     const FieldFile field = read_field_exr(a->field);
+    if (!field.field.region.inside_image(painting.cols, painting.rows))
+      throw InputError(a->field, "its region lies outside the " + std::to_string(painting.cols) +
+                                     "x" + std::to_string(painting.rows) + " painting " +
+                                     a->painting + ": the field of another painting?");
     const PatternGroups g =
         group_strokes(set.strokes, field.field, regions_from_params(field.params, a->field), a->o);
     nlohmann::json j = g.to_json();
     j["params"] = options_to_json(a->o);
     j["strokes"] = a->strokes;
     j["field"] = a->field;
-    write_json_file(a->out, j);
+    OutputSet outputs;  // both or neither (issue 18)
+    write_json_file(outputs.add(a->out), j);
     if (!a->png.empty())
-      write_image(a->png, render_group_picture(painting, set.strokes, g, field.field));
+      write_image(outputs.add(a->png), render_group_picture(painting, set.strokes, g, field.field));
+    outputs.commit();
     std::cout << g.groups.size() << " stroke pattern groups, " << g.circulating.size()
               << " circulating groups from " << set.strokes.size() << " strokes -> " << a->out
               << "\n";

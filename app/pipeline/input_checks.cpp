@@ -1,5 +1,7 @@
 #include "app/pipeline/input_checks.h"
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <filesystem>
 
 #include "core/error.h"
@@ -44,6 +46,14 @@ std::vector<Polyline> read_polygons_file(const std::string& path) {
       out.push_back(json_points((*list)[i], path + ": polygon " + std::to_string(i)));
   }
   return out;
+}
+
+void check_picture_output(const std::string& path) {
+  if (path.empty()) return;
+  if (!cv::haveImageWriter(path))
+    throw InputError(path,
+                     "is not a picture format this inkflow writes (give .png, .jpg, .tif, "
+                     ".bmp or .webp)");
 }
 
 std::vector<std::string> project_inputs(const Project& p, const std::string& path) {

@@ -25,6 +25,10 @@ std::vector<Polyline> read_polygons_file(const std::string& path);
 /// when output names the same file as one of inputs (empty names skipped).
 void check_not_an_input(const std::string& output, const std::vector<std::string>& inputs);
 
+/// Throws InputError(path, ...) unless path's extension is a picture format
+/// this build writes (checked before any work, so no run fails at its end).
+void check_picture_output(const std::string& path);
+
 /// Every file a project run reads (issue 18: no output may be one of them):
 /// the project file itself, its painting, cached strokes and obstacle mask.
 std::vector<std::string> project_inputs(const Project& project, const std::string& path);

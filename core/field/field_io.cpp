@@ -57,6 +57,10 @@ FieldFile read_field_exr(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw InputError(path, "not a readable EXR field: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
+  // Only inkflow's own fields (issue 18: a PNG or any EXR was taken for one).
+  if (std::string(in->format_name()) != "openexr" ||
+      spec.get_string_attribute("inkflow:region").empty())
+    throw InputError(path, "is not an inkflow field (an OpenEXR written by `inkflow field`)");
   if (spec.nchannels < 2 || spec.width <= 0 || spec.height <= 0)
     throw InputError(path, "needs at least 2 channels (R = u, G = v)");
   std::vector<float> px(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);

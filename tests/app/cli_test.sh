@@ -534,5 +534,22 @@ expect 2 "animate: an object with a tiny duration" -- "$bin" animate "$tmp/tiny.
 expect_msg "objects/0/duration"
 expect_absent "$tmp/out/tiny.mp4"
 
+# Issue 18: several outputs appear together or not at all; an existing one stays as it was.
+"$bin" extract "$tmp/p.png" -o "$tmp/multi_s.json" >/dev/null 2>&1
+"$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/multi_s.json" -o "$tmp/multi_f.exr" >/dev/null 2>&1
+cp "$tmp/multi_s.json" "$tmp/multi_g.json"
+multi_before=$(cat "$tmp/multi_s.json" "$tmp/multi_f.exr" "$tmp/multi_g.json" | md5sum)
+expect 2 "extract -o existing --png of an unknown format" -- "$bin" extract "$tmp/p.png" -o "$tmp/multi_s.json" --png "$tmp/multi_o.xyz"
+expect_msg "multi_o.xyz"
+expect 2 "field -o existing --png of an unknown format" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/multi_s.json" -o "$tmp/multi_f.exr" --png "$tmp/multi_f.xyz"
+expect_msg "multi_f.xyz"
+expect 2 "groups -o existing --png of an unknown format" -- "$bin" groups "$tmp/p.png" --strokes "$tmp/multi_s.json" --field "$tmp/multi_f.exr" -o "$tmp/multi_g.json" --png "$tmp/multi_g.xyz"
+expect_msg "multi_g.xyz"
+multi_after=$(cat "$tmp/multi_s.json" "$tmp/multi_f.exr" "$tmp/multi_g.json" | md5sum)
+[ "$multi_before" = "$multi_after" ] || { echo "FAIL: a refused run changed an existing output"; fails=$((fails + 1)); }
+expect 2 "groups --field given a PNG" -- "$bin" groups "$tmp/p.png" --strokes "$tmp/multi_s.json" --field "$tmp/p.png" -o "$tmp/out/g_png.json"
+expect_msg "is not an inkflow field"
+expect_absent "$tmp/out/g_png.json"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
