@@ -1,5 +1,6 @@
 #include "core/json_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -69,6 +70,19 @@ nlohmann::json read_json_file(const std::string& path) {
     if (pos != std::string::npos) what = what.substr(pos);
     throw InputError(path, "invalid JSON at line " + std::to_string(line) + ", column " +
                                std::to_string(col) + ": " + what);
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for a double (issue 18: the library's text named no file).
+    const std::string what = e.what();
+    std::string token;
+    const auto a = what.find('\''), b = what.rfind('\'');
+    if (a != std::string::npos && b > a) token = what.substr(a + 1, b - a - 1);
+    int line = 0;
+    if (!token.empty())
+      if (const auto at = text.find(token); at != std::string::npos)
+        line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+    throw InputError(path, (line ? "line " + std::to_string(line) + ": " : std::string()) +
+                               "a number out of range" + (token.empty() ? "" : " (" + token + ")") +
+                               ": numbers must be finite doubles");
   }
 }
 

@@ -551,5 +551,10 @@ expect 2 "groups --field given a PNG" -- "$bin" groups "$tmp/p.png" --strokes "$
 expect_msg "is not an inkflow field"
 expect_absent "$tmp/out/g_png.json"
 
+printf '{"inkflow_project": 1,\n "painting": "p.png",\n "scribbles": [{"path": [[10, 10], [200, 1e999]]}]}' >"$tmp/overflow.json"
+expect 2 "animate: a number that overflows a double" -- "$bin" animate "$tmp/overflow.json" -o "$tmp/out/ov.mp4"
+expect_msg "overflow.json: line 3: a number out of range (1e999)"
+expect_absent "$tmp/out/ov.mp4"
+
 echo "cli: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
