@@ -12,7 +12,7 @@ file(READ shaders/brush.frag BRUSH_FRAG)
 configure_file(shaders/shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/walkthrough/shaders.h @ONLY)
 
 inkflow_add_library(walkthrough
-  SOURCES headless_gl.cpp gl_utils.cpp camera_controller.cpp stroke_renderer.cpp brush_renderer.cpp object_mesh.cpp gltf_export.cpp gltf_import.cpp screen_picking.cpp window_backend.cpp flow_editor.cpp transfer_editor.cpp paint_editor.cpp scene_builder.cpp scene_gltf.cpp scene_renderer.cpp viewer.cpp
+  SOURCES headless_gl.cpp gl_utils.cpp camera_controller.cpp stroke_renderer.cpp brush_renderer.cpp object_mesh.cpp gltf_export.cpp gltf_import.cpp screen_picking.cpp window_backend.cpp editor_frame.cpp flow_editor.cpp transfer_editor.cpp paint_editor.cpp scene_builder.cpp scene_gltf.cpp scene_renderer.cpp viewer.cpp
   PUBLIC_DEPS inkflow::core nlohmann_json::nlohmann_json opencv_core
   PRIVATE_DEPS OpenGL::OpenGL OpenGL::EGL opencv_imgproc opencv_imgcodecs opencv_photo CGAL::CGAL TinyGLTF::TinyGLTF glm::glm glfw PkgConfig::IMGUI)
 target_include_directories(inkflow_walkthrough PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,6 +1,6 @@
 #include "walkthrough/flow_editor.h"
 
-#include "walkthrough/window_backend.h"
+#include "walkthrough/editor_frame.h"
 
 #include <backends/imgui_impl_opengl3.h>
 
@@ -102,16 +102,9 @@ class FlowEditor {
   void frame() {
     const auto t0 = std::chrono::steady_clock::now();
     win_.poll();
-    const std::vector<const EditorEvent*> events = scripted();
-    ImGui_ImplOpenGL3_NewFrame();
-    win_.imgui_new_frame();
-    pointer(events);
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = iv(mouse_);
-    io.MouseDown[0] = left_;
-    io.MouseDown[1] = right_;
-    io.MouseWheel += static_cast<float>(wheel_);
-    ImGui::NewFrame();
+    const std::vector<const EditorEvent*> events = events_at(o_.script, frame_);
+    ptr_.begin_frame(win_, script_, events, [this](const Vec2& p) { return to_window(p); });
+    const ImGuiIO& io = ImGui::GetIO();
     const bool canvas = !io.WantCaptureMouse || gesture_;
     for (const EditorEvent* e : events)
       if (e->kind == Kind::kPanel) panel(e->panel, e->value);
@@ -127,56 +120,19 @@ class FlowEditor {
     advance_particles();
     draw_water();
     draw_canvas();
-    ImGui::Render();
-    const cv::Size fb = win_.framebuffer_size();
-    win_.bind_framebuffer();
-    glViewport(0, 0, fb.width, fb.height);
-    glClearColor(0.16f, 0.16f, 0.17f, 1.f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    for (const EditorEvent* e : events)
-      if (e->kind == Kind::kScreenshot) screenshot(e->path);
+    present_editor_frame(win_, events, [this](const std::string& n) { note(n); });
     ++report_.frames;
     ++frame_;
     if (o_.max_frames > 0 && frame_ >= o_.max_frames) quit_ = true;
     if (quit_) {
-      if (!o_.screenshot.empty()) screenshot(o_.screenshot);
+      if (!o_.screenshot.empty())
+        write_editor_screenshot(win_, o_.screenshot, [this](const std::string& n) { note(n); });
       win_.close();
     }
     win_.swap();
     report_.frame_seconds.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    prev_left_ = left_, prev_right_ = right_;
-    wheel_ = 0;
-  }
-
-  std::vector<const EditorEvent*> scripted() const {
-    std::vector<const EditorEvent*> out;
-    for (const EditorEvent& e : o_.script)
-      if (e.frame == frame_) out.push_back(&e);
-    return out;
-  }
-
-  /// The pointer: the script's events (painting pixels go through the
-  /// current view), else the window's cursor and buttons.
-  void pointer(const std::vector<const EditorEvent*>& events) {
-    if (!script_) {
-      mouse_ = win_.cursor();
-      left_ = win_.button_down(GLFW_MOUSE_BUTTON_LEFT);
-      right_ = win_.button_down(GLFW_MOUSE_BUTTON_RIGHT);
-      wheel_ = ImGui::GetIO().MouseWheel;
-      ImGui::GetIO().MouseWheel = 0;
-      return;
-    }
-    for (const EditorEvent* e : events) {
-      if (e->kind == Kind::kWheel) wheel_ += e->wheel;
-      if (e->kind != Kind::kMouseDown && e->kind != Kind::kMouseMove && e->kind != Kind::kMouseUp)
-        continue;
-      mouse_ = e->in_painting ? to_window(e->position) : e->position;
-      bool& b = e->button == 1 ? right_ : left_;
-      if (e->kind == Kind::kMouseDown) b = true;
-      if (e->kind == Kind::kMouseUp) b = false;
-    }
+    ptr_.end_frame();
   }
 
   double now() const {
@@ -338,17 +294,17 @@ class FlowEditor {
   }
 
   void canvas_input(bool canvas) {
-    const bool pressed = left_ && !prev_left_, released = !left_ && prev_left_;
-    const Vec2 p = to_painting(mouse_);
+    const bool pressed = ptr_.left && !ptr_.prev_left, released = !ptr_.left && ptr_.prev_left;
+    const Vec2 p = to_painting(ptr_.mouse);
     // Right drag pans, the wheel zooms at the pointer.
-    if (right_ && prev_right_ && canvas) offset_ += mouse_ - last_mouse_;
-    if (wheel_ != 0 && canvas) zoom(wheel_, mouse_);
-    last_mouse_ = mouse_;
+    if (ptr_.right && ptr_.prev_right && canvas) offset_ += ptr_.mouse - last_mouse_;
+    if (ptr_.wheel != 0 && canvas) zoom(ptr_.wheel, ptr_.mouse);
+    last_mouse_ = ptr_.mouse;
     if (pressed && canvas) {
       // With the region tools, a press on a rectangle's corner or a
       // polygon's vertex drags it (released: one edit).
       if ((tool_ == Tool::kRect || tool_ == Tool::kPolygon) && polygon_.empty() &&
-          grab_vertex(mouse_)) {
+          grab_vertex(ptr_.mouse)) {
         gesture_ = true;
         drag_ = {{p, now()}};
         return;
@@ -369,7 +325,7 @@ class FlowEditor {
       return;
     }
     if (!gesture_) return;
-    if ((left_ || released) && norm(p - drag_.back().position) * scale_ >= 1)
+    if ((ptr_.left || released) && norm(p - drag_.back().position) * scale_ >= 1)
       drag_.push_back({p, now()});
     if (released) finish_gesture();
   }
@@ -941,15 +897,6 @@ class FlowEditor {
     ImGui::End();
   }
 
-  void screenshot(const std::string& path) {
-    const cv::Size fb = win_.framebuffer_size();
-    try {
-      write_image(path, read_window(fb.width, fb.height));
-    } catch (const std::exception& e) {
-      note(std::string("screenshot failed: ") + e.what());
-    }
-  }
-
   struct Particle {
     Vec2 at;
     int age = 0;
@@ -964,9 +911,8 @@ class FlowEditor {
   int frame_ = 0;
   bool quit_ = false;
   // Input.
-  Vec2 mouse_, last_mouse_;
-  bool left_ = false, right_ = false, prev_left_ = false, prev_right_ = false;
-  double wheel_ = 0;
+  EditorPointer ptr_;
+  Vec2 last_mouse_;
   InputEdges edges_;
   // View.
   double scale_ = 1;
@@ -1105,18 +1051,10 @@ std::vector<EditorEvent> read_editor_script(const std::string& path) {
 }
 
 FlowEditorReport run_flow_editor(EditSession& session, const FlowEditorOptions& o) {
-  if (o.headless && o.max_frames <= 0)
-    throw InputError("the editor", "headless needs a frame count (nothing else closes it)");
-  ImGuiRun imgui;
-  std::unique_ptr<WindowBackend> win =
-      o.headless ? make_headless_window(o.width, o.height)
-                 : make_glfw_window(WindowSpec{o.width, o.height, false, o.title});
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-  struct OpenGl3Shutdown {
-    ~OpenGl3Shutdown() { ImGui_ImplOpenGL3_Shutdown(); }
-  } imgui_gl;
-  FlowEditor editor(session, o, *win);
-  return editor.run();
+  return run_in_editor_window(o, [&](WindowBackend& win) {
+    FlowEditor editor(session, o, win);
+    return editor.run();
+  });
 }
 
 }  // namespace inkflow

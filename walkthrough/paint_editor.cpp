@@ -1,6 +1,6 @@
 #include "walkthrough/paint_editor.h"
 
-#include "walkthrough/window_backend.h"
+#include "walkthrough/editor_frame.h"
 
 #include <backends/imgui_impl_opengl3.h>
 
@@ -61,17 +61,9 @@ class PaintEditor {
   void frame() {
     const auto t0 = std::chrono::steady_clock::now();
     win_.poll();
-    std::vector<const EditorEvent*> events;
-    for (const EditorEvent& e : o_.script)
-      if (e.frame == frame_) events.push_back(&e);
-    ImGui_ImplOpenGL3_NewFrame();
-    win_.imgui_new_frame();
-    pointer(events);
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = iv(mouse_);
-    io.MouseDown[0] = left_;
-    io.MouseWheel += static_cast<float>(wheel_);
-    ImGui::NewFrame();
+    const std::vector<const EditorEvent*> events = events_at(o_.script, frame_);
+    ptr_.begin_frame(win_, script_, events, [this](const Vec2& p) { return to_window(p); });
+    const ImGuiIO& io = ImGui::GetIO();
     const bool canvas = !io.WantCaptureMouse || dragging_ >= 0;
     for (const EditorEvent* e : events)
       if (e->kind == Kind::kPanel) panel(e->panel, e->value);
@@ -84,47 +76,19 @@ class PaintEditor {
     if (script_) wait();
     collect();
     draw_canvas();
-    ImGui::Render();
-    const cv::Size fb = win_.framebuffer_size();
-    win_.bind_framebuffer();
-    glViewport(0, 0, fb.width, fb.height);
-    glClearColor(0.16f, 0.16f, 0.17f, 1.f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    for (const EditorEvent* e : events)
-      if (e->kind == Kind::kScreenshot) screenshot(e->path);
+    present_editor_frame(win_, events, [this](const std::string& n) { note(n); });
     ++report_.run.frames;
     ++frame_;
     if (o_.max_frames > 0 && frame_ >= o_.max_frames) quit_ = true;
     if (quit_) {
-      if (!o_.screenshot.empty()) screenshot(o_.screenshot);
+      if (!o_.screenshot.empty())
+        write_editor_screenshot(win_, o_.screenshot, [this](const std::string& n) { note(n); });
       win_.close();
     }
     win_.swap();
     report_.run.frame_seconds.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    prev_left_ = left_;
-    wheel_ = 0;
-  }
-
-  void pointer(const std::vector<const EditorEvent*>& events) {
-    if (!script_) {
-      mouse_ = win_.cursor();
-      left_ = win_.button_down(GLFW_MOUSE_BUTTON_LEFT);
-      shift_ = ImGui::GetIO().KeyShift;
-      wheel_ = ImGui::GetIO().MouseWheel;
-      ImGui::GetIO().MouseWheel = 0;
-      return;
-    }
-    for (const EditorEvent* e : events) {
-      if (e->kind == Kind::kWheel) wheel_ += e->wheel;
-      if (e->kind != Kind::kMouseDown && e->kind != Kind::kMouseMove && e->kind != Kind::kMouseUp)
-        continue;
-      mouse_ = e->in_painting ? to_window(e->position) : e->position;
-      shift_ = e->shift;
-      if (e->kind == Kind::kMouseDown) left_ = true;
-      if (e->kind == Kind::kMouseUp) left_ = false;
-    }
+    ptr_.end_frame();
   }
 
   void fit() {
@@ -362,17 +326,17 @@ class PaintEditor {
   /// particle picks it (a drag moves it; the wheel re-weights it), elsewhere
   /// in the selected region it adds one.
   void canvas_input(bool canvas) {
-    const bool pressed = left_ && !prev_left_, released = !left_ && prev_left_;
-    const Vec2 q = to_image(mouse_);
+    const bool pressed = ptr_.left && !ptr_.prev_left, released = !ptr_.left && ptr_.prev_left;
+    const Vec2 q = to_image(ptr_.mouse);
     const Vec2 p{std::round(q.x * 100) / 100, std::round(q.y * 100) / 100};
     if (pressed && canvas) {
-      const ParticleRef near = particle_near(mouse_);
+      const ParticleRef near = particle_near(ptr_.mouse);
       if (near.selector >= 0) {
         chosen_ = near;
         dragging_ = near.selector;
         drag_from_ = config_;
       } else if (!particle_tool_) {
-        if (shift_ && !selected_.empty())
+        if (ptr_.shift && !selected_.empty())
           merge_into_selection(p);
         else
           selected_ = pick(p), note(selection_text());
@@ -390,7 +354,7 @@ class PaintEditor {
         change("particle added", next);
       }
     }
-    if (dragging_ >= 0 && (left_ || released)) {
+    if (dragging_ >= 0 && (ptr_.left || released)) {
       auto& ps = config_.settings[chosen_.selector].vortex.particles;
       if (chosen_.index < static_cast<int>(ps.size())) ps[chosen_.index].position = p;
     }
@@ -400,11 +364,11 @@ class PaintEditor {
       change("particle moved", moved);
       dragging_ = -1;
     }
-    if (wheel_ != 0 && canvas && chosen_.selector >= 0) {
+    if (ptr_.wheel != 0 && canvas && chosen_.selector >= 0) {
       PaintConfig next = config_;
       auto& ps = next.settings[chosen_.selector].vortex.particles;
       if (chosen_.index < static_cast<int>(ps.size())) {
-        ps[chosen_.index].strength *= std::pow(1.1, wheel_);
+        ps[chosen_.index].strength *= std::pow(1.1, ptr_.wheel);
         change("particle re-weighted", next);
       }
     }
@@ -549,15 +513,6 @@ class PaintEditor {
     ImGui::End();
   }
 
-  void screenshot(const std::string& path) {
-    const cv::Size fb = win_.framebuffer_size();
-    try {
-      write_image(path, read_window(fb.width, fb.height));
-    } catch (const std::exception& e) {
-      note(std::string("screenshot failed: ") + e.what());
-    }
-  }
-
   const PaintEditInputs& in_;
   const FlowEditorOptions& o_;
   WindowBackend& win_;
@@ -566,9 +521,7 @@ class PaintEditor {
   std::chrono::steady_clock::time_point start_;
   int frame_ = 0;
   bool quit_ = false;
-  Vec2 mouse_;
-  bool left_ = false, prev_left_ = false, shift_ = false;
-  double wheel_ = 0;
+  EditorPointer ptr_;
   InputEdges edges_;
   double scale_ = 1;
   Vec2 offset_;
@@ -589,18 +542,10 @@ class PaintEditor {
 }  // namespace
 
 PaintEditReport run_paint_editor(const PaintEditInputs& in, const FlowEditorOptions& o) {
-  if (o.headless && o.max_frames <= 0)
-    throw InputError("the editor", "headless needs a frame count (nothing else closes it)");
-  ImGuiRun imgui;
-  std::unique_ptr<WindowBackend> win =
-      o.headless ? make_headless_window(o.width, o.height)
-                 : make_glfw_window(WindowSpec{o.width, o.height, false, o.title});
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-  struct OpenGl3Shutdown {
-    ~OpenGl3Shutdown() { ImGui_ImplOpenGL3_Shutdown(); }
-  } imgui_gl;
-  PaintEditor editor(in, o, *win);
-  return editor.run();
+  return run_in_editor_window(o, [&](WindowBackend& win) {
+    PaintEditor editor(in, o, win);
+    return editor.run();
+  });
 }
 
 }  // namespace inkflow

@@ -1,6 +1,6 @@
 #include "walkthrough/transfer_editor.h"
 
-#include "walkthrough/window_backend.h"
+#include "walkthrough/editor_frame.h"
 
 #include <backends/imgui_impl_opengl3.h>
 
@@ -68,18 +68,9 @@ class TransferEditor {
   void frame() {
     const auto t0 = std::chrono::steady_clock::now();
     win_.poll();
-    std::vector<const EditorEvent*> events;
-    for (const EditorEvent& e : o_.script)
-      if (e.frame == frame_) events.push_back(&e);
-    ImGui_ImplOpenGL3_NewFrame();
-    win_.imgui_new_frame();
-    pointer(events);
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = iv(mouse_);
-    io.MouseDown[0] = left_;
-    io.MouseDown[1] = right_;
-    io.MouseWheel += static_cast<float>(wheel_);
-    ImGui::NewFrame();
+    const std::vector<const EditorEvent*> events = events_at(o_.script, frame_);
+    ptr_.begin_frame(win_, script_, events, [this](const Vec2& p) { return to_window(p); });
+    const ImGuiIO& io = ImGui::GetIO();
     const bool canvas = !io.WantCaptureMouse || dragging_ >= 0;
     for (const EditorEvent* e : events)
       if (e->kind == Kind::kPanel) panel(e->panel, e->value);
@@ -90,47 +81,19 @@ class TransferEditor {
     if (!script_ && !io.WantCaptureKeyboard) window_keys();
     refresh();
     draw_canvas();
-    ImGui::Render();
-    const cv::Size fb = win_.framebuffer_size();
-    win_.bind_framebuffer();
-    glViewport(0, 0, fb.width, fb.height);
-    glClearColor(0.16f, 0.16f, 0.17f, 1.f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    for (const EditorEvent* e : events)
-      if (e->kind == Kind::kScreenshot) screenshot(e->path);
+    present_editor_frame(win_, events, [this](const std::string& n) { note(n); });
     ++report_.run.frames;
     ++frame_;
     if (o_.max_frames > 0 && frame_ >= o_.max_frames) quit_ = true;
     if (quit_) {
-      if (!o_.screenshot.empty()) screenshot(o_.screenshot);
+      if (!o_.screenshot.empty())
+        write_editor_screenshot(win_, o_.screenshot, [this](const std::string& n) { note(n); });
       win_.close();
     }
     win_.swap();
     report_.run.frame_seconds.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    prev_left_ = left_;
-    wheel_ = 0;
-  }
-
-  void pointer(const std::vector<const EditorEvent*>& events) {
-    if (!script_) {
-      mouse_ = win_.cursor();
-      left_ = win_.button_down(GLFW_MOUSE_BUTTON_LEFT);
-      right_ = win_.button_down(GLFW_MOUSE_BUTTON_RIGHT);
-      wheel_ = ImGui::GetIO().MouseWheel;
-      ImGui::GetIO().MouseWheel = 0;
-      return;
-    }
-    for (const EditorEvent* e : events) {
-      if (e->kind == Kind::kWheel) wheel_ += e->wheel;
-      if (e->kind != Kind::kMouseDown && e->kind != Kind::kMouseMove && e->kind != Kind::kMouseUp)
-        continue;
-      mouse_ = e->in_painting ? to_window(e->position) : e->position;
-      bool& b = e->button == 1 ? right_ : left_;
-      if (e->kind == Kind::kMouseDown) b = true;
-      if (e->kind == Kind::kMouseUp) b = false;
-    }
+    ptr_.end_frame();
   }
 
   // The target in the window (right of the groups panel).
@@ -265,12 +228,12 @@ class TransferEditor {
   /// centre moves it (the release is the undoable step); a click selects.
   /// The wheel over a selected place scales it, with Shift rotates it.
   void canvas_input(bool canvas) {
-    const bool pressed = left_ && !prev_left_, released = !left_ && prev_left_;
+    const bool pressed = ptr_.left && !ptr_.prev_left, released = !ptr_.left && ptr_.prev_left;
     // To a hundredth of a pixel: the window's pixels cannot say more.
-    const Vec2 q = to_target(mouse_);
+    const Vec2 q = to_target(ptr_.mouse);
     const Vec2 p{std::round(q.x * 100) / 100, std::round(q.y * 100) / 100};
     if (pressed && canvas) {
-      const int near = place_near(mouse_);
+      const int near = place_near(ptr_.mouse);
       if (placing_ && near < 0) {
         if (now_.groups.empty()) {
           note("pick a group on the source first");
@@ -288,7 +251,7 @@ class TransferEditor {
         drag_from_ = now_;
       }
     }
-    if (dragging_ >= 0 && (left_ || released))
+    if (dragging_ >= 0 && (ptr_.left || released))
       now_.places[dragging_].at = p;  // live; the release records it
     if (dragging_ >= 0 && released) {
       Layout moved = now_;
@@ -296,14 +259,14 @@ class TransferEditor {
       change("moved", moved);
       dragging_ = -1;
     }
-    if (wheel_ != 0 && canvas && selected_ >= 0 &&
+    if (ptr_.wheel != 0 && canvas && selected_ >= 0 &&
         selected_ < static_cast<int>(now_.places.size())) {
       Layout next = now_;
       auto& q = next.places[selected_];
       if (ImGui::GetIO().KeyShift)
-        q.angle_deg += 5 * wheel_;
+        q.angle_deg += 5 * ptr_.wheel;
       else
-        q.scale = std::clamp(q.scale * std::pow(1.05, wheel_), 0.1, 10.0);
+        q.scale = std::clamp(q.scale * std::pow(1.05, ptr_.wheel), 0.1, 10.0);
       change("scale / angle", next);
     }
   }
@@ -465,15 +428,6 @@ class TransferEditor {
     return best;
   }
 
-  void screenshot(const std::string& path) {
-    const cv::Size fb = win_.framebuffer_size();
-    try {
-      write_image(path, read_window(fb.width, fb.height));
-    } catch (const std::exception& e) {
-      note(std::string("screenshot failed: ") + e.what());
-    }
-  }
-
   const TransferEditInputs& in_;
   const FlowEditorOptions& o_;
   WindowBackend& win_;
@@ -481,9 +435,7 @@ class TransferEditor {
   std::chrono::steady_clock::time_point start_;
   int frame_ = 0;
   bool quit_ = false;
-  Vec2 mouse_;
-  bool left_ = false, right_ = false, prev_left_ = false;
-  double wheel_ = 0;
+  EditorPointer ptr_;
   InputEdges edges_;
   double scale_ = 1;
   Vec2 offset_;
@@ -503,20 +455,12 @@ class TransferEditor {
 }  // namespace
 
 TransferEditReport run_transfer_editor(const TransferEditInputs& in, const FlowEditorOptions& o) {
-  if (o.headless && o.max_frames <= 0)
-    throw InputError("the editor", "headless needs a frame count (nothing else closes it)");
   for (std::size_t k = 0; k < in.tiles.size(); ++k)
     INKFLOW_CHECK(in.tiles[k].id == static_cast<int>(k));
-  ImGuiRun imgui;
-  std::unique_ptr<WindowBackend> win =
-      o.headless ? make_headless_window(o.width, o.height)
-                 : make_glfw_window(WindowSpec{o.width, o.height, false, o.title});
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-  struct OpenGl3Shutdown {
-    ~OpenGl3Shutdown() { ImGui_ImplOpenGL3_Shutdown(); }
-  } imgui_gl;
-  TransferEditor editor(in, o, *win);
-  return editor.run();
+  return run_in_editor_window(o, [&](WindowBackend& win) {
+    TransferEditor editor(in, o, win);
+    return editor.run();
+  });
 }
 
 }  // namespace inkflow
