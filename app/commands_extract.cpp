@@ -111,11 +111,7 @@ Command add_extract_command(CLI::App& app) {
     }
     if (!a->svg.empty()) {
       const std::string svg = render_stroke_svg(set);
-      const std::string tmp = outputs.add(a->svg);
-      std::ofstream f(tmp);
-      f << svg;
-      f.close();
-      if (!f) throw InputError(a->svg, "could not be written");
+      write_bytes_checked(outputs.add(a->svg), svg, a->svg);
     }
     outputs.commit();
     std::cout << "extracted " << set.strokes.size() << " strokes (" << id.water_strokes

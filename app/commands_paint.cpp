@@ -116,10 +116,7 @@ int paint_animation(const Args& a) {
       const std::string path = (fs::path(ckpt_dir) / frame_name("frame_", f + 1, ".ckpt")).string();
       const std::vector<std::uint8_t> bytes = animator.checkpoint();
       write_atomically(path, [&](const std::string& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out.write(reinterpret_cast<const char*>(bytes.data()),
-                  static_cast<std::streamsize>(bytes.size()));
-        if (!out) throw InputError(tmp, "could not be written");
+        write_bytes_checked(tmp, bytes.data(), bytes.size(), path);
       });
     }
     progress.report("paint frames", static_cast<double>(f + 1 - start) / (end - start));

@@ -8,6 +8,7 @@
 #include <opencv2/core/utils/logger.hpp>
 
 #include "app/commands.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/stage_cache.h"
 
@@ -75,16 +76,16 @@ int main(int argc, char** argv) {
   try {
     for (auto* sub : app.get_subcommands()) return commands.at(sub)();
   } catch (const inkflow::InputError& e) {
-    std::cerr << "inkflow: error: " << e.what() << "\n";
+    std::cerr << "inkflow: error: " << inkflow::with_output_names(e.what()) << "\n";
     return 2;
   } catch (const nlohmann::json::exception& e) {
     std::cerr << "inkflow: error: bad JSON value: " << e.what() << "\n";
     return 2;
   } catch (const inkflow::ProcessingError& e) {
-    std::cerr << "inkflow: failed: " << e.what() << "\n";
+    std::cerr << "inkflow: failed: " << inkflow::with_output_names(e.what()) << "\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "inkflow: failed: " << e.what() << "\n";
+    std::cerr << "inkflow: failed: " << inkflow::with_output_names(e.what()) << "\n";
     return 1;
   }
   return 2;

@@ -1,9 +1,14 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <system_error>
 
 #include "core/error.h"
@@ -27,6 +32,12 @@ void check_output_path(const std::string& path) {
 
 namespace {
 
+std::mutex temporaries_mutex;
+std::map<std::string, std::string>& temporaries() {  // temporary -> output
+  static std::map<std::string, std::string> m;
+  return m;
+}
+
 /// A fresh temporary name beside path, keeping its extension last.
 fs::path temporary_beside(const std::string& path) {
   static std::atomic<int> counter{0};
@@ -40,10 +51,47 @@ fs::path temporary_beside(const std::string& path) {
   name += '_';
   name += std::to_string(counter++);
   name += p.extension().string();  // format-by-extension writers need it last
-  return dir / name;
+  const fs::path tmp = dir / name;
+  std::lock_guard<std::mutex> lock(temporaries_mutex);
+  temporaries()[tmp.string()] = path;
+  return tmp;
 }
 
 }  // namespace
+
+void write_bytes_checked(const std::string& path, const void* data, std::size_t size,
+                         const std::string& final_name) {
+  const std::string& name = final_name.empty() ? path : final_name;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw InputError(name, std::string("cannot be created: ") + std::strerror(errno));
+  const char* p = static_cast<const char*>(data);
+  std::size_t left = size;
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      throw WriteError(name, std::string("could not be written completely: ") + std::strerror(err) +
+                                 " (the old file, if any, is kept)");
+    }
+    p += n, left -= static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0)
+    throw WriteError(name, std::string("could not be written completely: ") + std::strerror(errno) +
+                               " (the old file, if any, is kept)");
+}
+
+std::string with_output_names(const std::string& message) {
+  std::string m = message;
+  std::lock_guard<std::mutex> lock(temporaries_mutex);
+  for (auto it = temporaries().rbegin(); it != temporaries().rend(); ++it) {  // longest first
+    const std::string &tmp = it->first, &out = it->second;
+    for (std::size_t at = m.find(tmp); at != std::string::npos; at = m.find(tmp, at + out.size()))
+      m.replace(at, tmp.size(), out);
+  }
+  return m;
+}
 
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write) {

@@ -30,6 +30,19 @@ class ProcessingError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// An output that could not be written completely once opened (disk full, an
+/// I/O error, a file-size limit): the run failed, the old file is kept. The
+/// command line maps it to exit code 1.
+class WriteError : public ProcessingError {
+ public:
+  WriteError(const std::string& output, const std::string& problem)
+      : ProcessingError(output + ": " + problem), output_(output) {}
+  const std::string& output() const { return output_; }
+
+ private:
+  std::string output_;
+};
+
 namespace detail {
 [[noreturn]] inline void check_failed(const char* file, int line, const std::string& what) {
   std::cerr << "inkflow: internal check failed at " << file << ":" << line << ": " << what

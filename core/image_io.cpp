@@ -132,14 +132,18 @@ cv::Mat read_image_gray(const std::string& path) {
 }
 
 void write_image(const std::string& path, const cv::Mat& image) {
+  // Encoded in memory, then written with every write and the close checked
+  // (cv::imwrite does not report a full disk).
+  std::vector<unsigned char> bytes;
+  bool ok = false;
+  try {
+    ok = cv::imencode(std::filesystem::path(path).extension().string(), image, bytes);
+  } catch (const cv::Exception& e) {
+    throw InputError(path, std::string("could not be encoded: ") + e.what());
+  }
+  if (!ok) throw InputError(path, "could not be encoded (unknown image format?)");
   write_atomically(path, [&](const std::string& tmp) {
-    bool ok = false;
-    try {
-      ok = cv::imwrite(tmp, image);
-    } catch (const cv::Exception& e) {
-      throw InputError(path, std::string("could not be written: ") + e.what());
-    }
-    if (!ok) throw InputError(path, "could not be written (unknown image format?)");
+    write_bytes_checked(tmp, bytes.data(), bytes.size(), path);
   });
 }
 

@@ -87,13 +87,8 @@ nlohmann::json read_json_file(const std::string& path) {
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& value, int indent) {
-  write_atomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(path, "cannot be written");
-    out << value.dump(indent) << "\n";
-    out.close();
-    if (!out) throw InputError(path, "could not be written completely");
-  });
+  const std::string text = value.dump(indent) + "\n";
+  write_atomically(path, [&](const std::string& tmp) { write_bytes_checked(tmp, text, path); });
 }
 
 namespace {

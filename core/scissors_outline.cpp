@@ -70,6 +70,8 @@ Polyline scissors_outline(const cv::Mat& painting, const Polyline& points, doubl
   // Pieces that leave a point and come back along the same pixels (points
   // placed off the edge) make spurs: the outline is the outer boundary of
   // what the path encloses.
+  if (path.size() < 3)  // coincident points: nothing to enclose
+    throw InputError(name, "the points enclose no area along the painting's edges");
   cv::Mat filled = cv::Mat::zeros(window.size(), CV_8U);
   cv::drawContours(filled, std::vector<std::vector<cv::Point>>{path}, 0, cv::Scalar(255),
                    cv::FILLED);

@@ -94,6 +94,7 @@ bool store(const fs::path& p, F&& write) {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) return false;
     write(out);
+    out.close();  // a failed flush (disk full) must not leave a short entry
     if (!out) {
       std::error_code ec;
       fs::remove(tmp, ec);

@@ -61,6 +61,12 @@ BSpline bspline_from_json(const nlohmann::json& v, const std::string& source) {
                                  " knots for " + std::to_string(s.control_points.size()) +
                                  " control points of degree " + std::to_string(s.degree) +
                                  " but got " + std::to_string(s.knots.size()));
+  for (std::size_t k = 1; k < s.knots.size(); ++k)
+    if (s.knots[k] < s.knots[k - 1])
+      throw InputError(source + ": knots", "must not descend (knot " + std::to_string(k) +
+                                               " is below knot " + std::to_string(k - 1) + ")");
+  if (!(s.knots[s.degree] < s.knots[s.control_points.size()]))
+    throw InputError(source + ": knots", "span an empty parameter range");
   return s;
 }
 

@@ -104,8 +104,9 @@ struct VideoWriter::Impl {
     }
   }
 
+  /// A failure once the file is open (disk full, I/O): exit 1, old file kept.
   [[noreturn]] void write_failed(const std::string& what, int err) const {
-    throw InputError(path, what + ": " + av_error_text(err));
+    throw WriteError(path, what + ": " + av_error_text(err) + " (the old file, if any, is kept)");
   }
 
   /// Sends frame (nullptr = flush) and writes every packet the encoder gives.
@@ -232,7 +233,7 @@ VideoWriter::VideoWriter(const std::string& path, VideoFormat format, const Vide
   m.stream->avg_frame_rate = rate;
   if (!(m.fmt->oformat->flags & AVFMT_NOFILE)) {
     err = avio_open(&m.fmt->pb, path.c_str(), AVIO_FLAG_WRITE);
-    if (err < 0) m.write_failed("could not be opened for writing", err);
+    if (err < 0) throw InputError(path, "could not be opened for writing: " + av_error_text(err));
   }
   err = avformat_write_header(m.fmt, &mopts.d);
   if (err < 0) m.write_failed("could not write the header", err);

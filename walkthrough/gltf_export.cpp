@@ -304,11 +304,7 @@ std::string glb_bytes(const std::vector<GltfLayer>& layers, const GltfCamera& ca
 void write_glb(const std::string& path, const std::vector<GltfLayer>& layers,
                const GltfCamera& camera, const nlohmann::json& extras) {
   const std::string bytes = glb_bytes(layers, camera, extras);
-  write_atomically(path, [&](const std::string& tmp) {
-    std::ofstream f(tmp, std::ios::binary);
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!f) throw InputError(path, "cannot be written");
-  });
+  write_atomically(path, [&](const std::string& tmp) { write_bytes_checked(tmp, bytes, path); });
 }
 
 }  // namespace inkflow

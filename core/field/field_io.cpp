@@ -45,9 +45,9 @@ void write_field_exr(const std::string& path, const FlowGrid& f, const nlohmann:
     spec.attribute("inkflow:units", "painting pixels per frame");
     spec.attribute("inkflow:params", params.dump());
     if (!out->open(tmp, spec)) throw InputError(path, "cannot write EXR: " + out->geterror());
-    if (!out->write_image(OIIO::TypeDesc::FLOAT, px.data()))
-      throw InputError(path, "cannot write EXR: " + out->geterror());
-    out->close();
+    if (!out->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !out->close())
+      throw WriteError(path, "could not be written completely: " + out->geterror() +
+                                 " (the old file, if any, is kept)");
   });
 }
 

@@ -18,8 +18,9 @@ OpenSides open_sides_for(const Vec2& direction, double min_cos) {
 namespace {
 
 inline float bilerp(const float* f, int w, int h, float x, float y) {
-  x = std::min(std::max(x, 0.f), static_cast<float>(w - 1));
-  y = std::min(std::max(y, 0.f), static_cast<float>(h - 1));
+  // Written so a NaN lands on 0 (comparisons with NaN are false).
+  x = x > 0.f ? std::min(x, static_cast<float>(w - 1)) : 0.f;
+  y = y > 0.f ? std::min(y, static_cast<float>(h - 1)) : 0.f;
   const int i = std::min(static_cast<int>(x), w - 2), j = std::min(static_cast<int>(y), h - 2);
   const float fx = x - i, fy = y - j;
   const float* r0 = f + static_cast<std::ptrdiff_t>(j) * w + i;
@@ -127,17 +128,26 @@ void FluidSolver::set_scribbles(std::vector<Scribble> scribbles) {
                   double value, double w) {
     if (w > weight[f]) weight[f] = static_cast<float>(w), target[f] = static_cast<float>(value);
   };
+  const double diagonal = std::hypot(region_.width, region_.height);
+  auto cell = [](double c, int lo, int hi) {
+    return static_cast<int>(std::clamp(c, static_cast<double>(lo), static_cast<double>(hi)));
+  };
   for (const auto& s : scribbles) {
-    if (s.path.size() < 2) continue;
-    const double r = std::max(s.radius, 0.5 * std::max(dx_, dy_));
+    if (s.path.size() < 2 || !std::isfinite(s.speed) || !std::isfinite(s.radius)) continue;
+    bool finite = true;
+    for (const Vec2& p : s.path) finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
+    if (!finite) continue;
+    // A radius beyond the region's diagonal covers it all already.
+    const double r = std::clamp(s.radius, 0.5 * std::max(dx_, dy_), diagonal);
+    const double speed = std::clamp(s.speed, -max_speed(), max_speed());
     const Polyline line = resample_polyline(s.path, step);
     for (std::size_t k = 0; k + 1 < line.size(); ++k) {
-      const Vec2 t = normalized(line[k + 1] - line[k]) * s.speed;
+      const Vec2 t = normalized(line[k + 1] - line[k]) * speed;
       const Vec2 q = line[k];
-      const int i0 = std::max(0, static_cast<int>(std::floor((q.x - r - region_.x) / dx_)));
-      const int i1 = std::min(nx_, static_cast<int>(std::ceil((q.x + r - region_.x) / dx_)));
-      const int j0 = std::max(0, static_cast<int>(std::floor((q.y - r - region_.y) / dy_)));
-      const int j1 = std::min(ny_, static_cast<int>(std::ceil((q.y + r - region_.y) / dy_)));
+      const int i0 = cell(std::floor((q.x - r - region_.x) / dx_), 0, nx_ + 1);
+      const int i1 = cell(std::ceil((q.x + r - region_.x) / dx_), -1, nx_);
+      const int j0 = cell(std::floor((q.y - r - region_.y) / dy_), 0, ny_ + 1);
+      const int j1 = cell(std::ceil((q.y + r - region_.y) / dy_), -1, ny_);
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
           if (j < ny_) {  // u face (i, j) at (x_i, y_j+1/2)
@@ -194,12 +204,22 @@ void FluidSolver::apply_forces() {
   // Moving objects: f = S_dynamic (v_object - u), with a smooth falloff over
   // the object's radius, so the water is pushed along and parts around it.
   for (const auto& ob : objects_) {
+    if (!std::isfinite(ob.centre.x) || !std::isfinite(ob.centre.y) || !std::isfinite(ob.radius) ||
+        !(ob.radius > 0))
+      continue;
     const double k = std::min(1.0, o_.dt * o_.dynamic_strength);
     const double r2 = ob.radius * ob.radius;
-    const int i0 = std::max(0, static_cast<int>((ob.centre.x - ob.radius - region_.x) / dx_) - 1);
-    const int i1 = std::min(nx_, static_cast<int>((ob.centre.x + ob.radius - region_.x) / dx_) + 2);
-    const int j0 = std::max(0, static_cast<int>((ob.centre.y - ob.radius - region_.y) / dy_) - 1);
-    const int j1 = std::min(ny_, static_cast<int>((ob.centre.y + ob.radius - region_.y) / dy_) + 2);
+    // Cell bounds in double, clamped to the grid before the cast (a huge
+    // radius or a far centre must not overflow an int).
+    auto cell = [](double c, int lo, int hi) {
+      return static_cast<int>(
+          std::clamp(std::floor(c), static_cast<double>(lo), static_cast<double>(hi)));
+    };
+    const int i0 = cell((ob.centre.x - ob.radius - region_.x) / dx_ - 1, 0, nx_);
+    const int i1 = cell((ob.centre.x + ob.radius - region_.x) / dx_ + 2, -1, nx_);
+    const int j0 = cell((ob.centre.y - ob.radius - region_.y) / dy_ - 1, 0, ny_);
+    const int j1 = cell((ob.centre.y + ob.radius - region_.y) / dy_ + 2, -1, ny_);
+    const Vec2 ov = limited(ob.velocity);
     for (int j = j0; j < std::min(j1, ny_); ++j)
       for (int i = i0; i <= i1; ++i) {
         const Vec2 p{region_.x + i * dx_, region_.y + (j + 0.5) * dy_};
@@ -208,7 +228,7 @@ void FluidSolver::apply_forces() {
         if (d2 >= r2) continue;
         const double w = k * (1.0 - d2 / r2);
         float& u = u_[static_cast<std::size_t>(j) * (nx_ + 1) + i];
-        u += static_cast<float>(w * (ob.velocity.x - u));
+        u += static_cast<float>(w * (ov.x - u));
       }
     for (int j = j0; j <= std::min(j1, ny_); ++j)
       for (int i = i0; i < std::min(i1, nx_); ++i) {
@@ -218,7 +238,7 @@ void FluidSolver::apply_forces() {
         if (d2 >= r2) continue;
         const double w = k * (1.0 - d2 / r2);
         float& v = v_[static_cast<std::size_t>(j) * nx_ + i];
-        v += static_cast<float>(w * (ob.velocity.y - v));
+        v += static_cast<float>(w * (ov.y - v));
       }
   }
 }
@@ -469,9 +489,26 @@ void FluidSolver::clear_scratch() {
   pressure_solver_.clear_work();
 }
 
+double FluidSolver::max_speed() const {
+  return o_.max_cfl * std::min(dx_, dy_) / o_.dt;
+}
+
+Vec2 FluidSolver::limited(const Vec2& v) const {
+  const double m = max_speed();
+  auto one = [m](double x) { return std::isfinite(x) ? std::clamp(x, -m, m) : 0.0; };
+  return {one(v.x), one(v.y)};
+}
+
+void FluidSolver::limit_velocity() {
+  const float m = static_cast<float>(max_speed());
+  for (auto* f : {&u_, &v_})
+    for (float& x : *f) x = std::isfinite(x) ? std::clamp(x, -m, m) : 0.f;
+}
+
 void FluidSolver::step() {
   apply_forces();
   confine_vorticity();
+  limit_velocity();
   enforce_boundaries();
   advect();
   diffuse();

@@ -29,6 +29,10 @@ struct FluidOptions {
   double scribble_rate = 0.5;  ///< relaxation rate towards a scribble's speed along its tangent
   double dynamic_strength =
       0.5;  ///< S_dynamic: force per unit relative velocity of a moving object
+  /// CFL-style limit: no face velocity exceeds max_cfl grid cells per step
+  /// (non-finite values become 0), so a hostile scribble or object force can
+  /// neither overflow the back-trace nor read outside the grid.
+  double max_cfl = 64;
   PressureSolveOptions pressure;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
@@ -46,6 +50,9 @@ struct FluidOptions {
       {"1/frame", Range::between(0, 1), "relaxation towards a scribble's speed along its tangent"});
     v("dynamic_strength", dynamic_strength,
       {"", Range::at_least(0), "S_dynamic: force per unit relative velocity of a moving object"});
+    v("max_cfl", max_cfl,
+      {"cells/step", Range::between(1, 1e6),
+       "largest face velocity, in grid cells per step (non-finite values become 0)"});
     v("pressure", pressure, {"", {}, "the projection's pressure solve"});
   }
 };
@@ -116,6 +123,11 @@ class FluidSolver {
   void advect(bool scalar = false);
   /// Sets solid and wall faces to 0 (no penetration).
   void enforce_boundaries();
+  /// Clamps every face velocity to +-max_speed() and sets non-finite ones to 0
+  /// (the CFL-style limit of FluidOptions::max_cfl; run every step after the forces).
+  void limit_velocity();
+  /// The limit: max_cfl grid cells per step, in painting pixels per frame.
+  double max_speed() const;
   /// Cell-centred velocity (average of each cell's two faces per axis).
   FlowGrid velocity() const;
   /// Discrete divergence per cell (pixels per frame per pixel), 0 in solids.
@@ -136,6 +148,9 @@ class FluidSolver {
   double last_change() const { return last_change_; }
 
  private:
+  /// Both components clamped to +-max_speed(), non-finite ones 0.
+  Vec2 limited(const Vec2& v) const;
+
   int nx_, ny_;
   Rect region_;
   double dx_, dy_;

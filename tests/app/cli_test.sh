@@ -126,6 +126,13 @@ printf '{ "strokes": [ ' >"$tmp/badstrokes.json"
 expect 2 "field: corrupt strokes.json" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/badstrokes.json" -o "$tmp/out/fh.exr"
 expect_msg "badstrokes.json"
 expect_absent "$tmp/out/fh.exr"
+# Issue 18: a B-spline whose knots descend is refused, naming the stroke and its knots.
+sed '0,/"knots":\[0.0,0.0,/s//"knots":[5.0,0.0,/' "$tmp/out/ok.json" >"$tmp/descending.json"
+grep -q '"knots":\[5.0,0.0,' "$tmp/descending.json" || { echo "FAIL: no knots to edit"; fails=$((fails + 1)); }
+expect 2 "field: strokes whose knots descend" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/descending.json" -o "$tmp/out/fh.exr"
+expect_msg "descending.json"
+expect_msg "knots: must not descend"
+expect_absent "$tmp/out/fh.exr"
 echo '{"scribbles":[{"path":[[10,10],[900,10]],"speed":1}]}' >"$tmp/offscribble.json"
 expect 2 "field: scribble off the painting" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --scribble "$tmp/offscribble.json" -o "$tmp/out/fi.exr"
 expect_msg "offscribble.json"
@@ -189,6 +196,34 @@ expect 0 "init: blank water" -- "$bin" init "$tmp/blank.png" -o "$tmp/out/blank.
 grep -q "no water strokes found; the water is left blank" "$tmp/stdout" || { echo "FAIL: init on blank water does not say so"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
 expect 0 "animate --frames makes its folder" -- "$bin" animate "$tmp/out/polyproj.json" --seconds 0.2 --fps 10 --frames "$tmp/out/newframes/deeper"
 [ "$(ls "$tmp/out/newframes/deeper"/frame_*.png 2>/dev/null | wc -l)" -eq 2 ] || { echo "FAIL: animate --frames did not make its folder"; fails=$((fails + 1)); }
+# Issue 18: a full disk (here a 2 KB file-size limit, SIGXFSZ ignored so writes fail
+# with EFBIG) is exit 1; the old output stays as it was and no temporary is left.
+full_disk() { (trap '' XFSZ; ulimit -f 2; exec "$@"); }
+no_temporaries() {
+  if ls -a "$1" | grep -q '\.tmp'; then echo "FAIL: $2 left a temporary in $1"; fails=$((fails + 1)); fi
+}
+expect 0 "animate: an MP4 to keep" -- "$bin" animate "$tmp/out/polyproj.json" --seconds 0.2 --fps 10 -o "$tmp/out/keep.mp4"
+cp "$tmp/out/keep.mp4" "$tmp/keep.mp4.bak"
+expect 1 "animate: disk full" -- full_disk "$bin" animate "$tmp/out/polyproj.json" --seconds 1 --fps 10 -o "$tmp/out/keep.mp4"
+expect_msg "keep.mp4: could not"
+expect_msg "the old file, if any, is kept"
+cmp -s "$tmp/out/keep.mp4" "$tmp/keep.mp4.bak" || { echo "FAIL: a full disk replaced the old MP4"; fails=$((fails + 1)); }
+no_temporaries "$tmp/out" "animate on a full disk"
+cp "$tmp/out/ok.json" "$tmp/ok.json.bak"
+expect 1 "extract: disk full" -- full_disk "$bin" extract "$tmp/p.png" -o "$tmp/out/ok.json" --png "$tmp/out/ok_full.png"
+expect_msg "could not be written completely"
+cmp -s "$tmp/out/ok.json" "$tmp/ok.json.bak" || { echo "FAIL: a full disk replaced the old strokes"; fails=$((fails + 1)); }
+expect_absent "$tmp/out/ok_full.png"
+cp "$tmp/out/fp.exr" "$tmp/fp.exr.bak"
+expect 1 "field: disk full" -- full_disk "$bin" field "$tmp/p.png" --polygon "$tmp/poly.json" --strokes "$tmp/out/ok.json" -o "$tmp/out/fp.exr"
+expect_msg "fp.exr: could not be written completely"
+cmp -s "$tmp/out/fp.exr" "$tmp/fp.exr.bak" || { echo "FAIL: a full disk replaced the old field"; fails=$((fails + 1)); }
+no_temporaries "$tmp/out" "extract or field on a full disk"
+if [ -d /proc/self ]; then
+  expect 2 "animate: -o into /proc" -- "$bin" animate "$tmp/out/polyproj.json" --seconds 0.2 --fps 10 -o /proc/x.mp4
+  expect_msg "/proc/x.mp4: "
+  if grep -q '\.tmp' "$tmp/stderr"; then echo "FAIL: the message names a temporary"; fails=$((fails + 1)); fi
+fi
 touch "$tmp/afile"
 expect 2 "animate --frames names a file" -- "$bin" animate "$tmp/out/polyproj.json" --seconds 0.2 --frames "$tmp/afile"
 expect_msg "afile"
@@ -393,6 +428,10 @@ expect 0 "tour: keyframes to PNG frames" -- "$bin" tour "$tmp/scene.json" --path
 scene_proj "$tmp/scene_off.json" '[{"name": "rock", "scribble": [[100, 40], [900, 40], [190, 100]]}]'
 expect 2 "scene: scribble off the painting" -- "$bin" scene "$tmp/scene_off.json" -o "$tmp/out/s1.glb"
 expect_msg "scene object 0 (rock)"
+expect_absent "$tmp/out/s1.glb"
+scene_proj "$tmp/scene_same.json" '[{"name": "dot", "scribble": [[150, 70], [150, 70], [150, 70]]}]'
+expect 2 "scene: a scribble whose points coincide" -- "$bin" scene "$tmp/scene_same.json" -o "$tmp/out/s1.glb"
+expect_msg "scene object 0 (dot): the points enclose no area"
 expect_absent "$tmp/out/s1.glb"
 scene_proj "$tmp/scene_bow.json" '[{"name": "bow", "polygon": [[10, 10], [100, 100], [100, 10], [10, 100]]}]'
 expect 2 "scene: self-intersecting polygon" -- "$bin" scene "$tmp/scene_bow.json" -o "$tmp/out/s2.glb"

@@ -216,7 +216,8 @@ TEST(Video, UnknownExtensionIsAnInputErrorNamingTheFile) {
   EXPECT_EQ(video_format_for_path("a/B.MP4"), VideoFormat::kH264);
 }
 
-TEST(Video, AFullDiskIsAnInputErrorNotATruncatedFile) {
+// Issue 18: a full disk is a failed run (WriteError, exit 1), not bad input.
+TEST(Video, AFullDiskIsAWriteErrorNotATruncatedFile) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   cv::Mat f(64, 64, CV_8UC3);
   cv::randu(f, 0, 255);
@@ -226,7 +227,7 @@ TEST(Video, AFullDiskIsAnInputErrorNotATruncatedFile) {
         for (int t = 0; t < 60; ++t) w.write(f);
         w.finish();
       },
-      InputError);
+      WriteError);
 }
 
 TEST(OutputSize, KeepsTheAspectRatioFittedOrPadded) {

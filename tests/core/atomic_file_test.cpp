@@ -33,6 +33,40 @@ TEST(AtomicFile, FailedWriteLeavesNothing) {
   fs::remove_all(dir);
 }
 
+// Issue 18: every write and the close are checked. /dev/full fails each write
+// with ENOSPC: a WriteError naming the output the user asked for.
+TEST(AtomicFile, AFullDiskIsAWriteErrorNamingTheOutput) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const std::string bytes(100000, 'x');
+  try {
+    write_bytes_checked("/dev/full", bytes, "strokes.json");
+    FAIL() << "no error";
+  } catch (const WriteError& e) {
+    EXPECT_EQ(e.output(), "strokes.json");
+    EXPECT_NE(std::string(e.what()).find("No space left"), std::string::npos) << e.what();
+  }
+}
+
+// A writer handed a temporary raises an error naming it; the message the user
+// sees names the output instead.
+TEST(AtomicFile, MessagesNameTheOutputNotTheTemporary) {
+  const fs::path dir = temp_dir();
+  const std::string target = (dir / "film.mp4").string();
+  std::string seen, tmp_name;
+  try {
+    write_atomically(target, [&](const std::string& tmp) {
+      tmp_name = tmp;
+      throw InputError(tmp, "could not be opened for writing");
+    });
+  } catch (const InputError& e) {
+    seen = with_output_names(e.what());
+  }
+  EXPECT_NE(tmp_name, target);
+  EXPECT_EQ(seen, target + ": could not be opened for writing");
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
 TEST(AtomicFile, MissingFolderIsAnInputError) {
   EXPECT_THROW(check_output_path("/nonexistent_inkflow_dir/x.json"), InputError);
 }

@@ -136,5 +136,34 @@ TEST(StableFluids, MovingObjectPushesTheWater) {
   EXPECT_GT(f.sample({150, 146}).y, 0.0);
 }
 
+// Issue 18: hostile forces (a scribble of 1e30 px/frame, an object with a
+// non-finite or astronomically fast velocity and a radius of 1e300 px, a NaN
+// initial velocity) neither crash nor read outside the grid: every face stays
+// finite and within the CFL-style limit, and the sane scribble still works.
+TEST(StableFluids, HostileForcesAreClampedToTheCflLimit) {
+  const int n = 32;
+  FluidSolver fs(n, n, {0, 0, 128, 128}, std::vector<unsigned char>(n * n, 0),
+                 open_sides_for({1, 0}));
+  FlowGrid nan_field(n, n, {0, 0, 128, 128});
+  for (auto& u : nan_field.u) u = std::nanf("");
+  fs.set_velocity(nan_field);
+  fs.set_scribbles({Scribble{{{10, 64}, {118, 64}}, 1e30, 1e300},
+                    Scribble{{{64, 10}, {std::nan(""), 100}}, 2.0}});
+  fs.set_moving_objects({MovingObject{{64, 64}, {1e300, -1e300}, 1e300},
+                         MovingObject{{std::nan(""), 64}, {1, 0}, 10},
+                         MovingObject{{-1e18, 1e18}, {1, 1}, 5}});
+  for (int k = 0; k < 20; ++k) fs.step();
+  const double m = fs.max_speed();
+  EXPECT_NEAR(m, 64 * 4.0, 1e-9);  // 64 cells of 4 px per frame
+  double largest = 0;
+  for (const auto* f : {&fs.u_faces(), &fs.v_faces()})
+    for (float x : *f) {
+      ASSERT_TRUE(std::isfinite(x));
+      largest = std::max(largest, static_cast<double>(std::abs(x)));
+    }
+  EXPECT_LE(largest, m * (1 + 1e-6));
+  EXPECT_GT(largest, 1.0);  // the clamped scribble still drives the water
+}
+
 }  // namespace
 }  // namespace inkflow
