@@ -12,6 +12,14 @@ endif()
 option(INKFLOW_WERROR "Treat warnings as errors (CI)" OFF)
 option(INKFLOW_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(INKFLOW_BUILD_BENCH "Build the Google Benchmark suites" ON)
+# Issue 18: the test suite under AddressSanitizer + UndefinedBehaviorSanitizer
+# (scripts/test runs it in build-asan; see tests/sanitizer/).
+option(INKFLOW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(INKFLOW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

@@ -46,6 +46,8 @@ Command add_extract_command(CLI::App& app) {
                   "drop strokes shorter than this (px, default 8)");
   cmd->add_option("--low", a->o.segmentation.low, "ink grow threshold (0 = automatic)");
   cmd->add_option("--high", a->o.segmentation.high, "ink seed threshold (0 = automatic)");
+  cmd->add_option("--max-megapixels", a->o.max_megapixels,
+                  "largest area analysed at once, Mpx (about 90 bytes a pixel; default 30)");
   cmd->add_option("--png", a->overlay,
                   "also write a picture: skeletons, flow paths and obstacles over the painting");
   cmd->add_option("--png-scale", a->overlay_scale,
@@ -67,6 +69,8 @@ Command add_extract_command(CLI::App& app) {
     positive(a->overlay_scale, "--png-scale");
     if (a->overlay_scale > 8) throw InputError("--png-scale", "must be at most 8");
     if (!(a->o.min_stroke_length >= 0)) throw InputError("--min-length", "must be >= 0");
+    if (!(a->o.max_megapixels >= 0.01 && a->o.max_megapixels <= 10000))
+      throw InputError("--max-megapixels", "must lie in [0.01, 10000]");
     if (!(a->o.segmentation.low >= 0 && a->o.segmentation.low < 1))
       throw InputError("--low", "must lie in [0, 1)");
     if (!(a->o.segmentation.high >= 0 && a->o.segmentation.high < 1))
@@ -88,6 +92,7 @@ Command add_extract_command(CLI::App& app) {
     const cv::Mat painting = read_image_bgr(a->painting);
     validate_regions(regions, painting.cols, painting.rows, "--region",
                      a->polygon.empty() ? "--polygon" : a->polygon);
+    check_extraction_size(painting.size(), regions, a->o, a->painting);
     StderrProgress progress;
     cv::Mat drawn;
     if (!water_polygons.empty()) {

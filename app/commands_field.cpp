@@ -26,34 +26,6 @@ namespace inkflow::app {
 
 using namespace pipeline;
 
-namespace {
-
-std::vector<Scribble> read_scribbles(const std::string& path, int width, int height) {
-  const auto doc = read_json_file(path);
-  if (!doc.is_object() || !doc.contains("scribbles"))
-    throw InputError(path, "expected {\"scribbles\": [{\"path\": [[x,y],...], \"speed\": s}]}");
-  const auto& list = json_array(doc, "scribbles", path);
-  std::vector<Scribble> out;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string src = path + ": scribbles[" + std::to_string(i) + "]";
-    if (!list[i].is_object()) throw InputError(src, "expected an object");
-    Scribble s;
-    if (!list[i].contains("path")) throw InputError(src, "missing \"path\"");
-    s.path = json_points(list[i]["path"], src + ".path");
-    if (s.path.size() < 2) throw InputError(src + ".path", "needs at least 2 points");
-    for (const auto& p : s.path)
-      if (p.x < 0 || p.y < 0 || p.x >= width || p.y >= height)
-        throw InputError(src + ".path", "point off the painting");
-    s.speed = list[i].contains("speed") ? json_number(list[i], "speed", src) : 1.0;
-    if (list[i].contains("radius")) s.radius = json_number(list[i], "radius", src);
-    if (!(s.radius > 0)) throw InputError(src + ".radius", "must be positive");
-    out.push_back(std::move(s));
-  }
-  return out;
-}
-
-}  // namespace
-
 Command add_field_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "field", "Build the flow field of the water from extracted strokes (EXR + LIC picture)");
@@ -163,7 +135,8 @@ Command add_field_command(CLI::App& app) {
       mask = obstacle_mask_from_strokes(strokes);
     }
     std::vector<Scribble> scribbles;
-    if (!a->scribble.empty()) scribbles = read_scribbles(a->scribble, painting.cols, painting.rows);
+    if (!a->scribble.empty())
+      scribbles = read_scribbles_file(a->scribble, painting.cols, painting.rows);
     StderrProgress progress;
     const FieldResult r = build_field(strokes, *region, mask, scribbles, o, progress);
     nlohmann::json params = {{"painting", a->painting},

@@ -1,5 +1,7 @@
 #include "core/stroke_io.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "core/error.h"
@@ -135,6 +137,10 @@ StrokeSet strokes_from_json(const nlohmann::json& doc, const std::string& source
     for (const auto& r : json_array(doc, "regions", source)) {
       if (!r.is_array() || r.size() != 4)
         throw InputError(source + ": regions", "each region must be [x, y, w, h]");
+      for (const auto& v : r)
+        if (!v.is_number_integer() || v.get<long long>() < -(1 << 30) ||
+            v.get<long long>() > (1 << 30))
+          throw InputError(source + ": regions", "each region must be [x, y, w, h] in pixels");
       set.regions.push_back({r[0].get<int>(), r[1].get<int>(), r[2].get<int>(), r[3].get<int>()});
     }
   }
@@ -183,13 +189,16 @@ StrokeSet strokes_from_json(const nlohmann::json& doc, const std::string& source
           s.flesh.skeletal.size() != s.flesh.vertices.size())
         throw InputError(src + ": flesh", "uv and skeletal need one entry per vertex");
       for (const auto& t : json_array(f, "triangles", src + ": flesh")) {
-        if (!t.is_array() || t.size() != 3)
-          throw InputError(src + ": flesh: triangles", "expected [a, b, c]");
-        std::array<int, 3> tri{t[0].get<int>(), t[1].get<int>(), t[2].get<int>()};
-        for (int k : tri)
+        if (!t.is_array() || t.size() != 3 ||
+            !std::all_of(t.begin(), t.end(), [](const auto& v) { return v.is_number_integer(); }))
+          throw InputError(src + ": flesh: triangles", "expected [a, b, c] (vertex indices)");
+        const long long a = t[0].get<long long>(), b = t[1].get<long long>(),
+                        c = t[2].get<long long>();
+        for (long long k : {a, b, c})
           if (k < 0 || k >= n)
             throw InputError(src + ": flesh: triangles", "vertex index out of range");
-        s.flesh.triangles.push_back(tri);
+        s.flesh.triangles.push_back(
+            {static_cast<int>(a), static_cast<int>(b), static_cast<int>(c)});
       }
     }
     s.length = j.contains("length") ? json_number(j, "length", src) : polyline_length(s.skeleton);

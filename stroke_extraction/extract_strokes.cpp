@@ -1,12 +1,53 @@
 #include "stroke_extraction/extract_strokes.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 #include "core/json_io.h"
 
 namespace inkflow {
+
+cv::Rect extraction_area(cv::Size size, const FlowRegions& regions, const ExtractOptions& o) {
+  cv::Rect roi(0, 0, size.width, size.height);
+  if (!regions.rects.empty() || !regions.polygons.empty()) {
+    // The bounding box of the rectangles and polygons (validated elsewhere).
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    auto add = [&](double x, double y) {
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    };
+    for (const Rect& r : regions.rects)
+      add(r.x, r.y), add(static_cast<double>(r.x) + r.width, static_cast<double>(r.y) + r.height);
+    for (const Polyline& p : regions.polygons)
+      for (const Vec2& q : p) add(q.x, q.y);
+    const double pad = o.density.block;
+    x0 = std::clamp(std::floor(x0 - pad), 0.0, static_cast<double>(size.width));
+    y0 = std::clamp(std::floor(y0 - pad), 0.0, static_cast<double>(size.height));
+    x1 = std::clamp(std::ceil(x1 + pad), 0.0, static_cast<double>(size.width));
+    y1 = std::clamp(std::ceil(y1 + pad), 0.0, static_cast<double>(size.height));
+    roi = cv::Rect(static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1 - x0),
+                   static_cast<int>(y1 - y0));
+  }
+  return roi;
+}
+
+void check_extraction_size(cv::Size size, const FlowRegions& regions, const ExtractOptions& o,
+                           const std::string& source) {
+  const cv::Rect a = extraction_area(size, regions, o);
+  const double mpx = static_cast<double>(a.width) * a.height / 1e6;
+  if (mpx <= o.max_megapixels) return;
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "the area to analyse is %d x %d px (%.0f Mpx, about %.1f GB of memory), more "
+                "than extraction.max_megapixels (%g Mpx). Give a --region or --polygon round the "
+                "water whose bounding box is at most %g Mpx, scale the scan down, or raise "
+                "the limit (extract --max-megapixels, or max_megapixels in a project's "
+                "\"extraction\" options) on a machine with the memory",
+                a.width, a.height, mpx, mpx * 0.09, o.max_megapixels, o.max_megapixels);
+  throw InputError(source, text);
+}
 
 StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
                           const ExtractOptions& o, ProgressSink* progress) {
@@ -15,6 +56,7 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
   ProgressSink& prog = progress ? *progress : null_progress;
   const int W = painting.cols, H = painting.rows;
   validate_regions(regions, W, H);
+  check_extraction_size(painting.size(), regions, o, "painting");
   StrokeSet set;
   set.image_width = W;
   set.image_height = H;

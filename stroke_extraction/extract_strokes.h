@@ -36,6 +36,11 @@ struct ExtractOptions {
   WaterStrokeOptions water;        ///< telling water strokes from the rest (identify_water_strokes)
   double min_stroke_length = 8.0;  ///< shorter traces are dropped, pixels
   double min_aspect = 1.5;         ///< traces shorter than min_aspect * mean width are specks
+  /// The largest area analysed at once (the regions' bounding box plus its
+  /// margin), in megapixels. Extraction holds about 90 bytes per analysed
+  /// pixel (measured: 1.6 GB for 17 Mpx), so the default keeps a run with a
+  /// 12000 x 9000 scan read in under 4 GB. Larger: refused, with the way round.
+  double max_megapixels = 30;
 
   /// The options as JSON (options_to_json), as strokes.json's "params" records them.
   nlohmann::json to_json() const { return options_to_json(*this); }
@@ -62,8 +67,23 @@ struct ExtractOptions {
       {"px", Range::at_least(0), "shorter traces are dropped"});
     v("min_aspect", min_aspect,
       {"", Range::at_least(0), "traces shorter than this many mean widths are specks"});
+    v("max_megapixels", max_megapixels,
+      {"Mpx", Range::between(0.01, 10000),
+       "largest area analysed at once (about 90 bytes a pixel); more is refused"});
   }
 };
+
+/// The area extract_strokes analyses: the bounding box of the regions (the
+/// whole painting when there are none) grown by the density block, clipped to
+/// the painting. Painting pixels, origin top-left.
+cv::Rect extraction_area(cv::Size painting, const FlowRegions& regions, const ExtractOptions& o);
+
+/// Issue 18 (big scans): throws InputError naming source when
+/// extraction_area is larger than o.max_megapixels, saying how large it is,
+/// about how much memory it would take, and the ways round it (a region or
+/// polygon round the water, a smaller scan, or a larger max_megapixels).
+void check_extraction_size(cv::Size painting, const FlowRegions& regions, const ExtractOptions& o,
+                           const std::string& source);
 
 /// Extracts the strokes of the water in a CV_8UC3 BGR painting.
 /// Result coordinates are painting pixels (origin top-left, y down).

@@ -91,3 +91,15 @@ endif()
 
 add_executable(real_score real/real_score_tool.cpp)
 target_link_libraries(real_score PRIVATE inkflow_real_set opencv_imgcodecs)
+
+# Issue 18: a bounded mutation fuzzer per parser (project, strokes, polygons,
+# scribbles, GLB import) over the committed corpus; each test runs 20 s.
+# Longer runs: inkflow_fuzz TARGET --corpus tests/fuzz/corpus/TARGET --seconds 600.
+add_executable(inkflow_fuzz fuzz/fuzz_parsers.cpp)
+target_link_libraries(inkflow_fuzz PRIVATE inkflow::pipeline)
+foreach(target project strokes polygons scribbles glb)
+  add_test(NAME fuzz.${target}
+           COMMAND inkflow_fuzz ${target} --corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
+                   --seconds 20 --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/fuzz_findings)
+  set_tests_properties(fuzz.${target} PROPERTIES TIMEOUT 120)
+endforeach()

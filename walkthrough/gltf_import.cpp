@@ -37,14 +37,24 @@ std::vector<double> values(const tinygltf::Model& m, int accessor, const std::st
   if (accessor < 0 || accessor >= static_cast<int>(m.accessors.size()))
     throw InputError(path, "an accessor index is out of range");
   const auto& a = m.accessors[accessor];
-  const auto& view = m.bufferViews.at(a.bufferView);
-  const auto& buf = m.buffers.at(view.buffer).data;
+  if (a.bufferView < 0 || a.bufferView >= static_cast<int>(m.bufferViews.size()))
+    throw InputError(path, "an accessor's buffer view index is out of range");
+  const auto& view = m.bufferViews[a.bufferView];
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size()))
+    throw InputError(path, "a buffer view's buffer index is out of range");
+  const auto& buf = m.buffers[view.buffer].data;
   const int n = tinygltf::GetNumComponentsInType(a.type);
-  const std::size_t size =
-      static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(a.componentType));
+  const int component = tinygltf::GetComponentSizeInBytes(a.componentType);
+  if (n < 1 || component < 1)
+    throw InputError(path, "an accessor has a type inkflow does not write");
+  const std::size_t size = static_cast<std::size_t>(component);
   const std::size_t stride = view.byteStride ? view.byteStride : n * size;
   const std::size_t start = view.byteOffset + a.byteOffset;
-  if (start + (a.count ? (a.count - 1) * stride + n * size : 0) > buf.size())
+  // In long double: a hostile count or offset must not wrap round.
+  const long double end =
+      static_cast<long double>(view.byteOffset) + a.byteOffset +
+      (a.count ? (static_cast<long double>(a.count) - 1) * stride + n * size : 0.0L);
+  if (end > static_cast<long double>(buf.size()))
     throw InputError(path, "an accessor runs past its buffer");
   std::vector<double> out;
   out.reserve(a.count * n);
@@ -74,14 +84,18 @@ std::vector<double> values(const tinygltf::Model& m, int accessor, const std::st
 cv::Mat texture_of(const tinygltf::Model& m, const tinygltf::Primitive& prim,
                    const std::string& path, const std::string& layer) {
   if (prim.material < 0) throw InputError(path, layer + " has no material");
-  const int t = m.materials.at(prim.material).pbrMetallicRoughness.baseColorTexture.index;
+  if (prim.material >= static_cast<int>(m.materials.size()))
+    throw InputError(path, layer + "'s material index is out of range");
+  const int t = m.materials[prim.material].pbrMetallicRoughness.baseColorTexture.index;
   if (t < 0 || t >= static_cast<int>(m.textures.size()))
     throw InputError(path, layer + " has no texture");
   const int src = m.textures[t].source;
   if (src < 0 || src >= static_cast<int>(m.images.size()))
     throw InputError(path, layer + " has no texture image");
   const auto& img = m.images[src];
-  if (img.image.empty() || img.component < 3 || img.bits != 8)
+  if (img.image.empty() || img.component < 3 || img.component > 4 || img.bits != 8 ||
+      img.width <= 0 || img.height <= 0 ||
+      img.image.size() != static_cast<std::size_t>(img.width) * img.height * img.component)
     throw InputError(path, layer + "'s texture could not be decoded");
   const cv::Mat raw(img.height, img.width, img.component == 4 ? CV_8UC4 : CV_8UC3,
                     const_cast<unsigned char*>(img.image.data()));
@@ -92,6 +106,32 @@ cv::Mat texture_of(const tinygltf::Model& m, const tinygltf::Primitive& prim,
 
 }  // namespace
 
+namespace {
+/// ex[key] when it is there, else fallback; a value of another type is an
+/// InputError naming the file, the layer and the key.
+double number_or(const nlohmann::json& ex, const char* key, double fallback,
+                 const std::string& path, const std::string& where) {
+  if (!ex.is_object() || !ex.contains(key)) return fallback;
+  const auto& v = ex[key];
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    throw InputError(path, where + ": \"" + key + "\" must be a finite number");
+  return v.get<double>();
+}
+std::string string_or(const nlohmann::json& ex, const char* key, const std::string& path,
+                      const std::string& where) {
+  if (!ex.is_object() || !ex.contains(key)) return {};
+  if (!ex[key].is_string()) throw InputError(path, where + ": \"" + key + "\" must be a string");
+  return ex[key].get<std::string>();
+}
+bool bool_or(const nlohmann::json& ex, const char* key, const std::string& path,
+             const std::string& where) {
+  if (!ex.is_object() || !ex.contains(key)) return false;
+  if (!ex[key].is_boolean())
+    throw InputError(path, where + ": \"" + key + "\" must be true or false");
+  return ex[key].get<bool>();
+}
+}  // namespace
+
 GlbScene read_glb_scene(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path, "no such file");
   tinygltf::Model m;
@@ -100,10 +140,15 @@ GlbScene read_glb_scene(const std::string& path) {
   if (!loader.LoadBinaryFromFile(&m, &err, &warn, path))
     throw InputError(path, "is not a glTF binary (" + (err.empty() ? warn : err) + ")");
   GlbScene out;
-  if (!m.scenes.empty()) out.extras = to_json(m.scenes[std::max(0, m.defaultScene)].extras);
-  if (out.extras.is_object() && out.extras.contains("options") &&
-      out.extras["options"].contains("units_per_pixel"))
-    out.options.units_per_pixel = out.extras["options"]["units_per_pixel"].get<double>();
+  if (!m.scenes.empty()) {
+    const int k = m.defaultScene >= 0 && m.defaultScene < static_cast<int>(m.scenes.size())
+                      ? m.defaultScene
+                      : 0;
+    out.extras = to_json(m.scenes[k].extras);
+  }
+  if (out.extras.is_object() && out.extras.contains("options"))
+    out.options.units_per_pixel = number_or(out.extras["options"], "units_per_pixel",
+                                            out.options.units_per_pixel, path, "scene options");
   const double u = out.options.units_per_pixel;
   if (!(u > 0)) throw InputError(path, "units_per_pixel must be > 0");
   Scene& sc = out.scene;
@@ -132,7 +177,7 @@ GlbScene read_glb_scene(const std::string& path) {
     }
     if (node.mesh < 0 || node.mesh >= static_cast<int>(m.meshes.size())) continue;
     const nlohmann::json ex = to_json(node.extras);
-    const std::string kind = ex.is_object() ? ex.value("kind", std::string()) : std::string();
+    const std::string kind = string_or(ex, "kind", path, "node \"" + node.name + "\"");
     const auto& prims = m.meshes[node.mesh].primitives;
     if (prims.empty()) continue;
     const auto& prim = prims[0];
@@ -157,21 +202,28 @@ GlbScene read_glb_scene(const std::string& path) {
       tex.copyTo(whole(rect));
       tex = whole;
     }
-    const double z_offset = ex.is_object() ? ex.value("z_offset", 0.0) : 0.0;
+    const double z_offset = number_or(ex, "z_offset", 0.0, path, layer);
     if (kind == "background") {
       cv::cvtColor(tex, sc.background, cv::COLOR_BGRA2BGR);
       sc.painting = sc.background;
     } else if (kind == "flow plane") {
       cv::extractChannel(tex, sc.water, 3);
-      sc.water_depth = ex.value("depth", 0.0);
+      sc.water_depth = number_or(ex, "depth", 0.0, path, layer);
     } else if (kind == "object") {
       SceneObject ob;
       ob.name = node.name;
-      ob.depth = ex.value("depth", 0.0);
-      ob.moving = ex.value("moving", false);
-      if (ex.contains("outline"))
-        for (const auto& p : ex["outline"])
+      ob.depth = number_or(ex, "depth", 0.0, path, layer);
+      ob.moving = bool_or(ex, "moving", path, layer);
+      if (ex.contains("outline")) {
+        if (!ex["outline"].is_array())
+          throw InputError(path, layer + ": \"outline\" must be a list of [x, y]");
+        for (const auto& p : ex["outline"]) {
+          if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
+              !std::isfinite(p[0].get<double>()) || !std::isfinite(p[1].get<double>()))
+            throw InputError(path, layer + ": \"outline\" must be a list of [x, y]");
           ob.outline.push_back({p[0].get<double>(), p[1].get<double>()});
+        }
+      }
       if (!prim.attributes.count("POSITION")) throw InputError(path, layer + " has no positions");
       const std::vector<double> pos = values(m, prim.attributes.at("POSITION"), path);
       for (std::size_t k = 0; k + 2 < pos.size(); k += 3) {

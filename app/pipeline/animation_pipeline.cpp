@@ -112,6 +112,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
     out.strokes = read_strokes_file(p.resolve(p.strokes));
     check_strokes_fit(out.strokes, painting, p.resolve(p.strokes));
   } else {
+    check_extraction_size(painting.size(), regions, options, p.resolve(p.painting));
     out.strokes = extract_strokes(painting, regions, options, &progress);
   }
   // The water corrected by hand: brush strokes over the drawn or estimated water.

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/error.h"
@@ -69,6 +70,33 @@ void check_not_an_input(const std::string& output, const std::vector<std::string
         std::filesystem::exists(output, ec) && std::filesystem::equivalent(output, in, ec) && !ec;
     if (same) throw InputError(output, "is also an input (" + in + "); give another path");
   }
+}
+
+std::vector<Scribble> read_scribbles_file(const std::string& path, int width, int height) {
+  const auto doc = read_json_file(path);
+  if (!doc.is_object() || !doc.contains("scribbles"))
+    throw InputError(path, "expected {\"scribbles\": [{\"path\": [[x,y],...], \"speed\": s}]}");
+  const auto& list = json_array(doc, "scribbles", path);
+  std::vector<Scribble> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string src = path + ": scribbles[" + std::to_string(i) + "]";
+    if (!list[i].is_object()) throw InputError(src, "expected an object");
+    Scribble s;
+    if (!list[i].contains("path")) throw InputError(src, "missing \"path\"");
+    s.path = json_points(list[i]["path"], src + ".path");
+    if (s.path.size() < 2) throw InputError(src + ".path", "needs at least 2 points");
+    for (const auto& p : s.path)
+      if (p.x < 0 || p.y < 0 || p.x >= width || p.y >= height)
+        throw InputError(src + ".path", "point off the painting");
+    s.speed = list[i].contains("speed") ? json_number(list[i], "speed", src) : 1.0;
+    if (!(std::abs(s.speed) <= 100))
+      throw InputError(src + ".speed", "must lie in [-100, 100] pixels per frame");
+    if (list[i].contains("radius")) s.radius = json_number(list[i], "radius", src);
+    if (!(s.radius > 0 && s.radius <= 10000))
+      throw InputError(src + ".radius", "must lie in (0, 10000] pixels");
+    out.push_back(std::move(s));
+  }
+  return out;
 }
 
 }  // namespace inkflow::pipeline

@@ -21,6 +21,13 @@ void check_strokes_fit(const StrokeSet& strokes, const cv::Mat& painting, const 
 /// {"polygons": [...]}; InputError naming the file otherwise.
 std::vector<Polyline> read_polygons_file(const std::string& path);
 
+/// Reads a scribble file {"scribbles": [{"path": [[x, y], ...], "speed": s,
+/// "radius": r}]} (painting pixels; speed in pixels per frame, [-100, 100];
+/// radius in (0, 10000] pixels, default 12). Throws InputError naming path,
+/// the scribble and the key for a bad value or a point off the width x
+/// height painting.
+std::vector<Scribble> read_scribbles_file(const std::string& path, int width, int height);
+
 /// Throws InputError(output, "is also an input (...); give another path")
 /// when output names the same file as one of inputs (empty names skipped).
 void check_not_an_input(const std::string& output, const std::vector<std::string>& inputs);

@@ -224,6 +224,19 @@ if [ -d /proc/self ]; then
   expect_msg "/proc/x.mp4: "
   if grep -q '\.tmp' "$tmp/stderr"; then echo "FAIL: the message names a temporary"; fails=$((fails + 1)); fi
 fi
+# Issue 18, big scans: an area above extraction.max_megapixels is refused before any work,
+# with the way round (a 12000 x 9000 scan is 108 Mpx; the default limit is 30 Mpx).
+expect 2 "extract: more than --max-megapixels" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/big.json" --max-megapixels 0.05
+expect_msg "p.png: the area to analyse is 320 x 240 px"
+expect_msg "Give a --region or --polygon round the water"
+expect_absent "$tmp/out/big.json"
+expect 0 "extract: a region within --max-megapixels" -- "$bin" extract "$tmp/p.png" --region 0,0,160,120 -o "$tmp/out/big.json" --max-megapixels 0.05
+expect 2 "extract: nonsense --max-megapixels" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/big2.json" --max-megapixels 0
+expect_msg "--max-megapixels"
+echo '{"scribbles":[{"path":[[10,10],[100,10]],"speed":1e6}]}' >"$tmp/fastscribble.json"
+expect 2 "field: a scribble file with a huge speed" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --scribble "$tmp/fastscribble.json" -o "$tmp/out/fz.exr"
+expect_msg "fastscribble.json: scribbles[0].speed"
+expect_absent "$tmp/out/fz.exr"
 touch "$tmp/afile"
 expect 2 "animate --frames names a file" -- "$bin" animate "$tmp/out/polyproj.json" --seconds 0.2 --frames "$tmp/afile"
 expect_msg "afile"
