@@ -1,5 +1,10 @@
 #include "walkthrough/gl_utils.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <dlfcn.h>
+#include <link.h>
+#endif
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -9,6 +14,23 @@
 #include "core/error.h"
 
 namespace inkflow {
+
+#if defined(__SANITIZE_ADDRESS__)
+namespace {
+int keep_loaded(struct dl_phdr_info* info, std::size_t, void*) {
+  const std::string name = info->dlpi_name ? info->dlpi_name : "";
+  for (const char* driver : {"_dri.so", "libgallium", "libEGL_mesa", "libglapi", "libLLVM"})
+    if (name.find(driver) != std::string::npos)
+      dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);  // a reference kept
+  return 0;
+}
+}  // namespace
+void keep_gl_driver_loaded() {
+  dl_iterate_phdr(keep_loaded, nullptr);
+}
+#else
+void keep_gl_driver_loaded() {}
+#endif
 
 namespace {
 

@@ -11,6 +11,13 @@ namespace inkflow {
 /// Compiles and links a GLSL program; throws ProcessingError carrying the
 /// info log when a shader does not compile or the program does not link.
 /// name names the program in the message. Needs a current GL 3.3 context.
+/// Sanitizer builds only (a no-op otherwise): marks the GL driver's shared
+/// libraries (Mesa's EGL, DRI/gallium, LLVM, glapi) as never unloaded, so
+/// LeakSanitizer can name them in its report and tests/sanitizer/lsan.supp
+/// suppresses their own leaks by name, not every unnamed frame. Call after
+/// the context is current (the driver is loaded then).
+void keep_gl_driver_loaded();
+
 unsigned int compile_gl_program(const std::string& vertex_source,
                                 const std::string& fragment_source, const std::string& name);
 

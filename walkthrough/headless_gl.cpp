@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "walkthrough/gl_utils.h"
 
 namespace inkflow {
 
@@ -64,6 +65,7 @@ HeadlessGlContext::HeadlessGlContext(int width, int height)
     throw ProcessingError(egl_error("cannot create an OpenGL 3.3 core context"));
   if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context))
     throw ProcessingError(egl_error("eglMakeCurrent failed"));
+  keep_gl_driver_loaded();
   glGenFramebuffers(1, &impl_->fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, impl_->fbo);
   glGenRenderbuffers(1, &impl_->colour);

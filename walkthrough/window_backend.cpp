@@ -1,4 +1,5 @@
 #include "walkthrough/window_backend.h"
+#include "walkthrough/gl_utils.h"
 
 #include <backends/imgui_impl_glfw.h>
 
@@ -43,6 +44,7 @@ class GlfwBackend final : public WindowBackend {
     }
     full_ = monitor != nullptr;
     glfwMakeContextCurrent(win_);
+    keep_gl_driver_loaded();
     glfwSwapInterval(0);
     ImGui_ImplGlfw_InitForOpenGL(win_, true);
   }

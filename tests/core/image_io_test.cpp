@@ -225,6 +225,9 @@ TEST(ImageIo, ACorruptFileIsAnInputErrorNamingIt) {
 }
 
 TEST(ImageIo, AWideScrollNeedsLittleMoreThanItsEightBitSize) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine change peak memory";
+#endif
   // 20000 x 1000, 16-bit: 120 MB as 16-bit RGB, 60 MB as the 8-bit result.
   const int W = 20000, H = 1000;
   const std::string path = (fs::temp_directory_path() / "inkflow_scroll.tif").string();
