@@ -1,5 +1,7 @@
 #include "core/field/field_io.h"
 
+#include <cmath>
+
 #include <OpenImageIO/imageio.h>
 
 #include <filesystem>
@@ -75,9 +77,18 @@ FieldFile read_field_exr(const std::string& path) {
   }
   FieldFile out;
   out.field = FlowGrid(spec.width, spec.height, region);
+  // Trackers step strokes along this field: a non-finite or absurd velocity
+  // (beyond the region's size per frame) is refused, not followed off the grid.
+  const double limit = std::max(region.width, region.height);
   for (std::size_t c = 0; c < out.field.size(); ++c) {
-    out.field.u[c] = px[c * spec.nchannels];
-    out.field.v[c] = px[c * spec.nchannels + 1];
+    const float u = px[c * spec.nchannels], v = px[c * spec.nchannels + 1];
+    if (!std::isfinite(u) || !std::isfinite(v) || std::abs(u) > limit || std::abs(v) > limit)
+      throw InputError(path, "cell (" + std::to_string(c % spec.width) + ", " +
+                                 std::to_string(c / spec.width) +
+                                 ") holds a velocity that is not finite or is larger than the "
+                                 "region per frame");
+    out.field.u[c] = u;
+    out.field.v[c] = v;
   }
   const std::string p = spec.get_string_attribute("inkflow:params");
   out.params = nlohmann::json::object();

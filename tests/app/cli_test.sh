@@ -237,6 +237,19 @@ echo '{"scribbles":[{"path":[[10,10],[100,10]],"speed":1e6}]}' >"$tmp/fastscribb
 expect 2 "field: a scribble file with a huge speed" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --scribble "$tmp/fastscribble.json" -o "$tmp/out/fz.exr"
 expect_msg "fastscribble.json: scribbles[0].speed"
 expect_absent "$tmp/out/fz.exr"
+# Issue 18: region coordinates near INT_MAX (once a signed overflow, then a segfault) and
+# view --screenshot onto the painting.
+cp "$tmp/p.png" "$tmp/imax_p.png"
+printf '{"inkflow_project": 1, "painting": "imax_p.png", "regions": [[2147483600, 2147483600, 2147483647, 2147483647]]}' >"$tmp/imax.json"
+expect 2 "animate: a region near INT_MAX" -- "$bin" animate "$tmp/imax.json" -o "$tmp/out/imax.mp4" --seconds 0.1
+expect_msg "imax.json: regions 2147483600"
+expect 2 "scene: a region near INT_MAX" -- "$bin" scene "$tmp/imax.json" -o "$tmp/out/imax.glb"
+expect_msg "region lies outside the 320x240 image"
+expect 2 "shot: a region near INT_MAX" -- "$bin" shot "$tmp/imax.json" -o "$tmp/out/imax.png"
+expect_absent "$tmp/out/imax.mp4" "$tmp/out/imax.glb" "$tmp/out/imax.png"
+expect 2 "view --screenshot onto the painting" -- "$bin" view "$tmp/imax.json" --headless --frames 2 --screenshot "$tmp/imax_p.png"
+expect_msg "is also an input"
+cmp -s "$tmp/p.png" "$tmp/imax_p.png" || { echo "FAIL: view --screenshot replaced the painting"; fails=$((fails + 1)); }
 touch "$tmp/afile"
 expect 2 "animate --frames names a file" -- "$bin" animate "$tmp/out/polyproj.json" --seconds 0.2 --frames "$tmp/afile"
 expect_msg "afile"

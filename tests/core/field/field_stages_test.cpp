@@ -255,6 +255,25 @@ TEST(FieldIo, ExrRoundTripKeepsValuesRegionAndParams) {
   EXPECT_THROW(read_field_exr(path), InputError);
 }
 
+// Issue 18: a field whose cells hold NaN or an absurd speed is refused (the
+// trackers would step strokes off the grid), naming the file and the cell.
+TEST(FieldIo, ANonFiniteOrHugeVelocityIsRefused) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "inkflow_field_nan.exr").string();
+  for (float bad : {std::nanf(""), 1e30f}) {
+    FlowGrid f(4, 4, {0, 0, 40, 40});
+    f.u[6] = bad;
+    write_field_exr(path, f, {});
+    try {
+      read_field_exr(path);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("cell (2, 1)"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace inkflow
 
