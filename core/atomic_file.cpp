@@ -62,6 +62,10 @@ fs::path temporary_beside(const std::string& path) {
 void write_bytes_checked(const std::string& path, const void* data, std::size_t size,
                          const std::string& final_name) {
   const std::string& name = final_name.empty() ? path : final_name;
+  auto failed = [&name](int err) {
+    return WriteError(name, std::string("could not be written completely: ") + std::strerror(err) +
+                                " (the old file, if any, is kept)");
+  };
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) throw InputError(name, std::string("cannot be created: ") + std::strerror(errno));
   const char* p = static_cast<const char*>(data);
@@ -72,14 +76,11 @@ void write_bytes_checked(const std::string& path, const void* data, std::size_t 
     if (n <= 0) {
       const int err = n < 0 ? errno : ENOSPC;
       ::close(fd);
-      throw WriteError(name, std::string("could not be written completely: ") + std::strerror(err) +
-                                 " (the old file, if any, is kept)");
+      throw failed(err);
     }
     p += n, left -= static_cast<std::size_t>(n);
   }
-  if (::close(fd) != 0)
-    throw WriteError(name, std::string("could not be written completely: ") + std::strerror(errno) +
-                               " (the old file, if any, is kept)");
+  if (::close(fd) != 0) throw failed(errno);
 }
 
 std::string with_output_names(const std::string& message) {
