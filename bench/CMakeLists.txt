@@ -1,3 +1,5 @@
+# Like the tests, never merged into unity sources.
+set(CMAKE_UNITY_BUILD OFF)
 find_package(benchmark REQUIRED)
 add_executable(inkflow_bench extract_bench.cpp field_bench.cpp animate_bench.cpp transfer_bench.cpp paint_bench.cpp edit_bench.cpp)
 target_link_libraries(inkflow_bench PRIVATE inkflow::pipeline inkflow_test_projects benchmark::benchmark opencv_photo)

@@ -104,7 +104,7 @@ struct Scanner {
   }
 };
 
-const char* type_name(const nlohmann::json& v) {
+const char* kind_phrase(const nlohmann::json& v) {
   if (v.is_number()) return "a number";
   if (v.is_boolean()) return "true or false";
   if (v.is_string()) return "a string";
@@ -158,8 +158,8 @@ void check_against_schema(const JsonDocument& doc, const std::string& pointer,
                           const nlohmann::json& value, const nlohmann::json& schema) {
   if (schema.is_null()) return;  // unchecked here
   if (!same_kind(value, schema))
-    throw InputError(doc.where(pointer),
-                     std::string("expected ") + type_name(schema) + ", found " + type_name(value));
+    throw InputError(doc.where(pointer), std::string("expected ") + kind_phrase(schema) +
+                                             ", found " + kind_phrase(value));
   if (value.is_object()) {
     for (auto it = value.begin(); it != value.end(); ++it) {
       const std::string p = pointer + "/" + it.key();

@@ -1,3 +1,6 @@
+# Test files keep their helpers in anonymous namespaces under common names: never
+# merged into unity sources (the sanitized build merges the libraries' sources).
+set(CMAKE_UNITY_BUILD OFF)
 include(GoogleTest)
 find_package(GTest REQUIRED)
 

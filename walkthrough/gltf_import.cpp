@@ -137,8 +137,14 @@ GlbScene read_glb_scene(const std::string& path) {
   tinygltf::Model m;
   tinygltf::TinyGLTF loader;
   std::string err, warn;
-  if (!loader.LoadBinaryFromFile(&m, &err, &warn, path))
-    throw InputError(path, "is not a glTF binary (" + (err.empty() ? warn : err) + ")");
+  bool loaded = false;
+  try {
+    loaded = loader.LoadBinaryFromFile(&m, &err, &warn, path);
+  } catch (const std::exception& e) {
+    // tinygltf itself indexes some malformed files out of range (vector::at).
+    err = e.what();
+  }
+  if (!loaded) throw InputError(path, "is not a glTF binary (" + (err.empty() ? warn : err) + ")");
   GlbScene out;
   if (!m.scenes.empty()) {
     const int k = m.defaultScene >= 0 && m.defaultScene < static_cast<int>(m.scenes.size())
@@ -232,13 +238,14 @@ GlbScene read_glb_scene(const std::string& path) {
       }
       if (prim.indices < 0) throw InputError(path, layer + " has no indices");
       const std::vector<double> idx = values(m, prim.indices, path);
+      const double vertex_count = static_cast<double>(ob.mesh.vertices.size());
       for (std::size_t k = 0; k + 2 < idx.size(); k += 3) {
-        const std::array<int, 3> t{static_cast<int>(idx[k]), static_cast<int>(idx[k + 2]),
-                                   static_cast<int>(idx[k + 1])};
-        for (int v : t)
-          if (v < 0 || v >= static_cast<int>(ob.mesh.vertices.size()))
+        // Checked as read (an unsigned 32-bit index may not fit an int).
+        for (std::size_t j = k; j < k + 3; ++j)
+          if (!(idx[j] >= 0 && idx[j] < vertex_count))
             throw InputError(path, layer + " has an index out of range");
-        ob.mesh.triangles.push_back(t);
+        ob.mesh.triangles.push_back(
+            {static_cast<int>(idx[k]), static_cast<int>(idx[k + 2]), static_cast<int>(idx[k + 1])});
       }
       ob.mesh.outline = ob.outline;
       ob.texture = tex;

@@ -19,15 +19,14 @@ constexpr float kInvisible = 0.5f / 255.f;
 
 }  // namespace
 
-namespace {
 /// A connected part of the keep-out mask: its box (painting pixels) and its
-/// run quads' vertex range.
-struct KeepOutPart {
+/// run quads' vertex range. (Not in an anonymous namespace: Impl, which has
+/// external linkage, holds them.)
+struct StrokeKeepOutPart {
   cv::Rect box;
   GLint first = 0;
   GLsizei count = 0;
 };
-}  // namespace
 
 struct StrokeRenderer::Impl {
   GLuint program = 0, vao = 0, vbo = 0, background = 0, ratio = 0, keep_out = 0;
@@ -38,7 +37,7 @@ struct StrokeRenderer::Impl {
   GLsizei keep_out_vertices = 0;
   /// The keep-out's connected parts; only parts that some drawn stroke's box
   /// touches are drawn.
-  std::vector<KeepOutPart> parts;
+  std::vector<StrokeKeepOutPart> parts;
   int width = 0, height = 0;
   GLint u_view = -1, u_mode = -1, u_image = -1;
 };
@@ -63,7 +62,7 @@ void copy_source(const cv::Mat& bgr, GLuint& texture, GLuint& fbo) {
 /// The keep-out mask as quads, one per run of non-zero pixels in a row
 /// (6 vertices of 5 floats each: painting pixels, texture coordinates, 1),
 /// grouped by connected part (8-connected), each part's range in parts.
-std::vector<float> run_quads(const cv::Mat& mask, std::vector<KeepOutPart>& parts) {
+std::vector<float> run_quads(const cv::Mat& mask, std::vector<StrokeKeepOutPart>& parts) {
   const float W = static_cast<float>(mask.cols), H = static_cast<float>(mask.rows);
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(mask != 0, labels, stats, centroids, 8, CV_32S);
@@ -71,7 +70,7 @@ std::vector<float> run_quads(const cv::Mat& mask, std::vector<KeepOutPart>& part
   for (int c = 1; c < n; ++c) {
     const cv::Rect box(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),
                        stats.at<int>(c, cv::CC_STAT_WIDTH), stats.at<int>(c, cv::CC_STAT_HEIGHT));
-    KeepOutPart part;
+    StrokeKeepOutPart part;
     part.box = box;
     part.first = static_cast<GLint>(q.size() / 5);
     for (int y = box.y; y < box.y + box.height; ++y) {

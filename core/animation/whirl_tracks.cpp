@@ -10,7 +10,7 @@ namespace inkflow {
 
 namespace {
 
-double wrap(double x, double period) {
+double wrap_into_period(double x, double period) {
   if (period <= 0) return 0;
   x = std::fmod(x, period);
   return x < 0 ? x + period : x;
@@ -33,7 +33,7 @@ double min_distance(const Polyline& a, const Polyline& b) {
 
 Vec2 ClosedTrack::at_arc(double s) const {
   INKFLOW_CHECK(points.size() >= 3);
-  s = wrap(s, length);
+  s = wrap_into_period(s, length);
   const std::size_t k = segment_of(arc, s);
   const std::size_t n = (k + 1) % points.size();
   const double end = k + 1 < arc.size() ? arc[k + 1] : length;
@@ -48,7 +48,7 @@ namespace {
 /// linearly between loop points.
 double map_round(const std::vector<double>& xs, double x_total, const std::vector<double>& ys,
                  double y_total, double x) {
-  x = wrap(x, x_total);
+  x = wrap_into_period(x, x_total);
   const std::size_t k = segment_of(xs, x);
   const double x1 = k + 1 < xs.size() ? xs[k + 1] : x_total;
   const double y1 = k + 1 < ys.size() ? ys[k + 1] : y_total;
@@ -74,7 +74,7 @@ double ClosedTrack::project(const Vec2& p) const {
     const double d = point_segment_distance(p, points[k], points[n], &t);
     if (d < best) best = d, s = arc[k] + t * distance(points[k], points[n]);
   }
-  return wrap(s, length);
+  return wrap_into_period(s, length);
 }
 
 Polyline ClosedTrack::section(double s_end, double len, int n) const {

@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.h"
 
 namespace inkflow {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
+namespace {}  // namespace
 
 std::vector<ArcStroke> find_arc_strokes(const std::vector<SkeletalStroke>& strokes,
                                         const Rect& region, const ArcOptions& o) {
@@ -45,11 +44,11 @@ std::vector<ArcStroke> find_arc_strokes(const std::vector<SkeletalStroke>& strok
     double lo = 0, hi = 0;
     for (std::size_t k = 1; k < p.size(); ++k) {
       const double a = std::atan2(p[k].y - c.y, p[k].x - c.x);
-      total += wrap_angle(a - prev, 2 * kPi);
+      total += wrap_angle(a - prev, 2 * std::numbers::pi);
       prev = a;
       lo = std::min(lo, total), hi = std::max(hi, total);
     }
-    span = (hi - lo) * 180.0 / kPi;
+    span = (hi - lo) * 180.0 / std::numbers::pi;
     if (span < o.min_span_deg) continue;
     out.push_back({st.id, c, r, span});
   }

@@ -2,15 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.h"
 
 namespace inkflow {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-}  // namespace
+namespace {}  // namespace
 
 int stream_side_spin(const CirculatingRegion& reg, const FlowGrid& stream,
                      const std::vector<Vec2>& obstacle_centres, const Vec2& g) {
@@ -54,9 +52,9 @@ std::vector<CirculatingRegion> find_circulating_regions(
     double radius = 0;
     for (double r = 1.5; r <= o.max_radius_cells; r += 1.0) {
       int good = 0, total = 0;
-      const int samples = std::max(12, static_cast<int>(2 * kPi * r));
+      const int samples = std::max(12, static_cast<int>(2 * std::numbers::pi * r));
       for (int k = 0; k < samples; ++k) {
-        const double a = 2 * kPi * k / samples;
+        const double a = 2 * std::numbers::pi * k / samples;
         const int i = static_cast<int>(std::lround(cg.x + r * std::cos(a)));
         const int j = static_cast<int>(std::lround(cg.y + r * std::sin(a)));
         if (i < 0 || j < 0 || i >= axial.nx || j >= axial.ny) continue;

@@ -117,12 +117,18 @@ TEST(PaintAnimation, TheClipsFramesDifferByAtMostOneAndAHalfTimesTheVideos) {
   const PaintConfig config = read_paint_config(kSamples + "/bunny_clip/paint.json");
   PaintFrames frames(clip, std::nullopt, std::nullopt);
   ASSERT_EQ(frames.count(), 240);
+#if defined(__SANITIZE_ADDRESS__)
+  // Under the sanitizers (7 times slower) the first 60 frames, held to the same bound.
+  const int count = 60;
+#else
+  const int count = frames.count();
+#endif
   PaintAnimator a(config, config.globals.seed, false, frames.size(), frames.identity());
   const std::vector<cv::Mat> none(config.selectors.size());
   cv::Mat prev_in, prev_out;
   double in = 0, out = 0;
   std::size_t fewest = 1u << 30, most = 0;
-  for (int f = 0; f < frames.count(); ++f) {
+  for (int f = 0; f < count; ++f) {
     const cv::Mat image = frames.frame(f).clone();
     const cv::Mat painted = a.paint(image, none);
     if (f > 0) {
@@ -132,11 +138,11 @@ TEST(PaintAnimation, TheClipsFramesDifferByAtMostOneAndAHalfTimesTheVideos) {
     }
     prev_in = image, prev_out = painted;
   }
-  in /= frames.count() - 1, out /= frames.count() - 1;
+  in /= count - 1, out /= count - 1;
   std::printf(
       "bunny clip, %d frames: consecutive painted frames differ by %.2f grey, the video's "
       "by %.2f (ratio %.2f); %zu..%zu strokes\n",
-      frames.count(), out, in, out / in, fewest, most);
+      count, out, in, out / in, fewest, most);
   EXPECT_LE(out, 1.5 * in);
   EXPECT_GT(out, 0.2 * in);  // it moves
 }

@@ -28,17 +28,22 @@ FlowGrid swirl() {
 
 /// Rasterises the strokes' strips: CV_8UC1 count of strokes per pixel (saturating).
 cv::Mat coverage(const std::vector<BrushStroke>& strokes, cv::Size size) {
-  cv::Mat c = cv::Mat::zeros(size, CV_8U);
+  cv::Mat c = cv::Mat::zeros(size, CV_8U), one = cv::Mat::zeros(size, CV_8U);
+  const cv::Rect whole({0, 0}, size);
   for (const auto& s : strokes) {
     const std::vector<Vec2> st = stroke_strip(s);
-    cv::Mat one = cv::Mat::zeros(size, CV_8U);
-    for (std::size_t k = 0; k + 3 < st.size(); k += 2) {  // (L_k, R_k, R_k+1, L_k+1)
-      std::vector<cv::Point> quad;
-      for (std::size_t q : {k, k + 1, k + 3, k + 2})
-        quad.emplace_back(cvRound(st[q].x * 4), cvRound(st[q].y * 4));
-      cv::fillConvexPoly(one, quad, cv::Scalar(1), cv::LINE_8);
-    }
-    c += one;
+    std::vector<cv::Point> corners;
+    for (const Vec2& p : st) corners.emplace_back(cvRound(p.x * 4), cvRound(p.y * 4));
+    if (corners.empty()) continue;
+    // One stroke's own pixels, counted once however its quads overlap.
+    const cv::Rect box = cv::boundingRect(corners) & whole;
+    for (std::size_t k = 0; k + 3 < corners.size(); k += 2)  // (L_k, R_k, R_k+1, L_k+1)
+      cv::fillConvexPoly(
+          one, std::vector<cv::Point>{corners[k], corners[k + 1], corners[k + 3], corners[k + 2]},
+          cv::Scalar(1), cv::LINE_8);
+    if (box.empty()) continue;
+    c(box) += one(box);
+    one(box).setTo(0);
   }
   return c;
 }
