@@ -1,5 +1,6 @@
 #include "app/pipeline/animation_pipeline.h"
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
@@ -291,6 +292,14 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     cv::Mat near_strokes;
     cv::dilate(covered, near_strokes, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     cv::Mat domain = sc->water & sc->region & ~sc->keep_out & ~near_strokes;
+    // Not within shore_margin of the land: the shore's own fringe ink stays.
+    if (to.shore_margin > 0) {
+      const int m = static_cast<int>(std::lround(to.shore_margin));
+      cv::Mat near_land;
+      cv::dilate(~(sc->water & sc->region), near_land,
+                 cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
+      domain &= ~near_land;
+    }
     // Only where the painting's structure runs along the flow: not bare sky or mist.
     if (to.min_structure > -1)
       domain &= along_flow_structure(painting, p.field.direction,

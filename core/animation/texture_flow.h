@@ -38,6 +38,12 @@ struct TextureFlowOptions {
   /// nets it leaves moving patches beside still ones.
   double min_structure = -1;   ///< -1 = off (everywhere in the water)
   double structure_sigma = 8;  ///< Gaussian of that measure, pixels
+  /// The texture stays still within this of the land (the estimated water's
+  /// edge), pixels: a shore's and a rock's unextracted fringe ink belongs to
+  /// them. On the labelled real set 12 px took moving ink off the water from
+  /// 15.3% to 10.7% (Lan Ying) and 20.3% to 13.7% (Wang Ximeng) for 1.3 and
+  /// 4.2 points of the painted water's ink moving. 0 = off.
+  double shore_margin = 12;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -62,6 +68,9 @@ struct TextureFlowOptions {
        "moves only where the structure runs along the flow above this (-1 = off)"});
     v("structure_sigma", structure_sigma,
       {"px", Range::between(1, 200), "Gaussian of that measure"});
+    v("shore_margin", shore_margin,
+      {"px", Range::between(0, 200),
+       "the texture stays still within this of the land (the estimated water's edge)"});
   }
 };
 
