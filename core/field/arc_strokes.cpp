@@ -8,8 +8,6 @@
 
 namespace inkflow {
 
-namespace {}  // namespace
-
 std::vector<ArcStroke> find_arc_strokes(const std::vector<SkeletalStroke>& strokes,
                                         const Rect& region, const ArcOptions& o) {
   std::vector<ArcStroke> out;

@@ -8,8 +8,6 @@
 
 namespace inkflow {
 
-namespace {}  // namespace
-
 int stream_side_spin(const CirculatingRegion& reg, const FlowGrid& stream,
                      const std::vector<Vec2>& obstacle_centres, const Vec2& g) {
   Vec2 stream_side{0, 0};
