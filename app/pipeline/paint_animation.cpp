@@ -414,6 +414,24 @@ struct PaintAnimator::Impl {
     cv::resize(a, sa, {w, h}, 0, 0, cv::INTER_AREA);
     cv::resize(b, sb, {w, h}, 0, 0, cv::INTER_AREA);
     cv::Mat f = horn_schunck_flow(sa, sb, o.optical_flow), up;
+    if (o.flow_still_grey > 0) {
+      // Where the frames hardly differ nothing moved: compression noise and
+      // smooth areas give small spurious flows there.
+      cv::Mat d, sa32, sb32;
+      sa.convertTo(sa32, CV_32FC3);
+      sb.convertTo(sb32, CV_32FC3);
+      cv::absdiff(sa32, sb32, d);
+      d = d.reshape(1, static_cast<int>(d.total()));
+      cv::reduce(d, d, 1, cv::REDUCE_AVG);
+      d = d.reshape(1, sa.rows);
+      cv::GaussianBlur(d, d, {0, 0}, 2.0);
+      const float lo = static_cast<float>(o.flow_still_grey), span = 3 * lo;
+      for (int y = 0; y < f.rows; ++y) {
+        cv::Vec2f* fr = f.ptr<cv::Vec2f>(y);
+        const float* dr = d.ptr<float>(y);
+        for (int x = 0; x < f.cols; ++x) fr[x] *= std::clamp((dr[x] - lo) / span, 0.f, 1.f);
+      }
+    }
     cv::resize(f, up, a.size(), 0, 0, cv::INTER_LINEAR);
     const float sx = static_cast<float>(double(a.cols) / w),
                 sy = static_cast<float>(double(a.rows) / h);
@@ -522,23 +540,42 @@ struct PaintAnimator::Impl {
       renderer = std::make_unique<BrushRenderer>(bristle_brushes(config.globals.brushes, seed));
     }
     gl->bind();
-    std::vector<BrushStroke> draw;
-    draw.reserve(anim->strokes().size());
+    const StrokeAnimationOptions& ao = config.globals.animation;
+    auto unmoving = [&](const BrushStroke& s) {
+      return still && s.region >= 0 && s.region < regions && !fluid_kind[s.region];
+    };
     // A still's unmoving regions are drawn over the moving ones (each in
     // its own order), so a fluid's strokes never move over them.
-    auto unmoving = [&](const BrushStroke& s) {
-      return still && config.globals.animation.still_on_top && s.region >= 0 &&
-             s.region < regions && !fluid_kind[s.region];
-    };
+    std::vector<BrushStroke> draw, own;
+    draw.reserve(anim->strokes().size());
     for (const AnimatedStroke& a : anim->strokes())
-      if (!unmoving(a.stroke)) draw.push_back(a.stroke);
+      if (!(ao.still_on_top && unmoving(a.stroke))) draw.push_back(a.stroke);
     for (const AnimatedStroke& a : anim->strokes())
-      if (unmoving(a.stroke)) draw.push_back(a.stroke);
+      if (unmoving(a.stroke)) {
+        if (ao.still_on_top) draw.push_back(a.stroke);
+        if (ao.still_clip) own.push_back(a.stroke);
+      }
     const cv::Scalar canvas(config.globals.canvas_b, config.globals.canvas_g,
                             config.globals.canvas_r);
-    renderer->draw(draw, {0, 0, size.width, size.height}, canvas,
-                   config.globals.source_behind ? (warp ? to8(warped) : image) : cv::Mat());
-    return gl->read_pixels();
+    const cv::Mat behind = config.globals.source_behind ? (warp ? to8(warped) : image) : cv::Mat();
+    const Rect all{0, 0, size.width, size.height};
+    renderer->draw(draw, all, canvas, behind);
+    cv::Mat out = gl->read_pixels();
+    if (!own.empty()) {
+      // The unmoving regions' pixels show their own strokes only: moving
+      // strokes are cut at their borders.
+      renderer->draw(own, all, canvas, behind);
+      gl->read_pixels().copyTo(out, unmoving_mask());
+    }
+    return out;
+  }
+
+  /// The pixels of a still's unmoving regions (CV_8U 255).
+  cv::Mat unmoving_mask() const {
+    cv::Mat m = cv::Mat::zeros(labels_out.size(), CV_8U);
+    for (int k = 0; k < regions; ++k)
+      if (!fluid_kind[k]) m.setTo(255, labels_out == k);
+    return m;
   }
 };
 

@@ -36,11 +36,44 @@ cv::Mat warp(const cv::Mat& b, const cv::Mat& u, const cv::Mat& v) {
   return out;
 }
 
+/// Horn–Schunck's update at x of one row (xm, xp: its left and right
+/// neighbours, the image's border replicated): u, v rows above (0), at (1)
+/// and below (2), the linearised equation's terms, the new values out.
+/// Plain restrict pointers, no lambda: the row loop vectorises.
+inline void jacobi_at(int x, int xm, int xp, const float* __restrict u0, const float* __restrict u1,
+                      const float* __restrict u2, const float* __restrict v0,
+                      const float* __restrict v1, const float* __restrict v2,
+                      const float* __restrict gx, const float* __restrict gy,
+                      const float* __restrict cc, const float* __restrict id, float* __restrict uo,
+                      float* __restrict vo) {
+  // The neighbour average: 1/6 at the edges, 1/12 at the corners.
+  const float ub = (u0[x] + u2[x] + u1[xm] + u1[xp]) * (1.f / 6) +
+                   (u0[xm] + u0[xp] + u2[xm] + u2[xp]) * (1.f / 12);
+  const float vb = (v0[x] + v2[x] + v1[xm] + v1[xp]) * (1.f / 6) +
+                   (v0[xm] + v0[xp] + v2[xm] + v2[xp]) * (1.f / 12);
+  const float r = (gx[x] * ub + gy[x] * vb + cc[x]) * id[x];
+  uo[x] = ub - gx[x] * r;
+  vo[x] = vb - gy[x] * r;
+}
+
+/// One row (W values) of a Jacobi sweep; arguments as jacobi_at's. Not
+/// inlined: inlined into the sweep the pointers lose restrict and the loop
+/// does not vectorise.
+__attribute__((noinline)) void jacobi_row(int W, const float* __restrict u0,
+                                          const float* __restrict u1, const float* __restrict u2,
+                                          const float* __restrict v0, const float* __restrict v1,
+                                          const float* __restrict v2, const float* __restrict gx,
+                                          const float* __restrict gy, const float* __restrict cc,
+                                          const float* __restrict id, float* __restrict uo,
+                                          float* __restrict vo) {
+  jacobi_at(0, 0, std::min(1, W - 1), u0, u1, u2, v0, v1, v2, gx, gy, cc, id, uo, vo);
+  for (int x = 1; x < W - 1; ++x)
+    jacobi_at(x, x - 1, x + 1, u0, u1, u2, v0, v1, v2, gx, gy, cc, id, uo, vo);
+  if (W > 1) jacobi_at(W - 1, W - 2, W - 1, u0, u1, u2, v0, v1, v2, gx, gy, cc, id, uo, vo);
+}
+
 void solve_level(const cv::Mat& a, const cv::Mat& b, cv::Mat& u, cv::Mat& v,
                  const HornSchunckOptions& o) {
-  // Horn–Schunck's neighbour average: 1/6 at the edges, 1/12 at the corners.
-  const cv::Mat avg = (cv::Mat_<float>(3, 3) << 1.f / 12, 1.f / 6, 1.f / 12, 1.f / 6, 0.f, 1.f / 6,
-                       1.f / 12, 1.f / 6, 1.f / 12);
   const float a2 = static_cast<float>(o.alpha * o.alpha);
   for (int w = 0; w < o.warps; ++w) {
     const cv::Mat bw = warp(b, u, v);
@@ -57,29 +90,22 @@ void solve_level(const cv::Mat& a, const cv::Mat& b, cv::Mat& u, cv::Mat& v,
     // pixel reads only the last sweep, so the result is the threads' any way).
     const int W = u.cols, H = u.rows;
     cv::Mat u2(u.size(), CV_32F), v2(v.size(), CV_32F);
+    // Each sweep's rows in parallel only where a sweep outweighs handing it
+    // to the threads (a few hundred thousand pixels; below, one thread).
+    const double stripes = std::floor(W * static_cast<double>(H) / 65536.0);
     for (int it = 0; it < o.iterations; ++it) {
-      cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& rows) {
+      auto sweep = [&](const cv::Range& rows) {
         for (int y = rows.start; y < rows.end; ++y) {
           const int ym = std::max(y - 1, 0), yp = std::min(y + 1, H - 1);
-          const float *u0 = u.ptr<float>(ym), *u1 = u.ptr<float>(y), *u2r = u.ptr<float>(yp);
-          const float *v0 = v.ptr<float>(ym), *v1 = v.ptr<float>(y), *v2r = v.ptr<float>(yp);
-          const float *gx = ix.ptr<float>(y), *gy = iy.ptr<float>(y), *cc = c.ptr<float>(y),
-                      *id = inv_den.ptr<float>(y);
-          float *uo = u2.ptr<float>(y), *vo = v2.ptr<float>(y);
-          auto at = [&](int x, int xm, int xp) {
-            const float ub = (u0[x] + u2r[x] + u1[xm] + u1[xp]) * (1.f / 6) +
-                             (u0[xm] + u0[xp] + u2r[xm] + u2r[xp]) * (1.f / 12);
-            const float vb = (v0[x] + v2r[x] + v1[xm] + v1[xp]) * (1.f / 6) +
-                             (v0[xm] + v0[xp] + v2r[xm] + v2r[xp]) * (1.f / 12);
-            const float r = (gx[x] * ub + gy[x] * vb + cc[x]) * id[x];
-            uo[x] = ub - gx[x] * r;
-            vo[x] = vb - gy[x] * r;
-          };
-          at(0, 0, std::min(1, W - 1));
-          for (int x = 1; x < W - 1; ++x) at(x, x - 1, x + 1);
-          if (W > 1) at(W - 1, W - 2, W - 1);
+          jacobi_row(W, u.ptr<float>(ym), u.ptr<float>(y), u.ptr<float>(yp), v.ptr<float>(ym),
+                     v.ptr<float>(y), v.ptr<float>(yp), ix.ptr<float>(y), iy.ptr<float>(y),
+                     c.ptr<float>(y), inv_den.ptr<float>(y), u2.ptr<float>(y), v2.ptr<float>(y));
         }
-      });
+      };
+      if (stripes < 2)
+        sweep(cv::Range(0, H));
+      else
+        cv::parallel_for_(cv::Range(0, H), sweep, stripes);
       std::swap(u, u2);
       std::swap(v, v2);
     }

@@ -204,7 +204,7 @@ StrokeFrameReport StrokeAnimation::step(const StrokeFrame& f) {
     }
     next.push_back(std::move(a));
     fresh.push_back(0);
-    if (crossed) {
+    if (crossed && !(o_.still_clip && !f.motion[now].moving())) {
       const Vec2 c = next.back().stroke.centre;
       next.push_back(new_stroke(c, now, f, image_colour(f.image, c)));
       fresh.push_back(1);
@@ -241,6 +241,8 @@ StrokeFrameReport StrokeAnimation::step(const StrokeFrame& f) {
     const Vec2 c = edit.inserted[i];
     int region = label_at(f.labels, c);
     if (region < 0 || region >= static_cast<int>(regions)) continue;
+    // An unmoving region was settled on the first frame: it keeps its strokes.
+    if (o_.still_clip && !f.motion[region].moving()) continue;
     cv::Vec3f base = image_colour(f.image, c);
     if (o_.mode == "warp") {
       // Fluid warping: the mean of the triangle's strokes' colours.

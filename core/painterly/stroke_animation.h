@@ -39,13 +39,23 @@ struct StrokeAnimationOptions {
   /// strokes never move over them (frame 0 then differs from the still
   /// painting's drawing order near their borders).
   bool still_on_top = true;
+  /// A still's unmoving regions show only their own strokes: moving strokes
+  /// are cut at those regions' borders (and none is born in them after the
+  /// first frame), so their pixels never change from frame to frame.
+  bool still_clip = true;
   /// A video's non-fluid regions move by Horn–Schunck optical flow between
   /// consecutive frames, computed on copies at most flow_width wide.
   HornSchunckOptions optical_flow;
   int flow_width = 160;  ///< px (the field grids have cells of a few px)
-  /// Optical flow below this speed is noise (a still scene in a compressed
-  /// video): speeds are soft-thresholded by it, px/frame.
-  double flow_deadzone = 0.25;
+  /// Speeds are soft-thresholded by this, px/frame (0 = off: the
+  /// flow_still_grey test stills a compressed video's noise without slowing
+  /// what really moves).
+  double flow_deadzone = 0.0;
+  /// Where consecutive frames hardly differ (their absolute difference,
+  /// Gaussian-smoothed with σ 2 px on the flow_width copies, mean over
+  /// channels) nothing moved: the optical flow is scaled by 0 below this
+  /// and ramps linearly to full at 4 times it, grey levels (0 = off).
+  double flow_still_grey = 0.75;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -64,11 +74,16 @@ struct StrokeAnimationOptions {
       {"", Range::between(0.01, 1), "a re-traced spine is approached by this fraction a frame"});
     v("still_on_top", still_on_top,
       {"", {}, "a still's unmoving regions are drawn over its moving ones"});
+    v("still_clip", still_clip,
+      {"", {}, "a still's unmoving regions show only their own strokes, never changing"});
     v("optical_flow", optical_flow, {"", {}, "Horn-Schunck flow of a video's non-fluid regions"});
     v("flow_width", flow_width,
       {"px", Range::between(16, 100000), "optical flow on copies at most this wide"});
     v("flow_deadzone", flow_deadzone,
       {"px/frame", Range::at_least(0), "optical flow speeds are soft-thresholded by this"});
+    v("flow_still_grey", flow_still_grey,
+      {"grey", Range::between(0, 255),
+       "optical flow is stilled where consecutive frames differ less (full at 4x)"});
   }
 };
 

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <nlohmann/json.hpp>
+
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -91,25 +94,105 @@ TEST(PaintAnimation, AStillsNonFluidRegionsHoldStillWhileItsSkyMoves) {
   for (int k = 0; k < static_cast<int>(fluid.size()); ++k)
     if (!fluid[k]) still.setTo(255, a.labels() == k);
   ASSERT_GT(cv::countNonZero(still), 1000);
-  // Away from the fluids: further than the widest fluid stroke's half width
-  // plus the density control's reach (A_max's triangle side).
-  cv::Mat inner;
-  cv::erode(still, inner, cv::getStructuringElement(cv::MORPH_ELLIPSE, {25, 25}));
-  double still_mad = 0, inner_mad = 0, fluid_mad = 0;
+  double still_mad = 0, worst = 0, fluid_mad = 0;
   const int n = static_cast<int>(frames.size());
   for (int f = 1; f < n; ++f) {
     still_mad += mean_abs_diff(frames[f - 1], frames[f], still) / (n - 1);
-    inner_mad += mean_abs_diff(frames[f - 1], frames[f], inner) / (n - 1);
     fluid_mad += mean_abs_diff(frames[f - 1], frames[f], still == 0) / (n - 1);
+    cv::Mat d;
+    cv::absdiff(frames[f - 1], frames[f], d);
+    std::vector<cv::Mat> ch;
+    cv::split(d, ch);
+    double m = 0;
+    cv::minMaxLoc(cv::max(cv::max(ch[0], ch[1]), ch[2]), nullptr, &m, nullptr, nullptr, still);
+    worst = std::max(worst, m);
   }
   std::printf(
       "still animation, %d frames: consecutive frames differ by %.3f grey in the "
-      "non-fluid regions (%.1f%% of the picture), %.3f grey 12 px inside them, %.2f grey "
-      "in the fluid ones\n",
-      n, still_mad, 100.0 * cv::countNonZero(still) / still.total(), inner_mad, fluid_mad);
-  EXPECT_LE(inner_mad, 0.5);
+      "non-fluid regions (%.1f%% of the picture; largest change %.0f), %.2f grey in the fluid "
+      "ones\n",
+      n, still_mad, 100.0 * cv::countNonZero(still) / still.total(), worst, fluid_mad);
+  // The issue's bound is 0.5 grey; the non-fluid regions show their own
+  // strokes only (animation.still_clip), so no pixel of them changes at all.
   EXPECT_LE(still_mad, 0.5);
+  EXPECT_EQ(worst, 0.0);
   EXPECT_GT(fluid_mad, 1.0);
+
+  // Without the clip, fluid strokes reaching over the border still change
+  // them (the reason for the clip).
+  PaintConfig unclipped = s.config;
+  unclipped.globals.animation.still_clip = false;
+  PaintAnimator b(unclipped, 1, true, s.image.size(), "starry");
+  cv::Mat first = b.paint(s.image, none), last;
+  for (int f = 1; f < 12; ++f) last = b.paint(s.image, none);
+  const double drift = mean_abs_diff(first, last, still);
+  std::printf("without still_clip: frames 0 and 11 differ by %.3f grey in the non-fluid regions\n",
+              drift);
+  EXPECT_GT(drift, 0.05);
+}
+
+/// A textured picture: blurred colour noise, contrast raised.
+cv::Mat texture(cv::Size size, int seed, double gain = 8) {
+  cv::Mat n(size, CV_32FC3);
+  cv::RNG rng(seed);
+  rng.fill(n, cv::RNG::UNIFORM, 0, 1);
+  cv::GaussianBlur(n, n, {0, 0}, 3.0);
+  cv::Mat out;
+  n.convertTo(out, CV_8UC3, 255 * gain, 255 * (0.5 - gain / 2));
+  return out;
+}
+
+TEST(PaintAnimation, AVideosStrokesFollowItsMotionAndHoldWhereNothingMoves) {
+  // The left half of the video is still; the right half's texture slides by
+  // v a frame. The strokes ride the optical flow on the right and hold on the
+  // left (where consecutive frames do not differ).
+  const cv::Size size(320, 240);
+  const cv::Point2d v(1.2, 0.5);
+  const cv::Mat left = texture(size, 1), right = texture({size.width + 80, size.height + 60}, 2, 2);
+  const int frames = 20;
+  auto frame = [&](int t) {
+    cv::Mat out = left.clone();
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, v.x * t, 0, 1, v.y * t);
+    cv::Mat moved;
+    cv::warpAffine(right, moved, shift, size, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    moved.colRange(size.width / 2, size.width).copyTo(out.colRange(size.width / 2, size.width));
+    return out;
+  };
+  const PaintConfig config =
+      paint_config_from_json(nlohmann::json::parse(R"({"inkflow_paint": 1, "seed": 2, "cell": 4,
+        "default": {"field": "gradient",
+                    "strokes": {"spacing": 4, "width_min": 3, "width_max": 5,
+                                "length_min": 6, "length_max": 12}}})"),
+                             "test.json");
+  PaintAnimator a(config, 2, false, size, "slide");
+  const std::vector<cv::Mat> none(config.selectors.size());
+  a.paint(frame(0), none);
+  std::map<std::uint64_t, Vec2> start;
+  for (const AnimatedStroke& s : a.animation().strokes()) start[s.id] = s.stroke.centre;
+  for (int t = 1; t <= frames; ++t) a.paint(frame(t), none);
+  double still = 0, along = 0, across = 0;
+  int n_still = 0, n_moving = 0;
+  const Vec2 dir{v.x / std::hypot(v.x, v.y), v.y / std::hypot(v.x, v.y)};
+  for (const AnimatedStroke& s : a.animation().strokes()) {
+    const auto it = start.find(s.id);
+    if (it == start.end()) continue;
+    const Vec2 p = it->second, d = s.stroke.centre - p;
+    if (p.y < 30 || p.y > size.height - 30) continue;
+    if (p.x < size.width / 2 - 30) still += norm(d), ++n_still;
+    if (p.x > size.width / 2 + 30 && p.x < size.width - 30 - frames * v.x)
+      along += dot(d, dir), across += std::abs(cross(dir, d)), ++n_moving;
+  }
+  ASSERT_GT(n_still, 100);
+  ASSERT_GT(n_moving, 100);
+  still /= n_still, along /= n_moving, across /= n_moving;
+  const double truth = frames * std::hypot(v.x, v.y);
+  std::printf(
+      "%d frames, the right half sliding %.1f px: strokes there moved %.2f px along and %.2f "
+      "across it (%d strokes); on the still left %.3f px (%d strokes)\n",
+      frames, truth, along, across, n_moving, still, n_still);
+  EXPECT_NEAR(along, truth, 0.1 * truth);
+  EXPECT_LT(across, 0.1 * truth);
+  EXPECT_LT(still, 0.5);
 }
 
 TEST(PaintAnimation, TheClipsFramesDifferByAtMostOneAndAHalfTimesTheVideos) {

@@ -124,6 +124,10 @@ TEST(StrokeAnimation, CrossingIntoAnotherRegionFadesOutAndInWithItsValues) {
   FlowGrid right(4, 4, {0, 0, size.width, size.height});
   for (std::size_t k = 0; k < right.size(); ++k) right.u[k] = 1.0f;
   f.motion[0].grid = right;
+  // Region 1 moves too (a zero field): a region that does not move at all
+  // (a still's unmoving one) gets no new strokes (checked below).
+  f.motion[1].grid = FlowGrid(4, 4, {0, 0, size.width, size.height});
+  const StrokeFrame into_moving = f;
   anim.step(f);  // 99.5: still region 0
   ASSERT_EQ(anim.strokes().size(), 1u);
   const StrokeFrameReport r = anim.step(f);  // 100.5: region 1
@@ -140,6 +144,18 @@ TEST(StrokeAnimation, CrossingIntoAnotherRegionFadesOutAndInWithItsValues) {
   ASSERT_GE(new_one.stroke.spine.size(), 2u);
   const Vec2 d = new_one.stroke.spine.back() - new_one.stroke.spine.front();
   EXPECT_LT(std::abs(d.x), 0.1 * std::abs(d.y));
+
+  // Into a region that does not move (a still's unmoving region, with
+  // still_clip): the stroke fades out and nothing is born there.
+  StrokeFrame into_still = into_moving;
+  into_still.motion[1] = RegionMotion();
+  StrokeAnimation held({s}, o, 3);
+  held.step(into_still);
+  const StrokeFrameReport r2 = held.step(into_still);
+  EXPECT_EQ(r2.crossed, 1);
+  ASSERT_EQ(held.strokes().size(), 1u);
+  EXPECT_EQ(held.strokes()[0].fade, -1);
+  EXPECT_EQ(held.strokes()[0].stroke.region, 0);
 }
 
 TEST(StrokeAnimation, ColoursHoldUntilTheirRegionsThreshold) {
