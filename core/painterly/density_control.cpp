@@ -142,7 +142,12 @@ DensityEdit density_control(const std::vector<Vec2>& centres, const std::vector<
     // lands within d_min of a stroke, its centroid; for a sliver along the
     // border (its apex close to its long edge), points along the long edge
     // (a quarter, three quarters, then every eighth).
-    std::vector<std::pair<std::array<Point, 9>, std::array<int, 3>>> wanted;
+    struct Wanted {
+      std::array<Point, 9> candidates;
+      std::array<int, 3> tri;
+      Delaunay::Vertex_handle near;  // one of its corners: where the searches start
+    };
+    std::vector<Wanted> wanted;
     for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
       if (area(f) <= o.max_area) continue;
       const Point c = dt.circumcenter(f);
@@ -169,17 +174,21 @@ DensityEdit density_control(const std::vector<Vec2>& centres, const std::vector<
       };
       wanted.push_back({{p, g, along(0.25), along(0.75), along(0.5), along(0.125), along(0.375),
                          along(0.625), along(0.875)},
-                        tri});
+                        tri,
+                        f->vertex(0)});
     }
     if (wanted.empty()) break;
     int added = 0;
-    for (const auto& [cands, tri] : wanted) {
-      for (const Point& p : cands) {
-        const auto near = dt.nearest_vertex(p);
+    for (const Wanted& w : wanted) {
+      for (const Point& p : w.candidates) {
+        // Searched from the triangle's corner (its faces may be gone, its
+        // vertices stay): a step or two instead of a walk across the image.
+        const Delaunay::Face_handle hint = w.near->face();
+        const auto near = dt.nearest_vertex(p, hint);
         if (near != nullptr && CGAL::squared_distance(near->point(), p) < d2) continue;
-        dt.insert(p)->info() = kNew;
+        dt.insert(p, hint)->info() = kNew;
         out.inserted.push_back({p.x(), p.y()});
-        out.from.push_back(tri);
+        out.from.push_back(w.tri);
         ++added;
         break;
       }
