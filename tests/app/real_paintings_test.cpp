@@ -89,6 +89,10 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
     cv::Mat(r.ink * 255 * 3).convertTo(off, CV_8U);
     off.setTo(0, ~(moving & r.land));
     write_image(std::string(dump) + "/" + r.name + "_offwater.png", off);
+    cv::Mat held;  // painted water that does not move
+    cv::Mat(r.ink * 255 * 3).convertTo(held, CV_8U);
+    held.setTo(0, ~(r.water & ~moving));
+    write_image(std::string(dump) + "/" + r.name + "_stillwater.png", held);
   }
   const double off10 = cv::countNonZero(d0 > 10) / static_cast<double>(W * H);
   std::vector<uchar> v(d0.begin<uchar>(), d0.end<uchar>());
