@@ -308,6 +308,28 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     cv::morphologyEx(domain, domain, cv::MORPH_OPEN,
                      cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     if (!boat_cover.empty()) domain.setTo(0, boat_cover);
+    // Only pieces of water within support_reach of a moving water stroke.
+    if (to.support_reach > 0) {
+      const int reach = static_cast<int>(std::lround(to.support_reach));
+      cv::Mat near_moving;
+      cv::dilate(covered, near_moving,
+                 cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * reach + 1, 2 * reach + 1}));
+      cv::Mat labels;
+      const int n = cv::connectedComponents(domain, labels, 8, CV_32S);
+      std::vector<uchar> keep(n, 0);
+      for (int y = 0; y < labels.rows; ++y) {
+        const int* l = labels.ptr<int>(y);
+        const uchar* m = near_moving.ptr<uchar>(y);
+        for (int x = 0; x < labels.cols; ++x)
+          if (l[x] > 0 && m[x]) keep[l[x]] = 1;
+      }
+      for (int y = 0; y < labels.rows; ++y) {
+        const int* l = labels.ptr<int>(y);
+        uchar* d = domain.ptr<uchar>(y);
+        for (int x = 0; x < labels.cols; ++x)
+          if (d[x] && !keep[l[x]]) d[x] = 0;
+      }
+    }
     sc->texture =
         std::make_unique<TextureFlow>(painting, domain, f, sc->options.timeline.loop_frames, to);
     sc->moving |= sc->texture->moving_mask(painting.size());

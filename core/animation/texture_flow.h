@@ -44,6 +44,14 @@ struct TextureFlowOptions {
   /// 15.3% to 10.7% (Lan Ying) and 20.3% to 13.7% (Wang Ximeng) for 1.3 and
   /// 4.2 points of the painted water's ink moving. 0 = off.
   double shore_margin = 12;
+  /// The texture moves only in pieces of water (connected parts of its
+  /// domain) that come within this of a moving water stroke, pixels: paper
+  /// cut off from every painted ripple (a corner of sky between rocks and
+  /// trees) stays still. On the labelled real set 60 px took moving ink off
+  /// the water from 10.7% to 8.8% (Lan Ying) and 13.7% to 12.2% (Wang
+  /// Ximeng) for 0.2 and 0.0 points of the painted water's ink moving (20 px
+  /// gave the same; 150 px 12.6% on Wang Ximeng). 0 = off.
+  double support_reach = 60;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -71,6 +79,9 @@ struct TextureFlowOptions {
     v("shore_margin", shore_margin,
       {"px", Range::between(0, 200),
        "the texture stays still within this of the land (the estimated water's edge)"});
+    v("support_reach", support_reach,
+      {"px", Range::at_least(0),
+       "the texture moves only in water within this of a moving water stroke (0 = off)"});
   }
 };
 
