@@ -1,9 +1,11 @@
 // The job of `inkflow paint VIDEO|IMAGE -o out.mp4` (issue 16): a video, or
 // a still held for N frames, painted frame after frame. The first frame is
-// painted as `inkflow paint` paints a still (same regions, fields, strokes
-// and order); then each frame the fluid regions step their solver once, a
-// video's other regions move by Horn–Schunck optical flow between
-// consecutive frames (a still's stay still), seeded regions are re-grown and
+// painted as `inkflow paint` paints a still (same regions, fields and
+// strokes; a still's unmoving regions are drawn last and show only their own
+// strokes: animation.still_on_top, still_clip); then each frame the fluid
+// regions step their solver once, a video's other regions move by
+// Horn–Schunck optical flow between consecutive frames, stilled where the
+// frames hardly differ (a still's stay still), seeded regions are re-grown and
 // mask regions read for the frame, and the strokes are advected, density
 // controlled, faded and recoloured (core/painterly/stroke_animation.h). In
 // warp mode (Olsen & Maxwell 3.7.1) the first frame and its edge values are

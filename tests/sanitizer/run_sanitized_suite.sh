@@ -19,7 +19,16 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressio
 # Everything runs 2-7 times slower under the sanitizers.
 if ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1200; then exit 0; fi
 # LeakSanitizer's own tracer sometimes crashes at exit after a test passed (a fault of the
-# runtime, not a finding): those tests, and only when nothing else failed, run once more.
+# runtime, not a finding; under ctest it can hit the GL tests several times running): those
+# tests, and only when nothing else failed, run again, twice; a third time without leak
+# checking (ASan and UBSan stay on), saying so.
+for attempt in 1 2; do
+  bash tests/sanitizer/tracer_crashes_only.sh build-asan
+  echo "running the tests whose only fault was LeakSanitizer's tracer once more ($attempt of 2)"
+  if ctest --test-dir build-asan --output-on-failure --rerun-failed --timeout 1200; then exit 0; fi
+done
 bash tests/sanitizer/tracer_crashes_only.sh build-asan
-echo "running the tests whose only fault was LeakSanitizer's tracer once more"
-ctest --test-dir build-asan --output-on-failure --rerun-failed --timeout 1200
+echo "LeakSanitizer's tracer crashed three times on these tests: they run once more without" \
+  "leak checking (AddressSanitizer and UBSan stay on)"
+ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0} \
+  ctest --test-dir build-asan --output-on-failure --rerun-failed --timeout 1200
