@@ -570,11 +570,15 @@ struct PaintAnimator::Impl {
     return out;
   }
 
-  /// The pixels of a still's unmoving regions (CV_8U 255).
+  /// The pixels of a still's unmoving regions (CV_8U 255), in one pass.
   cv::Mat unmoving_mask() const {
-    cv::Mat m = cv::Mat::zeros(labels_out.size(), CV_8U);
-    for (int k = 0; k < regions; ++k)
-      if (!fluid_kind[k]) m.setTo(255, labels_out == k);
+    cv::Mat m(labels_out.size(), CV_8U);
+    for (int y = 0; y < m.rows; ++y) {
+      const int* l = labels_out.ptr<int>(y);
+      uchar* o = m.ptr<uchar>(y);
+      for (int x = 0; x < m.cols; ++x)
+        o[x] = l[x] >= 0 && l[x] < regions && !fluid_kind[l[x]] ? 255 : 0;
+    }
     return m;
   }
 };

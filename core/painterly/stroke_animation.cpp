@@ -182,6 +182,10 @@ StrokeFrameReport StrokeAnimation::step(const StrokeFrame& f) {
   for (std::size_t k = 0; k < strokes_.size(); ++k)
     if (moved[k]) moved_ids.insert(strokes_[k].id);
 
+  // An unmoving region (a still's, with still_clip) was settled on the first
+  // frame: it keeps its strokes, and none is born in it.
+  auto held = [&](int region) { return o_.still_clip && !f.motion[region].moving(); };
+
   // 2. Off the image: fade out. Into another region: fade out, and a stroke
   // with the new region's values fades in at the same place, drawn right
   // after it.
@@ -204,7 +208,7 @@ StrokeFrameReport StrokeAnimation::step(const StrokeFrame& f) {
     }
     next.push_back(std::move(a));
     fresh.push_back(0);
-    if (crossed && !(o_.still_clip && !f.motion[now].moving())) {
+    if (crossed && !held(now)) {
       const Vec2 c = next.back().stroke.centre;
       next.push_back(new_stroke(c, now, f, image_colour(f.image, c)));
       fresh.push_back(1);
@@ -241,8 +245,7 @@ StrokeFrameReport StrokeAnimation::step(const StrokeFrame& f) {
     const Vec2 c = edit.inserted[i];
     int region = label_at(f.labels, c);
     if (region < 0 || region >= static_cast<int>(regions)) continue;
-    // An unmoving region was settled on the first frame: it keeps its strokes.
-    if (o_.still_clip && !f.motion[region].moving()) continue;
+    if (held(region)) continue;
     cv::Vec3f base = image_colour(f.image, c);
     if (o_.mode == "warp") {
       // Fluid warping: the mean of the triangle's strokes' colours.
