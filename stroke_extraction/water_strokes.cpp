@@ -5,6 +5,7 @@
 
 #include "core/bspline.h"
 #include "core/error.h"
+#include "core/field/arc_strokes.h"
 #include "core/json_io.h"
 #include "core/polygon_mask.h"
 #include "stroke_extraction/ink_density.h"
@@ -67,6 +68,46 @@ double band_mean(const cv::Mat& rough, const Polyline& skel, double width) {
   return cv::mean(rough(box), band)[0];
 }
 
+/// A whirl's rings (TVCG 2016 Sec. 4.4): the strokes that are circular arcs
+/// in a cluster round a common centre off the ink masses (regions_from_arcs).
+struct WhirlRings {
+  cv::Mat ink;  ///< CV_8UC1 work-crop-sized, 255 = their skeletons widened to flesh + 2 px
+  std::vector<char> ring;  ///< per stroke (index into the set): one of the rings
+};
+
+WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat& masses,
+                       const Vec2& direction) {
+  WhirlRings out;
+  out.ink = cv::Mat(work.size(), CV_8U, cv::Scalar(0));
+  out.ring.assign(set.strokes.size(), 0);
+  const Rect area{work.x, work.y, work.width, work.height};
+  const std::vector<ArcStroke> arcs = find_arc_strokes(set.strokes, area);
+  if (arcs.empty()) return out;
+  // The spin is not needed here: a uniform stream stands in for the field.
+  FlowGrid stream(8, 8, area);
+  const Vec2 g = normalized(direction);
+  for (std::size_t c = 0; c < stream.size(); ++c)
+    stream.u[c] = static_cast<float>(g.x), stream.v[c] = static_cast<float>(g.y);
+  for (const CirculatingRegion& reg : regions_from_arcs(arcs, {}, stream, {}, {}, direction)) {
+    const Vec2 c = reg.centre - Vec2(work.x, work.y);
+    const int cx = static_cast<int>(std::lround(c.x)), cy = static_cast<int>(std::lround(c.y));
+    if (cx >= 0 && cy >= 0 && cx < masses.cols && cy < masses.rows && masses.at<uchar>(cy, cx))
+      continue;  // strokes bending round a rock
+    for (int id : reg.strokes)
+      for (std::size_t k = 0; k < set.strokes.size(); ++k) {
+        const SkeletalStroke& st = set.strokes[k];
+        if (st.id != id) continue;
+        out.ring[k] = 1;
+        std::vector<cv::Point> pts;
+        for (const Vec2& p : st.skeleton)
+          pts.emplace_back(cvRound(p.x) - work.x, cvRound(p.y) - work.y);
+        const int thick = std::max(1, static_cast<int>(std::lround(st.mean_width + 4)));
+        cv::polylines(out.ink, pts, false, cv::Scalar(255), thick);
+      }
+  }
+  return out;
+}
+
 }  // namespace
 
 WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Mat& region,
@@ -95,14 +136,20 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   cv::Mat masses(work.size(), CV_8U, cv::Scalar(0));
   for (const InkMass& m : set.obstacles) fill_polygon(masses, m.outline, 255, -work.tl());
   const cv::Mat reg = region(work);
-  const cv::Mat rough = rough_ink(ink.density, seg.mask, direction, perpendicular, o.mask);
+  // A whirl's rings run across the flow and stand across it like objects,
+  // but they are its water: neither rough ink nor objects.
+  const WhirlRings rings = whirl_rings(set, work, masses, direction);
+  cv::Mat rough = rough_ink(ink.density, seg.mask, direction, perpendicular, o.mask);
+  rough.setTo(0, rings.ink);
   if (water_override.empty()) {
     cv::Mat est = estimate_water_mask(painting(work), ink.density, rough, masses, reg, o.mask);
     // Objects standing in the water (stakes, posts, trees, figures): ink
     // blobs not drawn along the flow are land, with a margin.
     const Vec2 t = normalized(perpendicular ? perp(direction) : direction), nrm = perp(t);
     cv::Mat labels, stats, centroids;
-    const cv::Mat blobs = seg.mask & est;
+    // (The whirl's rings taken out first: a stream line touching a ring is
+    // not an object either.)
+    const cv::Mat blobs = seg.mask & est & ~rings.ink;
     const int nb = cv::connectedComponentsWithStats(blobs, labels, stats, centroids, 8, CV_32S);
     std::vector<double> lo_t(nb, 1e30), hi_t(nb, -1e30), lo_n(nb, 1e30), hi_n(nb, -1e30);
     for (int y = 0; y < labels.rows; ++y)
@@ -170,7 +217,11 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       }
       f.sides = total > 0 ? static_cast<double>(std::min(left, right)) / total : 0;
     }
-    if (f.length < o.min_length)
+    if (rings.ring[k]) {
+      // A whirl's ring: its family is the other rings round the centre; it
+      // curls and runs across the flow by nature.
+      if (f.in_water < o.min_in_water) f.reason = "off the water";
+    } else if (f.length < o.min_length)
       f.reason = "short";
     else if (f.aspect < o.min_aspect)
       f.reason = "not elongated";
@@ -228,6 +279,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     }
     WaterStrokeFeatures& f = out.features[k];
     f.family = sm.points.empty() ? 0 : static_cast<double>(backed) / sm.points.size();
+    if (rings.ring[k]) continue;  // the other rings are its family
     if (f.family < o.min_family)
       f.reason = "isolated";
     else if (f.alignment < cos_aligned && f.family < o.min_family_unaligned)
@@ -235,6 +287,11 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   }
   for (std::size_t k = 0; k < n; ++k) {
     WaterStrokeFeatures& f = out.features[k];
+    std::fprintf(
+        stderr,
+        "id %d: %s len %.0f asp %.1f str %.2f inw %.2f al %.2f fam %.2f clut %.3f sides %.2f\n",
+        set.strokes[k].id, f.reason.c_str(), f.length, f.aspect, f.straightness, f.in_water,
+        f.alignment, f.family, f.clutter, f.sides);
     f.water = f.reason.empty();
     set.strokes[k].water = f.water;
     out.water_strokes += f.water;

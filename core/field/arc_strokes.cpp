@@ -119,15 +119,23 @@ std::vector<CirculatingRegion> regions_from_arcs(const std::vector<ArcStroke>& a
     reg.radius = o.region_scale * rmax;
     reg.strokes = ids;
     bool inside_existing = false;
-    for (auto& e : existing)
-      if (distance(e.centre, reg.centre) < std::max(e.radius, reg.radius)) {
-        // The arcs confirm a region the index found: keep the larger extent.
+    for (auto& e : existing) {
+      const double d = distance(e.centre, reg.centre);
+      if (d < e.radius) {
+        // Centred inside a region already found (by the index or by more
+        // arcs): the same whirl; keep the larger extent.
         e.radius = std::max(e.radius, reg.radius);
         for (int id : ids)
           if (std::find(e.strokes.begin(), e.strokes.end(), id) == e.strokes.end())
             e.strokes.push_back(id);
         inside_existing = true;
+      } else if (d < reg.radius) {
+        // A wider bend centred outside a whirl already found, whose disc
+        // would take the whirl in: the stream bending round it, not a second
+        // whirl (it would overwrite the first one's extent).
+        inside_existing = true;
       }
+    }
     if (inside_existing) continue;
     reg.spin = stream_side_spin(reg, stream, obstacle_centres, g);
     existing.push_back(std::move(reg));

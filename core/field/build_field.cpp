@@ -221,7 +221,10 @@ FieldResult FieldBuilder::build(const FieldEdits& edits, const FieldOptions& o,
                                 ProgressSink& progress, bool warm, int max_steps) {
   INKFLOW_CHECK(compatible(o));
   FieldResult r = base_;
-  for (const CirculatingRegion& w : edits.whirls) r.regions.push_back(w);
+  for (const CirculatingRegion& w : edits.whirls) {
+    r.regions.push_back(w);
+    r.regions.back().placed = true;
+  }
   // Cells under a scribble take its direction and speed as the user drew
   // them: no smoothing towards V_global, no strength of the strokes.
   const std::vector<float> scribbled = scribble_cell_weights(drive_, edits.scribbles);

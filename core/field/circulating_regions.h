@@ -20,6 +20,7 @@ struct CirculatingRegion {
   int spin = 1;              ///< +1 clockwise on screen (y down), -1 counter-clockwise
   bool radiant = false;      ///< a node (ripples spreading from the centre) rather than a whirl
   std::vector<int> strokes;  ///< ids of the circulating strokes
+  bool placed = false;       ///< placed by the user (an edit), not found in the painting
 };
 
 struct CirculationOptions {

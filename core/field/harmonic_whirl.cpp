@@ -1,7 +1,5 @@
 #include "core/field/harmonic_whirl.h"
 
-#include <algorithm>
-
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -9,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/field/initial_field.h"
+#include "core/field/stable_fluids.h"
 
 namespace inkflow {
 
@@ -101,6 +100,20 @@ void synthesize_circulating_field(FlowGrid& f, const std::vector<CirculatingRegi
     for (std::size_t c = 0; c < inside.size(); ++c) outside[c] = !inside[c];
     propagate_fill(f, outside, solid, f.nx + f.ny);
     relax_fill(f, outside, solid, o.stream_sweeps);
+    if (o.project_stream) {
+      // Every side open: the projection only removes the flow into the
+      // obstacles and the divergence the interpolation left; the cells
+      // outside the regions keep the field as it was.
+      const OpenSides open{true, true, true, true};
+      FluidSolver fluid(f.nx, f.ny, f.region,
+                        solid.empty() ? std::vector<unsigned char>(f.size(), 0) : solid, open);
+      fluid.set_velocity(f);
+      fluid.project();
+      const FlowGrid projected = fluid.velocity();
+      for (std::size_t c = 0; c < inside.size(); ++c)
+        if (inside[c] && (solid.empty() || !solid[c]))
+          f.u[c] = projected.u[c], f.v[c] = projected.v[c];
+    }
   }
   for (const auto& reg : regions) {
     const std::vector<double> w = region_omega(f, reg, solid, o.centre_radius);
@@ -113,7 +126,7 @@ void synthesize_circulating_field(FlowGrid& f, const std::vector<CirculatingRegi
       if (!f.region.contains(p)) continue;
       ring += norm(f.sample(p)), ++rn;
     }
-    const double speed = o.speed * (rn ? ring / rn : 1.0);
+    const double speed = (reg.placed ? o.placed_speed : o.speed) * (rn ? ring / rn : 1.0);
     // Gradient of omega (central differences, pixels) and its mean magnitude.
     std::vector<Vec2> grad(f.size(), Vec2(0, 0));
     double mean_g = 0;

@@ -9,6 +9,7 @@
 
 #include "core/field/build_field.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "stroke_extraction/water_strokes.h"
 #include "tests/stroke_extraction/field_scoring.h"
 
 namespace inkflow {
@@ -19,9 +20,18 @@ struct Totals {
   int n = 0, nr = 0, nh = 0, nl = 0;
 };
 
-void score_seed(const SynthOptions& so, Totals& t) {
+/// water_only: as `inkflow field` and `animate` run, only the strokes
+/// identify_water_strokes tells as the water's shape the field.
+void score_seed(const SynthOptions& so, Totals& t, bool water_only = false) {
   const SynthPainting p = generate_synthetic_painting(so);
-  const StrokeSet set = extract_strokes(p.image, {}, {});
+  StrokeSet set = extract_strokes(p.image, {}, {});
+  if (water_only) {
+    cv::Mat region = cv::Mat::zeros(p.image.size(), CV_8U);
+    const Rect& fr = p.truth.flow_region;
+    region(cv::Rect(fr.x, fr.y, fr.width, fr.height)).setTo(255);
+    identify_water_strokes(p.image, region, set, p.truth.flow.direction, false);
+    std::erase_if(set.strokes, [](const SkeletalStroke& s) { return !s.water; });
+  }
   FieldOptions fo;
   fo.direction = p.truth.flow.direction;
   NullProgress np;
@@ -60,12 +70,35 @@ TEST(FieldFromStrokes, MatchesTheKnownFlow) {
   EXPECT_LE(t.rocks / t.nr, 12.0);
   EXPECT_LE(t.whirl / t.nh, 25.0);
   // In the lee between the rock and its whirl the water turns with the eddy
-  // (its 1/r decay; 23.9 deg before it, issue 11 asks for 12).
+  // and slows behind the rock (issue 11 asks for 12 deg: 23.9 before the
+  // whirl's 1/r decay, 17.1 before the projected stream through the region).
   ASSERT_GT(t.nl, 0);
-  EXPECT_LE(t.lee / t.nl, 19.0);
+  EXPECT_LE(t.lee / t.nl, 12.0);
   // Beat the uniform field where it matters.
   EXPECT_LT(t.rocks / t.nr, t.ur / t.nr - 5.0);
   EXPECT_LT(t.whirl / t.nh, t.uh / t.nh - 15.0);
+}
+
+TEST(FieldFromStrokes, MatchesTheKnownFlowFromTheWaterStrokesAlone) {
+  // The whirl's rings run across the flow and curl; told as objects or
+  // shores they were dropped with the other non-water ink and the whirl with
+  // them (whirl 40-54 deg on held-out paintings through the command line).
+  Totals t;
+  for (std::uint64_t seed : {41, 42, 43, 44}) {
+    SynthOptions so;
+    so.seed = seed;
+    so.strokes = 60;
+    score_seed(so, t, true);
+  }
+  for (std::uint64_t seed : {51, 52}) score_seed(SynthOptions::dense_aged(seed), t, true);
+  ASSERT_GT(t.nh, 0);
+  ASSERT_GT(t.nl, 0);
+  std::printf("water strokes alone, mean: water %.2f, rocks %.2f, whirl %.2f, lee %.2f\n",
+              t.water / t.n, t.rocks / t.nr, t.whirl / t.nh, t.lee / t.nl);
+  EXPECT_LE(t.water / t.n, 6.0);
+  EXPECT_LE(t.rocks / t.nr, 12.0);
+  EXPECT_LE(t.whirl / t.nh, 25.0);
+  EXPECT_LE(t.lee / t.nl, 15.0);
 }
 
 }  // namespace

@@ -21,8 +21,11 @@ int main(int argc, char** argv) {
     const auto s = inkflow::score_field(field, truth.flow, mask);
     const auto u =
         inkflow::score_field(inkflow::uniform_field(field, truth.flow.direction), truth.flow, mask);
-    std::printf("water %.2f (uniform %.2f) deg, rocks %.2f (%.2f) deg, whirl %.2f (%.2f) deg\n",
-                s.water_deg, u.water_deg, s.rocks_deg, u.rocks_deg, s.whirl_deg, u.whirl_deg);
+    std::printf(
+        "water %.2f (uniform %.2f) deg, rocks %.2f (%.2f) deg, whirl %.2f (%.2f) deg, lee %.2f "
+        "(%.2f) deg over %d cells\n",
+        s.water_deg, u.water_deg, s.rocks_deg, u.rocks_deg, s.whirl_deg, u.whirl_deg, s.lee_deg,
+        u.lee_deg, s.lee_cells);
   } catch (const inkflow::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -127,6 +127,44 @@ TEST(HarmonicWhirl, SpinsTheWayItIsTold) {
   }
 }
 
+TEST(HarmonicWhirl, TheStreamThroughARegionPartsRoundARockAndSlowsInItsLee) {
+  // A rock (radius 20 px at (96, 128)) inside a whirl's region (radius 90 px
+  // round (160, 128)) in a uniform stream along +x; the whirl's own speed 0,
+  // so what is left is the stream interpolated through the region.
+  const Vec2 rock{96, 128};
+  auto run = [&](bool project) {
+    FlowGrid f = uniform(64, 64, {1, 0});
+    std::vector<unsigned char> solid(f.size(), 0);
+    for (int j = 0; j < f.ny; ++j)
+      for (int i = 0; i < f.nx; ++i)
+        if (distance(f.cell_centre(i, j), rock) < 20) {
+          solid[f.index(i, j)] = 1;
+          f.u[f.index(i, j)] = f.v[f.index(i, j)] = 0;
+        }
+    CirculatingRegion reg;
+    reg.centre = {160, 128};
+    reg.radius = 90;
+    WhirlOptions o;
+    o.speed = 0;
+    o.far_reach = 0;
+    o.project_stream = project;
+    synthesize_circulating_field(f, {reg}, solid, o);
+    return f;
+  };
+  const FlowGrid plain = run(false), projected = run(true);
+  // Just behind the rock the water slows (potential flow round a cylinder:
+  // u = 1 - R^2 / d^2 = 0.56 at d = 30 px); interpolated, it runs on at ~1.
+  const Vec2 lee = rock + Vec2(30, 0);
+  EXPECT_GT(plain.sample(lee).x, 0.9);
+  EXPECT_LT(projected.sample(lee).x, 0.75);
+  EXPECT_GT(projected.sample(lee).x, 0.2);
+  // Beside the rock it speeds up (u = 1 + R^2 / d^2 at d = 30 px across).
+  EXPECT_GT(projected.sample(rock + Vec2(0, 30)).x, 1.2);
+  // Outside the region nothing changed.
+  EXPECT_NEAR(projected.sample({10, 10}).x, 1.0, 1e-6);
+  EXPECT_NEAR(projected.sample({250, 30}).x, 1.0, 1e-6);
+}
+
 TEST(TensorSmoothing, RemovesAPlantedConcentricSingularity) {
   FlowGrid f = uniform(64, 64, {1, 0.2});
   plant_vortex(f, 30.5, 30.5, 6.0);
@@ -236,6 +274,28 @@ TEST(ArcStrokes, FindsAWhirlsArcsButNotStraightStrokes) {
   // stream (+x). Velocity at centre + r e is spin * perp(e); e = (0, -1):
   // perp(e) = (1, 0), so spin = +1.
   EXPECT_EQ(regions[0].spin, 1);
+}
+
+TEST(ArcStrokes, AWiderBendRoundAWhirlDoesNotWidenIt) {
+  // A whirl of three rings round (200, 150), radius at most 44, and two
+  // stream strokes bending at radius ~100 round a centre 117 px away, outside
+  // the whirl's region (2 x 44 px), whose disc (2 x 100 px) would take the
+  // whirl in. It was merged into the whirl and widened it to 200 px; the
+  // whirl must keep its rings' extent and strokes.
+  std::vector<SkeletalStroke> strokes;
+  const Vec2 c{200, 150};
+  for (int k = 0; k < 3; ++k) strokes.push_back(arc_stroke(k, c, 20 + 12 * k, k * 2.0, 2.2));
+  const Vec2 far{100, 90};
+  strokes.push_back(arc_stroke(5, far, 97, 0.1, 1.8));
+  strokes.push_back(arc_stroke(6, far + Vec2(6, 4), 100, 0.2, 1.7));
+  const auto arcs = find_arc_strokes(strokes, {0, 0, 600, 400});
+  ASSERT_EQ(arcs.size(), 5u);
+  FlowGrid stream = uniform(150, 100, {1, 0});
+  const auto regions = regions_from_arcs(arcs, {}, stream, {}, {Vec2(150, 170)}, {1, 0});
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_LT(distance(regions[0].centre, c), 2.0);
+  EXPECT_NEAR(regions[0].radius, 2 * 44.0, 1.0);
+  EXPECT_EQ(regions[0].strokes.size(), 3u);
 }
 
 TEST(FieldIo, ExrRoundTripKeepsValuesRegionAndParams) {
