@@ -70,6 +70,14 @@ inline Vec2 perp(const Vec2& v) {
   return {-v.y, v.x};
 }
 
+/// x wrapped into [0, period) (a loop's frame, an arc length round a closed
+/// track); 0 when period <= 0.
+inline double wrap_into_period(double x, double period) {
+  if (!(period > 0)) return 0;
+  x = std::fmod(x, period);
+  return x < 0 ? x + period : x;
+}
+
 /// An axis-aligned integer rectangle in pixels: columns [x, x + w), rows [y, y + h).
 struct Rect {
   int x = 0;

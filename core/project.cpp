@@ -287,10 +287,8 @@ Project read_project(const std::string& path, const ProjectChecks& checks) {
       if (s.path.size() < 2) throw InputError(doc.where(ptr + "/path"), "needs at least 2 points");
       if (v.contains("speed")) s.speed = v["speed"].get<double>();
       if (v.contains("radius")) s.radius = v["radius"].get<double>();
-      if (!(s.radius > 0 && s.radius <= 10000))
-        throw InputError(doc.where(ptr + "/radius"), "must lie in (0, 10000] pixels");
-      if (!(std::abs(s.speed) <= 100))
-        throw InputError(doc.where(ptr + "/speed"), "must lie in [-100, 100] pixels per frame");
+      if (const auto bad = scribble_value_problem(s))
+        throw InputError(doc.where(ptr + "/" + bad->first), bad->second);
       p.scribbles.push_back(std::move(s));
     }
   if (j.contains("strokes")) p.strokes = j["strokes"].get<std::string>();

@@ -56,6 +56,7 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
   ProgressSink& prog = progress ? *progress : null_progress;
   const int W = painting.cols, H = painting.rows;
   validate_regions(regions, W, H);
+  // The library's own guard; the commands check first, naming the file.
   check_extraction_size(painting.size(), regions, o, "painting");
   StrokeSet set;
   set.image_width = W;

@@ -89,11 +89,9 @@ std::vector<Scribble> read_scribbles_file(const std::string& path, int width, in
       if (p.x < 0 || p.y < 0 || p.x >= width || p.y >= height)
         throw InputError(src + ".path", "point off the painting");
     s.speed = list[i].contains("speed") ? json_number(list[i], "speed", src) : 1.0;
-    if (!(std::abs(s.speed) <= 100))
-      throw InputError(src + ".speed", "must lie in [-100, 100] pixels per frame");
     if (list[i].contains("radius")) s.radius = json_number(list[i], "radius", src);
-    if (!(s.radius > 0 && s.radius <= 10000))
-      throw InputError(src + ".radius", "must lie in (0, 10000] pixels");
+    if (const auto bad = scribble_value_problem(s))
+      throw InputError(src + "." + bad->first, bad->second);
     out.push_back(std::move(s));
   }
   return out;

@@ -61,8 +61,7 @@ BoatPose BoatMotion::at(double frame) const {
   double s = start_ + speed_ * moved;
   bool still = !periodic_ && frame < wait_;
   if (loop_) {
-    s = std::fmod(s, length_);
-    if (s < 0) s += length_;
+    s = wrap_into_period(s, length_);
   } else {
     still = still || s >= length_;
     s = std::min(s, length_);

@@ -38,11 +38,6 @@ double hash01(std::uint64_t seed, StreamPurpose purpose, Ids... ids) {
   return key_uniform(stream_key(seed, purpose, static_cast<std::uint64_t>(ids)...));
 }
 
-double wrap(double x, double period) {
-  x = std::fmod(x, period);
-  return x < 0 ? x + period : x;
-}
-
 /// A period fitted to the loop: the loop holds a whole number of them.
 double fit_to_loop(double period, int loop) {
   if (loop <= 0) return period;
@@ -170,7 +165,7 @@ StrokeTimeline::StrokeTimeline(const std::vector<SkeletalStroke>& strokes,
         }
         const ClosedTrack& home = tracks[st.home];
         const double sa = home.project(s.skeleton.front()), sb = home.project(s.skeleton.back());
-        const double ahead = wrap(sb - sa, home.length);
+        const double ahead = wrap_into_period(sb - sa, home.length);
         const bool forward = ahead <= 0.5 * home.length;
         const Vec2 head = forward ? s.skeleton.back() : s.skeleton.front();
         st.section = std::max(2.0, forward ? ahead : home.length - ahead);
@@ -311,7 +306,7 @@ Polyline StrokeTimeline::skeleton_at(int k, double tau, int track) const {
 
 double StrokeTimeline::signed_offset(double frame) const {
   if (o_.loop_frames <= 0) return frame;
-  const double x = wrap(frame, o_.loop_frames);
+  const double x = wrap_into_period(frame, o_.loop_frames);
   return x > 0.5 * o_.loop_frames ? x - o_.loop_frames : x;
 }
 

@@ -106,9 +106,8 @@ void TextureFlow::apply(double frame, cv::Mat& image) const {
   // Phase A is undisplaced at full weight at frame 0; B runs half a period off.
   const double P = period_;
   auto phase = [&](double offset) {
-    double t = std::fmod(frame + offset, P);
-    if (t < 0) t += P;
-    return t;  // in [0, P); displacement u (t - P/2), weight 1 - |2t/P - 1|
+    // In [0, P): displacement u (t - P/2), weight 1 - |2t/P - 1|.
+    return wrap_into_period(frame + offset, P);
   };
   const double ta = phase(0.5 * P), tb = phase(0.0);
   const double wa = 1 - std::abs(2 * ta / P - 1), wb = 1 - std::abs(2 * tb / P - 1);

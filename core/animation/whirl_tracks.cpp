@@ -10,12 +10,6 @@ namespace inkflow {
 
 namespace {
 
-double wrap_into_period(double x, double period) {
-  if (period <= 0) return 0;
-  x = std::fmod(x, period);
-  return x < 0 ? x + period : x;
-}
-
 /// Index k with values[k] <= x < values[k + 1] (values increasing, values[0] = 0).
 std::size_t segment_of(const std::vector<double>& values, double x) {
   const auto it = std::upper_bound(values.begin(), values.end(), x);

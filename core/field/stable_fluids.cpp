@@ -32,6 +32,14 @@ inline float bilerp(const float* f, int w, int h, float x, float y) {
 
 }  // namespace
 
+std::optional<std::pair<std::string, std::string>> scribble_value_problem(const Scribble& s) {
+  if (!(s.radius > 0 && s.radius <= 10000))
+    return std::pair<std::string, std::string>{"radius", "must lie in (0, 10000] pixels"};
+  if (!(std::abs(s.speed) <= 100))
+    return std::pair<std::string, std::string>{"speed", "must lie in [-100, 100] pixels per frame"};
+  return std::nullopt;
+}
+
 FluidSolver::FluidSolver(int nx, int ny, const Rect& region,
                          const std::vector<unsigned char>& solid, const OpenSides& open,
                          const FluidOptions& options)

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/field/flow_grid.h"
@@ -65,6 +67,12 @@ struct Scribble {
   double speed = 1.0;
   double radius = 12.0;  ///< painting pixels
 };
+
+/// What is wrong with a scribble's speed or radius as a user gave it: the key
+/// ("speed" or "radius") and the bound it breaks (|speed| <= 100 pixels per
+/// frame, radius in (0, 10000] pixels), or nullopt when both are in bounds.
+/// Every reader of scribbles (project files, --scribble) checks with this.
+std::optional<std::pair<std::string, std::string>> scribble_value_problem(const Scribble& s);
 
 /// A moving object (a boat): pushes the water around its centre.
 struct MovingObject {
