@@ -287,11 +287,6 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   }
   for (std::size_t k = 0; k < n; ++k) {
     WaterStrokeFeatures& f = out.features[k];
-    std::fprintf(
-        stderr,
-        "id %d: %s len %.0f asp %.1f str %.2f inw %.2f al %.2f fam %.2f clut %.3f sides %.2f\n",
-        set.strokes[k].id, f.reason.c_str(), f.length, f.aspect, f.straightness, f.in_water,
-        f.alignment, f.family, f.clutter, f.sides);
     f.water = f.reason.empty();
     set.strokes[k].water = f.water;
     out.water_strokes += f.water;

@@ -25,6 +25,12 @@ expect_msg() {  # the last command's stderr mentions TEXT
     echo "FAIL: message lacks '$1':"; sed 's/^/  | /' "$tmp/stderr"; fails=$((fails + 1))
   fi
 }
+expect_quiet() {  # the last command's stderr holds nothing but progress lines ("stage: N%")
+  if grep -vqE '^[a-z][a-z ]*: [0-9]+%$' "$tmp/stderr"; then
+    echo "FAIL: $1 wrote more than progress to stderr:"; grep -vE '^[a-z][a-z ]*: [0-9]+%$' "$tmp/stderr" | head -5 | sed 's/^/  | /'
+    fails=$((fails + 1))
+  fi
+}
 expect_absent() {
   for f in "$@"; do
     if [ -e "$f" ]; then echo "FAIL: partial output $f exists"; fails=$((fails + 1)); fi
@@ -50,6 +56,8 @@ expect 0 "extract" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/ok.json" --png "$
 grep -q '"strokes"' "$tmp/out/ok.json" || { echo "FAIL: strokes.json lacks strokes"; fails=$((fails + 1)); }
 [ -s "$tmp/out/ok.png" ] && [ -s "$tmp/out/ok.svg" ] || { echo "FAIL: overlay or svg missing"; fails=$((fails + 1)); }
 # One vocabulary: --region before the painting does not swallow it, and repeats.
+expect 0 "extract: water told along a direction" -- "$bin" extract "$tmp/p.png" --direction 1,0 -o "$tmp/out/dir.json"
+expect_quiet "extract --direction"
 expect 0 "extract: --region before the painting, twice" -- "$bin" extract --region 0,0,160,120 --region 160,120,160,120 "$tmp/p.png" -o "$tmp/out/two.json"
 grep -q '"regions"' "$tmp/out/two.json" || { echo "FAIL: extract wrote no regions"; fails=$((fails + 1)); }
 expect 2 "an unknown command is named" -- "$bin" extrakt "$tmp/p.png"
