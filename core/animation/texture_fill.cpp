@@ -32,7 +32,18 @@ cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat
   cv::inpaint(painting, h, tone, o.inpaint_radius, cv::INPAINT_TELEA);
   cv::Mat tone_f, paint_f, low;
   tone.convertTo(tone_f, CV_32FC3);
-  cv::GaussianBlur(tone_f, tone_f, {0, 0}, o.grain_sigma);
+  // The tone low-passed over the paper alone (a Gaussian normalised to the
+  // pixels that are not ink outside the hole): ink beside the hole would
+  // darken it.
+  {
+    cv::Mat w(painting.size(), CV_32F, cv::Scalar(1));
+    if (!ink.empty()) w.setTo(0, (ink != 0) & ~h);
+    cv::Mat w3, num, den;
+    cv::merge(std::vector<cv::Mat>{w, w, w}, w3);
+    cv::GaussianBlur(tone_f.mul(w3), num, {0, 0}, o.grain_sigma);
+    cv::GaussianBlur(w3, den, {0, 0}, o.grain_sigma);
+    tone_f = num / cv::max(den, 1e-3);
+  }
   painting.convertTo(paint_f, CV_32FC3);
   cv::GaussianBlur(paint_f, low, {0, 0}, o.grain_sigma);
   const cv::Mat grain = paint_f - low;
@@ -52,7 +63,8 @@ cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat
     }
   }
   const int W = painting.cols, H = painting.rows;
-  cv::Mat out = painting.clone();
+  // The grain copied into each hole pixel (then made zero-mean, below).
+  cv::Mat copied(painting.size(), CV_32FC3, cv::Scalar::all(0));
   for (int ty = 0; ty < H; ty += o.tile)
     for (int tx = 0; tx < W; tx += o.tile) {
       const cv::Rect tile = cv::Rect(tx, ty, o.tile, o.tile) & cv::Rect(0, 0, W, H);
@@ -77,21 +89,39 @@ cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat
         return q.x >= 0 && q.y >= 0 && q.x < W && q.y < H && !bad.at<uchar>(q);
       };
       for (const cv::Point& p : pixels) {
-        cv::Vec3f v = tone_f.at<cv::Vec3f>(p);
         // The tile's offset, or for this pixel alone the first one that finds paper.
         if (clean(p + best)) {
-          v += grain.at<cv::Vec3f>(p + best);
+          copied.at<cv::Vec3f>(p) = grain.at<cv::Vec3f>(p + best);
         } else {
           for (const cv::Point& d : offsets)
             if (clean(p + d)) {
-              v += grain.at<cv::Vec3f>(p + d);
+              copied.at<cv::Vec3f>(p) = grain.at<cv::Vec3f>(p + d);
               break;
             }
         }
-        // Lifting ink only ever lightens: never darker than the painting.
-        cv::Vec3b& d = out.at<cv::Vec3b>(p);
-        for (int c = 0; c < 3; ++c) d[c] = std::max(d[c], cv::saturate_cast<uchar>(v[c]));
       }
+    }
+  // Paper just beside ink reads as grain brighter than the paper (the
+  // low-pass is pulled down by the ink there); copied into a hole, it left a
+  // pale rim where a stroke had been (+15 to +27 grey). The copied grain's
+  // local mean over the hole (a Gaussian normalised to the hole) is taken
+  // out: its texture stays, its offset goes.
+  {
+    cv::Mat w, w3, num, den;
+    h.convertTo(w, CV_32F, 1.0 / 255);
+    cv::merge(std::vector<cv::Mat>{w, w, w}, w3);
+    cv::GaussianBlur(copied, num, {0, 0}, o.grain_sigma);
+    cv::GaussianBlur(w3, den, {0, 0}, o.grain_sigma);
+    copied -= num / cv::max(den, 1e-3);
+  }
+  cv::Mat out = painting.clone();
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (!h.at<uchar>(y, x)) continue;
+      const cv::Vec3f v = tone_f.at<cv::Vec3f>(y, x) + copied.at<cv::Vec3f>(y, x);
+      // Lifting ink only ever lightens: never darker than the painting.
+      cv::Vec3b& d = out.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c) d[c] = std::max(d[c], cv::saturate_cast<uchar>(v[c]));
     }
   return out;
 }

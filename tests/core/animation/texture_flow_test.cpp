@@ -3,6 +3,8 @@
 // nothing outside the water changes, and a loop closes.
 #include "core/animation/texture_flow.h"
 
+#include "core/animation/texture_fill.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -92,6 +94,46 @@ TEST(TextureFlow, ALoopClosesOnAWholeNumberOfPeriods) {
   double worst = 0;
   cv::minMaxLoc(d.reshape(1), nullptr, &worst);
   EXPECT_LE(worst, 1.0);
+}
+
+}  // namespace
+}  // namespace inkflow
+
+namespace inkflow {
+namespace {
+
+TEST(TextureFill, AStrokesHoleTakesThePapersToneNotAPaleRim) {
+  // Grained paper (200 grey, sigma 4, seeded) with dark strokes 4 px wide
+  // and soft edges every 14 px: the paper beside each reads brighter than
+  // the paper after a plain low-pass, and copied into a hole that grain left
+  // a pale rim where a stroke had been.
+  cv::Mat grey(160, 240, CV_32F);
+  cv::RNG rng(7);
+  rng.fill(grey, cv::RNG::NORMAL, 200, 4);
+  cv::Mat strokes(grey.size(), CV_32F, cv::Scalar(0));
+  for (int y = 20; y < 150; y += 14) cv::line(strokes, {10, y}, {230, y}, cv::Scalar(1), 4);
+  cv::GaussianBlur(strokes, strokes, {0, 0}, 1.0);
+  grey = grey.mul(1 - 0.7 * strokes);
+  cv::Mat g8, painting;
+  grey.convertTo(g8, CV_8U);
+  cv::cvtColor(g8, painting, cv::COLOR_GRAY2BGR);
+  const cv::Mat ink = strokes > 0.2;
+  // The hole: one stroke (the fourth) and its soft edge.
+  cv::Mat hole(grey.size(), CV_8U, cv::Scalar(0));
+  cv::line(hole, {10, 62}, {230, 62}, cv::Scalar(255), 8);
+  const cv::Mat filled = texture_fill(painting, hole, ink);
+  cv::Mat fg;
+  cv::cvtColor(filled, fg, cv::COLOR_BGR2GRAY);
+  // The paper's own level: between strokes, away from them.
+  const cv::Mat paper = (cv::Mat(strokes < 0.02) & ~hole);
+  const double paper_mean = cv::mean(g8, paper)[0];
+  cv::Mat inner;
+  cv::erode(hole, inner, cv::getStructuringElement(cv::MORPH_RECT, {1, 3}));
+  const double hole_mean = cv::mean(fg, inner)[0];
+  std::printf("paper %.1f grey, filled hole %.1f grey\n", paper_mean, hole_mean);
+  EXPECT_NEAR(hole_mean, paper_mean, 3.0);
+  // Its grain is kept (the standard deviation after a low-pass).
+  EXPECT_GT(texture_energy(filled, inner), 0.6 * texture_energy(painting, paper));
 }
 
 }  // namespace
