@@ -51,15 +51,21 @@ void score_seed(const SynthOptions& so, Totals& t, bool water_only = false) {
   if (s.whirl_cells) t.whirl += s.whirl_deg, t.uh += u.whirl_deg, ++t.nh;
 }
 
-TEST(FieldFromStrokes, MatchesTheKnownFlow) {
+/// The test paintings: seeds 41-44 clean with 60 strokes, 51-52 dense + aged.
+Totals score_test_paintings(bool water_only) {
   Totals t;
   for (std::uint64_t seed : {41, 42, 43, 44}) {
     SynthOptions so;
     so.seed = seed;
     so.strokes = 60;
-    score_seed(so, t);
+    score_seed(so, t, water_only);
   }
-  for (std::uint64_t seed : {51, 52}) score_seed(SynthOptions::dense_aged(seed), t);
+  for (std::uint64_t seed : {51, 52}) score_seed(SynthOptions::dense_aged(seed), t, water_only);
+  return t;
+}
+
+TEST(FieldFromStrokes, MatchesTheKnownFlow) {
+  const Totals t = score_test_paintings(false);
   ASSERT_GT(t.nr, 0);
   ASSERT_GT(t.nh, 0);
   std::printf(
@@ -83,14 +89,7 @@ TEST(FieldFromStrokes, MatchesTheKnownFlowFromTheWaterStrokesAlone) {
   // The whirl's rings run across the flow and curl; told as objects or
   // shores they were dropped with the other non-water ink and the whirl with
   // them (whirl 40-54 deg on held-out paintings through the command line).
-  Totals t;
-  for (std::uint64_t seed : {41, 42, 43, 44}) {
-    SynthOptions so;
-    so.seed = seed;
-    so.strokes = 60;
-    score_seed(so, t, true);
-  }
-  for (std::uint64_t seed : {51, 52}) score_seed(SynthOptions::dense_aged(seed), t, true);
+  const Totals t = score_test_paintings(true);
   ASSERT_GT(t.nh, 0);
   ASSERT_GT(t.nl, 0);
   std::printf("water strokes alone, mean: water %.2f, rocks %.2f, whirl %.2f, lee %.2f\n",
