@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <unordered_map>
 
 #include "core/bspline.h"
 #include "core/error.h"
@@ -83,6 +84,8 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
   const Rect area{work.x, work.y, work.width, work.height};
   const std::vector<ArcStroke> arcs = find_arc_strokes(set.strokes, area);
   if (arcs.empty()) return out;
+  std::unordered_map<int, std::size_t> index_of;
+  for (std::size_t k = 0; k < set.strokes.size(); ++k) index_of[set.strokes[k].id] = k;
   // The spin is not needed here: a uniform stream stands in for the field.
   FlowGrid stream(8, 8, area);
   const Vec2 g = normalized(direction);
@@ -93,17 +96,16 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
     const int cx = static_cast<int>(std::lround(c.x)), cy = static_cast<int>(std::lround(c.y));
     if (cx >= 0 && cy >= 0 && cx < masses.cols && cy < masses.rows && masses.at<uchar>(cy, cx))
       continue;  // strokes bending round a rock
-    for (int id : reg.strokes)
-      for (std::size_t k = 0; k < set.strokes.size(); ++k) {
-        const SkeletalStroke& st = set.strokes[k];
-        if (st.id != id) continue;
-        out.ring[k] = 1;
-        std::vector<cv::Point> pts;
-        for (const Vec2& p : st.skeleton)
-          pts.emplace_back(cvRound(p.x) - work.x, cvRound(p.y) - work.y);
-        const int thick = std::max(1, static_cast<int>(std::lround(st.mean_width + 4)));
-        cv::polylines(out.ink, pts, false, cv::Scalar(255), thick);
-      }
+    for (int id : reg.strokes) out.ring[index_of.at(id)] = 1;
+  }
+  for (std::size_t k = 0; k < set.strokes.size(); ++k) {
+    if (!out.ring[k]) continue;
+    const SkeletalStroke& st = set.strokes[k];
+    std::vector<cv::Point> pts;
+    for (const Vec2& p : st.skeleton)
+      pts.emplace_back(cvRound(p.x) - work.x, cvRound(p.y) - work.y);
+    const int thick = std::max(1, static_cast<int>(std::lround(st.mean_width + 4)));
+    cv::polylines(out.ink, pts, false, cv::Scalar(255), thick);
   }
   return out;
 }

@@ -18,6 +18,16 @@ std::uint64_t splitmix(std::uint64_t& s) {
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
 }
+
+/// A Gaussian (sigma pixels) of the CV_32FC3 image normalised to weight
+/// (CV_32F, 1 = counts, 0 = left out): sum(G w image) / sum(G w).
+cv::Mat weighted_blur(const cv::Mat& image, const cv::Mat& weight, double sigma) {
+  cv::Mat w3, num, den;
+  cv::merge(std::vector<cv::Mat>{weight, weight, weight}, w3);
+  cv::GaussianBlur(image.mul(w3), num, {0, 0}, sigma);
+  cv::GaussianBlur(w3, den, {0, 0}, sigma);
+  return num / cv::max(den, 1e-3);
+}
 }  // namespace
 
 cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat& ink,
@@ -36,13 +46,9 @@ cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat
   // pixels that are not ink outside the hole): ink beside the hole would
   // darken it.
   {
-    cv::Mat w(painting.size(), CV_32F, cv::Scalar(1));
-    if (!ink.empty()) w.setTo(0, (ink != 0) & ~h);
-    cv::Mat w3, num, den;
-    cv::merge(std::vector<cv::Mat>{w, w, w}, w3);
-    cv::GaussianBlur(tone_f.mul(w3), num, {0, 0}, o.grain_sigma);
-    cv::GaussianBlur(w3, den, {0, 0}, o.grain_sigma);
-    tone_f = num / cv::max(den, 1e-3);
+    cv::Mat paper(painting.size(), CV_32F, cv::Scalar(1));
+    if (!ink.empty()) paper.setTo(0, (ink != 0) & ~h);
+    tone_f = weighted_blur(tone_f, paper, o.grain_sigma);
   }
   painting.convertTo(paint_f, CV_32FC3);
   cv::GaussianBlur(paint_f, low, {0, 0}, o.grain_sigma);
@@ -107,12 +113,9 @@ cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat
   // local mean over the hole (a Gaussian normalised to the hole) is taken
   // out: its texture stays, its offset goes.
   {
-    cv::Mat w, w3, num, den;
-    h.convertTo(w, CV_32F, 1.0 / 255);
-    cv::merge(std::vector<cv::Mat>{w, w, w}, w3);
-    cv::GaussianBlur(copied, num, {0, 0}, o.grain_sigma);
-    cv::GaussianBlur(w3, den, {0, 0}, o.grain_sigma);
-    copied -= num / cv::max(den, 1e-3);
+    cv::Mat in_hole;
+    h.convertTo(in_hole, CV_32F, 1.0 / 255);
+    copied -= weighted_blur(copied, in_hole, o.grain_sigma);
   }
   cv::Mat out = painting.clone();
   for (int y = 0; y < H; ++y)
