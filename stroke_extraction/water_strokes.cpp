@@ -69,6 +69,32 @@ double band_mean(const cv::Mat& rough, const Polyline& skel, double width) {
   return cv::mean(rough(box), band)[0];
 }
 
+/// The colour difference (CIE76 delta E) between the paper on the two sides
+/// of a stroke: the mean CIELAB colour of the ink-free pixels from 3 px beyond
+/// its flesh out to reach px beyond it, left of the skeleton against right.
+/// A ripple line has the same water on both sides; the outline of a spit,
+/// sandbar or bank parts the water from pale sand, green mineral pigment or
+/// a wash. lab: CV_32FC3; ink: CV_8UC1 (255 = ink); the stroke's samples in
+/// the same crop frame. 0 when a side has no paper.
+double side_contrast(const cv::Mat& lab, const cv::Mat& ink, const Sampled& sm, double width,
+                     double reach) {
+  cv::Vec3d sum[2] = {{0, 0, 0}, {0, 0, 0}};
+  int count[2] = {0, 0};
+  for (std::size_t i = 0; i < sm.points.size(); ++i) {
+    const Vec2 nrm = perp(sm.tangents[i]);
+    for (double d = 0.5 * width + 3.0; d <= 0.5 * width + reach; d += 2.0)
+      for (int side = 0; side < 2; ++side) {
+        const Vec2 q = sm.points[i] + nrm * (side ? -d : d);
+        const int x = static_cast<int>(std::lround(q.x)), y = static_cast<int>(std::lround(q.y));
+        if (x < 0 || y < 0 || x >= lab.cols || y >= lab.rows || ink.at<uchar>(y, x)) continue;
+        sum[side] += cv::Vec3d(lab.at<cv::Vec3f>(y, x));
+        ++count[side];
+      }
+  }
+  if (count[0] == 0 || count[1] == 0) return 0;
+  return cv::norm(sum[0] / count[0] - sum[1] / count[1]);
+}
+
 /// A whirl's rings (TVCG 2016 Sec. 4.4): the strokes that are circular arcs
 /// in a cluster round a common centre off the ink masses (regions_from_arcs).
 struct WhirlRings {
@@ -182,6 +208,10 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     out.water = water_override & region;
   }
   const cv::Mat water = out.water(work);
+  cv::Mat lab;  // CIELAB, L in [0, 100]
+  painting(work).convertTo(lab, CV_32FC3, 1.0 / 255);
+  cv::GaussianBlur(lab, lab, {0, 0}, 1.5);
+  cv::cvtColor(lab, lab, cv::COLOR_BGR2Lab);
   const Vec2 flow = normalized(direction);
   const Vec2 along = perpendicular ? perp(flow) : flow;
   const double cos_aligned = std::cos(o.aligned_deg * M_PI / 180.0);
@@ -219,6 +249,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       }
       f.sides = total > 0 ? static_cast<double>(std::min(left, right)) / total : 0;
     }
+    f.side_contrast = side_contrast(lab, seg.mask, sm, s.mean_width, o.side_distance);
     if (rings.ring[k]) {
       // A whirl's ring: its family is the other rings round the centre; it
       // curls and runs across the flow by nature.
@@ -235,6 +266,8 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       f.reason = "in clutter";
     else if (f.sides < o.min_sides)
       f.reason = "a shore (land on one side)";
+    else if (o.max_side_contrast > 0 && f.side_contrast > o.max_side_contrast)
+      f.reason = "a boundary (unlike paper on its two sides)";
     candidate[k] = f.reason.empty();
   }
   // Families: near-parallel neighbours among the candidates (a grid of samples).

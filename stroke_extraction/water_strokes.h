@@ -48,6 +48,11 @@ struct WaterStrokeOptions {
   double object_across = 0.5;
   double object_margin = 5;
   double min_sides = 0.6;  ///< fraction of those looks that find water, on the poorer side
+  /// A line whose two sides' paper (ink-free pixels up to side_distance px
+  /// beyond its flesh) differ by more than this CIE76 delta E is a boundary
+  /// (the outline of a spit, sandbar or bank: sand, mineral green or a wash
+  /// on one side, water on the other), not a ripple. 0 = off.
+  double max_side_contrast = 9.0;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -90,15 +95,20 @@ struct WaterStrokeOptions {
       {"px", Range::between(0, 100), "... grown by this, are land"});
     v("min_sides", min_sides,
       {"", Range::between(0, 1), "fraction of the side looks that find water, on the poorer side"});
+    v("max_side_contrast", max_side_contrast,
+      {"", Range::between(0, 200),
+       "a line whose two sides' paper differ by more than this delta E is a boundary (spit, bank "
+       "outline), not water (0 = off)"});
   }
 };
 
 /// What decided one stroke.
 struct WaterStrokeFeatures {
   double length = 0, aspect = 0, straightness = 0, in_water = 0, alignment = 0;
-  double family = 0;   ///< fraction of the stroke with a near-parallel neighbour
-  double clutter = 0;  ///< mean rough ink round the stroke
-  double sides = 0;    ///< fraction of looks to its poorer side that find water
+  double family = 0;         ///< fraction of the stroke with a near-parallel neighbour
+  double clutter = 0;        ///< mean rough ink round the stroke
+  double sides = 0;          ///< fraction of looks to its poorer side that find water
+  double side_contrast = 0;  ///< delta E between the paper on its two sides
   bool water = false;
   std::string reason;  ///< why it is not water ("" when it is)
 };

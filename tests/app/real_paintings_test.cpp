@@ -49,9 +49,9 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
       scene->texture ? "moves" : "still");
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
-  // regress: off the water 0.088 and 0.122 where the estimated water leaks
+  // regress: off the water 0.088 and 0.101 where the estimated water leaks
   // into paper sky and a green spit.
-  EXPECT_LE(s.off_water_fraction, 0.14) << r.name;
+  EXPECT_LE(s.off_water_fraction, 0.11) << r.name;
   if (!r.water_strokes.empty()) {
     const double by_strokes = test::traced_strokes_moving(r, scene->ink_share > 0);
     const double all = test::traced_strokes_moving(r, moving);

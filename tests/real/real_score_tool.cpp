@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/animation/background.h"
+#include "core/polygon_mask.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "stroke_extraction/water_strokes.h"
 #include "tests/real/real_set.h"
@@ -49,9 +50,9 @@ int main(int argc, char** argv) {
         const bool lw = p.water.at<uchar>(cvRound(c.y), cvRound(c.x)) != 0;
         std::printf(
             "  %3zu at %4.0f,%4.0f lab %s len %5.1f w %4.1f asp %5.1f str %.2f inw %.2f al %.2f "
-            "fam %.2f clut %.3f sid %.2f -> %s\n",
+            "fam %.2f clut %.3f sid %.2f sc %.1f -> %s\n",
             k, c.x, c.y, lw ? "W" : "-", f.length, set.strokes[k].mean_width, f.aspect,
-            f.straightness, f.in_water, f.alignment, f.family, f.clutter, f.sides,
+            f.straightness, f.in_water, f.alignment, f.family, f.clutter, f.sides, f.side_contrast,
             f.water ? "WATER" : f.reason.c_str());
       }
     }
@@ -72,6 +73,19 @@ int main(int argc, char** argv) {
     cv::rectangle(ov, cv::Rect(p.rect.x, p.rect.y, p.rect.width, p.rect.height),
                   cv::Scalar(0, 200, 0), 1);
     cv::imwrite(out + "/" + name + ".png", ov);
+    // The estimated water (white), the labelled water's outline (green) and
+    // the ink masses (red), for checking the mask.
+    cv::Mat m;
+    cv::cvtColor(id.water, m, cv::COLOR_GRAY2BGR);
+    m /= 2;
+    cv::Mat masses(p.painting.size(), CV_8U, cv::Scalar(0));
+    for (const InkMass& mass : set.obstacles) fill_polygon(masses, mass.outline, 255);
+    m.setTo(cv::Scalar(0, 0, 200), masses & ~id.water);
+    m.setTo(cv::Scalar(80, 80, 255), masses & id.water);
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(p.water.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    cv::drawContours(m, contours, -1, cv::Scalar(0, 220, 0), 2);
+    cv::imwrite(out + "/" + name + "_mask.png", m);
   }
   return 0;
 }

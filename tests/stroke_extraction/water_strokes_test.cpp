@@ -131,6 +131,73 @@ TEST(WaterStrokes, RipplesMoveWhileFoliageReedsAndALoneSandbarStay) {
   EXPECT_LE(other_water / other_all, 0.05);
 }
 
+/// A lake of near-parallel ripple lines with a spit lying in it along the
+/// flow: a band of pale green sand (its chromaticity within the water mask's
+/// colour threshold, 15 delta E from the paper) outlined above and below by
+/// lines as long, straight and parallel as the ripples.
+struct Spit {
+  cv::Mat image;
+  cv::Rect sand;
+};
+
+Spit spit_in_a_lake() {
+  Spit h;
+  h.image = cv::Mat(420, 720, CV_8UC3, cv::Scalar(205, 222, 232));
+  h.sand = {220, 196, 300, 22};
+  h.image(h.sand).setTo(cv::Scalar(196, 236, 222));
+  for (int y : {h.sand.y, h.sand.y + h.sand.height})
+    cv::line(h.image, {h.sand.x + 4, y}, {h.sand.x + h.sand.width - 4, y}, cv::Scalar(80, 90, 100),
+             3, cv::LINE_AA);
+  for (int k = 0; k < 14; ++k) {  // ripples above and below, 14 px apart
+    const int y = 80 + 14 * k + (k >= 7 ? 70 : 0);
+    std::vector<cv::Point> pts;
+    for (int x = 90; x <= 640; x += 4)
+      pts.emplace_back(x, y + static_cast<int>(std::lround(2.0 * std::sin(x * 0.05 + k))));
+    cv::polylines(h.image, pts, false, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  }
+  return h;
+}
+
+TEST(WaterStrokes, TheOutlinesOfASpitStayWhileTheRipplesRoundItMove) {
+  const Spit h = spit_in_a_lake();
+  const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
+  cv::Rect outlines = h.sand;
+  outlines.y -= 6, outlines.height += 12;
+  auto score = [&](double max_side_contrast) {
+    StrokeSet set = extract_strokes(h.image, {}, {});
+    WaterStrokeOptions o;
+    o.max_side_contrast = max_side_contrast;
+    const WaterIdentification id = identify_water_strokes(h.image, region, set, {1, 0}, false, o);
+    double ripples = 0, ripples_water = 0, spit = 0, spit_water = 0;
+    for (std::size_t k = 0; k < set.strokes.size(); ++k) {
+      const SkeletalStroke& s = set.strokes[k];
+      Vec2 c;
+      for (const Vec2& v : s.skeleton) c += v;
+      c = c / static_cast<double>(s.skeleton.size());
+      const bool on_spit = outlines.contains(cv::Point(cvRound(c.x), cvRound(c.y)));
+      (on_spit ? spit : ripples) += s.length;
+      if (s.water) (on_spit ? spit_water : ripples_water) += s.length;
+      if (on_spit)
+        std::printf("  spit outline at y %.0f: side contrast %.1f, family %.2f, sides %.2f -> %s\n",
+                    c.y, id.features[k].side_contrast, id.features[k].family, id.features[k].sides,
+                    s.water ? "water" : id.features[k].reason.c_str());
+    }
+    std::printf(
+        "max_side_contrast %.0f: ripples %.0f of %.0f px water, spit outlines %.0f of %.0f\n",
+        max_side_contrast, ripples_water, ripples, spit_water, spit);
+    EXPECT_GT(ripples, 5000);
+    EXPECT_GT(spit, 400);
+    return std::pair{ripples > 0 ? ripples_water / ripples : 0, spit > 0 ? spit_water / spit : 0};
+  };
+  const auto [ripples, spit] = score(WaterStrokeOptions{}.max_side_contrast);
+  EXPECT_GE(ripples, 0.9);
+  EXPECT_LE(spit, 0.05);
+  // Without the side-contrast rule the outlines pass every other one.
+  const auto [ripples_off, spit_off] = score(0);
+  EXPECT_GE(spit_off, 0.9);
+  EXPECT_GE(ripples_off, 0.9);
+}
+
 TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
   const HandMade h = hand_made();
   const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
