@@ -81,7 +81,7 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
   seg.mask &= region;
   set.params["segmentation"]["low_used"] = seg.low;
   set.params["segmentation"]["high_used"] = seg.high;
-  const InkMasses masses = find_ink_masses(seg.mask, o.masses, region);
+  const InkMasses masses = find_ink_masses(seg.mask, o.masses, region, ink.density);
   set.params["masses"]["wash_strokes_found"] = masses.wash_bands.size();
   for (auto m : masses.masses) {
     for (auto& p : m.outline) p += Vec2(work.x, work.y);

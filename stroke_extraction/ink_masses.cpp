@@ -22,9 +22,11 @@ cv::Mat distance_to_domain_edge(const cv::Mat& domain, cv::Size size) {
 
 }  // namespace
 
-InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, const cv::Mat& domain) {
+InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, const cv::Mat& domain,
+                          const cv::Mat& density) {
   INKFLOW_CHECK_EQ(ink_mask.type(), CV_8U);
   INKFLOW_CHECK(domain.empty() || domain.size() == ink_mask.size());
+  INKFLOW_CHECK(density.empty() || (density.type() == CV_32F && density.size() == ink_mask.size()));
   InkMasses out;
   const cv::Mat to_edge = distance_to_domain_edge(domain, ink_mask.size());
   cv::Mat dist;
@@ -39,10 +41,11 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
   cv::Mat labels, stats, cents;
   const int n = cv::connectedComponentsWithStats(opened, labels, stats, cents, 8, CV_32S);
   out.mass_mask = cv::Mat::zeros(ink_mask.size(), CV_8U);
+  cv::Mat removed = cv::Mat::zeros(ink_mask.size(), CV_8U);  // untrimmed masses
   int next_id = 0;
   for (int i = 1; i < n; ++i) {
     if (stats.at<int>(i, cv::CC_STAT_AREA) < o.min_mass_area) continue;
-    const cv::Mat comp = labels == i;
+    cv::Mat comp = labels == i;
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(comp, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
     if (contours.empty()) continue;
@@ -66,6 +69,24 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
         continue;
       }
     }
+    removed |= comp;
+    // The outline at the ink's half-density edge: the segmentation's
+    // low threshold takes the ink's soft fringe in, a pixel or two beyond
+    // where the rock's ink covers half the paper.
+    if (!density.empty() && o.edge_fraction > 0) {
+      std::vector<float> ds;
+      for (int y = 0; y < comp.rows; ++y)
+        for (int x = 0; x < comp.cols; ++x)
+          if (comp.at<uchar>(y, x)) ds.push_back(density.at<float>(y, x));
+      std::nth_element(ds.begin(), ds.begin() + ds.size() / 2, ds.end());
+      const double edge = o.edge_fraction * ds[ds.size() / 2];
+      cv::Mat inner;
+      cv::erode(comp, inner, cv::Mat(), {-1, -1}, 2);
+      cv::Mat trimmed = inner | (comp & (density >= edge));
+      std::vector<std::vector<cv::Point>> tc;
+      cv::findContours(trimmed.clone(), tc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+      if (!tc.empty()) comp = trimmed, contours = std::move(tc);
+    }
     out.mass_mask |= comp;
     std::size_t best = 0;
     for (std::size_t k = 1; k < contours.size(); ++k)
@@ -76,21 +97,21 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
     m.id = next_id++;
     for (const auto& p : approx)
       m.outline.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
-    m.area = stats.at<int>(i, cv::CC_STAT_AREA);
+    m.area = cv::countNonZero(comp);
     double maxd = 0;
     cv::minMaxLoc(dist, nullptr, &maxd, nullptr, nullptr, comp);
     m.max_width = 2.0 * maxd;
-    m.bounds = {stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)};
+    const cv::Rect b = cv::boundingRect(comp);
+    m.bounds = {b.x, b.y, b.width, b.height};
     out.masses.push_back(std::move(m));
   }
   cv::Mat grown;
   if (o.margin > 0) {
     cv::dilate(
-        out.mass_mask, grown,
+        removed, grown,
         cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.margin + 1, 2 * o.margin + 1)));
   } else {
-    grown = out.mass_mask;
+    grown = removed;
   }
   out.stroke_mask = ink_mask & ~grown;
   for (const auto& band : out.wash_bands) {

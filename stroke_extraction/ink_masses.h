@@ -19,6 +19,10 @@ struct InkMassOptions {
   /// mass, unless it touches the edge of the flow region (a bank does). 0 = never.
   double wash_elongation = 6.0;
   double max_wash_width = 70.0;  ///< wash strokes are never thicker than this, pixels
+  /// A mass's outline runs where its ink's density falls to this fraction of
+  /// its median (the half-coverage edge; the outermost 2 px only), when the
+  /// density is given. 0 = the ink mask's own edge.
+  double edge_fraction = 0.5;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -35,6 +39,10 @@ struct InkMassOptions {
        "region's edge (0 = never)"});
     v("max_wash_width", max_wash_width,
       {"px", Range::at_least(0), "wash strokes are never thicker than this"});
+    v("edge_fraction", edge_fraction,
+      {"", Range::between(0, 1),
+       "a mass's outline runs where its density falls to this fraction of its median (0 = the "
+       "ink mask's edge)"});
   }
 };
 
@@ -53,8 +61,11 @@ struct InkMasses {
 /// blobs lying wholly inside the domain are broad wash strokes (the soft bands
 /// of a lake, TVCG 2016 Sec. 4.2: "both are strokes"), returned in wash_bands.
 /// ink_mask: CV_8UC1 (255 = ink); domain: CV_8UC1 of the same size (255 = flow
-/// region) or empty for the whole image. Pixel frame of the inputs.
+/// region) or empty for the whole image. density: CV_32F ink density in
+/// [0, 1] of the same size, or empty; given, each mass's outline is trimmed
+/// to its half-density edge (edge_fraction), while the stroke mask still
+/// loses the whole mass. Pixel frame of the inputs.
 InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& options = {},
-                          const cv::Mat& domain = {});
+                          const cv::Mat& domain = {}, const cv::Mat& density = {});
 
 }  // namespace inkflow

@@ -130,6 +130,48 @@ TEST(ExtractStrokes, RocksAndBanksAreObstaclesNotStrokes) {
   EXPECT_LE(set.obstacles.size(), p.truth.obstacles.size() + 1);
 }
 
+/// How far, on average, the found obstacles reach past the painted ones:
+/// (pixels found but not painted - pixels painted but not found) / the
+/// painted outline's length, px (positive = too large).
+double mean_outward_offset(const StrokeSet& set, const cv::Mat& painted) {
+  cv::Mat found = cv::Mat::zeros(painted.size(), CV_8U);
+  for (const auto& m : set.obstacles) fill_polygon(found, m.outline);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(painted.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  double length = 0;
+  for (const auto& c : contours) length += cv::arcLength(c, true);
+  const double extra = cv::countNonZero(found & ~painted),
+               missed = cv::countNonZero(painted & ~found);
+  return length > 0 ? (extra - missed) / length : 0;
+}
+
+TEST(ExtractStrokes, ARocksOutlineLiesOnItsPaintedEdge) {
+  // The segmentation's low threshold takes a rock's soft fringe in; the
+  // outline is trimmed to where its ink covers half the paper, so the field
+  // does not stop short of the water beside it.
+  double trimmed = 0, fringe = 0;
+  const std::vector<std::uint64_t> seeds{31, 32, 33};
+  for (auto seed : seeds) {
+    for (bool aged : {false, true}) {
+      SynthOptions o = aged ? SynthOptions::dense_aged(seed) : SynthOptions{};
+      o.seed = seed;
+      o.rocks = 3;
+      const auto p = generate_synthetic_painting(o);
+      ExtractOptions with, without;
+      without.masses.edge_fraction = 0;
+      const double a = mean_outward_offset(extract_strokes(p.image, {}, with), p.obstacle_mask);
+      const double b = mean_outward_offset(extract_strokes(p.image, {}, without), p.obstacle_mask);
+      std::printf("seed %d%s: obstacles reach %.2f px past the painted edge (%.2f untrimmed)\n",
+                  static_cast<int>(seed), aged ? " aged" : "", a, b);
+      trimmed += std::abs(a) / (2.0 * seeds.size());
+      fringe += b / (2.0 * seeds.size());
+    }
+  }
+  std::printf("mean |offset| %.2f px trimmed, mean offset %.2f px untrimmed\n", trimmed, fringe);
+  EXPECT_LE(trimmed, 0.25);
+  EXPECT_GE(fringe, trimmed + 0.3);
+}
+
 TEST(ExtractStrokes, RegionsLimitTheStrokes) {
   SynthOptions o;
   o.seed = 41;

@@ -73,13 +73,16 @@ TEST(FieldFromStrokes, MatchesTheKnownFlow) {
       t.water / t.n, t.uw / t.n, t.rocks / t.nr, t.ur / t.nr, t.whirl / t.nh, t.uh / t.nh,
       t.nl ? t.lee / t.nl : 0.0, t.nl ? t.ul / t.nl : 0.0);
   EXPECT_LE(t.water / t.n, 6.0);
-  EXPECT_LE(t.rocks / t.nr, 12.0);
+  // Beside the rocks: 8.23 deg before their outlines were trimmed to the
+  // ink's half-density edge (cells of the soft fringe were solid, still).
+  EXPECT_LE(t.rocks / t.nr, 8.0);
   EXPECT_LE(t.whirl / t.nh, 25.0);
   // In the lee between the rock and its whirl the water turns with the eddy
   // and slows behind the rock (issue 11 asks for 12 deg: 23.9 before the
-  // whirl's 1/r decay, 17.1 before the projected stream through the region).
+  // whirl's 1/r decay, 17.1 before the projected stream through the region,
+  // 11.7 before the trimmed rock outlines).
   ASSERT_GT(t.nl, 0);
-  EXPECT_LE(t.lee / t.nl, 12.0);
+  EXPECT_LE(t.lee / t.nl, 11.0);
   // Beat the uniform field where it matters.
   EXPECT_LT(t.rocks / t.nr, t.ur / t.nr - 5.0);
   EXPECT_LT(t.whirl / t.nh, t.uh / t.nh - 15.0);
@@ -95,9 +98,9 @@ TEST(FieldFromStrokes, MatchesTheKnownFlowFromTheWaterStrokesAlone) {
   std::printf("water strokes alone, mean: water %.2f, rocks %.2f, whirl %.2f, lee %.2f\n",
               t.water / t.n, t.rocks / t.nr, t.whirl / t.nh, t.lee / t.nl);
   EXPECT_LE(t.water / t.n, 6.0);
-  EXPECT_LE(t.rocks / t.nr, 12.0);
+  EXPECT_LE(t.rocks / t.nr, 8.0);  // 8.45 untrimmed
   EXPECT_LE(t.whirl / t.nh, 25.0);
-  EXPECT_LE(t.lee / t.nl, 15.0);
+  EXPECT_LE(t.lee / t.nl, 11.0);  // 11.77 untrimmed
 }
 
 }  // namespace
