@@ -96,14 +96,24 @@ double side_contrast(const cv::Mat& lab, const cv::Mat& ink, const Sampled& sm, 
 }
 
 /// A whirl's rings (TVCG 2016 Sec. 4.4): the strokes that are circular arcs
-/// in a cluster round a common centre off the ink masses (regions_from_arcs).
+/// in a cluster round a common centre off the ink masses (regions_from_arcs)
+/// whose eye is paper.
 struct WhirlRings {
   cv::Mat ink;  ///< CV_8UC1 work-crop-sized, 255 = their skeletons widened to flesh + 2 px
   std::vector<char> ring;  ///< per stroke (index into the set): one of the rings
 };
 
+/// Draws a stroke's skeleton widened to its flesh + 2 px into mask (crop frame).
+void draw_widened(cv::Mat& mask, const SkeletalStroke& st, const cv::Point& origin) {
+  std::vector<cv::Point> pts;
+  for (const Vec2& p : st.skeleton)
+    pts.emplace_back(cvRound(p.x) - origin.x, cvRound(p.y) - origin.y);
+  const int thick = std::max(1, static_cast<int>(std::lround(st.mean_width + 4)));
+  cv::polylines(mask, pts, false, cv::Scalar(255), thick);
+}
+
 WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat& masses,
-                       const Vec2& direction) {
+                       const cv::Mat& ink, const Vec2& direction, double max_eye_ink) {
   WhirlRings out;
   out.ink = cv::Mat(work.size(), CV_8U, cv::Scalar(0));
   out.ring.assign(set.strokes.size(), 0);
@@ -112,6 +122,8 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
   if (arcs.empty()) return out;
   std::unordered_map<int, std::size_t> index_of;
   for (std::size_t k = 0; k < set.strokes.size(); ++k) index_of[set.strokes[k].id] = k;
+  std::unordered_map<int, double> radius_of;
+  for (const ArcStroke& a : arcs) radius_of[a.stroke] = a.radius;
   // The spin is not needed here: a uniform stream stands in for the field.
   FlowGrid stream(8, 8, area);
   const Vec2 g = normalized(direction);
@@ -122,17 +134,27 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
     const int cx = static_cast<int>(std::lround(c.x)), cy = static_cast<int>(std::lround(c.y));
     if (cx >= 0 && cy >= 0 && cx < masses.cols && cy < masses.rows && masses.at<uchar>(cy, cx))
       continue;  // strokes bending round a rock
+    // The eye inside the innermost ring is open water: paper but for the
+    // rings' own ink. The curled outline of a rock's end (its centre inside
+    // the rock's texture and wash) is not a whirl.
+    cv::Mat own(work.size(), CV_8U, cv::Scalar(0));
+    double inner = 1e30;
+    for (int id : reg.strokes) {
+      draw_widened(own, set.strokes[index_of.at(id)], work.tl());
+      if (radius_of.count(id)) inner = std::min(inner, radius_of.at(id));
+    }
+    if (inner < 1e30 && max_eye_ink < 1) {
+      cv::Mat eye(work.size(), CV_8U, cv::Scalar(0));
+      cv::circle(eye, {cx, cy}, std::max(1, static_cast<int>(std::lround(0.7 * inner))),
+                 cv::Scalar(255), cv::FILLED);
+      const double area_eye = cv::countNonZero(eye);
+      const double inked = cv::countNonZero(eye & ink & ~own);
+      if (area_eye > 0 && inked > max_eye_ink * area_eye) continue;
+    }
     for (int id : reg.strokes) out.ring[index_of.at(id)] = 1;
   }
-  for (std::size_t k = 0; k < set.strokes.size(); ++k) {
-    if (!out.ring[k]) continue;
-    const SkeletalStroke& st = set.strokes[k];
-    std::vector<cv::Point> pts;
-    for (const Vec2& p : st.skeleton)
-      pts.emplace_back(cvRound(p.x) - work.x, cvRound(p.y) - work.y);
-    const int thick = std::max(1, static_cast<int>(std::lround(st.mean_width + 4)));
-    cv::polylines(out.ink, pts, false, cv::Scalar(255), thick);
-  }
+  for (std::size_t k = 0; k < set.strokes.size(); ++k)
+    if (out.ring[k]) draw_widened(out.ink, set.strokes[k], work.tl());
   return out;
 }
 
@@ -166,7 +188,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   const cv::Mat reg = region(work);
   // A whirl's rings run across the flow and stand across it like objects,
   // but they are its water: neither rough ink nor objects.
-  const WhirlRings rings = whirl_rings(set, work, masses, direction);
+  const WhirlRings rings = whirl_rings(set, work, masses, seg.mask, direction, o.max_eye_ink);
   cv::Mat rough = rough_ink(ink.density, seg.mask, direction, perpendicular, o.mask);
   rough.setTo(0, rings.ink);
   if (water_override.empty()) {

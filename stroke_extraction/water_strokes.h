@@ -48,6 +48,11 @@ struct WaterStrokeOptions {
   double object_across = 0.5;
   double object_margin = 5;
   double min_sides = 0.6;  ///< fraction of those looks that find water, on the poorer side
+  /// A whirl's rings are water only when its eye (a disc of 0.7 times the
+  /// innermost ring's radius round the centre) is paper: at most this
+  /// fraction of it inked, the rings' own ink aside. The curled outline of a
+  /// rock's end has the rock inside. 1 = no check.
+  double max_eye_ink = 0.15;
   /// A line whose two sides' paper (ink-free pixels up to side_distance px
   /// beyond its flesh) differ by more than this CIE76 delta E is a boundary
   /// (the outline of a spit, sandbar or bank: sand, mineral green or a wash
@@ -95,6 +100,10 @@ struct WaterStrokeOptions {
       {"px", Range::between(0, 100), "... grown by this, are land"});
     v("min_sides", min_sides,
       {"", Range::between(0, 1), "fraction of the side looks that find water, on the poorer side"});
+    v("max_eye_ink", max_eye_ink,
+      {"", Range::between(0, 1),
+       "a whirl's rings are water only when at most this fraction of its eye is inked (1 = no "
+       "check)"});
     v("max_side_contrast", max_side_contrast,
       {"", Range::between(0, 200),
        "a line whose two sides' paper differ by more than this delta E is a boundary (spit, bank "

@@ -59,10 +59,10 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
                 r.name.c_str(), all, by_strokes);
     EXPECT_GE(all, 0.6) << r.name;
   }
-  if (s.water_ink > 5000) {  // painted water
+  if (!r.blank) {  // painted water
     EXPECT_GE(s.water_moving_fraction, 0.55) << r.name;
   } else {  // water left blank (liubai): next to nothing moves
-    EXPECT_LE(s.moving_ink, 0.05 * s.water_ink + 50) << r.name;
+    EXPECT_LE(s.moving_ink, 100) << r.name;
   }
 
   const int W = r.painting.cols, H = r.painting.rows;

@@ -43,6 +43,7 @@ RealPainting load_real_painting(const std::string& name) {
   p.name = name;
   p.image = real_set_dir() + "/" + j.at("painting").get<std::string>();
   p.kind = j.value("kind", "");
+  p.blank = j.value("blank", false);
   const auto& r = j.at("rect");
   p.rect = {r[0].get<int>(), r[1].get<int>(), r[2].get<int>(), r[3].get<int>()};
   p.direction = {j.at("direction")[0].get<double>(), j.at("direction")[1].get<double>()};

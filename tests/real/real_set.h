@@ -25,6 +25,9 @@ struct RealPainting {
   cv::Mat water;      ///< CV_8UC1, 255 = labelled water (not_water and dont_care removed)
   cv::Mat land;       ///< CV_8UC1, 255 = inside rect, neither water nor dont_care
   cv::Mat ink;        ///< CV_32F ink weight: density above the paper's noise, else 0
+  /// The water is left as bare paper or silk (liubai): nothing painted on
+  /// it should move. Its "ink" is the silk's stains and grain.
+  bool blank = false;
   /// Hand-traced centrelines of painted water strokes (may be empty).
   std::vector<Polyline> water_strokes;
 };

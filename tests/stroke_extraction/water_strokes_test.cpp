@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <random>
 
 #include "core/animation/background.h"
@@ -196,6 +197,64 @@ TEST(WaterStrokes, TheOutlinesOfASpitStayWhileTheRipplesRoundItMove) {
   const auto [ripples_off, spit_off] = score(0);
   EXPECT_GE(spit_off, 0.9);
   EXPECT_GE(ripples_off, 0.9);
+}
+
+/// Paper with a whirl painted in open water: four concentric ring arcs round
+/// a paper eye.
+cv::Mat painted_whirl(cv::Point centre) {
+  cv::Mat image(440, 460, CV_8UC3, cv::Scalar(205, 222, 232));
+  for (int k = 0; k < 4; ++k) {
+    std::vector<cv::Point> pts;
+    const double r = 22 + 12 * k;
+    for (double a = 40.0 * k; a <= 40.0 * k + 200; a += 4)
+      pts.emplace_back(centre.x + static_cast<int>(std::lround(r * std::cos(a * M_PI / 180))),
+                       centre.y + static_cast<int>(std::lround(r * std::sin(a * M_PI / 180))));
+    cv::polylines(image, pts, false, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  }
+  return image;
+}
+
+/// Length of the water strokes and of all strokes (px) identified in image
+/// with the whole image as the region, or the given rectangle.
+std::pair<double, double> water_and_all(const cv::Mat& image, double max_eye_ink,
+                                        const std::optional<Rect>& rect = std::nullopt) {
+  FlowRegions regions;
+  if (rect) regions.rects.push_back(*rect);
+  StrokeSet set = extract_strokes(image, regions, {});
+  const cv::Mat region = rect ? region_mask(regions, image.cols, image.rows)
+                              : cv::Mat(image.size(), CV_8U, cv::Scalar(255));
+  WaterStrokeOptions o;
+  o.max_eye_ink = max_eye_ink;
+  identify_water_strokes(image, region, set, {1, 0}, false, o);
+  double water = 0, all = 0;
+  for (const auto& s : set.strokes) {
+    all += s.length;
+    if (s.water) water += s.length;
+  }
+  return {water, all};
+}
+
+TEST(WaterStrokes, AWhirlsRingsRoundAPaperEyeMove) {
+  const auto [water, all] =
+      water_and_all(painted_whirl({220, 220}), WaterStrokeOptions{}.max_eye_ink);
+  std::printf("whirl rings: %.0f of %.0f px water\n", water, all);
+  EXPECT_GT(all, 500);
+  EXPECT_GE(water, 0.9 * all);
+}
+
+TEST(WaterStrokes, ARocksCurledEndIsNoWhirlOnABlankRiver) {
+  // Lan Ying's river left as bare silk (the labelled set): the curled
+  // outlines of two rocks' ends, with the rocks' texture inside them, were
+  // taken for whirls' rings and moved.
+  const test::RealPainting r = test::load_real_painting("lanying_river");
+  const Rect rect{0, 60, 1300, 420};  // the rectangle first tried by hand
+  const auto [water, all] = water_and_all(r.painting, WaterStrokeOptions{}.max_eye_ink, rect);
+  const auto [water_off, all_off] = water_and_all(r.painting, 1.0, rect);
+  std::printf("blank river: %.0f of %.0f px water (%.0f without the eye check)\n", water, all,
+              water_off);
+  EXPECT_GT(all, 1000);
+  EXPECT_EQ(water, 0);
+  EXPECT_GT(water_off, 100);  // the check is what keeps them still
 }
 
 TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
