@@ -32,6 +32,7 @@ std::vector<ArcStroke> find_arc_strokes(const std::vector<SkeletalStroke>& strok
     const Vec2 c{uc + mx, vc + my};
     const double r = std::sqrt(uc * uc + vc * vc + (suu + svv) / p.size());
     if (!(r > 0) || r > rmax) continue;
+    if (r < o.min_radius || r < o.min_radius_widths * st.mean_width) continue;
     double res = 0;
     for (const auto& q : p) res += (distance(q, c) - r) * (distance(q, c) - r);
     res = std::sqrt(res / p.size());

@@ -24,9 +24,14 @@ struct ArcOptions {
   double min_span_deg = 60.0;  ///< arcs must turn at least this far round their centre
   double max_residual = 0.12;  ///< RMS distance from the circle / radius
   double max_radius = 0.3;     ///< fraction of the region's smaller side
-  double cluster = 0.6;        ///< arcs whose centres lie within cluster * radius join
-  int min_arcs = 2;            ///< arcs a whirl needs (one arc of >= 150 degrees also does)
-  double region_scale = 2.0;   ///< region radius = this * the largest arc radius
+  /// Arcs tighter than this many pixels, or than min_radius_widths of their
+  /// own mean width, are hooks and curls (a dot's tail, a grass blade's
+  /// turn), not the rings round a whirl's eye.
+  double min_radius = 8.0;
+  double min_radius_widths = 2.0;
+  double cluster = 0.6;       ///< arcs whose centres lie within cluster * radius join
+  int min_arcs = 2;           ///< arcs a whirl needs (one arc of >= 150 degrees also does)
+  double region_scale = 2.0;  ///< region radius = this * the largest arc radius
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -37,6 +42,11 @@ struct ArcOptions {
       {"", Range::at_least(0), "RMS distance from the circle / radius"});
     v("max_radius", max_radius,
       {"", Range::above(0), "largest arc radius, fraction of the region's smaller side"});
+    v("min_radius", min_radius,
+      {"px", Range::at_least(0),
+       "arcs tighter than this are hooks and curls, not a whirl's rings"});
+    v("min_radius_widths", min_radius_widths,
+      {"", Range::at_least(0), "... or tighter than this many of their own mean widths"});
     v("cluster", cluster,
       {"", Range::at_least(0), "arcs whose centres lie within cluster * radius join"});
     v("min_arcs", min_arcs,

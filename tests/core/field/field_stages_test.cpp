@@ -276,6 +276,25 @@ TEST(ArcStrokes, FindsAWhirlsArcsButNotStraightStrokes) {
   EXPECT_EQ(regions[0].spin, 1);
 }
 
+TEST(ArcStrokes, AHookOrATightCurlIsNoWhirl) {
+  // A grass blade's hooked tip (radius 5 px, 210 deg, as on Wang Ximeng's
+  // marsh) made a whirl on its own (one arc of >= 150 deg does); and an arc
+  // of radius 10 drawn with a 6-px brush is a curl, not a ring round an eye.
+  std::vector<SkeletalStroke> strokes;
+  strokes.push_back(arc_stroke(0, {100, 100}, 5, 0.0, 3.7));
+  strokes.back().mean_width = 4.7;
+  strokes.push_back(arc_stroke(1, {300, 100}, 10, 0.0, 3.7));
+  strokes.back().mean_width = 6;
+  strokes.push_back(arc_stroke(2, {200, 220}, 20, 0.0, 3.7));  // a ring
+  strokes.back().mean_width = 6;
+  const auto arcs = find_arc_strokes(strokes, {0, 0, 400, 300});
+  ASSERT_EQ(arcs.size(), 1u);
+  EXPECT_EQ(arcs[0].stroke, 2);
+  ArcOptions any;
+  any.min_radius = any.min_radius_widths = 0;
+  EXPECT_EQ(find_arc_strokes(strokes, {0, 0, 400, 300}, any).size(), 3u);
+}
+
 TEST(ArcStrokes, AWiderBendRoundAWhirlDoesNotWidenIt) {
   // A whirl of three rings round (200, 150), radius at most 44, and two
   // stream strokes bending at radius ~100 round a centre 117 px away, outside
