@@ -74,18 +74,30 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
     // low threshold takes the ink's soft fringe in, a pixel or two beyond
     // where the rock's ink covers half the paper.
     if (!density.empty() && o.edge_fraction > 0) {
+      // (Within the mass's box and a 3-px margin, so that a big scan with many
+      // masses is not swept once per mass.)
+      const cv::Rect roi =
+          cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - 3, stats.at<int>(i, cv::CC_STAT_TOP) - 3,
+                   stats.at<int>(i, cv::CC_STAT_WIDTH) + 6,
+                   stats.at<int>(i, cv::CC_STAT_HEIGHT) + 6) &
+          cv::Rect(0, 0, comp.cols, comp.rows);
+      const cv::Mat c = comp(roi), dn = density(roi);
       std::vector<float> ds;
-      for (int y = 0; y < comp.rows; ++y)
-        for (int x = 0; x < comp.cols; ++x)
-          if (comp.at<uchar>(y, x)) ds.push_back(density.at<float>(y, x));
+      for (int y = 0; y < c.rows; ++y)
+        for (int x = 0; x < c.cols; ++x)
+          if (c.at<uchar>(y, x)) ds.push_back(dn.at<float>(y, x));
       std::nth_element(ds.begin(), ds.begin() + ds.size() / 2, ds.end());
       const double edge = o.edge_fraction * ds[ds.size() / 2];
       cv::Mat inner;
-      cv::erode(comp, inner, cv::Mat(), {-1, -1}, 2);
-      cv::Mat trimmed = inner | (comp & (density >= edge));
+      cv::erode(c, inner, cv::Mat(), {-1, -1}, 2);
+      const cv::Mat trimmed = inner | (c & (dn >= edge));
       std::vector<std::vector<cv::Point>> tc;
-      cv::findContours(trimmed.clone(), tc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-      if (!tc.empty()) comp = trimmed, contours = std::move(tc);
+      cv::findContours(trimmed.clone(), tc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, roi.tl());
+      if (!tc.empty()) {
+        comp.setTo(0);
+        trimmed.copyTo(comp(roi));
+        contours = std::move(tc);
+      }
     }
     out.mass_mask |= comp;
     std::size_t best = 0;
