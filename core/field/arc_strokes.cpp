@@ -107,7 +107,7 @@ std::vector<CirculatingRegion> regions_from_arcs(const std::vector<ArcStroke>& a
       span_total += arcs[a].span_deg;
       ids.push_back(arcs[a].stroke);
     }
-    if (static_cast<int>(ids.size()) < o.min_arcs && span_max < 150.0) continue;
+    if (static_cast<int>(ids.size()) < o.min_arcs) continue;
     if (span_total < 180.0) continue;
     CirculatingRegion reg;
     reg.centre = c / wsum;

@@ -29,7 +29,7 @@ struct ArcOptions {
   /// turn), not the rings round a whirl's eye.
   double min_radius = 8.0;
   double min_radius_widths = 2.0;
-  double cluster = 0.6;       ///< arcs whose centres lie within cluster * radius join
+  double cluster = 0.4;       ///< arcs whose centres lie within cluster * radius join
   int min_arcs = 2;           ///< arcs a whirl needs (one arc of >= 150 degrees also does)
   double region_scale = 2.0;  ///< region radius = this * the largest arc radius
 
@@ -49,8 +49,7 @@ struct ArcOptions {
       {"", Range::at_least(0), "... or tighter than this many of their own mean widths"});
     v("cluster", cluster,
       {"", Range::at_least(0), "arcs whose centres lie within cluster * radius join"});
-    v("min_arcs", min_arcs,
-      {"", Range::at_least(1), "arcs a whirl needs (one arc of >= 150 deg also does)"});
+    v("min_arcs", min_arcs, {"", Range::at_least(1), "arcs a whirl needs"});
     v("region_scale", region_scale,
       {"", Range::above(0), "whirl region radius = this * the largest arc radius"});
   }

@@ -295,6 +295,26 @@ TEST(ArcStrokes, AHookOrATightCurlIsNoWhirl) {
   EXPECT_EQ(find_arc_strokes(strokes, {0, 0, 400, 300}, any).size(), 3u);
 }
 
+TEST(ArcStrokes, ALoneCurlOrArcsRoundDifferentCentresAreNoWhirl) {
+  // "Enough arc strokes": one arc, however far it turns, is a curl (it made
+  // a whirl alone when it turned 150 deg); and arcs centred half a radius
+  // apart are a marsh's curved bank lines, not rings round one eye.
+  FlowGrid stream = uniform(100, 75, {1, 0});
+  auto regions = [&](const std::vector<SkeletalStroke>& strokes) {
+    return regions_from_arcs(find_arc_strokes(strokes, {0, 0, 400, 300}), {}, stream, {}, {},
+                             {1, 0});
+  };
+  EXPECT_TRUE(regions({arc_stroke(0, {200, 150}, 30, 0.0, 4.0)}).empty());
+  EXPECT_TRUE(
+      regions({arc_stroke(0, {200, 150}, 30, 0.0, 2.6), arc_stroke(1, {215, 150}, 40, 3.0, 2.6)})
+          .empty());
+  // The same two rings round one eye are a whirl.
+  EXPECT_EQ(
+      regions({arc_stroke(0, {200, 150}, 30, 0.0, 2.6), arc_stroke(1, {202, 150}, 40, 3.0, 2.6)})
+          .size(),
+      1u);
+}
+
 TEST(ArcStrokes, AWiderBendRoundAWhirlDoesNotWidenIt) {
   // A whirl of three rings round (200, 150), radius at most 44, and two
   // stream strokes bending at radius ~100 round a centre 117 px away, outside
