@@ -95,7 +95,7 @@ std::vector<CirculatingRegion> regions_from_arcs(const std::vector<ArcStroke>& a
     for (std::size_t a = 0; a < arcs.size(); ++a)
       if (group[a] == gi && arcs[a].radius > 2.2 * median_r) group[a] = -2;
     Vec2 c{0, 0};
-    double wsum = 0, rmax = 0, span_max = 0, span_total = 0;
+    double wsum = 0, rmax = 0, span_total = 0;
     std::vector<int> ids;
     for (std::size_t a = 0; a < arcs.size(); ++a) {
       if (group[a] != gi) continue;
@@ -103,7 +103,6 @@ std::vector<CirculatingRegion> regions_from_arcs(const std::vector<ArcStroke>& a
       c += arcs[a].centre * w;
       wsum += w;
       rmax = std::max(rmax, arcs[a].radius);
-      span_max = std::max(span_max, arcs[a].span_deg);
       span_total += arcs[a].span_deg;
       ids.push_back(arcs[a].stroke);
     }

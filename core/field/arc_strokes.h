@@ -29,8 +29,11 @@ struct ArcOptions {
   /// turn), not the rings round a whirl's eye.
   double min_radius = 8.0;
   double min_radius_widths = 2.0;
-  double cluster = 0.4;       ///< arcs whose centres lie within cluster * radius join
-  int min_arcs = 2;           ///< arcs a whirl needs (one arc of >= 150 degrees also does)
+  /// Arcs whose centres lie within cluster * radius join: the rings of one
+  /// whirl share its eye (0.6 and 0.4 let a marsh's curved bank lines, centres
+  /// up to 0.33 r apart, make one).
+  double cluster = 0.3;
+  int min_arcs = 2;  ///< arcs a whirl needs (a lone curl is no whirl, however far it turns)
   double region_scale = 2.0;  ///< region radius = this * the largest arc radius
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.

@@ -297,8 +297,9 @@ TEST(ArcStrokes, AHookOrATightCurlIsNoWhirl) {
 
 TEST(ArcStrokes, ALoneCurlOrArcsRoundDifferentCentresAreNoWhirl) {
   // "Enough arc strokes": one arc, however far it turns, is a curl (it made
-  // a whirl alone when it turned 150 deg); and arcs centred half a radius
-  // apart are a marsh's curved bank lines, not rings round one eye.
+  // a whirl alone when it turned 150 deg); and arcs centred a third of a
+  // radius apart or more are a marsh's curved bank lines, not rings round
+  // one eye.
   FlowGrid stream = uniform(100, 75, {1, 0});
   auto regions = [&](const std::vector<SkeletalStroke>& strokes) {
     return regions_from_arcs(find_arc_strokes(strokes, {0, 0, 400, 300}), {}, stream, {}, {},
@@ -307,6 +308,10 @@ TEST(ArcStrokes, ALoneCurlOrArcsRoundDifferentCentresAreNoWhirl) {
   EXPECT_TRUE(regions({arc_stroke(0, {200, 150}, 30, 0.0, 4.0)}).empty());
   EXPECT_TRUE(
       regions({arc_stroke(0, {200, 150}, 30, 0.0, 2.6), arc_stroke(1, {215, 150}, 40, 3.0, 2.6)})
+          .empty());
+  // (The marsh's bank lines that joined lay 0.33 r apart; 0.35 r here.)
+  EXPECT_TRUE(
+      regions({arc_stroke(0, {200, 150}, 30, 0.0, 2.6), arc_stroke(1, {210.5, 150}, 40, 3.0, 2.6)})
           .empty());
   // The same two rings round one eye are a whirl.
   EXPECT_EQ(
