@@ -70,6 +70,9 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
       }
     }
     removed |= comp;
+    cv::Rect bounds(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                    stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    int area = stats.at<int>(i, cv::CC_STAT_AREA);
     // The outline at the ink's half-density edge: the segmentation's
     // low threshold takes the ink's soft fringe in, a pixel or two beyond
     // where the rock's ink covers half the paper.
@@ -77,9 +80,7 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
       // (Within the mass's box and a 3-px margin, so that a big scan with many
       // masses is not swept once per mass.)
       const cv::Rect roi =
-          cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - 3, stats.at<int>(i, cv::CC_STAT_TOP) - 3,
-                   stats.at<int>(i, cv::CC_STAT_WIDTH) + 6,
-                   stats.at<int>(i, cv::CC_STAT_HEIGHT) + 6) &
+          cv::Rect(bounds.x - 3, bounds.y - 3, bounds.width + 6, bounds.height + 6) &
           cv::Rect(0, 0, comp.cols, comp.rows);
       const cv::Mat c = comp(roi), dn = density(roi);
       std::vector<float> ds;
@@ -97,6 +98,9 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
         comp.setTo(0);
         trimmed.copyTo(comp(roi));
         contours = std::move(tc);
+        const cv::Rect tb = cv::boundingRect(trimmed);
+        bounds = {tb.x + roi.x, tb.y + roi.y, tb.width, tb.height};
+        area = cv::countNonZero(trimmed);
       }
     }
     out.mass_mask |= comp;
@@ -109,12 +113,11 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
     m.id = next_id++;
     for (const auto& p : approx)
       m.outline.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
-    m.area = cv::countNonZero(comp);
+    m.area = area;
     double maxd = 0;
     cv::minMaxLoc(dist, nullptr, &maxd, nullptr, nullptr, comp);
     m.max_width = 2.0 * maxd;
-    const cv::Rect b = cv::boundingRect(comp);
-    m.bounds = {b.x, b.y, b.width, b.height};
+    m.bounds = {bounds.x, bounds.y, bounds.width, bounds.height};
     out.masses.push_back(std::move(m));
   }
   cv::Mat grown;

@@ -137,13 +137,12 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
     // The eye inside the innermost ring is open water: paper but for the
     // rings' own ink. The curled outline of a rock's end (its centre inside
     // the rock's texture and wash) is not a whirl.
-    cv::Mat own(work.size(), CV_8U, cv::Scalar(0));
     double inner = 1e30;
-    for (int id : reg.strokes) {
-      draw_widened(own, set.strokes[index_of.at(id)], work.tl());
+    for (int id : reg.strokes)
       if (radius_of.count(id)) inner = std::min(inner, radius_of.at(id));
-    }
     if (inner < 1e30 && max_eye_ink < 1) {
+      cv::Mat own(work.size(), CV_8U, cv::Scalar(0));
+      for (int id : reg.strokes) draw_widened(own, set.strokes[index_of.at(id)], work.tl());
       cv::Mat eye(work.size(), CV_8U, cv::Scalar(0));
       cv::circle(eye, {cx, cy}, std::max(1, static_cast<int>(std::lround(0.7 * inner))),
                  cv::Scalar(255), cv::FILLED);
