@@ -1,6 +1,7 @@
 #include "stroke_extraction/ink_masses.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -18,6 +19,123 @@ cv::Mat distance_to_domain_edge(const cv::Mat& domain, cv::Size size) {
   cv::Mat d;
   cv::distanceTransform(padded, d, cv::DIST_L2, cv::DIST_MASK_5);
   return d(cv::Rect(1, 1, size.width, size.height)).clone();
+}
+
+/// Long side of a point set's minimum-area rectangle and its direction.
+struct Axis {
+  double length = 0;
+  double tx = 1, ty = 0;  ///< unit vector along the long side
+};
+
+Axis long_axis(const std::vector<cv::Point>& points) {
+  const cv::RotatedRect box = cv::minAreaRect(points);
+  const bool wide = box.size.width >= box.size.height;
+  const double a = (wide ? box.angle : box.angle + 90.0) * CV_PI / 180.0;
+  return {std::max(box.size.width, box.size.height), std::cos(a), std::sin(a)};
+}
+
+std::vector<cv::Point> outline_points(const cv::Mat& comp) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(comp, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<cv::Point> all;
+  for (const auto& c : contours) all.insert(all.end(), c.begin(), c.end());
+  return all;
+}
+
+/// Streak of a blob: (G_across - G_along) / (G_across + G_along), the
+/// density gradient's energy across and along the axis (tx, ty) over the
+/// blob's interior (eroded by 4 px, clear of its own outline's edge).
+double streak(const cv::Mat& comp, const cv::Rect& bounds, const cv::Mat& density, double tx,
+              double ty) {
+  const int pad = 6;
+  const cv::Rect roi =
+      cv::Rect(bounds.x - pad, bounds.y - pad, bounds.width + 2 * pad, bounds.height + 2 * pad) &
+      cv::Rect(0, 0, comp.cols, comp.rows);
+  cv::Mat blurred, gx, gy, inner;
+  cv::GaussianBlur(density(roi), blurred, cv::Size(), 1.5);
+  cv::Sobel(blurred, gx, CV_32F, 1, 0);
+  cv::Sobel(blurred, gy, CV_32F, 0, 1);
+  cv::erode(comp(roi), inner, cv::Mat(), {-1, -1}, 4);
+  double along = 0, across = 0;
+  for (int y = 0; y < inner.rows; ++y)
+    for (int x = 0; x < inner.cols; ++x) {
+      if (!inner.at<uchar>(y, x)) continue;
+      const double u = gx.at<float>(y, x), w = gy.at<float>(y, x);
+      const double gt = u * tx + w * ty, gn = -u * ty + w * tx;
+      along += gt * gt;
+      across += gn * gn;
+    }
+  return along + across > 0 ? (across - along) / (across + along) : 0.0;
+}
+
+/// Which thick blobs (labels 1..n-1) are broad wash strokes: 0 = a mass,
+/// otherwise the band (a group id) the blob belongs to.
+std::vector<int> wash_groups(const cv::Mat& labels, const cv::Mat& stats, int n,
+                             const cv::Mat& ink_mask, const cv::Mat& to_edge,
+                             const cv::Mat& density, const InkMassOptions& o) {
+  std::vector<int> group(n, 0);
+  if (o.wash_elongation <= 0 && (o.min_streak <= 0 || density.empty())) return group;
+  const double r = o.max_stroke_width / 2.0;
+  std::vector<bool> plain(n, false), streaky(n, false);
+  std::vector<std::vector<cv::Point>> outlines(n);
+  for (int i = 1; i < n; ++i) {
+    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (area < o.min_mass_area) continue;
+    const cv::Mat comp = labels == i;
+    double nearest_edge = 0;
+    cv::minMaxLoc(to_edge, &nearest_edge, nullptr, nullptr, nullptr, comp);
+    if (nearest_edge <= 2.0) continue;  // a bank: it runs off the region
+    outlines[i] = outline_points(comp);
+    if (outlines[i].empty()) continue;
+    const Axis axis = long_axis(outlines[i]);
+    const double thickness = area / std::max(axis.length, 1.0);
+    if (thickness > o.max_wash_width) continue;
+    plain[i] = o.wash_elongation > 0 && axis.length >= o.wash_elongation * thickness;
+    if (o.min_streak > 0 && !density.empty()) {
+      const cv::Rect bounds(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                            stats.at<int>(i, cv::CC_STAT_WIDTH),
+                            stats.at<int>(i, cv::CC_STAT_HEIGHT));
+      streaky[i] = streak(comp, bounds, density, axis.tx, axis.ty) >= o.min_streak;
+    }
+  }
+  int next = 1;
+  // Streaky blobs within r of each other form one band when, together, they
+  // are streak_elongation times longer than thick.
+  cv::Mat streaks = cv::Mat::zeros(labels.size(), CV_8U);
+  for (int i = 1; i < n; ++i)
+    if (streaky[i]) streaks.setTo(255, labels == i);
+  if (cv::countNonZero(streaks) > 0) {
+    // Joined when the ink between them lies within r of them (a neck up to
+    // 2 r long).
+    const int k = static_cast<int>(std::ceil(r));
+    cv::Mat near, near_labels;
+    cv::dilate(streaks, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
+    near = (near & ink_mask) | streaks;
+    const int groups = cv::connectedComponents(near, near_labels, 8, CV_32S);
+    std::vector<std::vector<int>> members(groups);
+    for (int i = 1; i < n; ++i) {
+      if (!streaky[i]) continue;
+      const cv::Point p = outlines[i].front();
+      members[near_labels.at<int>(p)].push_back(i);
+    }
+    for (int g = 1; g < groups; ++g) {
+      if (members[g].empty()) continue;
+      std::vector<cv::Point> all;
+      double area = 0;
+      for (int i : members[g]) {
+        all.insert(all.end(), outlines[i].begin(), outlines[i].end());
+        area += stats.at<int>(i, cv::CC_STAT_AREA);
+      }
+      const Axis axis = long_axis(all);
+      const double thickness = area / std::max(axis.length, 1.0);
+      if (axis.length < o.streak_elongation * thickness || thickness > o.max_wash_width) continue;
+      for (int i : members[g]) group[i] = next;
+      ++next;
+    }
+  }
+  for (int i = 1; i < n; ++i)
+    if (plain[i] && group[i] == 0) group[i] = next++;
+  return group;
 }
 
 }  // namespace
@@ -42,33 +160,31 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
   const int n = cv::connectedComponentsWithStats(opened, labels, stats, cents, 8, CV_32S);
   out.mass_mask = cv::Mat::zeros(ink_mask.size(), CV_8U);
   cv::Mat removed = cv::Mat::zeros(ink_mask.size(), CV_8U);  // untrimmed masses
+  const std::vector<int> wash = wash_groups(labels, stats, n, ink_mask, to_edge, density, o);
+  std::vector<bool> band_made(n, false);
   int next_id = 0;
   for (int i = 1; i < n; ++i) {
     if (stats.at<int>(i, cv::CC_STAT_AREA) < o.min_mass_area) continue;
+    if (wash[i] > 0) {
+      if (band_made[wash[i]]) continue;
+      band_made[wash[i]] = true;
+      // The band (all its blobs) with its tapering ends: ink within r of the
+      // thick core.
+      cv::Mat band = cv::Mat::zeros(labels.size(), CV_8U);
+      for (int j = i; j < n; ++j)
+        if (wash[j] == wash[i]) band.setTo(255, labels == j);
+      cv::Mat grown_band;
+      cv::dilate(
+          band, grown_band,
+          cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * static_cast<int>(r) + 1,
+                                                                2 * static_cast<int>(r) + 1)));
+      out.wash_bands.push_back(grown_band & ink_mask);
+      continue;
+    }
     cv::Mat comp = labels == i;
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(comp, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
     if (contours.empty()) continue;
-    if (o.wash_elongation > 0) {
-      std::vector<cv::Point> all;
-      for (const auto& c : contours) all.insert(all.end(), c.begin(), c.end());
-      const cv::RotatedRect box = cv::minAreaRect(all);
-      const double length = std::max(box.size.width, box.size.height);
-      const double thickness = stats.at<int>(i, cv::CC_STAT_AREA) / std::max(length, 1.0);
-      double nearest_edge = 0;
-      cv::minMaxLoc(to_edge, &nearest_edge, nullptr, nullptr, nullptr, comp);
-      if (length >= o.wash_elongation * thickness && thickness <= o.max_wash_width &&
-          nearest_edge > o.max_stroke_width / 2.0 + 2.0) {
-        // The band with its tapering ends (ink within r of the thick core).
-        cv::Mat grown_band;
-        cv::dilate(
-            comp, grown_band,
-            cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * static_cast<int>(r) + 1,
-                                                                  2 * static_cast<int>(r) + 1)));
-        out.wash_bands.push_back(grown_band & ink_mask);
-        continue;
-      }
-    }
     removed |= comp;
     cv::Rect bounds(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
                     stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));

@@ -19,6 +19,15 @@ struct InkMassOptions {
   /// mass, unless it touches the edge of the flow region (a bank does). 0 = never.
   double wash_elongation = 6.0;
   double max_wash_width = 70.0;  ///< wash strokes are never thicker than this, pixels
+  /// A thick blob whose ink streaks along its length is a wash band at
+  /// streak_elongation instead of wash_elongation: the streak is
+  /// (G_across - G_along) / (G_across + G_along), the density gradient's energy
+  /// across and along the blob's long axis inside it (a brush drawn along the
+  /// water leaves streaks; a rock's texture strokes do not). Streaky blobs
+  /// within max_stroke_width / 2 of each other are judged as one band, so that
+  /// a band whose ink thins at a neck stays one. Needs the density; 0 = off.
+  double min_streak = 0.5;
+  double streak_elongation = 3.0;  ///< the elongation a streaky band needs
   /// A mass's outline runs where its ink's density falls to this fraction of
   /// its median (the half-coverage edge; the outermost 2 px only), when the
   /// density is given. 0 = the ink mask's own edge.
@@ -39,6 +48,12 @@ struct InkMassOptions {
        "region's edge (0 = never)"});
     v("max_wash_width", max_wash_width,
       {"px", Range::at_least(0), "wash strokes are never thicker than this"});
+    v("min_streak", min_streak,
+      {"", Range::between(0, 1),
+       "a thick blob whose density streaks along its length this strongly is judged a wash "
+       "band at streak_elongation (0 = off)"});
+    v("streak_elongation", streak_elongation,
+      {"", Range::at_least(0), "the elongation a streaky wash band needs"});
     v("edge_fraction", edge_fraction,
       {"", Range::between(0, 1),
        "a mass's outline runs where its density falls to this fraction of its median (0 = the "

@@ -34,7 +34,13 @@ std::unique_ptr<pipeline::AnimationScene> prepare(const test::RealPainting& r) {
 class RealPaintings : public testing::TestWithParam<std::string> {};
 
 TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
-  const test::RealPainting r = test::load_real_painting(GetParam());
+  test::RealPainting r = test::load_real_painting(GetParam());
+  // REAL_GROW=k (pixels) scores every painting with its rectangle grown by
+  // k on every side (shrunk when negative): how much the figures depend on
+  // the rectangle a user types (README, Known limits). The bounds below are
+  // for the label's rectangle.
+  if (const char* g = std::getenv("REAL_GROW"))
+    test::use_rectangle(r, test::grown_rectangle(r, std::atoi(g)));
   const auto scene = prepare(r);
   // What moves: the animated strokes' meshes in their painted places and
   // the water whose texture moves.

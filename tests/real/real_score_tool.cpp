@@ -1,9 +1,10 @@
 // Development tool (not a test): extraction + water identification on the
 // labelled real set, ink-level scores per painting, and overlays
 // (water strokes blue, still strokes red, estimated water tinted) into a folder.
-//   real_score OUT [NAME x,y,w,h]: with NAME and a rectangle, only that
-//   painting, scored with that rectangle instead of its label's (how much
-//   the result depends on the rectangle a user types).
+//   real_score OUT [NAME x,y,w,h | NAME k]: with NAME and a rectangle, only
+//   that painting, scored with that rectangle instead of its label's, or with
+//   the label's grown by k pixels on every side (shrunk when negative): how
+//   much the result depends on the rectangle a user types.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,20 +28,17 @@ int main(int argc, char** argv) {
     if (!only.empty() && name != only) continue;
     test::RealPainting p = test::load_real_painting(name);
     if (!only.empty()) {
-      int x = 0, y = 0, w = 0, h = 0;
-      if (std::sscanf(argv[3], "%d,%d,%d,%d", &x, &y, &w, &h) != 4 || w <= 0 || h <= 0) {
-        std::fprintf(stderr, "real_score: bad rectangle '%s' (x,y,w,h)\n", argv[3]);
+      int x = 0, y = 0, w = 0, h = 0, by = 0;
+      char rest = 0;
+      if (std::sscanf(argv[3], "%d,%d,%d,%d", &x, &y, &w, &h) == 4 && w > 0 && h > 0) {
+        test::use_rectangle(p, {x, y, w, h});
+      } else if (std::sscanf(argv[3], "%d%c", &by, &rest) == 1) {
+        test::use_rectangle(p, test::grown_rectangle(p, by));
+      } else {
+        std::fprintf(stderr, "real_score: bad rectangle '%s' (x,y,w,h, or pixels to grow by)\n",
+                     argv[3]);
         return 2;
       }
-      // Land within the new rectangle (the label's dont_care kept out).
-      cv::Mat old_rect(p.painting.size(), CV_8U, cv::Scalar(0)), new_rect = old_rect.clone();
-      old_rect(cv::Rect(p.rect.x, p.rect.y, p.rect.width, p.rect.height) &
-               cv::Rect(0, 0, old_rect.cols, old_rect.rows))
-          .setTo(255);
-      p.rect = {x, y, w, h};
-      new_rect(cv::Rect(x, y, w, h) & cv::Rect(0, 0, new_rect.cols, new_rect.rows)).setTo(255);
-      const cv::Mat dont_care = old_rect & ~p.water & ~p.land;
-      p.land = new_rect & ~p.water & ~dont_care;
     }
     FlowRegions regions;
     regions.rects.push_back(p.rect);

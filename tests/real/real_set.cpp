@@ -36,6 +36,25 @@ cv::Mat fill(const nlohmann::json& polys, cv::Size size, const std::string& src)
 }
 }  // namespace
 
+void use_rectangle(RealPainting& p, const Rect& rect) {
+  const cv::Rect image(0, 0, p.painting.cols, p.painting.rows);
+  cv::Mat old_rect(p.painting.size(), CV_8U, cv::Scalar(0)), new_rect = old_rect.clone();
+  old_rect(cv::Rect(p.rect.x, p.rect.y, p.rect.width, p.rect.height) & image).setTo(255);
+  const cv::Rect r = cv::Rect(rect.x, rect.y, rect.width, rect.height) & image;
+  new_rect(r).setTo(255);
+  const cv::Mat dont_care = old_rect & ~p.water & ~p.land;
+  p.rect = {r.x, r.y, r.width, r.height};
+  p.water &= new_rect;
+  p.land = new_rect & ~p.water & ~dont_care;
+}
+
+Rect grown_rectangle(const RealPainting& p, int by) {
+  const int x0 = std::max(0, p.rect.x - by), y0 = std::max(0, p.rect.y - by);
+  const int x1 = std::min(p.painting.cols, p.rect.x + p.rect.width + by);
+  const int y1 = std::min(p.painting.rows, p.rect.y + p.rect.height + by);
+  return {x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0)};
+}
+
 RealPainting load_real_painting(const std::string& name) {
   const std::string path = real_set_dir() + "/" + name + ".json";
   const nlohmann::json j = read_json_file(path);

@@ -43,6 +43,15 @@ std::vector<std::string> real_set_names();
 /// Loads one painting and its labels.
 RealPainting load_real_painting(const std::string& name);
 
+/// Scores p as if the user had typed rect instead of the label's rectangle:
+/// the land becomes what lies inside rect and is neither water nor the
+/// label's dont_care, and the water outside rect (which cannot move) leaves
+/// the score. rect is clipped to the painting; painting pixels.
+void use_rectangle(RealPainting& p, const Rect& rect);
+/// The label's rectangle grown by by pixels on every side (shrunk when
+/// negative), clipped to the painting.
+Rect grown_rectangle(const RealPainting& p, int by);
+
 /// Writes the painting and a project for it (its rectangle and direction,
 /// every other parameter at its default) into a temporary folder named
 /// after tag and the painting; returns the project file's path.

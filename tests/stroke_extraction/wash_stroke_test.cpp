@@ -18,14 +18,21 @@ constexpr double kPi = 3.14159265358979323846;
 /// density) 36 px in the middle, tapering to nothing over the last 60 px.
 struct Band {
   double x0, x1, cy;
+  /// Optional neck: between neck_x0 and neck_x1 the band is only neck_width wide.
+  double neck_x0 = 0, neck_x1 = 0, neck_width = 0;
   double centre(double x) const { return cy + 6.0 * std::sin(2 * kPi * (x - x0) / (x1 - x0)); }
   double width(double x) const {
     const double e = std::min(x - x0, x1 - x);
+    if (x >= neck_x0 && x <= neck_x1) return neck_width;
     return 36.0 * std::clamp(e / 60.0, 0.0, 1.0);
   }
 };
 
-cv::Mat paint(const std::vector<Band>& bands, cv::Size size) {
+/// How the ink varies inside a band: flat, streaks along it (a brush drawn
+/// along the water) or texture strokes across it (a rock's cun), 6 px apart.
+enum class Grain { kFlat, kStreaks, kAcross };
+
+cv::Mat paint(const std::vector<Band>& bands, cv::Size size, Grain grain = Grain::kFlat) {
   cv::Mat img(size, CV_8UC3, cv::Scalar(205, 225, 235));
   cv::Mat ink = cv::Mat::zeros(size, CV_32F);
   for (const auto& b : bands)
@@ -36,7 +43,9 @@ cv::Mat paint(const std::vector<Band>& bands, cv::Size size) {
         if (half <= 0) continue;
         const double d = std::abs(y - b.centre(x));
         // Soft edge: 0.55 inside, falling through half density at |d| = half.
-        const double a = 0.55 / (1.0 + std::exp((d - half) / 1.5));
+        double a = 0.55 / (1.0 + std::exp((d - half) / 1.5));
+        if (grain == Grain::kStreaks) a *= 0.75 + 0.25 * std::sin(2 * kPi * (y - b.centre(x)) / 6);
+        if (grain == Grain::kAcross) a *= 0.75 + 0.25 * std::sin(2 * kPi * x / 6);
         ink.at<float>(y, x) = std::max<float>(ink.at<float>(y, x), a);
       }
   for (int y = 0; y < size.height; ++y)
@@ -76,6 +85,48 @@ TEST(WashStroke, BandAlongTheRegionEdgeIsAnObstacle) {
   const StrokeSet set = extract_strokes(img, {}, {});
   EXPECT_EQ(set.obstacles.size(), 1u);
   for (const auto& s : set.strokes) EXPECT_LT(s.mean_width, 20.0);
+}
+
+// A band whose thick core thins at a neck splits into two blobs, each less
+// than streak_elongation (3) times longer than thick. Its ink streaks along it,
+// so the two are judged together (issue 11: on Lan Ying's lake a 20-px larger
+// rectangle split the widest band so and turned it into a mass).
+TEST(WashStroke, AStreakyBandThatThinsAtANeckIsOneWashStroke) {
+  Band band{60, 300, 120};
+  band.neck_x0 = 165, band.neck_x1 = 195, band.neck_width = 14;
+  const cv::Mat img = paint({band}, {360, 240}, Grain::kStreaks);
+  const StrokeSet set = extract_strokes(img, {}, {});
+  EXPECT_TRUE(set.obstacles.empty());
+  EXPECT_EQ(set.params["masses"]["wash_strokes_found"].get<int>(), 1);
+  double longest = 0;
+  for (const auto& s : set.strokes) longest = std::max(longest, s.length);
+  EXPECT_GT(longest, 0.85 * (band.x1 - band.x0));
+  // Judged by elongation alone, both halves are masses.
+  ExtractOptions plain;
+  plain.masses.min_streak = 0;
+  EXPECT_EQ(extract_strokes(img, {}, plain).obstacles.size(), 2u);
+}
+
+// The same shape drawn with texture strokes across it (a rock's cun) stays two masses.
+TEST(WashStroke, TheSameShapeWithStrokesAcrossItStaysAMass) {
+  Band band{60, 300, 120};
+  band.neck_x0 = 165, band.neck_x1 = 195, band.neck_width = 14;
+  const cv::Mat img = paint({band}, {360, 240}, Grain::kAcross);
+  const StrokeSet set = extract_strokes(img, {}, {});
+  EXPECT_EQ(set.obstacles.size(), 2u);
+  EXPECT_EQ(set.params["masses"]["wash_strokes_found"].get<int>(), 0);
+}
+
+// A band that comes within a few pixels of the region's edge without
+// reaching it is not a bank running off the region.
+TEST(WashStroke, ABandNearTheRegionsEdgeIsStillAWashStroke) {
+  const Band band{60, 460, 120};
+  const cv::Mat img = paint({band}, {520, 240});
+  FlowRegions regions;
+  regions.rects.push_back({0, 0, 520, 156});  // 8-10 px below the band
+  const StrokeSet set = extract_strokes(img, regions, {});
+  EXPECT_TRUE(set.obstacles.empty());
+  EXPECT_EQ(set.params["masses"]["wash_strokes_found"].get<int>(), 1);
 }
 
 TEST(WashStroke, FitFollowsTheBand) {
