@@ -27,6 +27,16 @@ StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& f,
   auto stop = [&](const Vec2& p) { return f.blocked(p, blocked) || (inside && !inside(p)); };
   INKFLOW_CHECK_GE(control.size(), 2u);
   const double spacing = std::max(1.0, polyline_length(control) / (control.size() - 1));
+  // How much of a step the moving end can take: it is checked every
+  // sub_step px along the way (a whole step is the control spacing, tens to
+  // hundreds of px, and may not jump an obstacle), and stops before the
+  // first position that is blocked. along(s): the end after a fraction s.
+  const int subs = std::max(1, static_cast<int>(std::ceil(spacing / o.sub_step)));
+  auto free_fraction = [&](const auto& along) {
+    for (int i = 1; i <= subs; ++i)
+      if (stop(along(static_cast<double>(i) / subs))) return static_cast<double>(i - 1) / subs;
+    return 1.0;
+  };
   // Forward: the head moves along the field, the others take their successor's place.
   std::vector<Polyline> fwd{control};
   std::vector<double> tf{0.0};
@@ -35,12 +45,17 @@ StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& f,
     const Vec2 u = f.sample(p.back());
     const double speed = norm(u);
     if (speed < o.min_speed) break;
+    const Vec2 head = p.back();
+    const double a = free_fraction([&](double s) { return head + u * (s * spacing / speed); });
+    if (a <= 0) break;
+    // A whole step takes each point to its successor's place; a part of one
+    // (the head reaching an obstacle or the region's edge) goes that part.
     Polyline q(p.size());
-    for (std::size_t k = 0; k + 1 < p.size(); ++k) q[k] = p[k + 1];
-    q.back() = p.back() + u * (spacing / speed);
-    if (stop(q.back())) break;
+    for (std::size_t k = 0; k + 1 < p.size(); ++k) q[k] = p[k] + (p[k + 1] - p[k]) * a;
+    q.back() = head + u * (a * spacing / speed);
     fwd.push_back(std::move(q));
-    tf.push_back(tf.back() + spacing / speed);
+    tf.push_back(tf.back() + a * spacing / speed);
+    if (a < 1) break;
   }
   // Backward: the tail moves against the field, the others take their predecessor's place.
   std::vector<Polyline> back;
@@ -51,14 +66,17 @@ StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& f,
     const Vec2 u = f.sample(p.front());
     const double speed = norm(u);
     if (speed < o.min_speed) break;
+    const Vec2 tail = p.front();
+    const double a = free_fraction([&](double s) { return tail - u * (s * spacing / speed); });
+    if (a <= 0) break;
     Polyline q(p.size());
-    for (std::size_t k = p.size() - 1; k > 0; --k) q[k] = p[k - 1];
-    q.front() = p.front() - u * (spacing / speed);
-    if (stop(q.front())) break;
-    t -= spacing / speed;
+    for (std::size_t k = p.size() - 1; k > 0; --k) q[k] = p[k] + (p[k - 1] - p[k]) * a;
+    q.front() = tail - u * (a * spacing / speed);
+    t -= a * spacing / speed;
     back.push_back(q);
     tb.push_back(t);
     p = std::move(q);
+    if (a < 1) break;
   }
   StrokeTrack tr;
   for (std::size_t k = back.size(); k-- > 0;) {

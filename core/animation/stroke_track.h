@@ -17,6 +17,9 @@ namespace inkflow {
 struct StrokeTrackOptions {
   double max_frames = 400;  ///< how far back and forward to trace, frames
   double min_speed = 0.02;  ///< slower than this (px/frame) the stroke stops
+  /// The moving end is checked this often along each step, pixels: it stops
+  /// before an obstacle or the region's edge, part-way through a step.
+  double sub_step = 4.0;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -24,6 +27,9 @@ struct StrokeTrackOptions {
     v("max_frames", max_frames, {"frames", Range::above(0), "how far back and forward to trace"});
     v("min_speed", min_speed,
       {"px/frame", Range::at_least(0), "slower than this the stroke stops"});
+    v("sub_step", sub_step,
+      {"px", Range::between(0.25, 1000),
+       "the moving end is checked this often along a step; it stops part-way at an obstacle"});
   }
 };
 
@@ -44,7 +50,8 @@ struct StrokeTrack {
 /// (obstacles, circulating regions; may be empty); inside: where the stroke
 /// may go, painting pixels (its destined region; empty = anywhere in the
 /// field); each snake step moves the head (forward) or the tail (backward) by
-/// the mean control spacing.
+/// the mean control spacing, the last one only as far as the way is free
+/// (checked every options.sub_step px).
 StrokeTrack build_stroke_track(const Polyline& control, const FlowGrid& field,
                                const std::vector<unsigned char>& blocked,
                                const StrokeTrackOptions& options = {},

@@ -55,6 +55,30 @@ Rect grown_rectangle(const RealPainting& p, int by) {
   return {x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0)};
 }
 
+void rescale(RealPainting& p, double scale) {
+  INKFLOW_CHECK(scale > 0);
+  const cv::Size size(std::max(1, cvRound(p.painting.cols * scale)),
+                      std::max(1, cvRound(p.painting.rows * scale)));
+  cv::Mat painting;
+  cv::resize(p.painting, painting, size, 0, 0, scale < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
+  cv::Mat water, land, ink_old;
+  cv::resize(p.water, water, size, 0, 0, cv::INTER_NEAREST);
+  cv::resize(p.land, land, size, 0, 0, cv::INTER_NEAREST);
+  p.painting = painting;
+  p.water = water;
+  p.land = land;
+  p.rect = {cvRound(p.rect.x * scale), cvRound(p.rect.y * scale), cvRound(p.rect.width * scale),
+            cvRound(p.rect.height * scale)};
+  p.rect.width = std::min(p.rect.width, size.width - p.rect.x);
+  p.rect.height = std::min(p.rect.height, size.height - p.rect.y);
+  const InkDensity d = compute_ink_density(p.painting);
+  const double floor = std::max(0.06, 3 * d.noise);
+  p.ink = d.density.clone();
+  p.ink.setTo(0.f, d.density < floor);
+  for (Polyline& line : p.water_strokes)
+    for (Vec2& v : line) v = v * scale;
+}
+
 RealPainting load_real_painting(const std::string& name) {
   const std::string path = real_set_dir() + "/" + name + ".json";
   const nlohmann::json j = read_json_file(path);

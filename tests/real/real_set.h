@@ -52,6 +52,11 @@ void use_rectangle(RealPainting& p, const Rect& rect);
 /// negative), clipped to the painting.
 Rect grown_rectangle(const RealPainting& p, int by);
 
+/// p as if scanned at scale times its resolution: the painting resampled
+/// (area when shrinking, cubic when enlarging), labels and rectangle scaled,
+/// the ink weight recomputed from the resampled painting.
+void rescale(RealPainting& p, double scale);
+
 /// Writes the painting and a project for it (its rectangle and direction,
 /// every other parameter at its default) into a temporary folder named
 /// after tag and the painting; returns the project file's path.

@@ -36,6 +36,29 @@ TEST(StrokeTrack, FollowsTheFieldAndStopsAtObstacles) {
   EXPECT_GE(t.steps.front().front().x, 0.0);                   // nor off the region
 }
 
+// A long stroke's step is its control spacing (here 150 px). Its head goes
+// as far as the way is free, part-way through the last step, and no step
+// jumps a thin wall (issue 11: Lan Ying's widest band, scanned at 1.25 times
+// the size, could not take one whole step and stayed still).
+TEST(StrokeTrack, TheLastStepGoesPartWayAndNoStepJumpsAWall) {
+  const FlowGrid f = uniform({0, 0, 800, 600}, {1.5, 0});
+  std::vector<unsigned char> blocked(f.size(), 0);
+  for (int j = 0; j < f.ny; ++j) blocked[f.index(50, j)] = 1;  // a 10-px wall at x = 500..510
+  const StrokeTrack t = build_stroke_track({{100, 300}, {250, 300}, {400, 300}}, f, blocked);
+  double head = 0;
+  for (const auto& p : t.steps) head = std::max(head, p.back().x);
+  EXPECT_LT(head, 500.0);  // never through the wall
+  EXPECT_GT(head, 490.0);  // but up to it: 90 px, where a whole step is 150
+  EXPECT_NEAR(t.t_max(), (head - 400.0) / 1.5, 1e-6);
+  // The other points went the same part of the way to their successors.
+  EXPECT_NEAR(t.steps.back()[1].x - 250.0, head - 400.0, 1e-6);
+  // Checked only at whole steps, the head jumps the wall.
+  StrokeTrackOptions whole;
+  whole.sub_step = 1000;
+  const StrokeTrack w = build_stroke_track({{100, 300}, {250, 300}, {400, 300}}, f, blocked, whole);
+  EXPECT_GT(w.steps.back().back().x, 510.0);
+}
+
 double mean_radius(const Polyline& p, const Vec2& c) {
   double r = 0;
   for (const Vec2& q : p) r += distance(q, c);
