@@ -123,6 +123,8 @@ Command add_extract_command(CLI::App& app) {
               << " water, " << set.strokes.size() - id.water_strokes << " still) and "
               << set.obstacles.size() << " obstacle candidates from " << a->painting << " -> "
               << a->out << "\n";
+    if (const std::string note = direction_note(direction, id.direction); !note.empty())
+      std::cout << note << "\n";
     if (id.water_strokes == 0) std::cout << kBlankWater << "\n";
     return 0;
   };

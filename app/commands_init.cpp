@@ -110,6 +110,9 @@ Command add_init_command(CLI::App& app) {
               << (p.strokes.empty() ? "" : ", strokes cached in " + p.strokes)
               << "): " << w.water_strokes << " water strokes of " << w.strokes.strokes.size()
               << "\n";
+    if (const std::string note = direction_note(p.field.direction, w.water_direction);
+        !note.empty())
+      std::cout << note << "\n";
     if (w.water_strokes == 0) std::cout << kBlankWater << "\n";
     return 0;
   };

@@ -157,11 +157,48 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
   return out;
 }
 
+/// The flow direction given, or the painted lines' orientation when it
+/// differs by more than min_direction_correction (see WaterStrokeOptions);
+/// unit, with the given sense.
+Vec2 painted_direction(const StrokeSet& set, const Vec2& given, bool perpendicular,
+                       const WaterStrokeOptions& o) {
+  const Vec2 flow = normalized(given);
+  if (o.min_direction_correction >= 90) return flow;
+  const Vec2 typed = perpendicular ? perp(flow) : flow;  // the lines' orientation typed
+  const double cos_aligned = std::cos(o.aligned_deg * M_PI / 180.0);
+  // The lines within aligned_deg of the estimate; their mean axis is the
+  // next estimate (three rounds: which lines count depends on it).
+  Vec2 along = typed;
+  for (int round = 0; round < 3; ++round) {
+    double c2 = 0, s2 = 0;
+    for (const SkeletalStroke& s : set.strokes) {
+      if (s.skeleton.size() < 2 || s.length < o.min_length) continue;
+      if (s.mean_width <= 0 || s.length / s.mean_width < o.min_aspect) continue;
+      if (distance(s.skeleton.front(), s.skeleton.back()) < o.min_straightness * s.length) continue;
+      const Vec2 axis = principal_axis(s.skeleton);
+      if (std::abs(dot(axis, along)) < cos_aligned) continue;
+      const double a = 2 * std::atan2(axis.y, axis.x);
+      c2 += s.length * std::cos(a);
+      s2 += s.length * std::sin(a);
+    }
+    if (c2 == 0 && s2 == 0) break;
+    const double m = 0.5 * std::atan2(s2, c2);
+    const Vec2 axis(std::cos(m), std::sin(m));
+    along = dot(axis, along) < 0 ? axis * -1.0 : axis;
+  }
+  // Lines that drifted out of reach of the typed direction do not count.
+  if (std::abs(dot(along, typed)) < cos_aligned) return flow;
+  const double off = std::acos(std::clamp(dot(along, typed), -1.0, 1.0)) * 180.0 / M_PI;
+  if (off <= o.min_direction_correction) return flow;
+  // Back from the lines' orientation to the flow (perp(perp(v)) = -v).
+  return perpendicular ? perp(along) * -1.0 : along;
+}
+
 }  // namespace
 
 WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Mat& region,
-                                           StrokeSet& set, const Vec2& direction,
-                                           bool perpendicular, const WaterStrokeOptions& o,
+                                           StrokeSet& set, const Vec2& given, bool perpendicular,
+                                           const WaterStrokeOptions& o,
                                            const cv::Mat& water_override) {
   INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
   INKFLOW_CHECK(region.type() == CV_8UC1 && region.size() == painting.size());
@@ -172,6 +209,8 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   out.water = cv::Mat::zeros(H, W, CV_8U);
   out.ink = cv::Mat::zeros(H, W, CV_8U);
   out.features.resize(set.strokes.size());
+  const Vec2 direction = painted_direction(set, given, perpendicular, o);
+  out.direction = direction;
   const cv::Rect rb = cv::boundingRect(region);
   if (rb.empty()) return out;
   // Ink and its roughness in a crop round the region (with context for the paper).

@@ -58,6 +58,12 @@ struct WaterStrokeOptions {
   /// (the outline of a spit, sandbar or bank: sand, mineral green or a wash
   /// on one side, water on the other), not a ripple. 0 = off.
   double max_side_contrast = 9.0;
+  /// The direction a user types is rough. The painted lines that run within
+  /// aligned_deg of it (at least min_length long, min_aspect elongated and
+  /// min_straightness straight) give its orientation exactly: their
+  /// length-weighted mean axis replaces the given one for every test here
+  /// when the two differ by more than this many degrees. 90 = never.
+  double min_direction_correction = 5.0;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -104,6 +110,10 @@ struct WaterStrokeOptions {
       {"", Range::between(0, 1),
        "a whirl's rings are water only when at most this fraction of its eye is inked (1 = no "
        "check)"});
+    v("min_direction_correction", min_direction_correction,
+      {"deg", Range::between(0, 90),
+       "the painted lines' mean orientation replaces the given direction when they differ by "
+       "more than this (90 = never)"});
     v("max_side_contrast", max_side_contrast,
       {"", Range::between(0, 200),
        "a line whose two sides' paper differ by more than this delta E is a boundary (spit, bank "
@@ -127,11 +137,15 @@ struct WaterIdentification {
   cv::Mat ink;    ///< CV_8UC1 painting-sized, 255 = ink (segment_ink) round the region
   std::vector<WaterStrokeFeatures> features;  ///< one per stroke
   int water_strokes = 0;
+  /// The flow direction the tests used (unit; the given one, or the painted
+  /// lines' when they differ by more than min_direction_correction).
+  Vec2 direction;
 };
 
 /// Identifies the water strokes of a set extracted from painting (CV_8UC3
 /// BGR) inside region (CV_8UC1 painting-sized, 255 = flow region).
-/// direction: global flow direction (x right, y down); perpendicular: the
+/// direction: global flow direction (x right, y down), corrected to the
+/// painted lines' orientation (min_direction_correction); perpendicular: the
 /// painter's strokes run across it. water_override: CV_8UC1 painting-sized
 /// water mask given by the user (empty = estimate it). Sets every stroke's
 /// `water` flag in set and returns the mask and each stroke's features.

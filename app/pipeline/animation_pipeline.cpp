@@ -134,6 +134,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
       painting, region, identified, p.field.direction, across, options.water, drawn);
   out.water = id.water;
   out.ink = id.ink;
+  out.water_direction = id.direction;
   for (const auto& s : out.strokes.strokes) out.water_strokes += s.water;
   return out;
 }

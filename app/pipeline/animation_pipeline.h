@@ -66,6 +66,9 @@ struct StrokeWater {
   cv::Mat water;  ///< CV_8UC1 painting-sized, 255 = water
   cv::Mat ink;    ///< CV_8UC1 painting-sized, 255 = ink
   int water_strokes = 0;
+  /// The direction water was identified along (unit): the project's, or the
+  /// painted lines' where they differ (extraction.water.min_direction_correction).
+  Vec2 water_direction;
 };
 StrokeWater strokes_and_water(const Project& project, const std::string& project_path,
                               const cv::Mat& painting, const FlowRegions& regions,

@@ -2,7 +2,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/error.h"
@@ -95,6 +97,20 @@ std::vector<Scribble> read_scribbles_file(const std::string& path, int width, in
     out.push_back(std::move(s));
   }
   return out;
+}
+
+std::string direction_note(const Vec2& given, const Vec2& used) {
+  const double a = std::atan2(given.y, given.x) * 180.0 / M_PI;
+  const double b = std::atan2(used.y, used.x) * 180.0 / M_PI;
+  double d = std::abs(a - b);
+  d = std::min(d, 360.0 - d);
+  if (d < 0.5) return "";
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "the painted lines run at %.1f deg (y down); water was told along them, not "
+                "along the direction given (%.1f deg)",
+                b, a);
+  return text;
 }
 
 }  // namespace inkflow::pipeline

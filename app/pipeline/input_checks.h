@@ -40,6 +40,11 @@ void check_picture_output(const std::string& path);
 /// the project file itself, its painting, cached strokes and obstacle mask.
 std::vector<std::string> project_inputs(const Project& project, const std::string& path);
 
+/// What the commands say when the water was identified along the painted
+/// lines' orientation (used) instead of the direction typed (given): one
+/// line, or "" when they agree within half a degree.
+std::string direction_note(const Vec2& given, const Vec2& used);
+
 /// What the commands say when a region holds no water strokes (issue 11).
 inline constexpr const char* kBlankWater =
     "no water strokes found; the water is left blank (it stays still; transfer stroke groups "

@@ -178,6 +178,9 @@ printf '[[10,10],[300,12],[290,220],[15,210]]' >"$tmp/poly.json"
 expect 0 "init --polygon" -- "$bin" init "$tmp/p.png" --polygon "$tmp/poly.json" -o "$tmp/out/polyproj.json" --water-png "$tmp/out/water.png"
 grep -q '"polygons"' "$tmp/out/polyproj.json" && [ -s "$tmp/out/water.png" ] || { echo "FAIL: init --polygon wrote no polygon or no water picture"; fails=$((fails + 1)); }
 grep -q "water strokes of" "$tmp/stdout" || { echo "FAIL: init does not report the water strokes"; fails=$((fails + 1)); }
+# A direction typed 22 degrees off the painted lines: water is told along the lines, and init says so.
+expect 0 "init: a rough direction" -- "$bin" init "$tmp/p.png" --direction 1,0.4 -o "$tmp/out/rough.json"
+grep -q "the painted lines run at" "$tmp/stdout" || { echo "FAIL: init does not say it took the painted lines' orientation"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
 printf '[[10,10],[300,12]]' >"$tmp/badpoly.json"
 expect 2 "init: a polygon of two points" -- "$bin" init "$tmp/p.png" --polygon "$tmp/badpoly.json" -o "$tmp/out/bp.json"
 expect_msg "badpoly.json"

@@ -38,9 +38,12 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   // REAL_GROW=k (pixels) scores every painting with its rectangle grown by
   // k on every side (shrunk when negative), REAL_SCALE=s as if scanned at s
   // times the resolution: how much the figures depend on the rectangle a
-  // user types and on the scan's size (README, Known limits). The bounds
+  // user types and on the scan's size (README, Known limits);
+  // REAL_DIRECTION=x,y replaces the flow direction. The bounds
   // below are for the label's rectangle at the crop's own size.
   if (const char* k = std::getenv("REAL_SCALE")) test::rescale(r, std::atof(k));
+  if (const char* d = std::getenv("REAL_DIRECTION"))
+    std::sscanf(d, "%lf,%lf", &r.direction.x, &r.direction.y);
   if (const char* g = std::getenv("REAL_GROW"))
     test::use_rectangle(r, test::grown_rectangle(r, std::atoi(g)));
   const auto scene = prepare(r);

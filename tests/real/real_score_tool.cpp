@@ -5,7 +5,8 @@
 //   that painting, scored with that rectangle instead of its label's, or with
 //   the label's grown by k pixels on every side (shrunk when negative): how
 //   much the result depends on the rectangle a user types. REAL_SCALE=s
-//   scores the set as if scanned at s times the resolution.
+//   scores the set as if scanned at s times the resolution; REAL_DIRECTION=x,y
+//   replaces the flow direction.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -29,6 +30,8 @@ int main(int argc, char** argv) {
     if (!only.empty() && name != only) continue;
     test::RealPainting p = test::load_real_painting(name);
     if (const char* k = std::getenv("REAL_SCALE")) test::rescale(p, std::atof(k));
+    if (const char* d = std::getenv("REAL_DIRECTION"))
+      std::sscanf(d, "%lf,%lf", &p.direction.x, &p.direction.y);
     if (!only.empty()) {
       int x = 0, y = 0, w = 0, h = 0, by = 0;
       char rest = 0;

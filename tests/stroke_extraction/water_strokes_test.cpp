@@ -110,26 +110,69 @@ HandMade hand_made() {
   return h;
 }
 
-TEST(WaterStrokes, RipplesMoveWhileFoliageReedsAndALoneSandbarStay) {
-  const HandMade h = hand_made();
-  const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
-  StrokeSet set = extract_strokes(h.image, {}, {});
-  identify_water_strokes(h.image, region, set, {1, 0}, false);
+/// Length of the lake's strokes and of the others (foliage, reeds, sandbar),
+/// all and those that are water, pixels.
+struct LakeWater {
   double lake_all = 0, lake_water = 0, other_all = 0, other_water = 0;
+  double lake() const { return lake_water / lake_all; }
+  double other() const { return other_water / other_all; }
+};
+LakeWater water_lengths(const HandMade& h, const StrokeSet& set) {
+  LakeWater w;
   for (const auto& s : set.strokes) {
     Vec2 c;
     for (const Vec2& v : s.skeleton) c += v;
     c = c / static_cast<double>(s.skeleton.size());
     const bool in_lake = h.lake.contains(cv::Point(cvRound(c.x), cvRound(c.y)));
-    (in_lake ? lake_all : other_all) += s.length;
-    if (s.water) (in_lake ? lake_water : other_water) += s.length;
+    (in_lake ? w.lake_all : w.other_all) += s.length;
+    if (s.water) (in_lake ? w.lake_water : w.other_water) += s.length;
   }
+  return w;
+}
+
+TEST(WaterStrokes, RipplesMoveWhileFoliageReedsAndALoneSandbarStay) {
+  const HandMade h = hand_made();
+  const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
+  StrokeSet set = extract_strokes(h.image, {}, {});
+  identify_water_strokes(h.image, region, set, {1, 0}, false);
+  const LakeWater w = water_lengths(h, set);
   std::printf("lake: %.0f of %.0f px water; foliage, reeds, sandbar: %.0f of %.0f px water\n",
-              lake_water, lake_all, other_water, other_all);
-  ASSERT_GT(lake_all, 2000);
-  ASSERT_GT(other_all, 500);
-  EXPECT_GE(lake_water / lake_all, 0.9);
-  EXPECT_LE(other_water / other_all, 0.05);
+              w.lake_water, w.lake_all, w.other_water, w.other_all);
+  ASSERT_GT(w.lake_all, 2000);
+  ASSERT_GT(w.other_all, 500);
+  EXPECT_GE(w.lake(), 0.9);
+  EXPECT_LE(w.other(), 0.05);
+}
+
+// A user types the flow's direction roughly. Within aligned_deg of it the
+// painted lines give its orientation (issue 11: on Lan Ying's lake a
+// direction 17 degrees off lost half the water's ink: the water mask's and
+// the tests' "along the flow" took the typed direction as exact).
+TEST(WaterStrokes, ADirectionTypedRoughlyTakesThePaintedLinesOrientation) {
+  const HandMade h = hand_made();
+  const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
+  const StrokeSet extracted = extract_strokes(h.image, {}, {});
+  for (const double deg : {-25.0, 15.0, 25.0}) {
+    const Vec2 typed(std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180));
+    StrokeSet set = extracted;
+    const WaterIdentification id = identify_water_strokes(h.image, region, set, typed, false);
+    const LakeWater w = water_lengths(h, set);
+    const double lake = w.lake(), other = w.other();
+    std::printf("typed %+.0f deg: used %.1f deg; lake %.2f water, others %.2f\n", deg,
+                std::atan2(id.direction.y, id.direction.x) * 180 / M_PI, lake, other);
+    EXPECT_NEAR(std::atan2(id.direction.y, id.direction.x), 0.0, 2.0 * M_PI / 180) << deg;
+    EXPECT_GE(lake, 0.9) << deg;
+    EXPECT_LE(other, 0.05) << deg;
+    WaterStrokeOptions as_typed;
+    as_typed.min_direction_correction = 90;
+    StrokeSet raw = extracted;
+    identify_water_strokes(h.image, region, raw, typed, false, as_typed);
+    const double lake_as_typed = water_lengths(h, raw).lake();
+    std::printf("  as typed: lake %.2f water\n", lake_as_typed);
+    if (std::abs(deg) >= 25) {
+      EXPECT_LT(lake_as_typed, 0.5) << deg;  // what it fixes
+    }
+  }
 }
 
 /// A lake of near-parallel ripple lines with a spit lying in it along the
