@@ -11,6 +11,7 @@
 #include "core/polygon_mask.h"
 #include "stroke_extraction/ink_density.h"
 #include "stroke_extraction/ink_segmentation.h"
+#include "stroke_extraction/skeletal_stroke_fit.h"
 
 namespace inkflow {
 
@@ -192,6 +193,18 @@ Vec2 painted_direction(const StrokeSet& set, const Vec2& given, bool perpendicul
   if (off <= o.min_direction_correction) return flow;
   // Back from the lines' orientation to the flow (perp(perp(v)) = -v).
   return perpendicular ? perp(along) * -1.0 : along;
+}
+
+/// A stroke rebuilt from its skeleton samples [a, b] (inclusive), with the
+/// extraction's fit options.
+SkeletalStroke stroke_piece(const SkeletalStroke& s, std::size_t a, std::size_t b, int id, int W,
+                            int H, const SkeletalStrokeOptions& fit) {
+  const Polyline skel(s.skeleton.begin() + a, s.skeleton.begin() + b + 1);
+  const std::vector<double> width(s.width.begin() + a, s.width.begin() + b + 1);
+  const std::vector<double> ink(s.ink.begin() + a, s.ink.begin() + b + 1);
+  SkeletalStroke piece = fit_skeletal_stroke(skel, width, ink, s.dry_brush_ratio, W, H, fit);
+  piece.id = id;
+  return piece;
 }
 
 }  // namespace
@@ -385,6 +398,59 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     f.water = f.reason.empty();
     set.strokes[k].water = f.water;
     out.water_strokes += f.water;
+  }
+  // Only the water moves: a water stroke's ends out of the water (farther
+  // than its half width and trim_margin from it) are cut off and stay still.
+  if (o.trim_margin >= 0) {
+    cv::Mat outside;  // distance from the water, work frame
+    cv::distanceTransform(~water, outside, cv::DIST_L2, cv::DIST_MASK_5);
+    SkeletalStrokeOptions fit;
+    if (set.params.contains("fit")) {
+      try {  // as extracted; a file from another version falls back to the defaults
+        fit = options_from_json<SkeletalStrokeOptions>(set.params["fit"], "strokes: params.fit");
+      } catch (const InputError&) {
+      }
+    }
+    int next_id = 0;
+    for (const auto& s : set.strokes) next_id = std::max(next_id, s.id + 1);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!set.strokes[k].water || rings.ring[k]) continue;
+      const SkeletalStroke s = set.strokes[k];
+      const std::size_t m = s.skeleton.size();
+      if (m < 3 || s.width.size() != m || s.ink.size() != m) continue;
+      const double reach = 0.5 * s.mean_width + o.trim_margin;
+      auto out_of_water = [&](std::size_t i) {
+        const Vec2 p = s.skeleton[i] - Vec2(work.x, work.y);
+        const int x = std::clamp(static_cast<int>(std::lround(p.x)), 0, outside.cols - 1);
+        const int y = std::clamp(static_cast<int>(std::lround(p.y)), 0, outside.rows - 1);
+        return outside.at<float>(y, x) > reach;
+      };
+      std::size_t a = 0, b = m - 1;
+      while (a < m && out_of_water(a)) ++a;
+      while (b > a && out_of_water(b)) --b;
+      if (a >= b) continue;
+      std::vector<double> arc(m, 0.0);
+      for (std::size_t i = 1; i < m; ++i)
+        arc[i] = arc[i - 1] + distance(s.skeleton[i - 1], s.skeleton[i]);
+      const bool cut_head = a > 0 && arc[a] >= o.trim_min_length;
+      const bool cut_tail = b + 1 < m && arc[m - 1] - arc[b] >= o.trim_min_length;
+      if (!cut_head && !cut_tail) continue;
+      const std::size_t lo = cut_head ? a : 0, hi = cut_tail ? b : m - 1;
+      if (arc[hi] - arc[lo] < o.min_length) continue;  // too little water left: leave it
+      SkeletalStroke kept = stroke_piece(s, lo, hi, s.id, W, H, fit);
+      kept.water = true;
+      set.strokes[k] = std::move(kept);
+      for (const auto& [from, to] : {std::pair{std::size_t{0}, lo}, std::pair{hi, m - 1}}) {
+        if (to <= from) continue;
+        SkeletalStroke end = stroke_piece(s, from, to, next_id++, W, H, fit);
+        end.water = false;
+        set.strokes.push_back(std::move(end));
+        WaterStrokeFeatures ef;
+        ef.length = set.strokes.back().length;
+        ef.reason = "out of the water (cut off a water stroke)";
+        out.features.push_back(ef);
+      }
+    }
   }
   return out;
 }

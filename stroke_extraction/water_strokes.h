@@ -64,6 +64,12 @@ struct WaterStrokeOptions {
   /// length-weighted mean axis replaces the given one for every test here
   /// when the two differ by more than this many degrees. 90 = never.
   double min_direction_correction = 5.0;
+  /// Only the water moves: a water stroke whose end runs out of the water
+  /// (beyond its own half width and this margin, pixels) is cut where it
+  /// leaves; the cut-off end stays still as a stroke of its own. Ends shorter
+  /// than trim_min_length px are left on. trim_margin < 0 = no cutting.
+  double trim_margin = 4.0;
+  double trim_min_length = 10.0;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -110,6 +116,12 @@ struct WaterStrokeOptions {
       {"", Range::between(0, 1),
        "a whirl's rings are water only when at most this fraction of its eye is inked (1 = no "
        "check)"});
+    v("trim_margin", trim_margin,
+      {"px", Range::between(-1, 200),
+       "a water stroke's end beyond its half width and this out of the water is cut off and "
+       "stays still (< 0 = never)"});
+    v("trim_min_length", trim_min_length,
+      {"px", Range::at_least(0), "shorter ends out of the water are left on"});
     v("min_direction_correction", min_direction_correction,
       {"deg", Range::between(0, 90),
        "the painted lines' mean orientation replaces the given direction when they differ by "
@@ -146,7 +158,9 @@ struct WaterIdentification {
 /// BGR) inside region (CV_8UC1 painting-sized, 255 = flow region).
 /// direction: global flow direction (x right, y down), corrected to the
 /// painted lines' orientation (min_direction_correction); perpendicular: the
-/// painter's strokes run across it. water_override: CV_8UC1 painting-sized
+/// painter's strokes run across it. A water stroke's ends that run out of
+/// the water are cut off (trim_margin) and appended to set as still strokes,
+/// with features of their own. water_override: CV_8UC1 painting-sized
 /// water mask given by the user (empty = estimate it). Sets every stroke's
 /// `water` flag in set and returns the mask and each stroke's features.
 WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Mat& region,

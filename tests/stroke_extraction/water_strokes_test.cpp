@@ -300,6 +300,54 @@ TEST(WaterStrokes, ARocksCurledEndIsNoWhirlOnABlankRiver) {
   EXPECT_GT(water_off, 100);  // the check is what keeps them still
 }
 
+// Only the water moves: ripple lines that run on out of the water (here the
+// user's water ends at x = 380, the lines at x = 420-460) are cut where they
+// leave it; the cut-off ends stay still, and no ink is lost.
+TEST(WaterStrokes, ALineRunningOutOfTheWaterIsCutWhereItLeaves) {
+  const HandMade h = hand_made();
+  const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
+  const StrokeSet extracted = extract_strokes(h.image, {}, {});
+  cv::Mat drawn = cv::Mat::zeros(h.image.size(), CV_8U);
+  drawn(cv::Rect(0, 0, 380, 520)).setTo(255);
+  auto lake_length = [&](const StrokeSet& set, bool water) {
+    double len = 0;
+    for (const auto& s : set.strokes)
+      if (s.water == water &&
+          h.lake.contains(cv::Point(cvRound(s.skeleton[0].x), cvRound(s.skeleton[0].y))))
+        len += s.length;
+    return len;
+  };
+  StrokeSet set = extracted;
+  const WaterIdentification id =
+      identify_water_strokes(h.image, region, set, {1, 0}, false, {}, drawn);
+  ASSERT_EQ(id.features.size(), set.strokes.size());
+  int cut = 0;
+  double furthest = 0;
+  for (const auto& s : set.strokes) {
+    if (!s.water) continue;
+    for (const Vec2& v : s.skeleton) furthest = std::max(furthest, v.x);
+  }
+  for (const auto& f : id.features) cut += f.reason.rfind("out of the water", 0) == 0;
+  const double all_before = lake_length(extracted, true) + lake_length(extracted, false);
+  const double all_after = lake_length(set, true) + lake_length(set, false);
+  std::printf("%d ends cut off; water reaches x = %.0f; lake strokes %.0f px before, %.0f after\n",
+              cut, furthest, all_before, all_after);
+  EXPECT_GE(cut, 8);                     // most of the ten ripples
+  EXPECT_LT(furthest, 380 + 3.0 + 4.0);  // half width 1.5 + margin 4 beyond the water, and a step
+  EXPECT_NEAR(all_after, all_before, 0.05 * all_before);
+  EXPECT_GT(lake_length(set, true), 0.5 * all_before);  // the water's part still moves
+  // Without cutting, the whole lines move.
+  WaterStrokeOptions keep;
+  keep.trim_margin = -1;
+  StrokeSet whole = extracted;
+  identify_water_strokes(h.image, region, whole, {1, 0}, false, keep, drawn);
+  double whole_furthest = 0;
+  for (const auto& s : whole.strokes)
+    if (s.water)
+      for (const Vec2& v : s.skeleton) whole_furthest = std::max(whole_furthest, v.x);
+  EXPECT_GT(whole_furthest, 410);
+}
+
 TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
   const HandMade h = hand_made();
   const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
