@@ -34,9 +34,9 @@ Axis long_axis(const std::vector<cv::Point>& points) {
   return {std::max(box.size.width, box.size.height), std::cos(a), std::sin(a)};
 }
 
-std::vector<cv::Point> outline_points(const cv::Mat& comp) {
+std::vector<cv::Point> outline_points(const cv::Mat& comp, cv::Point offset = {}) {
   std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(comp, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  cv::findContours(comp, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, offset);
   std::vector<cv::Point> all;
   for (const auto& c : contours) all.insert(all.end(), c.begin(), c.end());
   return all;
@@ -45,17 +45,14 @@ std::vector<cv::Point> outline_points(const cv::Mat& comp) {
 /// Streak of a blob: (G_across - G_along) / (G_across + G_along), the
 /// density gradient's energy across and along the axis (tx, ty) over the
 /// blob's interior (eroded by 4 px, clear of its own outline's edge).
-double streak(const cv::Mat& comp, const cv::Rect& bounds, const cv::Mat& density, double tx,
+/// comp: the blob's mask over roi of density.
+double streak(const cv::Mat& comp, const cv::Rect& roi, const cv::Mat& density, double tx,
               double ty) {
-  const int pad = 6;
-  const cv::Rect roi =
-      cv::Rect(bounds.x - pad, bounds.y - pad, bounds.width + 2 * pad, bounds.height + 2 * pad) &
-      cv::Rect(0, 0, comp.cols, comp.rows);
   cv::Mat blurred, gx, gy, inner;
   cv::GaussianBlur(density(roi), blurred, cv::Size(), 1.5);
   cv::Sobel(blurred, gx, CV_32F, 1, 0);
   cv::Sobel(blurred, gy, CV_32F, 0, 1);
-  cv::erode(comp(roi), inner, cv::Mat(), {-1, -1}, 4);
+  cv::erode(comp, inner, cv::Mat(), {-1, -1}, 4);
   double along = 0, across = 0;
   for (int y = 0; y < inner.rows; ++y)
     for (int x = 0; x < inner.cols; ++x) {
@@ -78,44 +75,57 @@ std::vector<int> wash_groups(const cv::Mat& labels, const cv::Mat& stats, int n,
   const double r = o.max_stroke_width / 2.0;
   std::vector<bool> plain(n, false), streaky(n, false);
   std::vector<std::vector<cv::Point>> outlines(n);
+  std::vector<cv::Rect> boxes(n);
   for (int i = 1; i < n; ++i) {
     const int area = stats.at<int>(i, cv::CC_STAT_AREA);
     if (area < o.min_mass_area) continue;
-    const cv::Mat comp = labels == i;
+    // (Within the blob's box and a margin: a big scan has many blobs.)
+    const int pad = 6;
+    const cv::Rect roi =
+        cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - pad, stats.at<int>(i, cv::CC_STAT_TOP) - pad,
+                 stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * pad,
+                 stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * pad) &
+        cv::Rect(0, 0, labels.cols, labels.rows);
+    const cv::Mat comp = labels(roi) == i;
     double nearest_edge = 0;
-    cv::minMaxLoc(to_edge, &nearest_edge, nullptr, nullptr, nullptr, comp);
+    cv::minMaxLoc(to_edge(roi), &nearest_edge, nullptr, nullptr, nullptr, comp);
     if (nearest_edge <= 2.0) continue;  // a bank: it runs off the region
-    outlines[i] = outline_points(comp);
+    outlines[i] = outline_points(comp, roi.tl());
     if (outlines[i].empty()) continue;
     const Axis axis = long_axis(outlines[i]);
     const double thickness = area / std::max(axis.length, 1.0);
     if (thickness > o.max_wash_width) continue;
     plain[i] = o.wash_elongation > 0 && axis.length >= o.wash_elongation * thickness;
-    if (o.min_streak > 0 && !density.empty()) {
-      const cv::Rect bounds(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                            stats.at<int>(i, cv::CC_STAT_WIDTH),
-                            stats.at<int>(i, cv::CC_STAT_HEIGHT));
-      streaky[i] = streak(comp, bounds, density, axis.tx, axis.ty) >= o.min_streak;
-    }
+    if (o.min_streak > 0 && !density.empty())
+      streaky[i] = streak(comp, roi, density, axis.tx, axis.ty) >= o.min_streak;
+    if (streaky[i]) boxes[i] = roi;
   }
   int next = 1;
   // Streaky blobs within r of each other form one band when, together, they
   // are streak_elongation times longer than thick.
-  cv::Mat streaks = cv::Mat::zeros(labels.size(), CV_8U);
+  cv::Rect span;  // round all streaky blobs, with room to join them
   for (int i = 1; i < n; ++i)
-    if (streaky[i]) streaks.setTo(255, labels == i);
-  if (cv::countNonZero(streaks) > 0) {
+    if (streaky[i]) span = span.empty() ? boxes[i] : span | boxes[i];
+  if (!span.empty()) {
     // Joined when the ink between them lies within r of them (a neck up to
     // 2 r long).
     const int k = static_cast<int>(std::ceil(r));
+    span = cv::Rect(span.x - k, span.y - k, span.width + 2 * k, span.height + 2 * k) &
+           cv::Rect(0, 0, labels.cols, labels.rows);
+    cv::Mat streaks = cv::Mat::zeros(span.size(), CV_8U);
+    for (int i = 1; i < n; ++i)
+      if (streaky[i]) {
+        const cv::Rect b = boxes[i] - span.tl();
+        streaks(b).setTo(255, labels(boxes[i]) == i);
+      }
     cv::Mat near, near_labels;
     cv::dilate(streaks, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
-    near = (near & ink_mask) | streaks;
+    near = (near & ink_mask(span)) | streaks;
     const int groups = cv::connectedComponents(near, near_labels, 8, CV_32S);
     std::vector<std::vector<int>> members(groups);
     for (int i = 1; i < n; ++i) {
       if (!streaky[i]) continue;
-      const cv::Point p = outlines[i].front();
+      const cv::Point p = outlines[i].front() - span.tl();
       members[near_labels.at<int>(p)].push_back(i);
     }
     for (int g = 1; g < groups; ++g) {
