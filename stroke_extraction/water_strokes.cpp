@@ -39,10 +39,12 @@ Vec2 principal_axis(const Polyline& p) {
   const BSpline line = fit_line(p);
   return normalized(line.control_points.back() - line.control_points.front());
 }
-uchar at_clamped(const cv::Mat& m, const Vec2& p) {
+/// m's value at the pixel nearest p, p clamped to m.
+template <class T = uchar>
+T at_clamped(const cv::Mat& m, const Vec2& p) {
   const int x = std::clamp(static_cast<int>(std::lround(p.x)), 0, m.cols - 1);
   const int y = std::clamp(static_cast<int>(std::lround(p.y)), 0, m.rows - 1);
-  return m.at<uchar>(y, x);
+  return m.at<T>(y, x);
 }
 
 /// Mean of rough over a band round the stroke (outside its own ink), or 0.
@@ -420,10 +422,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       if (m < 3 || s.width.size() != m || s.ink.size() != m) continue;
       const double reach = 0.5 * s.mean_width + o.trim_margin;
       auto out_of_water = [&](std::size_t i) {
-        const Vec2 p = s.skeleton[i] - Vec2(work.x, work.y);
-        const int x = std::clamp(static_cast<int>(std::lround(p.x)), 0, outside.cols - 1);
-        const int y = std::clamp(static_cast<int>(std::lround(p.y)), 0, outside.rows - 1);
-        return outside.at<float>(y, x) > reach;
+        return at_clamped<float>(outside, s.skeleton[i] - Vec2(work.x, work.y)) > reach;
       };
       std::size_t a = 0, b = m - 1;
       while (a < m && out_of_water(a)) ++a;

@@ -35,17 +35,10 @@ class RealPaintings : public testing::TestWithParam<std::string> {};
 
 TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   test::RealPainting r = test::load_real_painting(GetParam());
-  // REAL_GROW=k (pixels) scores every painting with its rectangle grown by
-  // k on every side (shrunk when negative), REAL_SCALE=s as if scanned at s
-  // times the resolution: how much the figures depend on the rectangle a
-  // user types and on the scan's size (README, Known limits);
-  // REAL_DIRECTION=x,y replaces the flow direction. The bounds
-  // below are for the label's rectangle at the crop's own size.
-  if (const char* k = std::getenv("REAL_SCALE")) test::rescale(r, std::atof(k));
-  if (const char* d = std::getenv("REAL_DIRECTION"))
-    std::sscanf(d, "%lf,%lf", &r.direction.x, &r.direction.y);
-  if (const char* g = std::getenv("REAL_GROW"))
-    test::use_rectangle(r, test::grown_rectangle(r, std::atoi(g)));
+  // REAL_SCALE, REAL_DIRECTION and REAL_GROW vary the scan's size, the
+  // direction and the rectangle (test::apply_variations). The bounds below
+  // are for the label's rectangle at the crop's own size.
+  test::apply_variations(r);
   const auto scene = prepare(r);
   // What moves: the animated strokes' meshes in their painted places and
   // the water whose texture moves.

@@ -4,9 +4,8 @@
 //   real_score OUT [NAME x,y,w,h | NAME k]: with NAME and a rectangle, only
 //   that painting, scored with that rectangle instead of its label's, or with
 //   the label's grown by k pixels on every side (shrunk when negative): how
-//   much the result depends on the rectangle a user types. REAL_SCALE=s
-//   scores the set as if scanned at s times the resolution; REAL_DIRECTION=x,y
-//   replaces the flow direction.
+//   much the result depends on the rectangle a user types. REAL_SCALE,
+//   REAL_DIRECTION and REAL_GROW vary every painting (test::apply_variations).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -29,9 +28,7 @@ int main(int argc, char** argv) {
   for (const std::string& name : test::real_set_names()) {
     if (!only.empty() && name != only) continue;
     test::RealPainting p = test::load_real_painting(name);
-    if (const char* k = std::getenv("REAL_SCALE")) test::rescale(p, std::atof(k));
-    if (const char* d = std::getenv("REAL_DIRECTION"))
-      std::sscanf(d, "%lf,%lf", &p.direction.x, &p.direction.y);
+    test::apply_variations(p);
     if (!only.empty()) {
       int x = 0, y = 0, w = 0, h = 0, by = 0;
       char rest = 0;

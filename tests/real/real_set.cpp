@@ -1,6 +1,8 @@
 #include "tests/real/real_set.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
@@ -34,6 +36,14 @@ cv::Mat fill(const nlohmann::json& polys, cv::Size size, const std::string& src)
     list.push_back(json_points(polys[i], src + " " + std::to_string(i)));
   return polygons_mask(list, size);
 }
+/// Ink weight of a painting: its density above the paper's noise, else 0.
+cv::Mat ink_weight(const cv::Mat& painting) {
+  const InkDensity d = compute_ink_density(painting);
+  const double floor = std::max(0.06, 3 * d.noise);
+  cv::Mat ink = d.density.clone();
+  ink.setTo(0.f, d.density < floor);
+  return ink;
+}
 }  // namespace
 
 void use_rectangle(RealPainting& p, const Rect& rect) {
@@ -61,7 +71,7 @@ void rescale(RealPainting& p, double scale) {
                       std::max(1, cvRound(p.painting.rows * scale)));
   cv::Mat painting;
   cv::resize(p.painting, painting, size, 0, 0, scale < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
-  cv::Mat water, land, ink_old;
+  cv::Mat water, land;
   cv::resize(p.water, water, size, 0, 0, cv::INTER_NEAREST);
   cv::resize(p.land, land, size, 0, 0, cv::INTER_NEAREST);
   p.painting = painting;
@@ -71,10 +81,7 @@ void rescale(RealPainting& p, double scale) {
             cvRound(p.rect.height * scale)};
   p.rect.width = std::min(p.rect.width, size.width - p.rect.x);
   p.rect.height = std::min(p.rect.height, size.height - p.rect.y);
-  const InkDensity d = compute_ink_density(p.painting);
-  const double floor = std::max(0.06, 3 * d.noise);
-  p.ink = d.density.clone();
-  p.ink.setTo(0.f, d.density < floor);
+  p.ink = ink_weight(p.painting);
   for (Polyline& line : p.water_strokes)
     for (Vec2& v : line) v = v * scale;
 }
@@ -97,10 +104,7 @@ RealPainting load_real_painting(const std::string& name) {
   const cv::Mat dont_care = fill(j.value("dont_care", nlohmann::json::array()), size, path);
   cv::Mat rect = cv::Mat::zeros(size, CV_8U);
   rect(cv::Rect(p.rect.x, p.rect.y, p.rect.width, p.rect.height)).setTo(255);
-  const InkDensity d = compute_ink_density(p.painting);
-  const double floor = std::max(0.06, 3 * d.noise);
-  p.ink = d.density.clone();
-  p.ink.setTo(0.f, d.density < floor);
+  p.ink = ink_weight(p.painting);
   // Objects (boats, figures): their ink is not water, the paper round it is.
   cv::Mat objects = fill(j.value("objects", nlohmann::json::array()), size, path);
   cv::Mat object_ink = objects & (p.ink > 0);
@@ -113,6 +117,13 @@ RealPainting load_real_painting(const std::string& name) {
         json_points(traced[i], path + ": water_strokes " + std::to_string(i)));
   p.land = rect & ~p.water & ~dont_care;
   return p;
+}
+
+void apply_variations(RealPainting& p) {
+  if (const char* k = std::getenv("REAL_SCALE")) rescale(p, std::atof(k));
+  if (const char* d = std::getenv("REAL_DIRECTION"))
+    std::sscanf(d, "%lf,%lf", &p.direction.x, &p.direction.y);
+  if (const char* g = std::getenv("REAL_GROW")) use_rectangle(p, grown_rectangle(p, std::atoi(g)));
 }
 
 double traced_strokes_moving(const RealPainting& p, const cv::Mat& moving, double reach) {

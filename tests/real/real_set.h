@@ -57,6 +57,12 @@ Rect grown_rectangle(const RealPainting& p, int by);
 /// the ink weight recomputed from the resampled painting.
 void rescale(RealPainting& p, double scale);
 
+/// The variations a developer asks for in the environment, applied in this
+/// order: REAL_SCALE=s (rescale), REAL_DIRECTION=x,y (the flow direction),
+/// REAL_GROW=k (the rectangle grown by k px). How much the figures depend on
+/// what a user types and on the scan's size (README, Known limits).
+void apply_variations(RealPainting& p);
+
 /// Writes the painting and a project for it (its rectangle and direction,
 /// every other parameter at its default) into a temporary folder named
 /// after tag and the painting; returns the project file's path.
