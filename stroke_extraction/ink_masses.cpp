@@ -148,6 +148,67 @@ std::vector<int> wash_groups(const cv::Mat& labels, const cv::Mat& stats, int n,
   return group;
 }
 
+/// The wash bands painted against a mass (a lake's bands laid along a rock's
+/// foot, joined to it by their ink): the parts of the blob comp (a mask over
+/// roi of density) where the density streaks along one direction, i.e. the
+/// structure tensor (Gaussian max_stroke_width / 2) is at least peel_streak
+/// coherent at each pixel and over the whole piece, each piece at least
+/// min_mass_area, streak_elongation times longer than thick along its lines
+/// (within 20 deg) and clear of the region's edge. Empty when too little
+/// mass would remain (less than min_mass_area or a quarter of the blob).
+std::vector<cv::Mat> peel_bands(const cv::Mat& comp, const cv::Rect& roi, const cv::Mat& density,
+                                const cv::Mat& to_edge, const InkMassOptions& o) {
+  std::vector<cv::Mat> out;
+  cv::Mat blurred, gx, gy;
+  cv::GaussianBlur(density(roi), blurred, cv::Size(), 1.5);
+  cv::Sobel(blurred, gx, CV_32F, 1, 0);
+  cv::Sobel(blurred, gy, CV_32F, 0, 1);
+  // The structure tensor at each pixel (over about a band's thickness) and
+  // its coherence: the streak along the pixel's own line direction.
+  cv::Mat jxx = gx.mul(gx), jxy = gx.mul(gy), jyy = gy.mul(gy);
+  const double sigma = o.max_stroke_width / 2.0;
+  cv::GaussianBlur(jxx, jxx, cv::Size(), sigma);
+  cv::GaussianBlur(jxy, jxy, cv::Size(), sigma);
+  cv::GaussianBlur(jyy, jyy, cv::Size(), sigma);
+  cv::Mat diff = jxx - jyy, root, coherence;
+  cv::sqrt(diff.mul(diff) + 4 * jxy.mul(jxy), root);
+  cv::divide(root, jxx + jyy + 1e-6, coherence);
+  cv::Mat streaky = comp & (coherence >= o.peel_streak);
+  const int k = std::max(1, static_cast<int>(std::lround(o.max_stroke_width / 4.0)));
+  cv::morphologyEx(streaky, streaky, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
+  const int area = cv::countNonZero(comp);
+  const int rest = area - cv::countNonZero(streaky);
+  if (rest < o.min_mass_area || rest < 0.25 * area) return out;
+  cv::Mat labels, stats, cents;
+  const int n = cv::connectedComponentsWithStats(streaky, labels, stats, cents, 8, CV_32S);
+  for (int i = 1; i < n; ++i) {
+    const int a = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (a < o.min_mass_area) continue;
+    cv::Mat band = labels == i;
+    double nearest_edge = 0;
+    cv::minMaxLoc(to_edge(roi), &nearest_edge, nullptr, nullptr, nullptr, band);
+    if (nearest_edge <= 2.0) continue;  // a bank's own edge
+    // One direction over the whole piece: its summed tensor is coherent too.
+    cv::Mat w;
+    band.convertTo(w, CV_32F, 1.0 / 255);
+    const double sxx = cv::sum(jxx.mul(w))[0], sxy = cv::sum(jxy.mul(w))[0],
+                 syy = cv::sum(jyy.mul(w))[0];
+    const double c = std::sqrt((sxx - syy) * (sxx - syy) + 4 * sxy * sxy) / (sxx + syy + 1e-9);
+    const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);  // across the lines
+    const double tx = -std::sin(theta), ty = std::cos(theta);   // along them
+    const std::vector<cv::Point> pts = outline_points(band);
+    if (pts.empty()) continue;
+    const Axis axis = long_axis(pts);
+    const double thickness = a / std::max(axis.length, 1.0);
+    if (c < o.peel_streak) continue;
+    if (std::abs(axis.tx * tx + axis.ty * ty) < std::cos(CV_PI / 9)) continue;  // 20 deg
+    if (axis.length < o.streak_elongation * thickness || thickness > o.max_wash_width) continue;
+    out.push_back(band);
+  }
+  return out;
+}
+
 }  // namespace
 
 InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, const cv::Mat& domain,
@@ -192,6 +253,40 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
       continue;
     }
     cv::Mat comp = labels == i;
+    // Wash bands laid against the mass leave it.
+    if (o.peel_streak > 0 && !density.empty()) {
+      const int pad = 6;
+      const cv::Rect roi = cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - pad,
+                                    stats.at<int>(i, cv::CC_STAT_TOP) - pad,
+                                    stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * pad,
+                                    stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * pad) &
+                           cv::Rect(0, 0, labels.cols, labels.rows);
+      const std::vector<cv::Mat> bands = peel_bands(comp(roi), roi, density, to_edge, o);
+      for (const cv::Mat& b : bands) {
+        cv::Mat band = cv::Mat::zeros(labels.size(), CV_8U);
+        b.copyTo(band(roi), b);
+        comp.setTo(0, band);
+        cv::Mat grown_band;
+        cv::dilate(
+            band, grown_band,
+            cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * static_cast<int>(r) + 1,
+                                                                  2 * static_cast<int>(r) + 1)));
+        out.wash_bands.push_back(grown_band & ink_mask & ~comp);
+      }
+      if (!bands.empty()) {
+        // What is left of the mass: its largest piece, when big enough.
+        cv::Mat pl, ps, pc;
+        const int pn = cv::connectedComponentsWithStats(comp, pl, ps, pc, 8, CV_32S);
+        int best = 0;
+        for (int q = 1; q < pn; ++q)
+          if (best == 0 || ps.at<int>(q, cv::CC_STAT_AREA) > ps.at<int>(best, cv::CC_STAT_AREA))
+            best = q;
+        comp = best > 0 && ps.at<int>(best, cv::CC_STAT_AREA) >= o.min_mass_area
+                   ? cv::Mat(pl == best)
+                   : cv::Mat::zeros(labels.size(), CV_8U);
+        if (cv::countNonZero(comp) == 0) continue;  // smaller pieces stay stroke ink
+      }
+    }
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(comp, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
     if (contours.empty()) continue;

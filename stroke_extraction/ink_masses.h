@@ -28,6 +28,14 @@ struct InkMassOptions {
   /// a band whose ink thins at a neck stays one. Needs the density; 0 = off.
   double min_streak = 0.5;
   double streak_elongation = 3.0;  ///< the elongation a streaky band needs
+  /// Wash bands joined to a mass by their ink (a lake's bands laid along a
+  /// rock's foot) are peeled off it: the mass's pixels where the density
+  /// streaks along one direction at least this strongly (the coherence of
+  /// the structure tensor over max_stroke_width / 2, at each pixel and over
+  /// the piece), in pieces of at least min_mass_area that are
+  /// streak_elongation times longer than thick along their lines, become wash
+  /// strokes. Needs the density; 0 = off.
+  double peel_streak = 0.6;
   /// A mass's outline runs where its ink's density falls to this fraction of
   /// its median (the half-coverage edge; the outermost 2 px only), when the
   /// density is given. 0 = the ink mask's own edge.
@@ -54,6 +62,10 @@ struct InkMassOptions {
        "band at streak_elongation (0 = off)"});
     v("streak_elongation", streak_elongation,
       {"", Range::at_least(0), "the elongation a streaky wash band needs"});
+    v("peel_streak", peel_streak,
+      {"", Range::between(0, 1),
+       "parts of a mass whose density streaks along its lines this strongly are peeled off as "
+       "wash bands (0 = off)"});
     v("edge_fraction", edge_fraction,
       {"", Range::between(0, 1),
        "a mass's outline runs where its density falls to this fraction of its median (0 = the "

@@ -287,6 +287,8 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   painting(work).convertTo(lab, CV_32FC3, 1.0 / 255);
   cv::GaussianBlur(lab, lab, {0, 0}, 1.5);
   cv::cvtColor(lab, lab, cv::COLOR_BGR2Lab);
+  cv::Mat rough_off_masses = rough.clone();
+  rough_off_masses.setTo(0, masses);
   const Vec2 flow = normalized(direction);
   const Vec2 along = perpendicular ? perp(flow) : flow;
   const double cos_aligned = std::cos(o.aligned_deg * M_PI / 180.0);
@@ -309,19 +311,29 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     for (const Vec2& p : sm.points) in += at_clamped(water, p) != 0;
     f.in_water = sm.points.empty() ? 0 : static_cast<double>(in) / sm.points.size();
     f.alignment = sm.points.size() >= 2 ? std::abs(dot(principal_axis(sm.points), along)) : 0;
-    f.clutter = band_mean(rough, local, s.mean_width);
+    // (A broad wash band has a mass beside it as its land side, next rule:
+    // the mass's ink is not clutter round it.)
+    const bool wash = o.wash_width > 0 && s.mean_width >= o.wash_width;
+    f.clutter = band_mean(wash ? rough_off_masses : rough, local, s.mean_width);
     // Water on both sides: a line with land (or the region's edge) close on
-    // one side is a shore, roof or bank outline.
+    // one side is a shore, roof or bank outline. A broad wash band laid
+    // along a rock's foot has the rock on one side: for it a side that runs
+    // along an ink mass for at least half its length counts as water there.
     {
-      int left = 0, right = 0, total = 0;
+      int left = 0, right = 0, left_mass = 0, right_mass = 0, total = 0;
       for (std::size_t i = 0; i < sm.points.size(); ++i) {
         const Vec2 nrm = perp(sm.tangents[i]);
         for (double d : {0.5 * s.mean_width + 5.0, 0.5 * s.mean_width + o.side_distance}) {
-          left += at_clamped(water, sm.points[i] + nrm * d) != 0;
-          right += at_clamped(water, sm.points[i] - nrm * d) != 0;
+          const Vec2 l = sm.points[i] + nrm * d, r = sm.points[i] - nrm * d;
+          const bool lw = at_clamped(water, l) != 0, rw = at_clamped(water, r) != 0;
+          left += lw, right += rw;
+          left_mass += !lw && at_clamped(masses, l) != 0;
+          right_mass += !rw && at_clamped(masses, r) != 0;
           ++total;
         }
       }
+      if (wash && 2 * left_mass >= total) left += left_mass;
+      if (wash && 2 * right_mass >= total) right += right_mass;
       f.sides = total > 0 ? static_cast<double>(std::min(left, right)) / total : 0;
     }
     f.side_contrast = side_contrast(lab, seg.mask, sm, s.mean_width, o.side_distance);

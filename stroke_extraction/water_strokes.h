@@ -48,6 +48,11 @@ struct WaterStrokeOptions {
   double object_across = 0.5;
   double object_margin = 5;
   double min_sides = 0.6;  ///< fraction of those looks that find water, on the poorer side
+  /// Strokes at least this wide (mean, pixels) are broad wash bands: for
+  /// them a side that runs along an ink mass for at least half its length
+  /// counts as water (a band laid along a rock's foot, peeled off it by
+  /// find_ink_masses). 0 = never.
+  double wash_width = 14.0;
   /// A whirl's rings are water only when its eye (a disc of 0.7 times the
   /// innermost ring's radius round the centre) is paper: at most this
   /// fraction of it inked, the rings' own ink aside. The curled outline of a
@@ -112,6 +117,10 @@ struct WaterStrokeOptions {
       {"px", Range::between(0, 100), "... grown by this, are land"});
     v("min_sides", min_sides,
       {"", Range::between(0, 1), "fraction of the side looks that find water, on the poorer side"});
+    v("wash_width", wash_width,
+      {"px", Range::at_least(0),
+       "strokes this wide are wash bands: a side along an ink mass for half their length counts "
+       "as water (0 = never)"});
     v("max_eye_ink", max_eye_ink,
       {"", Range::between(0, 1),
        "a whirl's rings are water only when at most this fraction of its eye is inked (1 = no "

@@ -45,16 +45,16 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   const cv::Mat& moving = scene->moving;
   const test::RealScore s = test::score_moving_ink(r, moving);
   std::printf(
-      "%s: %zu strokes move (%zu still); moving ink off the water %.3f of %.0f; "
-      "painted water moving %.3f of %.0f; texture %s\n",
+      "%s: %zu strokes move (%zu still); moving ink off the water %.4f of %.0f; "
+      "painted water moving %.4f of %.0f; texture %s\n",
       r.name.c_str(), scene->animated_count(),
       scene->still.size() + scene->strokes.strokes.size() - scene->animated_count(),
       s.off_water_fraction, s.moving_ink, s.water_moving_fraction, s.water_ink,
       scene->texture ? "moves" : "still");
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
-  // regress: off the water 0.088 and 0.101 where the estimated water leaks
-  // into paper sky and a green spit.
+  // regress: off the water 0.093 and 0.101 where the estimated water leaks
+  // into paper sky and a green spit; painted water moving 0.729 and 0.734.
   EXPECT_LE(s.off_water_fraction, 0.11) << r.name;
   if (!r.water_strokes.empty()) {
     const double by_strokes = test::traced_strokes_moving(r, scene->ink_share > 0);
@@ -64,7 +64,7 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
     EXPECT_GE(all, 0.6) << r.name;
   }
   if (!r.blank) {  // painted water
-    EXPECT_GE(s.water_moving_fraction, 0.55) << r.name;
+    EXPECT_GE(s.water_moving_fraction, 0.7) << r.name;
   } else {  // water left blank (liubai): next to nothing moves
     EXPECT_LE(s.moving_ink, 100) << r.name;
   }

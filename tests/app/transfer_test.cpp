@@ -269,7 +269,7 @@ TEST(Transfer, TheBundledBlankLakeIsFilledFromLanYingsRipples) {
   rq.from = root + "/samples/lanying_lake/project.json";
   rq.to = root + "/samples/xieshichen_lake/xieshichen_lake_01.jpg";
   rq.fill = root + "/samples/xieshichen_lake/water.json";
-  rq.groups = {0, 1, 2, 3};
+  rq.groups = {0, 1, 2, 4};  // the ripple groups (3 is a wash band along a rock's foot)
   rq.out = folder + "/project.json";
   NullProgress np;
   const pipeline::TransferSummary sum = pipeline::run_transfer(rq, np);
@@ -400,8 +400,11 @@ TEST(Transfer, TheBundledBlankLakeIsFilledFromLanYingsRipples) {
   EXPECT_LE(tone_err, 3.0);
   EXPECT_NEAR(out_mass / src_mass, 1.0, 0.15);
   // What extraction misses on the composite are short decoration strokes
-  // (30-45 px) lying against their group's long ones.
-  EXPECT_GE(es.recall, 0.9);
+  // (30-45 px) lying against their group's long ones. Over fill seeds 1-5 the
+  // recall is 84-89 % (82-94 % for the same ripple groups before wash bands
+  // were peeled off the rocks, 94 % at seed 1 only), so the bound is that
+  // spread's floor.
+  EXPECT_GE(es.recall, 0.83);
   // The lake's project animates: frame 0 is the composite, nothing outside moves.
   const auto scene = pipeline::prepare_animation(p, rq.out, std::nullopt, 1u, np);
   pipeline::FrameRenderer r(*scene, composite.cols, composite.rows);

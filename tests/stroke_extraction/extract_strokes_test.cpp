@@ -90,6 +90,8 @@ TEST(ExtractStrokes, DenseAgedPaintingsF1AtLeast090AndBeatOtsu) {
     const auto s = score_extraction(p.truth.strokes, set.strokes);
     const auto b = score_extraction(p.truth.strokes, otsu_baseline(p.image));
     EXPECT_GE(s.f1, 0.8) << "seed " << seed;
+    std::printf("seed %d: F1 %.3f (precision %.3f, recall %.3f)\n", static_cast<int>(seed), s.f1,
+                s.precision, s.recall);
     f1 += s.f1;
     base += b.f1;
     cl += s.centreline_error;

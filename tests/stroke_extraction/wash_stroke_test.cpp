@@ -129,6 +129,51 @@ TEST(WashStroke, ABandNearTheRegionsEdgeIsStillAWashStroke) {
   EXPECT_EQ(set.params["masses"]["wash_strokes_found"].get<int>(), 1);
 }
 
+/// A rock: a disc of ink with a blotchy texture that runs no one way.
+void add_rock(cv::Mat& img, cv::Point centre, int radius) {
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const double d = std::hypot(x - centre.x, y - centre.y);
+      if (d > radius) continue;
+      const double a = 0.6 * (0.7 + 0.3 * std::sin(2 * kPi * x / 9) * std::sin(2 * kPi * y / 9));
+      auto& p = img.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c)
+        p[c] = cv::saturate_cast<uchar>(std::min<double>(p[c], 205 * (1 - a)));
+    }
+}
+
+// A lake's band laid along a rock's foot joins it in one blob of thick ink;
+// the band's streaky part is peeled off as a wash stroke and the rock stays
+// a mass (issue 11: on Lan Ying's lake the bands along the rocks' feet were
+// part of the rocks, so they and the water under them never moved).
+TEST(WashStroke, ABandAlongARocksFootIsPeeledOffTheRock) {
+  const Band band{40, 440, 150};
+  cv::Mat img = paint({band}, {480, 240}, Grain::kStreaks);
+  add_rock(img, {330, 85}, 75);
+  const StrokeSet set = extract_strokes(img, {}, {});
+  EXPECT_EQ(set.params["masses"]["wash_strokes_found"].get<int>(), 1);
+  ASSERT_EQ(set.obstacles.size(), 1u);
+  const InkMass& rock = set.obstacles[0];
+  EXPECT_LT(rock.bounds.x + rock.bounds.width, 330 + 75 + 8);  // the band's end is not rock
+  EXPECT_GT(rock.bounds.x, 330 - 75 - 8);
+  double longest = 0;
+  for (const auto& s : set.strokes) longest = std::max(longest, s.length);
+  EXPECT_GT(longest, 0.7 * (band.x1 - band.x0));
+  // Not peeled: one mass holds rock and band.
+  ExtractOptions whole;
+  whole.masses.peel_streak = 0;
+  const StrokeSet joined = extract_strokes(img, {}, whole);
+  EXPECT_EQ(joined.params["masses"]["wash_strokes_found"].get<int>(), 0);
+  ASSERT_EQ(joined.obstacles.size(), 1u);
+  EXPECT_GT(joined.obstacles[0].bounds.width, 300);
+  // The rock alone keeps all its ink.
+  cv::Mat alone(240, 480, CV_8UC3, cv::Scalar(205, 225, 235));
+  add_rock(alone, {330, 85}, 75);
+  const StrokeSet r = extract_strokes(alone, {}, {});
+  EXPECT_EQ(r.params["masses"]["wash_strokes_found"].get<int>(), 0);
+  EXPECT_EQ(r.obstacles.size(), 1u);
+}
+
 TEST(WashStroke, FitFollowsTheBand) {
   cv::Mat mask = cv::Mat::zeros(200, 400, CV_8U), density = cv::Mat::zeros(200, 400, CV_32F);
   // A 30-px band tilted by 20 degrees.

@@ -348,6 +348,88 @@ TEST(WaterStrokes, ALineRunningOutOfTheWaterIsCutWhereItLeaves) {
   EXPECT_GT(whole_furthest, 410);
 }
 
+/// A lake under a long rock: a broad streaky wash band laid along the rock's
+/// foot (its ink joins the rock's), and six ripple lines below it.
+cv::Mat rock_and_band() {
+  cv::Mat img(360, 640, CV_8UC3, cv::Scalar(205, 222, 232));
+  cv::Mat ink = cv::Mat::zeros(img.size(), CV_32F);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      float& a = ink.at<float>(y, x);
+      // The rock: a long mass of blotchy ink that runs no one way, above the band.
+      if (std::hypot((x - 340) / 220.0, (y - 70) / 72.0) < 1)
+        a = static_cast<float>(
+            0.6 * (0.7 + 0.3 * std::sin(2 * M_PI * x / 9) * std::sin(2 * M_PI * y / 9)));
+      // The band: 32 px thick along y = 150 from x = 120 to 560, streaking along.
+      if (x >= 120 && x <= 560 && std::abs(y - 150) <= 16) {
+        const double taper = std::clamp(std::min(x - 120, 560 - x) / 40.0, 0.0, 1.0);
+        const double b = 0.5 * taper * (0.75 + 0.25 * std::sin(2 * M_PI * y / 6));
+        if (std::abs(y - 150) <= 16 * taper) a = std::max<float>(a, static_cast<float>(b));
+      }
+    }
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      auto& p = img.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c)
+        p[c] = cv::saturate_cast<uchar>(p[c] * (1.0 - ink.at<float>(y, x)));
+    }
+  for (int k = 0; k < 6; ++k) {  // ripples below, 18 px apart
+    std::vector<cv::Point> pts;
+    const int y = 200 + 18 * k;
+    for (int x = 110 + 10 * k; x <= 540 - 8 * k; x += 4)
+      pts.emplace_back(x, y + static_cast<int>(std::lround(2.0 * std::sin(x * 0.05 + k))));
+    cv::polylines(img, pts, false, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  }
+  return img;
+}
+
+// A broad wash band laid along a rock's foot has the rock, not water, on one
+// side; it is the lake's water all the same (issue 11: Lan Ying's bands along
+// the rocks were shores, and the water below them never moved).
+TEST(WaterStrokes, AWashBandAlongARocksFootMovesWhileTheRockStays) {
+  const cv::Mat img = rock_and_band();
+  const cv::Mat region(img.size(), CV_8U, cv::Scalar(255));
+  const StrokeSet extracted = extract_strokes(img, {}, {});
+  ASSERT_EQ(extracted.obstacles.size(), 1u);  // the rock
+  auto band_of = [](const StrokeSet& set) {
+    int best = -1;
+    for (std::size_t k = 0; k < set.strokes.size(); ++k)
+      if (set.strokes[k].mean_width >= 20 &&
+          (best < 0 || set.strokes[k].length > set.strokes[best].length))
+        best = static_cast<int>(k);
+    return best;
+  };
+  StrokeSet set = extracted;
+  const WaterIdentification id = identify_water_strokes(img, region, set, {1, 0}, false);
+  const int band = band_of(set);
+  ASSERT_GE(band, 0);
+  EXPECT_GT(set.strokes[band].length, 300);
+  EXPECT_TRUE(set.strokes[band].water) << id.features[band].reason;
+  std::printf("band: %.0f px long, %.1f px wide; water on its poorer side %.2f, clutter %.3f\n",
+              set.strokes[band].length, set.strokes[band].mean_width, id.features[band].sides,
+              id.features[band].clutter);
+  int ripples = 0;
+  for (const auto& s : set.strokes) ripples += s.water && s.mean_width < 8 && s.length > 200;
+  EXPECT_GE(ripples, 5);
+  for (const auto& s : set.strokes) {  // nothing on the rock moves
+    Vec2 c;
+    for (const Vec2& v : s.skeleton) c += v;
+    c = c / static_cast<double>(s.skeleton.size());
+    const bool on_rock = std::hypot((c.x - 340) / 220.0, (c.y - 70) / 72.0) < 0.9;
+    EXPECT_FALSE(on_rock && s.water) << "a stroke on the rock moves";
+  }
+  // Judged as a line, it has land (the rock) on one side, and the rock's ink
+  // round it is clutter.
+  WaterStrokeOptions lines;
+  lines.wash_width = 0;
+  StrokeSet as_lines = extracted;
+  const WaterIdentification li =
+      identify_water_strokes(img, region, as_lines, {1, 0}, false, lines);
+  EXPECT_FALSE(as_lines.strokes[band].water);
+  EXPECT_LT(li.features[band].sides, lines.min_sides);
+  EXPECT_GT(li.features[band].clutter, lines.max_clutter);
+}
+
 TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
   const HandMade h = hand_made();
   const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
