@@ -154,10 +154,13 @@ std::vector<int> wash_groups(const cv::Mat& labels, const cv::Mat& stats, int n,
 /// structure tensor (Gaussian max_stroke_width / 2) is at least peel_streak
 /// coherent at each pixel and over the whole piece, each piece at least
 /// min_mass_area, streak_elongation times longer than thick along its lines
-/// (within 20 deg) and clear of the region's edge. Empty when too little
-/// mass would remain (less than min_mass_area or a quarter of the blob).
+/// (within 20 deg), clear of the region's edge and with open paper along it
+/// (at least peel_paper of the ring max_stroke_width / 2 + 2 px round it:
+/// not a stratum inside the rock). Empty when too little mass would remain
+/// (less than min_mass_area or a quarter of the blob).
 std::vector<cv::Mat> peel_bands(const cv::Mat& comp, const cv::Rect& roi, const cv::Mat& density,
-                                const cv::Mat& to_edge, const InkMassOptions& o) {
+                                const cv::Mat& ink_mask, const cv::Mat& to_edge,
+                                const InkMassOptions& o) {
   std::vector<cv::Mat> out;
   cv::Mat blurred, gx, gy;
   cv::GaussianBlur(density(roi), blurred, cv::Size(), 1.5);
@@ -189,6 +192,17 @@ std::vector<cv::Mat> peel_bands(const cv::Mat& comp, const cv::Rect& roi, const 
     double nearest_edge = 0;
     cv::minMaxLoc(to_edge(roi), &nearest_edge, nullptr, nullptr, nullptr, band);
     if (nearest_edge <= 2.0) continue;  // a bank's own edge
+    // Laid along the mass, not through it: open paper lies along the piece
+    // (beyond its soft fringe), not ink all round (a rock's own stratum).
+    {
+      const int g = static_cast<int>(std::ceil(o.max_stroke_width / 2.0)) + 2;
+      cv::Mat ring;
+      cv::dilate(band, ring, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * g + 1, 2 * g + 1}));
+      ring &= ~band & (to_edge(roi) > 0);
+      const int around = cv::countNonZero(ring);
+      const int paper = cv::countNonZero(ring & (ink_mask(roi) == 0));
+      if (around == 0 || paper < o.peel_paper * around) continue;
+    }
     // One direction over the whole piece: its summed tensor is coherent too.
     cv::Mat w;
     band.convertTo(w, CV_32F, 1.0 / 255);
@@ -261,7 +275,7 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
                                     stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * pad,
                                     stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * pad) &
                            cv::Rect(0, 0, labels.cols, labels.rows);
-      const std::vector<cv::Mat> bands = peel_bands(comp(roi), roi, density, to_edge, o);
+      const std::vector<cv::Mat> bands = peel_bands(comp(roi), roi, density, ink_mask, to_edge, o);
       for (const cv::Mat& b : bands) {
         cv::Mat band = cv::Mat::zeros(labels.size(), CV_8U);
         b.copyTo(band(roi), b);

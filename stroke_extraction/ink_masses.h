@@ -36,6 +36,10 @@ struct InkMassOptions {
   /// streak_elongation times longer than thick along their lines, become wash
   /// strokes. Needs the density; 0 = off.
   double peel_streak = 0.6;
+  /// A peeled band has open paper along it: at least this fraction of the
+  /// ring max_stroke_width / 2 + 2 px round it is paper (a streaky stratum
+  /// inside a rock, ink all round, stays the rock's).
+  double peel_paper = 0.2;
   /// A mass's outline runs where its ink's density falls to this fraction of
   /// its median (the half-coverage edge; the outermost 2 px only), when the
   /// density is given. 0 = the ink mask's own edge.
@@ -66,6 +70,9 @@ struct InkMassOptions {
       {"", Range::between(0, 1),
        "parts of a mass whose density streaks along its lines this strongly are peeled off as "
        "wash bands (0 = off)"});
+    v("peel_paper", peel_paper,
+      {"", Range::between(0, 1),
+       "a peeled band has at least this fraction of paper in the ring round it"});
     v("edge_fraction", edge_fraction,
       {"", Range::between(0, 1),
        "a mass's outline runs where its density falls to this fraction of its median (0 = the "

@@ -317,8 +317,8 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     f.clutter = band_mean(wash ? rough_off_masses : rough, local, s.mean_width);
     // Water on both sides: a line with land (or the region's edge) close on
     // one side is a shore, roof or bank outline. A broad wash band laid
-    // along a rock's foot has the rock on one side: for it a side that runs
-    // along an ink mass for at least half its length counts as water there.
+    // along a rock's foot has the rock on one side: for it the one side that
+    // runs along an ink mass for at least half its length counts as water.
     {
       int left = 0, right = 0, left_mass = 0, right_mass = 0, total = 0;
       for (std::size_t i = 0; i < sm.points.size(); ++i) {
@@ -332,8 +332,11 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
           ++total;
         }
       }
-      if (wash && 2 * left_mass >= total) left += left_mass;
-      if (wash && 2 * right_mass >= total) right += right_mass;
+      // (One side only: a band with the mass on both sides lies inside it.)
+      if (wash && left_mass >= right_mass && 2 * left_mass >= total)
+        left += left_mass;
+      else if (wash && 2 * right_mass >= total)
+        right += right_mass;
       f.sides = total > 0 ? static_cast<double>(std::min(left, right)) / total : 0;
     }
     f.side_contrast = side_contrast(lab, seg.mask, sm, s.mean_width, o.side_distance);

@@ -174,6 +174,30 @@ TEST(WashStroke, ABandAlongARocksFootIsPeeledOffTheRock) {
   EXPECT_EQ(r.obstacles.size(), 1u);
 }
 
+// A rock drawn in streaky strata has no paper along them: its streaky
+// middle is the rock's own, not a band laid along it, and stays in the mass.
+TEST(WashStroke, AStreakyStratumInsideARockStaysTheRocks) {
+  cv::Mat img(240, 480, CV_8UC3, cv::Scalar(205, 225, 235));
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const double d = std::hypot((x - 240) / 160.0, (y - 120) / 95.0);
+      if (d > 1) continue;
+      // Blotchy rock ink, with a streaky stratum 30 px thick through its middle.
+      double a = 0.6 * (0.7 + 0.3 * std::sin(2 * kPi * x / 9) * std::sin(2 * kPi * y / 9));
+      if (std::abs(y - 120) <= 15 && std::abs(x - 240) <= 110)
+        a = 0.55 * (0.75 + 0.25 * std::sin(2 * kPi * y / 6));
+      auto& p = img.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c) p[c] = cv::saturate_cast<uchar>(p[c] * (1 - a));
+    }
+  const StrokeSet set = extract_strokes(img, {}, {});
+  EXPECT_EQ(set.params["masses"]["wash_strokes_found"].get<int>(), 0);
+  EXPECT_EQ(set.obstacles.size(), 1u);
+  // Without asking for paper along it, the stratum is peeled.
+  ExtractOptions any;
+  any.masses.peel_paper = 0;
+  EXPECT_GE(extract_strokes(img, {}, any).params["masses"]["wash_strokes_found"].get<int>(), 1);
+}
+
 TEST(WashStroke, FitFollowsTheBand) {
   cv::Mat mask = cv::Mat::zeros(200, 400, CV_8U), density = cv::Mat::zeros(200, 400, CV_32F);
   // A 30-px band tilted by 20 degrees.
