@@ -396,6 +396,10 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
             const double d = distance(p, q);
             const double apart = 0.25 * (s.mean_width + set.strokes[t].mean_width);
             if (d > reach || d < apart) continue;
+            // Beside it, not ahead in line with it (a broken line's pieces).
+            const Vec2 off = q - p;
+            const double across = std::abs(off.x * sm.tangents[i].y - off.y * sm.tangents[i].x);
+            if (across < 0.5 * (s.mean_width + set.strokes[t].mean_width)) continue;
             if (std::abs(dot(sm.tangents[i], samples[t].tangents[j])) < cos_family) continue;
             found = true;
             break;

@@ -28,7 +28,10 @@ struct WaterStrokeOptions {
   double min_in_water = 0.5;       ///< fraction of the skeleton lying in the water
   double aligned_deg = 30.0;       ///< "along the flow": principal axis within this of the flow
   /// Neighbours count as a family within this distance (and this many mean
-  /// widths, whichever is larger), pixels.
+  /// widths, whichever is larger), pixels. A neighbour lies beside the
+  /// stroke: its offset across the stroke's tangent is at least the two half
+  /// widths, so the pieces of one broken line (a boat's or a roof's, end to
+  /// end) are no family of each other.
   double family_distance = 40.0;
   double family_widths = 3.0;
   double family_deg = 25.0;  ///< neighbours' tangents within this of the stroke's

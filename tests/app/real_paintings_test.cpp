@@ -53,7 +53,7 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
       scene->texture ? "moves" : "still");
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
-  // regress: off the water 0.093 and 0.101 where the estimated water leaks
+  // regress: off the water 0.090 and 0.101 where the estimated water leaks
   // into paper sky and a green spit; painted water moving 0.729 and 0.734.
   EXPECT_LE(s.off_water_fraction, 0.11) << r.name;
   if (!r.water_strokes.empty()) {

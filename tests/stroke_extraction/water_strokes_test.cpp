@@ -430,6 +430,36 @@ TEST(WaterStrokes, AWashBandAlongARocksFootMovesWhileTheRockStays) {
   EXPECT_GT(li.features[band].clutter, lines.max_clutter);
 }
 
+/// A dashed horizontal line (five 60-px pieces, 14 px gaps) at height y.
+void dashed_line(cv::Mat& img, int y) {
+  for (int k = 0; k < 5; ++k)
+    cv::line(img, {100 + 74 * k, y}, {160 + 74 * k, y}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+}
+
+// The pieces of one broken line lie end to end, not beside each other: a
+// roof ridge or a boat's hull drawn in pieces is no family of itself
+// (issue 11: on Lan Ying's lake a roof ridge below the water moved so).
+TEST(WaterStrokes, ThePiecesOfOneBrokenLineAreNoFamily) {
+  cv::Mat alone(320, 600, CV_8UC3, cv::Scalar(205, 222, 232));
+  dashed_line(alone, 160);
+  const cv::Mat region(alone.size(), CV_8U, cv::Scalar(255));
+  StrokeSet one = extract_strokes(alone, {}, {});
+  ASSERT_GE(one.strokes.size(), 4u);
+  const WaterIdentification id = identify_water_strokes(alone, region, one, {1, 0}, false);
+  for (std::size_t k = 0; k < one.strokes.size(); ++k) {
+    EXPECT_FALSE(one.strokes[k].water) << "piece " << k;
+    EXPECT_EQ(id.features[k].reason, "isolated") << "piece " << k;
+  }
+  // Two such lines 16 px apart back each other: a family.
+  cv::Mat pair = alone.clone();
+  dashed_line(pair, 176);
+  StrokeSet two = extract_strokes(pair, {}, {});
+  identify_water_strokes(pair, region, two, {1, 0}, false);
+  int water = 0;
+  for (const auto& s : two.strokes) water += s.water;
+  EXPECT_GE(water, 8) << "of " << two.strokes.size();
+}
+
 TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
   const HandMade h = hand_made();
   const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
