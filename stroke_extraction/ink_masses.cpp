@@ -276,10 +276,10 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
                                     stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * pad) &
                            cv::Rect(0, 0, labels.cols, labels.rows);
       const std::vector<cv::Mat> bands = peel_bands(comp(roi), roi, density, ink_mask, to_edge, o);
+      for (const cv::Mat& b : bands) comp(roi).setTo(0, b);  // all bands leave it first
       for (const cv::Mat& b : bands) {
         cv::Mat band = cv::Mat::zeros(labels.size(), CV_8U);
         b.copyTo(band(roi), b);
-        comp.setTo(0, band);
         cv::Mat grown_band;
         cv::dilate(
             band, grown_band,
