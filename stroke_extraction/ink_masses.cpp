@@ -21,6 +21,23 @@ cv::Mat distance_to_domain_edge(const cv::Mat& domain, cv::Size size) {
   return d(cv::Rect(1, 1, size.width, size.height)).clone();
 }
 
+/// Blob i's bounding box (connectedComponentsWithStats row) with pad pixels
+/// round it, within size.
+cv::Rect blob_box(const cv::Mat& stats, int i, int pad, cv::Size size) {
+  return cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - pad, stats.at<int>(i, cv::CC_STAT_TOP) - pad,
+                  stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * pad,
+                  stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * pad) &
+         cv::Rect(0, 0, size.width, size.height);
+}
+
+/// mask dilated by a disc of radius r (truncated to whole pixels).
+cv::Mat grown_by(const cv::Mat& mask, double r) {
+  const int k = 2 * static_cast<int>(r) + 1;
+  cv::Mat out;
+  cv::dilate(mask, out, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+  return out;
+}
+
 /// Long side of a point set's minimum-area rectangle and its direction.
 struct Axis {
   double length = 0;
@@ -80,12 +97,7 @@ std::vector<int> wash_groups(const cv::Mat& labels, const cv::Mat& stats, int n,
     const int area = stats.at<int>(i, cv::CC_STAT_AREA);
     if (area < o.min_mass_area) continue;
     // (Within the blob's box and a margin: a big scan has many blobs.)
-    const int pad = 6;
-    const cv::Rect roi =
-        cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - pad, stats.at<int>(i, cv::CC_STAT_TOP) - pad,
-                 stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * pad,
-                 stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * pad) &
-        cv::Rect(0, 0, labels.cols, labels.rows);
+    const cv::Rect roi = blob_box(stats, i, 6, labels.size());
     const cv::Mat comp = labels(roi) == i;
     double nearest_edge = 0;
     cv::minMaxLoc(to_edge(roi), &nearest_edge, nullptr, nullptr, nullptr, comp);
@@ -196,9 +208,7 @@ std::vector<cv::Mat> peel_bands(const cv::Mat& comp, const cv::Rect& roi, const 
     // (beyond its soft fringe), not ink all round (a rock's own stratum).
     {
       const int g = static_cast<int>(std::ceil(o.max_stroke_width / 2.0)) + 2;
-      cv::Mat ring;
-      cv::dilate(band, ring, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * g + 1, 2 * g + 1}));
-      ring &= ~band & (to_edge(roi) > 0);
+      const cv::Mat ring = grown_by(band, g) & ~band & (to_edge(roi) > 0);
       const int around = cv::countNonZero(ring);
       const int paper = cv::countNonZero(ring & (ink_mask(roi) == 0));
       if (around == 0 || paper < o.peel_paper * around) continue;
@@ -258,34 +268,19 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
       cv::Mat band = cv::Mat::zeros(labels.size(), CV_8U);
       for (int j = i; j < n; ++j)
         if (wash[j] == wash[i]) band.setTo(255, labels == j);
-      cv::Mat grown_band;
-      cv::dilate(
-          band, grown_band,
-          cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * static_cast<int>(r) + 1,
-                                                                2 * static_cast<int>(r) + 1)));
-      out.wash_bands.push_back(grown_band & ink_mask);
+      out.wash_bands.push_back(grown_by(band, r) & ink_mask);
       continue;
     }
     cv::Mat comp = labels == i;
     // Wash bands laid against the mass leave it.
     if (o.peel_streak > 0 && !density.empty()) {
-      const int pad = 6;
-      const cv::Rect roi = cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - pad,
-                                    stats.at<int>(i, cv::CC_STAT_TOP) - pad,
-                                    stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * pad,
-                                    stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * pad) &
-                           cv::Rect(0, 0, labels.cols, labels.rows);
+      const cv::Rect roi = blob_box(stats, i, 6, labels.size());
       const std::vector<cv::Mat> bands = peel_bands(comp(roi), roi, density, ink_mask, to_edge, o);
       for (const cv::Mat& b : bands) comp(roi).setTo(0, b);  // all bands leave it first
       for (const cv::Mat& b : bands) {
         cv::Mat band = cv::Mat::zeros(labels.size(), CV_8U);
         b.copyTo(band(roi), b);
-        cv::Mat grown_band;
-        cv::dilate(
-            band, grown_band,
-            cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * static_cast<int>(r) + 1,
-                                                                  2 * static_cast<int>(r) + 1)));
-        out.wash_bands.push_back(grown_band & ink_mask & ~comp);
+        out.wash_bands.push_back(grown_by(band, r) & ink_mask & ~comp);
       }
       if (!bands.empty()) {
         // What is left of the mass: its largest piece, when big enough.
@@ -355,22 +350,12 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
     m.bounds = {bounds.x, bounds.y, bounds.width, bounds.height};
     out.masses.push_back(std::move(m));
   }
-  cv::Mat grown;
-  if (o.margin > 0) {
-    cv::dilate(
-        removed, grown,
-        cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.margin + 1, 2 * o.margin + 1)));
-  } else {
-    grown = removed;
-  }
-  out.stroke_mask = ink_mask & ~grown;
-  for (const auto& band : out.wash_bands) {
-    cv::Mat g = band;
-    if (o.margin > 0)
-      cv::dilate(band, g,
-                 cv::getStructuringElement(cv::MORPH_ELLIPSE,
-                                           cv::Size(2 * o.margin + 1, 2 * o.margin + 1)));
-    out.stroke_mask &= ~g;
+  out.stroke_mask = ink_mask & ~(o.margin > 0 ? grown_by(removed, o.margin) : removed);
+  // The bands take the margin too, into their own masks (fit_wash_stroke
+  // fits them so; this used to happen by a dilation in place).
+  for (cv::Mat& band : out.wash_bands) {
+    if (o.margin > 0) band = grown_by(band, o.margin);
+    out.stroke_mask &= ~band;
   }
   return out;
 }
