@@ -108,7 +108,8 @@ Command add_animate_command(CLI::App& app) {
       fs::create_directories(a->frames, ec);
       if (ec) throw InputError("--frames " + a->frames, "could not be made: " + ec.message());
     }
-    if (scene->animated_count() == 0 && !scene->texture) std::cout << kBlankWater << "\n";
+    if (scene->animated_count() == 0)
+      std::cout << no_water_strokes_note(scene->texture != nullptr) << "\n";
     FrameRenderer renderer(*scene, frame.content.width, frame.content.height);
     // Every output appears together at the end, or none does.
     VideoOutputs videos(a->outs, {W, H, a->fps, frames, a->loop}, a->video);

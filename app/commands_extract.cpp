@@ -5,6 +5,7 @@
 
 #include "app/cli_parsing.h"
 #include "app/commands.h"
+#include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/input_checks.h"
 #include "app/stderr_progress.h"
 #include "core/atomic_file.h"
@@ -125,7 +126,10 @@ Command add_extract_command(CLI::App& app) {
               << a->out << "\n";
     if (const std::string note = direction_note(direction, id.direction); !note.empty())
       std::cout << note << "\n";
-    if (id.water_strokes == 0) std::cout << kBlankWater << "\n";
+    if (id.water_strokes == 0)
+      std::cout << no_water_strokes_note(
+                       water_is_painted(painting, id.water, id.ink, id.direction, across, {}))
+                << "\n";
     return 0;
   };
 }

@@ -113,7 +113,11 @@ Command add_init_command(CLI::App& app) {
     if (const std::string note = direction_note(p.field.direction, w.water_direction);
         !note.empty())
       std::cout << note << "\n";
-    if (w.water_strokes == 0) std::cout << kBlankWater << "\n";
+    if (w.water_strokes == 0)
+      std::cout << no_water_strokes_note(water_is_painted(
+                       painting, w.water, w.ink, w.water_direction,
+                       p.field.relation == StrokeRelation::kPerpendicular, p.animation.texture))
+                << "\n";
     return 0;
   };
 }

@@ -1,6 +1,7 @@
 #include "app/pipeline/animation_pipeline.h"
 
 #include <cmath>
+#include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
@@ -139,6 +140,23 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   return out;
 }
 
+bool water_is_painted(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
+                      const Vec2& direction, bool perpendicular, const TextureFlowOptions& options,
+                      NetStructure* net) {
+  const double water_px = cv::countNonZero(water);
+  const bool inked = water_px > 0 && cv::countNonZero(ink & water) > 0.02 * water_px;
+  if (options.net_structure >= 1) return inked;
+  NetStructure n = net_structure(painting, water, ink, direction, perpendicular, options.net_sigma,
+                                 options.shore_margin);
+  const bool painted = inked && n.mean >= options.net_structure;
+  if (net) *net = std::move(n);
+  return painted;
+}
+
+const char* no_water_strokes_note(bool painted) {
+  return painted ? kNetWater : kBlankWater;
+}
+
 std::vector<StrokeMesh> AnimationScene::meshes(double frame) const {
   std::vector<StrokeMesh> out;
   const auto& s = strokes.strokes;
@@ -189,11 +207,13 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   // apart now; the water itself estimated unless the project draws it.
   const ExtractOptions extract_options = ExtractOptions().with_json(p.extraction, path);
   sc->region = region_mask(regions, painting.cols, painting.rows);
+  Vec2 water_direction = p.field.direction;  // the painted lines' orientation
   {
     const StrokeWater w = strokes_and_water(p, path, painting, regions, extract_options, progress);
     sc->strokes = w.strokes;
     sc->water = w.water;
     sc->ink = w.ink;
+    water_direction = w.water_direction;
   }
   // Only the water's strokes move; the rest of the ink stays as painted.
   {
@@ -277,11 +297,18 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   const cv::Mat water_ink = sc->ink & sc->water & sc->region;
   const double water_ink_px = cv::countNonZero(water_ink);
   const double covered_px = cv::countNonZero(water_ink & covered);
-  const double water_px = cv::countNonZero(sc->water & sc->region);
   const TextureFlowOptions& to = sc->options.texture;
+  const bool across = p.field.relation == StrokeRelation::kPerpendicular;
+  // Painted water: with the net test on, its bare paper shows a ripple net
+  // (min_strokes then plays no part); with it off, enough strokes move.
+  const bool use_net = to.mode != "off" && to.net_structure < 1;
+  NetStructure net;
+  const bool painted =
+      to.mode != "off" && water_is_painted(painting, sc->water & sc->region & ~sc->obstacles,
+                                           sc->ink, water_direction, across, to, &net);
   const bool texture =
-      to.mode == "on" || (to.mode == "auto" && water_ink_px > 0.02 * water_px &&
-                          static_cast<int>(sc->animated_count()) >= to.min_strokes &&
+      to.mode == "on" || (to.mode == "auto" && painted &&
+                          (use_net || static_cast<int>(sc->animated_count()) >= to.min_strokes) &&
                           covered_px < to.auto_below * water_ink_px);
   cv::Mat still_ink = (sc->ink & ~covered) | still_strokes;
   if (texture) still_ink = (sc->ink & ~covered & ~sc->water) | still_strokes;
@@ -303,26 +330,46 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     }
     // Only where the painting's structure runs along the flow: not bare sky or mist.
     if (to.min_structure > -1)
-      domain &= along_flow_structure(painting, p.field.direction,
-                                     p.field.relation == StrokeRelation::kPerpendicular,
-                                     to.structure_sigma) > to.min_structure;
+      domain &= along_flow_structure(painting, p.field.direction, across, to.structure_sigma) >
+                to.min_structure;
     cv::morphologyEx(domain, domain, cv::MORPH_OPEN,
                      cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     if (!boat_cover.empty()) domain.setTo(0, boat_cover);
-    // Only pieces of water within support_reach of a moving water stroke.
+    // Only pieces of water within support_reach of a moving water stroke,
+    // or whose own bare paper shows a ripple net.
     if (to.support_reach > 0) {
       const int reach = static_cast<int>(std::lround(to.support_reach));
       cv::Mat near_moving;
       cv::dilate(covered, near_moving,
                  cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * reach + 1, 2 * reach + 1}));
+      const bool have_net = !net.structure.empty();
       cv::Mat labels;
       const int n = cv::connectedComponents(domain, labels, 8, CV_32S);
       std::vector<uchar> keep(n, 0);
+      std::vector<double> structure(n, 0.0), paper(n, 0.0);
       for (int y = 0; y < labels.rows; ++y) {
         const int* l = labels.ptr<int>(y);
         const uchar* m = near_moving.ptr<uchar>(y);
-        for (int x = 0; x < labels.cols; ++x)
+        const uchar* pp = have_net ? net.paper.ptr<uchar>(y) : nullptr;
+        const float* r = have_net ? net.structure.ptr<float>(y) : nullptr;
+        for (int x = 0; x < labels.cols; ++x) {
           if (l[x] > 0 && m[x]) keep[l[x]] = 1;
+          if (pp && l[x] > 0 && pp[x]) structure[l[x]] += r[x], paper[l[x]] += 1;
+        }
+      }
+      // A large piece (a lake, not a gap between rocks) is judged by its own net.
+      constexpr double kNetPiece = 0.1;  // of the domain's area
+      if (have_net) {
+        std::vector<double> area(n, 0.0);
+        for (int y = 0; y < labels.rows; ++y) {
+          const int* l = labels.ptr<int>(y);
+          for (int x = 0; x < labels.cols; ++x) area[l[x]] += l[x] > 0;
+        }
+        const double total = std::accumulate(area.begin() + 1, area.end(), 0.0);
+        for (int k = 1; k < n; ++k)
+          if (area[k] >= kNetPiece * total && paper[k] > 0 &&
+              structure[k] >= to.net_structure * paper[k])
+            keep[k] = 1;
       }
       for (int y = 0; y < labels.rows; ++y) {
         const int* l = labels.ptr<int>(y);

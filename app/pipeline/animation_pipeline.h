@@ -74,6 +74,22 @@ StrokeWater strokes_and_water(const Project& project, const std::string& project
                               const cv::Mat& painting, const FlowRegions& regions,
                               const ExtractOptions& options, ProgressSink& progress);
 
+/// Whether the water is painted for the texture's "auto" mode (issue 11 item
+/// 2): its ink covers at least 2 % of it and, unless net_structure is off,
+/// its bare paper shows a ripple net (TextureFlowOptions::net_structure).
+/// painting: CV_8UC3 BGR; water, ink: CV_8UC1 of its size, 255 = water /
+/// ink (the water already cut to the regions, less obstacles); direction:
+/// the flow (x right, y down); perpendicular: lines are drawn across it;
+/// net: out, the measure (left empty when net_structure is off).
+bool water_is_painted(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
+                      const Vec2& direction, bool perpendicular, const TextureFlowOptions& options,
+                      NetStructure* net = nullptr);
+
+/// What the commands say when a region holds no water strokes: kBlankWater,
+/// or, where the texture moves on its own (water_is_painted with net on),
+/// kNetWater.
+const char* no_water_strokes_note(bool painted);
+
 /// Everything the frames of one project need.
 struct AnimationScene {
   cv::Mat painting;    ///< CV_8UC3

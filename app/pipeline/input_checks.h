@@ -49,5 +49,8 @@ std::string direction_note(const Vec2& given, const Vec2& used);
 inline constexpr const char* kBlankWater =
     "no water strokes found; the water is left blank (it stays still; transfer stroke groups "
     "onto it to animate it)";
+/// ... and when the water's texture moves on its own (a ripple net too faint to split).
+inline constexpr const char* kNetWater =
+    "no water strokes found; the water's ripple net moves as a texture (animation.texture)";
 
 }  // namespace inkflow::pipeline

@@ -34,6 +34,21 @@ cv::Mat along_flow_structure(const cv::Mat& painting, const Vec2& direction, boo
   return r;
 }
 
+NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
+                           const Vec2& direction, bool perpendicular, double sigma, double margin) {
+  INKFLOW_CHECK(water.size() == painting.size() && ink.size() == painting.size());
+  NetStructure out;
+  out.structure = along_flow_structure(painting, direction, perpendicular, sigma);
+  cv::Mat near_ink, near_land;
+  cv::dilate(ink, near_ink, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  const int m = std::max(0, static_cast<int>(std::lround(margin)));
+  cv::dilate(~water, near_land,
+             cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
+  out.paper = water & ~near_ink & ~near_land;
+  if (cv::countNonZero(out.paper) > 0) out.mean = cv::mean(out.structure, out.paper)[0];
+  return out;
+}
+
 namespace {
 /// Gaussian blur of image over mask's pixels only (normalised by the mask's blur).
 cv::Mat masked_blur(const cv::Mat& image, const cv::Mat& mask01, double sigma) {

@@ -21,10 +21,11 @@
 namespace inkflow {
 
 struct TextureFlowOptions {
-  /// "auto": on when at least min_strokes water strokes move (the water is
-  /// painted, not left blank) and they cover less than auto_below of the
-  /// water's ink (the rest is a texture of ripples extraction could not
-  /// split); "on"; "off".
+  /// "auto": on when the water is painted, not left blank (its bare paper
+  /// shows a ripple net, net_structure; with that off, at least min_strokes
+  /// water strokes move) and the moving strokes cover less than auto_below
+  /// of the water's ink (the rest is a texture of ripples extraction could
+  /// not split); "on"; "off".
   std::string mode = "auto";
   double auto_below = 0.8;
   int min_strokes = 3;
@@ -52,6 +53,21 @@ struct TextureFlowOptions {
   /// Ximeng) for 0.2 and 0.0 points of the painted water's ink moving (20 px
   /// gave the same; 150 px 12.6% on Wang Ximeng). 0 = off.
   double support_reach = 60;
+  /// Whether the water is painted: "auto" is on only where the water's
+  /// bare paper (net_structure: the water less its ink and less
+  /// shore_margin round the land) has structure along the flow, its
+  /// along_flow_structure at net_sigma averaging at least this. A ripple
+  /// net too faint to split into strokes (a blue-green lake's fine net on a
+  /// JPEG-blocked scan) has it; bare paper and silk are isotropic. A large
+  /// piece of water (a tenth of the domain) whose own paper has it moves
+  /// without a stroke near it. On the labelled real set the water's paper
+  /// measured 0.38-0.69 on the painted lakes (Lan Ying, Wang Ximeng;
+  /// rectangles from -20 to +40 px round the labels) and 0.03-0.14 on the
+  /// blank ones (Lan Ying's river, Xie Shichen's mist, Zhao Mengfu's
+  /// river), where the false water strokes had switched the texture on.
+  /// 1 = off (min_strokes decides).
+  double net_structure = 0.25;
+  double net_sigma = 2;  ///< pixels
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -63,7 +79,8 @@ struct TextureFlowOptions {
       {"", Range::between(0, 1),
        "auto: on when moving strokes cover less than this of the water's ink"});
     v("min_strokes", min_strokes,
-      {"", Range::at_least(0), "auto: on when at least this many water strokes move"});
+      {"", Range::at_least(0),
+       "auto, with net_structure 1 (off): on when at least this many water strokes move"});
     v("period", period, {"frames", Range::between(20, 10000), "one phase's cycle"});
     v("edge", edge,
       {"px", Range::between(1, 500), "the motion fades in over this from the water's edge"});
@@ -82,6 +99,12 @@ struct TextureFlowOptions {
     v("support_reach", support_reach,
       {"px", Range::at_least(0),
        "the texture moves only in water within this of a moving water stroke (0 = off)"});
+    v("net_structure", net_structure,
+      {"", Range::between(0, 1),
+       "auto: on only where the water's bare paper's structure along the flow averages at "
+       "least this (a ripple net; 1 = off: min_strokes decides)"});
+    v("net_sigma", net_sigma,
+      {"px", Range::between(0.5, 50), "Gaussian of that structure measure"});
   }
 };
 
@@ -93,6 +116,21 @@ struct TextureFlowOptions {
 /// isotropic grain. CV_32F of the painting's size (CV_8UC3 BGR).
 cv::Mat along_flow_structure(const cv::Mat& painting, const Vec2& direction, bool perpendicular,
                              double sigma);
+
+/// Evidence of a ripple net too faint to split into strokes (issue 11 item
+/// 2; TextureFlowOptions::net_structure): along_flow_structure over the
+/// water's bare paper.
+struct NetStructure {
+  cv::Mat structure;  ///< CV_32F, the painting's size: along_flow_structure at sigma
+  cv::Mat paper;      ///< CV_8UC1: the water less ink (grown 2 px) and less margin round the land
+  double mean = 0;    ///< structure's mean over paper (0 when paper is empty)
+};
+
+/// painting: CV_8UC3 BGR; water, ink: CV_8UC1 of its size, 255 = water / ink;
+/// direction: the flow (x right, y down); perpendicular: lines are drawn
+/// across it; sigma, margin: pixels.
+NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
+                           const Vec2& direction, bool perpendicular, double sigma, double margin);
 
 class TextureFlow {
  public:

@@ -24,8 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::unique_ptr<pipeline::AnimationScene> prepare(const test::RealPainting& r) {
-  const std::string file = test::write_real_project(r, "real");
+/// tag: the project's folder (tests that run side by side must not share one).
+std::unique_ptr<pipeline::AnimationScene> prepare(const test::RealPainting& r,
+                                                  const std::string& tag = "real") {
+  const std::string file = test::write_real_project(r, tag);
   const Project q = pipeline::read_project_file(file);
   NullProgress np;
   return pipeline::prepare_animation(q, file, std::nullopt, 1u, np);
@@ -173,6 +175,48 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
                 r.name.c_str(), in, around, 100 * in / around);
     EXPECT_GE(in / around, 0.8);
     EXPECT_LE(in / around, 1.2);
+  }
+}
+
+// A user's rectangle is rough. 20 px tighter all round, the painted lakes
+// still move: Wang Ximeng's faint ripple net by its own structure along the
+// flow (animation.texture.net_structure), not by the few strokes found
+// inside (2 there, both off the water; before the net test nothing moved).
+TEST(RealPaintingsTighter, ThePaintedLakesStillMove) {
+  for (const std::string name : {"lanying_lake", "wangximeng_lake"}) {
+    test::RealPainting r = test::load_real_painting(name);
+    test::use_rectangle(r, test::grown_rectangle(r, -20));
+    const auto scene = prepare(r, "real_tighter");
+    const test::RealScore s = test::score_moving_ink(r, scene->moving);
+    std::printf(
+        "%s, 20 px tighter: %zu strokes move; off the water %.4f; painted water moving %.4f\n",
+        name.c_str(), scene->animated_count(), s.off_water_fraction, s.water_moving_fraction);
+    EXPECT_TRUE(scene->texture) << name;
+    EXPECT_GE(s.water_moving_fraction, 0.6) << name;
+    EXPECT_LE(s.off_water_fraction, 0.12) << name;
+  }
+}
+
+// What init and extract say when no water stroke is found, and what
+// switches the texture on: the painted lakes' paper shows a ripple net, the
+// blank crops' none (the bridge's silk has the structure, but its water
+// holds under 2 % ink).
+TEST(RealPaintingsNet, OnlyThePaintedLakesAreToldPainted) {
+  for (const std::string& name : test::real_set_names()) {
+    const test::RealPainting r = test::load_real_painting(name);
+    const std::string file = test::write_real_project(r, "real_net");
+    const Project q = pipeline::read_project_file(file);
+    NullProgress np;
+    const pipeline::StrokeWater w = pipeline::strokes_and_water(
+        q, file, r.painting, FlowRegions{q.regions, {}}, ExtractOptions(), np);
+    NetStructure net;
+    const bool painted =
+        pipeline::water_is_painted(r.painting, w.water, w.ink, w.water_direction, false, {}, &net);
+    std::printf("%s: the water's paper along the flow %.3f, ink %.3f of it: %s\n", name.c_str(),
+                net.mean,
+                cv::countNonZero(w.ink & w.water) / std::max(1.0, 1.0 * cv::countNonZero(w.water)),
+                painted ? "painted" : "blank");
+    EXPECT_EQ(painted, !r.blank) << name;
   }
 }
 

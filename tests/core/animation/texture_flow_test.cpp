@@ -96,6 +96,62 @@ TEST(TextureFlow, ALoopClosesOnAWholeNumberOfPeriods) {
   EXPECT_LE(worst, 1.0);
 }
 
+/// Silk grain (isotropic noise) with, when dashes > 0, a faint net of short
+/// 1-px dashes 6-12 px long, 14 grey dark, at angles within spread_deg of
+/// the x axis: a ripple net too faint and short to be split into strokes.
+cv::Mat faint_net(int dashes, double spread_deg) {
+  cv::Mat noise(kH, kW, CV_32F);
+  RandomStream rng(stream_key(5, 2));
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) noise.at<float>(y, x) = static_cast<float>(rng.normal(0, 8));
+  cv::GaussianBlur(noise, noise, {0, 0}, 0.8);
+  cv::Mat grey(kH, kW, CV_32F, cv::Scalar(180));
+  grey += noise;
+  for (int k = 0; k < dashes; ++k) {
+    const double a = rng.uniform(-spread_deg, spread_deg) * CV_PI / 180, len = rng.uniform(6, 12);
+    const cv::Point2d c(rng.uniform(0, kW), rng.uniform(0, kH)), d(std::cos(a), std::sin(a));
+    cv::line(grey, c - d * (len / 2), c + d * (len / 2), cv::Scalar(-14), 1, cv::LINE_AA, 0);
+  }
+  cv::Mat g8, out;
+  grey.convertTo(g8, CV_8U);
+  cv::cvtColor(g8, out, cv::COLOR_GRAY2BGR);
+  return out;
+}
+
+TEST(NetStructure, AFaintNetAlongTheFlowIsToldFromIsotropicGrain) {
+  const cv::Mat water = water_domain(), ink = cv::Mat::zeros(kH, kW, CV_8U);
+  const TextureFlowOptions o;
+  auto measure = [&](const cv::Mat& painting, Vec2 direction, bool perpendicular) {
+    return net_structure(painting, water, ink, direction, perpendicular, o.net_sigma,
+                         o.shore_margin)
+        .mean;
+  };
+  const cv::Mat net = faint_net(6000, 12), grain = faint_net(0, 0), marks = faint_net(6000, 90);
+  const double along = measure(net, {1, 0}, false), across = measure(net, {0, 1}, false);
+  const double told_across = measure(net, {0, 1}, true);
+  const double bare = measure(grain, {1, 0}, false), rough = measure(marks, {1, 0}, false);
+  std::printf(
+      "net along the flow %.3f, across it %.3f (painted across: %.3f); grain %.3f; "
+      "marks at all angles %.3f\n",
+      along, across, told_across, bare, rough);
+  EXPECT_GE(along, o.net_structure + 0.1);
+  EXPECT_GE(told_across, o.net_structure + 0.1);
+  EXPECT_LE(across, -o.net_structure);
+  EXPECT_LT(std::abs(bare), o.net_structure - 0.1);
+  EXPECT_LT(std::abs(rough), o.net_structure - 0.1);
+  // The paper it is measured on: the water less ink (grown 2 px) and less
+  // shore_margin round the land.
+  cv::Mat some_ink = ink.clone();
+  some_ink(cv::Rect(100, 100, 50, 50)).setTo(255);
+  const NetStructure n =
+      net_structure(net, water, some_ink, {1, 0}, false, o.net_sigma, o.shore_margin);
+  EXPECT_EQ(n.paper.at<uchar>(125, 125), 0);
+  EXPECT_EQ(n.paper.at<uchar>(125, 151), 0);  // within 2 px of the ink
+  EXPECT_EQ(n.paper.at<uchar>(125, 153), 255);
+  EXPECT_EQ(n.paper.at<uchar>(55, 300), 0);  // within shore_margin of the land
+  EXPECT_EQ(n.paper.at<uchar>(200, 300), 255);
+}
+
 }  // namespace
 }  // namespace inkflow
 
