@@ -377,6 +377,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
         grid[static_cast<std::size_t>(cy) * gx + cx].emplace_back(static_cast<int>(k),
                                                                   static_cast<int>(i));
       }
+  std::vector<std::pair<int, int>> backing;  // (stroke, the neighbour that backs it)
   for (std::size_t k = 0; k < n; ++k) {
     if (!candidate[k]) continue;
     const SkeletalStroke& s = set.strokes[k];
@@ -402,6 +403,8 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
             if (across < 0.5 * (s.mean_width + set.strokes[t].mean_width)) continue;
             if (std::abs(dot(sm.tangents[i], samples[t].tangents[j])) < cos_family) continue;
             found = true;
+            if (backing.empty() || backing.back() != std::pair<int, int>(static_cast<int>(k), t))
+              backing.emplace_back(static_cast<int>(k), t);
             break;
           }
       backed += found;
@@ -413,6 +416,16 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       f.reason = "isolated";
     else if (f.alignment < cos_aligned && f.family < o.min_family_unaligned)
       f.reason = "across the flow";
+  }
+  // A family of one is none: a stroke backed only by neighbours that are
+  // not water themselves (a spit's edge beside its shore lines) stays still.
+  {
+    std::vector<int> mates(n, 0);
+    for (const auto& [a, b] : backing)
+      if (out.features[a].reason.empty() && out.features[b].reason.empty()) ++mates[a], ++mates[b];
+    for (std::size_t k = 0; k < n; ++k)
+      if (out.features[k].reason.empty() && !rings.ring[k] && mates[k] == 0)
+        out.features[k].reason = "isolated (its family is not water)";
   }
   for (std::size_t k = 0; k < n; ++k) {
     WaterStrokeFeatures& f = out.features[k];

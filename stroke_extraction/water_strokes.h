@@ -31,7 +31,9 @@ struct WaterStrokeOptions {
   /// widths, whichever is larger), pixels. A neighbour lies beside the
   /// stroke: its offset across the stroke's tangent is at least the two half
   /// widths, so the pieces of one broken line (a boat's or a roof's, end to
-  /// end) are no family of each other.
+  /// end) are no family of each other. A family is strokes that are water
+  /// together: a stroke backed only by strokes that fail a rule themselves
+  /// is "isolated (its family is not water)".
   double family_distance = 40.0;
   double family_widths = 3.0;
   double family_deg = 25.0;  ///< neighbours' tangents within this of the stroke's

@@ -55,9 +55,9 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
       scene->texture ? "moves" : "still");
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
-  // regress: off the water 0.090 and 0.101 where the estimated water leaks
+  // regress: off the water 0.088 and 0.089 where the estimated water leaks
   // into paper sky and a green spit; painted water moving 0.729 and 0.734.
-  EXPECT_LE(s.off_water_fraction, 0.11) << r.name;
+  EXPECT_LE(s.off_water_fraction, 0.1) << r.name;
   if (!r.water_strokes.empty()) {
     const double by_strokes = test::traced_strokes_moving(r, scene->ink_share > 0);
     const double all = test::traced_strokes_moving(r, moving);

@@ -460,6 +460,32 @@ TEST(WaterStrokes, ThePiecesOfOneBrokenLineAreNoFamily) {
   EXPECT_GE(water, 8) << "of " << two.strokes.size();
 }
 
+// A family is strokes that are water together. A short dash beside a long
+// lone line is backed by it over all its length, but the line, backed over
+// a tenth of its own, is isolated, so the dash has no family either (on Wang
+// Ximeng's lake the edge of a spit moved so, beside shore lines that stay).
+TEST(WaterStrokes, AStrokeBackedOnlyByStrokesThatStayIsNoFamily) {
+  cv::Mat img(320, 700, CV_8UC3, cv::Scalar(205, 222, 232));
+  cv::line(img, {80, 160}, {620, 160}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  cv::line(img, {300, 176}, {360, 176}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  const cv::Mat region(img.size(), CV_8U, cv::Scalar(255));
+  StrokeSet set = extract_strokes(img, {}, {});
+  ASSERT_EQ(set.strokes.size(), 2u);
+  const WaterIdentification id = identify_water_strokes(img, region, set, {1, 0}, false);
+  const std::size_t dash = set.strokes[0].length < set.strokes[1].length ? 0 : 1;
+  EXPECT_GT(id.features[dash].family, 0.9);       // backed along all its length ...
+  EXPECT_LT(id.features[1 - dash].family, 0.25);  // ... by a line that is isolated
+  EXPECT_EQ(id.features[1 - dash].reason, "isolated");
+  EXPECT_EQ(id.features[dash].reason, "isolated (its family is not water)");
+  EXPECT_EQ(id.water_strokes, 0);
+  // Three dashes beside each other are a family of water.
+  cv::Mat three(320, 700, CV_8UC3, cv::Scalar(205, 222, 232));
+  for (int y : {144, 160, 176})
+    cv::line(three, {300, y}, {360, y}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  StrokeSet set3 = extract_strokes(three, {}, {});
+  EXPECT_EQ(identify_water_strokes(three, region, set3, {1, 0}, false).water_strokes, 3);
+}
+
 TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
   const HandMade h = hand_made();
   const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
