@@ -49,6 +49,9 @@ Command add_extract_command(CLI::App& app) {
   cmd->add_option("--high", a->o.segmentation.high, "ink seed threshold (0 = automatic)");
   cmd->add_option("--max-megapixels", a->o.max_megapixels,
                   "largest area analysed at once, Mpx (about 90 bytes a pixel; default 30)");
+  cmd->add_option("--scale", a->o.scale,
+                  "the scan's resolution against the one the lengths suit (about 2400 px across a "
+                  "scroll section): every length is multiplied by it (default 1)");
   cmd->add_option("--png", a->overlay,
                   "also write a picture: skeletons, flow paths and obstacles over the painting");
   cmd->add_option("--png-scale", a->overlay_scale,
@@ -72,6 +75,8 @@ Command add_extract_command(CLI::App& app) {
     if (!(a->o.min_stroke_length >= 0)) throw InputError("--min-length", "must be >= 0");
     if (!(a->o.max_megapixels >= 0.01 && a->o.max_megapixels <= 10000))
       throw InputError("--max-megapixels", "must lie in [0.01, 10000]");
+    if (!(a->o.scale >= 0.1 && a->o.scale <= 20))
+      throw InputError("--scale", "must lie in [0.1, 20]");
     if (!(a->o.segmentation.low >= 0 && a->o.segmentation.low < 1))
       throw InputError("--low", "must lie in [0, 1)");
     if (!(a->o.segmentation.high >= 0 && a->o.segmentation.high < 1))
@@ -105,7 +110,7 @@ Command add_extract_command(CLI::App& app) {
     set.painting = a->painting;
     const WaterIdentification id =
         identify_water_strokes(painting, region_mask(regions, painting.cols, painting.rows), set,
-                               direction, across, a->o.water, drawn);
+                               direction, across, a->o.effective().water, drawn);
     // All outputs or none (issue 18): each to a temporary, renamed together.
     OutputSet outputs;
     if (!a->water_png.empty()) write_image(outputs.add(a->water_png), id.water);

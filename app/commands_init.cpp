@@ -31,6 +31,7 @@ Command add_init_command(CLI::App& app) {
     std::string polygon, water_png, water_polygon;
     std::vector<std::string> regions;
     bool extract = false;
+    double scale = 1;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("painting", a->painting, "the scanned painting")->required();
@@ -46,8 +47,12 @@ Command add_init_command(CLI::App& app) {
   cmd->add_option("--relation", a->relation, "strokes run parallel or perpendicular to the flow");
   cmd->add_flag("--extract", a->extract,
                 "extract the strokes now and cache them beside the project (<name>.strokes.json)");
+  cmd->add_option("--scale", a->scale,
+                  "the scan's resolution against the one the lengths suit (about 2400 px across a "
+                  "scroll section): written as extraction.scale (default 1)");
   cmd->add_option("-o,--output", a->out, "project.json to write")->required();
   return [a]() {
+    if (!(a->scale >= 0.1 && a->scale <= 20)) throw InputError("--scale", "must lie in [0.1, 20]");
     check_output_path(a->out);
     // Never over an input (issue 18): the painting, the mask, the polygon files.
     const std::vector<std::string> inputs{a->painting, a->obstacles, a->polygon, a->water_polygon};
@@ -84,7 +89,8 @@ Command add_init_command(CLI::App& app) {
     }
     p.field.direction = parse_direction(a->direction);
     p.field.relation = parse_relation(a->relation, "--relation");
-    const ExtractOptions eo;
+    ExtractOptions eo;
+    eo.scale = a->scale;
     p.extraction = eo.to_json();
     p.animation = AnimationOptions();
     p.scene_options = options_to_json(SceneOptions());

@@ -407,7 +407,53 @@ class Documenter {
   std::string prefix_;
 };
 
+/// Multiplies every length ("px") by s and every area ("px^2") by s^2.
+class LengthScaler {
+ public:
+  explicit LengthScaler(double s) : s_(s) {}
+  template <class M>
+  void operator()(const char*, M& member, const OptionInfo& info = {}) {
+    if constexpr (IsVisitable<M>::value) {
+      member.visit(*this);
+    } else if constexpr (std::is_arithmetic_v<M> && !std::is_same_v<M, bool>) {
+      const double f = info.unit == "px" ? s_ : info.unit == "px^2" ? s_ * s_ : 1.0;
+      if constexpr (std::is_integral_v<M>)
+        member = static_cast<M>(std::llround(member * f));
+      else
+        member = static_cast<M>(member * f);
+    }
+  }
+  template <class M>
+  void choice(const char*, M&, const std::vector<std::pair<std::string, M>>&,
+              const OptionInfo& = {}) {}
+  void choice(const char*, std::string&, const std::vector<std::string>&, const OptionInfo& = {}) {}
+  template <class M>
+  void pair(const char* key, M& a, M& b, const OptionInfo& info = {}) {
+    (*this)(key, a, info);
+    (*this)(key, b, info);
+  }
+  template <class F>
+  void group(const char*, F&& fields, const OptionInfo& = {}) {
+    fields(*this);
+  }
+  void rule(bool, const char*, const char*) {}
+
+ private:
+  double s_;
+};
+
 }  // namespace options_detail
+
+/// The options for a scan at s times the resolution they were written for:
+/// every length ("px" fields, nested structs included) times s, every area
+/// ("px^2") times s^2; the rest (ratios, degrees, counts) as they are.
+/// Values that switch a test off (0, or < 0 for "never") stay so.
+template <class T>
+T scaled_lengths(T options, double s) {
+  options_detail::LengthScaler v(s);
+  options.visit(v);
+  return options;
+}
 
 /// The options as JSON (every field, nested structs as objects).
 template <class T>

@@ -22,7 +22,7 @@ cv::Rect extraction_area(cv::Size size, const FlowRegions& regions, const Extrac
       add(r.x, r.y), add(static_cast<double>(r.x) + r.width, static_cast<double>(r.y) + r.height);
     for (const Polyline& p : regions.polygons)
       for (const Vec2& q : p) add(q.x, q.y);
-    const double pad = o.density.block;
+    const double pad = o.density.block * o.scale;  // (effective() has scale 1)
     x0 = std::clamp(std::floor(x0 - pad), 0.0, static_cast<double>(size.width));
     y0 = std::clamp(std::floor(y0 - pad), 0.0, static_cast<double>(size.height));
     x1 = std::clamp(std::ceil(x1 + pad), 0.0, static_cast<double>(size.width));
@@ -50,7 +50,8 @@ void check_extraction_size(cv::Size size, const FlowRegions& regions, const Extr
 }
 
 StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
-                          const ExtractOptions& o, ProgressSink* progress) {
+                          const ExtractOptions& given, ProgressSink* progress) {
+  const ExtractOptions o = given.effective();
   INKFLOW_CHECK(!painting.empty());
   NullProgress null_progress;
   ProgressSink& prog = progress ? *progress : null_progress;
@@ -63,7 +64,7 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
   set.image_height = H;
   set.regions = regions.rects;
   set.polygons = regions.polygons;
-  set.params = o.to_json();
+  set.params = given.to_json();  // as given: scale and the lengths it multiplies
   prog.report("extract", 0.0);
   const cv::Mat full_region = region_mask(regions, W, H);
   cv::Rect roi = cv::boundingRect(full_region);

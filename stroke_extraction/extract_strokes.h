@@ -41,6 +41,21 @@ struct ExtractOptions {
   /// pixel (measured: 1.6 GB for 17 Mpx), so the default keeps a run with a
   /// 12000 x 9000 scan read in under 4 GB. Larger: refused, with the way round.
   double max_megapixels = 30;
+  /// The scan's resolution against the one these lengths suit: the
+  /// development scans, about 2400 px across a section of a hanging scroll,
+  /// where ripple lines are 5-15 px wide. Every length in pixels of these
+  /// options is multiplied by it and every area by its square when the
+  /// extraction and the water identification run (effective()). On the
+  /// labelled real set scanned at 1.5 times, 1.5 here gives Lan Ying's lake
+  /// back most of its figures at 1 (README). 1 = as written.
+  double scale = 1;
+
+  /// These options with scale applied (scaled_lengths) and scale 1.
+  ExtractOptions effective() const {
+    ExtractOptions e = scaled_lengths(*this, scale);
+    e.scale = 1;
+    return e;
+  }
 
   /// The options as JSON (options_to_json), as strokes.json's "params" records them.
   nlohmann::json to_json() const { return options_to_json(*this); }
@@ -70,6 +85,10 @@ struct ExtractOptions {
     v("max_megapixels", max_megapixels,
       {"Mpx", Range::between(0.01, 10000),
        "largest area analysed at once (about 90 bytes a pixel); more is refused"});
+    v("scale", scale,
+      {"", Range::between(0.1, 20),
+       "the scan's resolution against the one the lengths suit (about 2400 px across a scroll "
+       "section): every length here is multiplied by it, every area by its square"});
   }
 };
 

@@ -442,6 +442,8 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     if (set.params.contains("fit")) {
       try {  // as extracted; a file from another version falls back to the defaults
         fit = options_from_json<SkeletalStrokeOptions>(set.params["fit"], "strokes: params.fit");
+        if (set.params.contains("scale") && set.params["scale"].is_number())
+          fit = scaled_lengths(fit, set.params["scale"].get<double>());
       } catch (const InputError&) {
       }
     }

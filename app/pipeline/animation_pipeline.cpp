@@ -122,7 +122,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
     if (drawn.empty()) {
       StrokeSet estimate = out.strokes;
       drawn = identify_water_strokes(painting, region, estimate, p.field.direction, across,
-                                     options.water, {})
+                                     options.effective().water, {})
                   .water.clone();
     }
     paint_brush(drawn, p.water_brush);
@@ -132,7 +132,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   StrokeSet copy;
   StrokeSet& identified = cached ? (copy = out.strokes) : out.strokes;
   const WaterIdentification id = identify_water_strokes(
-      painting, region, identified, p.field.direction, across, options.water, drawn);
+      painting, region, identified, p.field.direction, across, options.effective().water, drawn);
   out.water = id.water;
   out.ink = id.ink;
   out.water_direction = id.direction;

@@ -56,7 +56,7 @@ std::unique_ptr<EditSession> open_edit_session(const Project& p, const std::stri
     out.strokes = strokes;
     StrokeSet copy = strokes;
     out.water = identify_water_strokes(painting, region, keep_flags ? copy : out.strokes, direction,
-                                       across, options.water, drawn)
+                                       across, options.effective().water, drawn)
                     .water;
     return out;
   };

@@ -244,6 +244,15 @@ expect_absent "$tmp/out/big.json"
 expect 0 "extract: a region within --max-megapixels" -- "$bin" extract "$tmp/p.png" --region 0,0,160,120 -o "$tmp/out/big.json" --max-megapixels 0.05
 expect 2 "extract: nonsense --max-megapixels" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/big2.json" --max-megapixels 0
 expect_msg "--max-megapixels"
+# extraction.scale: a scan at another resolution; nonsense is refused, a good one is written.
+expect 2 "extract: nonsense --scale" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/sc.json" --scale 0
+expect_msg "--scale: must lie in [0.1, 20]"
+expect_absent "$tmp/out/sc.json"
+expect 2 "init: nonsense --scale" -- "$bin" init "$tmp/p.png" -o "$tmp/out/psc.json" --scale 50
+expect_msg "--scale: must lie in [0.1, 20]"
+expect_absent "$tmp/out/psc.json"
+expect 0 "init: --scale 2" -- "$bin" init "$tmp/p.png" -o "$tmp/out/psc2.json" --scale 2
+grep -q '"scale": 2' "$tmp/out/psc2.json" || { echo "FAIL: init --scale 2 not written as extraction.scale"; fails=$((fails + 1)); }
 echo '{"scribbles":[{"path":[[10,10],[100,10]],"speed":1e6}]}' >"$tmp/fastscribble.json"
 expect 2 "field: a scribble file with a huge speed" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --scribble "$tmp/fastscribble.json" -o "$tmp/out/fz.exr"
 expect_msg "fastscribble.json: scribbles[0].speed"

@@ -60,6 +60,47 @@ std::string error_of(const nlohmann::json& j) {
   return "";
 }
 
+struct Reach {
+  double radius = 4;
+  template <class V>
+  void visit(V& v) {
+    v("radius", radius, {"px", Range::any(), "a nested length"});
+  }
+};
+
+struct Lengths {
+  double reach = 10, margin = -1, ratio = 0.5, angle = 30, area = 40;
+  int cells = 3, width = 5;
+  Reach nested;
+  template <class V>
+  void visit(V& v) {
+    v("reach", reach, {"px", Range::any(), "a length"});
+    v("margin", margin, {"px", Range::any(), "a length, < 0 = never"});
+    v("ratio", ratio, {"", Range::any(), "a ratio"});
+    v("angle", angle, {"deg", Range::any(), "an angle"});
+    v("area", area, {"px^2", Range::any(), "an area"});
+    v("cells", cells, {"cells", Range::any(), "a count"});
+    v("width", width, {"px", Range::any(), "a whole length"});
+    v("nested", nested, {"", {}, "nested"});
+  }
+};
+
+TEST(OptionsSchema, ScaledLengthsMultiplyPixelsAndAreasOnly) {
+  const Lengths s = scaled_lengths(Lengths{}, 1.5);
+  EXPECT_DOUBLE_EQ(s.reach, 15);
+  EXPECT_DOUBLE_EQ(s.margin, -1.5);  // still "never"
+  EXPECT_DOUBLE_EQ(s.ratio, 0.5);
+  EXPECT_DOUBLE_EQ(s.angle, 30);
+  EXPECT_DOUBLE_EQ(s.area, 90);
+  EXPECT_EQ(s.cells, 3);
+  EXPECT_EQ(s.width, 8);  // 7.5 rounded
+  EXPECT_DOUBLE_EQ(s.nested.radius, 6);
+  const Toy t = scaled_lengths(Toy{}, 2);
+  EXPECT_DOUBLE_EQ(t.width, 5);
+  EXPECT_EQ(t.nx, 4);  // a grid in cells
+  EXPECT_EQ(t.inner.count, 3);
+}
+
 TEST(OptionsSchema, RoundTripsEveryKindOfField) {
   Toy t;
   t.width = 7;

@@ -142,7 +142,8 @@ double traced_strokes_moving(const RealPainting& p, const cv::Mat& moving, doubl
   return all > 0 ? hit / all : 0;
 }
 
-std::string write_real_project(const RealPainting& r, const std::string& tag) {
+std::string write_real_project(const RealPainting& r, const std::string& tag,
+                               const nlohmann::json& extraction) {
   const fs::path dir = fs::temp_directory_path() / ("inkflow_" + tag + "_" + r.name);
   fs::create_directories(dir);
   write_image((dir / "painting.png").string(), r.painting);
@@ -150,6 +151,8 @@ std::string write_real_project(const RealPainting& r, const std::string& tag) {
   p.painting = "painting.png";
   p.regions = {r.rect};
   p.field.direction = r.direction;
+  p.extraction = extraction;
+  if (const char* e = std::getenv("REAL_EXTRACT")) p.extraction = nlohmann::json::parse(e);
   const std::string file = (dir / "project.json").string();
   write_project(file, p);
   return file;

@@ -7,6 +7,7 @@
 // (compute_ink_density) above the paper's noise counts by its density.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -64,9 +65,12 @@ void rescale(RealPainting& p, double scale);
 void apply_variations(RealPainting& p);
 
 /// Writes the painting and a project for it (its rectangle and direction,
-/// every other parameter at its default) into a temporary folder named
-/// after tag and the painting; returns the project file's path.
-std::string write_real_project(const RealPainting& p, const std::string& tag);
+/// its "extraction" section extraction, every other parameter at its
+/// default) into a temporary folder named after tag and the painting;
+/// returns the project file's path. REAL_EXTRACT='{...}' in the environment
+/// replaces extraction (an experiment: '{"scale": 1.5}' with REAL_SCALE=1.5).
+std::string write_real_project(const RealPainting& p, const std::string& tag,
+                               const nlohmann::json& extraction = nlohmann::json::object());
 
 /// Ink-level scores of what moves. moving: CV_8UC1 painting-sized, 255 where
 /// the painting's ink moves (moving strokes' painted flesh, texture-animated water).

@@ -174,6 +174,42 @@ TEST(ExtractStrokes, ARocksOutlineLiesOnItsPaintedEdge) {
   EXPECT_GE(fringe, trimmed + 0.3);
 }
 
+// extraction.scale: a scan at k times the resolution the lengths suit is
+// extracted with every length times k (areas times k^2), and the strokes
+// file records the options as given.
+TEST(ExtractStrokes, ScaleMultipliesEveryLengthAndIsRecordedAsGiven) {
+  ExtractOptions o;
+  o.scale = 2;
+  const ExtractOptions e = o.effective();
+  EXPECT_DOUBLE_EQ(e.scale, 1);
+  EXPECT_DOUBLE_EQ(e.masses.max_stroke_width, 2 * o.masses.max_stroke_width);
+  EXPECT_DOUBLE_EQ(e.masses.min_mass_area, 4 * o.masses.min_mass_area);
+  EXPECT_DOUBLE_EQ(e.water.side_distance, 2 * o.water.side_distance);
+  EXPECT_DOUBLE_EQ(e.water.mask.clutter_radius, 2 * o.water.mask.clutter_radius);
+  EXPECT_DOUBLE_EQ(e.min_stroke_length, 2 * o.min_stroke_length);
+  EXPECT_DOUBLE_EQ(e.water.mask.clutter_threshold, o.water.mask.clutter_threshold);
+  EXPECT_DOUBLE_EQ(e.water.family_deg, o.water.family_deg);
+  // The synthetic painting scanned at twice its size.
+  SynthOptions so;
+  so.seed = 11;
+  const auto p = generate_synthetic_painting(so);
+  cv::Mat big;
+  cv::resize(p.image, big, {}, 2, 2, cv::INTER_CUBIC);
+  std::vector<SynthStroke> truth = p.truth.strokes;
+  for (auto& t : truth) {
+    for (Vec2& q : t.centreline) q = q * 2.0;
+    for (double& w : t.width) w *= 2;
+  }
+  const StrokeSet at_one = extract_strokes(big, {}, {}), at_two = extract_strokes(big, {}, o);
+  const ExtractionScore one = score_extraction(truth, at_one.strokes);
+  const ExtractionScore two = score_extraction(truth, at_two.strokes);
+  std::printf("synthetic seed 11 at 2x: F1 %.3f with scale 1, %.3f with scale 2\n", one.f1, two.f1);
+  EXPECT_GE(two.f1, 0.9);
+  EXPECT_DOUBLE_EQ(at_two.params["scale"].get<double>(), 2);
+  EXPECT_DOUBLE_EQ(at_two.params["masses"]["max_stroke_width"].get<double>(),
+                   o.masses.max_stroke_width);
+}
+
 TEST(ExtractStrokes, RegionsLimitTheStrokes) {
   SynthOptions o;
   o.seed = 41;
