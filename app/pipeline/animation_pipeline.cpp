@@ -358,7 +358,6 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
         }
       }
       // A large piece (a lake, not a gap between rocks) is judged by its own net.
-      constexpr double kNetPiece = 0.1;  // of the domain's area
       if (have_net) {
         std::vector<double> area(n, 0.0);
         for (int y = 0; y < labels.rows; ++y) {
@@ -367,7 +366,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
         }
         const double total = std::accumulate(area.begin() + 1, area.end(), 0.0);
         for (int k = 1; k < n; ++k)
-          if (area[k] >= kNetPiece * total && paper[k] > 0 &&
+          if (to.net_piece < 1 && area[k] >= to.net_piece * total && paper[k] > 0 &&
               structure[k] >= to.net_structure * paper[k])
             keep[k] = 1;
       }

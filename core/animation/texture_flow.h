@@ -53,21 +53,21 @@ struct TextureFlowOptions {
   /// Ximeng) for 0.2 and 0.0 points of the painted water's ink moving (20 px
   /// gave the same; 150 px 12.6% on Wang Ximeng). 0 = off.
   double support_reach = 60;
-  /// Whether the water is painted: "auto" is on only where the water's
-  /// bare paper (net_structure: the water less its ink and less
-  /// shore_margin round the land) has structure along the flow, its
-  /// along_flow_structure at net_sigma averaging at least this. A ripple
-  /// net too faint to split into strokes (a blue-green lake's fine net on a
-  /// JPEG-blocked scan) has it; bare paper and silk are isotropic. A large
-  /// piece of water (a tenth of the domain) whose own paper has it moves
-  /// without a stroke near it. On the labelled real set the water's paper
-  /// measured 0.38-0.69 on the painted lakes (Lan Ying, Wang Ximeng;
-  /// rectangles from -20 to +40 px round the labels) and 0.03-0.14 on the
-  /// blank ones (Lan Ying's river, Xie Shichen's mist, Zhao Mengfu's
-  /// river), where the false water strokes had switched the texture on.
-  /// 1 = off (min_strokes decides).
+  /// Whether the water is painted: "auto" is on only where the water's bare
+  /// paper (net_structure: the water less its ink and less shore_margin round
+  /// the land) has structure along the flow, its along_flow_structure at
+  /// net_sigma averaging at least this. A ripple net too faint to split into
+  /// strokes (a blue-green lake's fine net on a JPEG-blocked scan) has it; bare
+  /// paper and silk are isotropic. A piece of water of at least net_piece of
+  /// the domain's area (a lake, not a gap between rocks) whose own paper has it
+  /// moves without a stroke near it. On the labelled real set the water's paper
+  /// measured 0.38-0.69 on the painted lakes (Lan Ying, Wang Ximeng; rectangles
+  /// from -20 to +40 px round the labels) and 0.03-0.14 on the blank ones (Lan
+  /// Ying's river, Xie Shichen's mist, Zhao Mengfu's river), where the false
+  /// water strokes had switched the texture on. 1 = off (min_strokes decides).
   double net_structure = 0.25;
   double net_sigma = 2;  ///< pixels
+  double net_piece = 0.1;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -105,6 +105,10 @@ struct TextureFlowOptions {
        "least this (a ripple net; 1 = off: min_strokes decides)"});
     v("net_sigma", net_sigma,
       {"px", Range::between(0.5, 50), "Gaussian of that structure measure"});
+    v("net_piece", net_piece,
+      {"", Range::between(0, 1),
+       "a piece of water of at least this fraction of the texture's domain whose paper shows "
+       "the net moves without a stroke near it (1 = never)"});
   }
 };
 
