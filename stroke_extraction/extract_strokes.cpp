@@ -22,7 +22,7 @@ cv::Rect extraction_area(cv::Size size, const FlowRegions& regions, const Extrac
       add(r.x, r.y), add(static_cast<double>(r.x) + r.width, static_cast<double>(r.y) + r.height);
     for (const Polyline& p : regions.polygons)
       for (const Vec2& q : p) add(q.x, q.y);
-    const double pad = o.density.block * o.scale;  // (effective() has scale 1)
+    const double pad = o.effective().density.block;
     x0 = std::clamp(std::floor(x0 - pad), 0.0, static_cast<double>(size.width));
     y0 = std::clamp(std::floor(y0 - pad), 0.0, static_cast<double>(size.height));
     x1 = std::clamp(std::ceil(x1 + pad), 0.0, static_cast<double>(size.width));

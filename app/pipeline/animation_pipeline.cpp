@@ -109,6 +109,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
     drawn = region_mask(w, painting.cols, painting.rows);
   }
   const bool across = p.field.relation == StrokeRelation::kPerpendicular;
+  const WaterStrokeOptions water_options = options.effective().water;  // lengths scaled
   const bool cached = !p.strokes.empty();
   if (cached) {
     out.strokes = read_strokes_file(p.resolve(p.strokes));
@@ -122,7 +123,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
     if (drawn.empty()) {
       StrokeSet estimate = out.strokes;
       drawn = identify_water_strokes(painting, region, estimate, p.field.direction, across,
-                                     options.effective().water, {})
+                                     water_options, {})
                   .water.clone();
     }
     paint_brush(drawn, p.water_brush);
@@ -132,7 +133,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   StrokeSet copy;
   StrokeSet& identified = cached ? (copy = out.strokes) : out.strokes;
   const WaterIdentification id = identify_water_strokes(
-      painting, region, identified, p.field.direction, across, options.effective().water, drawn);
+      painting, region, identified, p.field.direction, across, water_options, drawn);
   out.water = id.water;
   out.ink = id.ink;
   out.water_direction = id.direction;
@@ -346,24 +347,21 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
       cv::Mat labels;
       const int n = cv::connectedComponents(domain, labels, 8, CV_32S);
       std::vector<uchar> keep(n, 0);
-      std::vector<double> structure(n, 0.0), paper(n, 0.0);
+      std::vector<double> structure(n, 0.0), paper(n, 0.0), area(n, 0.0);
       for (int y = 0; y < labels.rows; ++y) {
         const int* l = labels.ptr<int>(y);
         const uchar* m = near_moving.ptr<uchar>(y);
         const uchar* pp = have_net ? net.paper.ptr<uchar>(y) : nullptr;
         const float* r = have_net ? net.structure.ptr<float>(y) : nullptr;
         for (int x = 0; x < labels.cols; ++x) {
-          if (l[x] > 0 && m[x]) keep[l[x]] = 1;
-          if (pp && l[x] > 0 && pp[x]) structure[l[x]] += r[x], paper[l[x]] += 1;
+          if (l[x] == 0) continue;
+          area[l[x]] += 1;
+          if (m[x]) keep[l[x]] = 1;
+          if (pp && pp[x]) structure[l[x]] += r[x], paper[l[x]] += 1;
         }
       }
       // A large piece (a lake, not a gap between rocks) is judged by its own net.
       if (have_net) {
-        std::vector<double> area(n, 0.0);
-        for (int y = 0; y < labels.rows; ++y) {
-          const int* l = labels.ptr<int>(y);
-          for (int x = 0; x < labels.cols; ++x) area[l[x]] += l[x] > 0;
-        }
         const double total = std::accumulate(area.begin() + 1, area.end(), 0.0);
         for (int k = 1; k < n; ++k)
           if (to.net_piece < 1 && area[k] >= to.net_piece * total && paper[k] > 0 &&
