@@ -13,6 +13,7 @@
 #include "core/field/initial_field.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/options_schema.h"
 #include "core/progress.h"
 #include "core/stroke_io.h"
 #include "stroke_extraction/extract_strokes.h"
@@ -133,7 +134,8 @@ Command add_extract_command(CLI::App& app) {
       std::cout << note << "\n";
     if (id.water_strokes == 0)
       std::cout << no_water_strokes_note(
-                       water_is_painted(painting, id.water, id.ink, id.direction, across, {}))
+                       water_is_painted(painting, id.water, id.ink, id.direction, across,
+                                        scaled_lengths(TextureFlowOptions(), a->o.scale)))
                 << "\n";
     return 0;
   };

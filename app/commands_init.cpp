@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/options_schema.h"
 #include "core/progress.h"
 #include "core/project.h"
 #include "core/stroke_io.h"
@@ -120,9 +121,10 @@ Command add_init_command(CLI::App& app) {
         !note.empty())
       std::cout << note << "\n";
     if (w.water_strokes == 0)
-      std::cout << no_water_strokes_note(water_is_painted(
-                       painting, w.water, w.ink, w.water_direction,
-                       p.field.relation == StrokeRelation::kPerpendicular, p.animation.texture))
+      std::cout << no_water_strokes_note(
+                       water_is_painted(painting, w.water, w.ink, w.water_direction,
+                                        p.field.relation == StrokeRelation::kPerpendicular,
+                                        scaled_lengths(p.animation.texture, eo.scale)))
                 << "\n";
     return 0;
   };

@@ -47,7 +47,9 @@ struct ExtractOptions {
   /// options is multiplied by it and every area by its square when the
   /// extraction and the water identification run (effective()). On the
   /// labelled real set scanned at 1.5 times, 1.5 here gives Lan Ying's lake
-  /// back most of its figures at 1 (README). 1 = as written.
+  /// back most of its figures at 1 (README). The animation scales the water
+  /// texture's lengths (animation.texture: its shore margin, reach and
+  /// blurs) by it too: they are lengths on the same scan. 1 = as written.
   double scale = 1;
 
   /// These options with scale applied (scaled_lengths) and scale 1.
@@ -88,7 +90,8 @@ struct ExtractOptions {
     v("scale", scale,
       {"", Range::between(0.1, 20),
        "the scan's resolution against the one the lengths suit (about 2400 px across a scroll "
-       "section): every length here is multiplied by it, every area by its square"});
+       "section): every length here and in animation.texture is multiplied by it, every area "
+       "by its square"});
   }
 };
 

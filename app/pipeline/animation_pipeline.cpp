@@ -298,7 +298,9 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   const cv::Mat water_ink = sc->ink & sc->water & sc->region;
   const double water_ink_px = cv::countNonZero(water_ink);
   const double covered_px = cv::countNonZero(water_ink & covered);
-  const TextureFlowOptions& to = sc->options.texture;
+  // The texture's lengths (margins, reach, blurs) are the scan's: scaled by
+  // extraction.scale like the extraction's own (sc->options keeps them as given).
+  const TextureFlowOptions to = scaled_lengths(sc->options.texture, extract_options.scale);
   const bool across = p.field.relation == StrokeRelation::kPerpendicular;
   // Painted water: with the net test on, its bare paper shows a ripple net
   // (min_strokes then plays no part); with it off, enough strokes move.

@@ -20,6 +20,9 @@
 
 namespace inkflow {
 
+/// Every length here (px) is on the scan as the extraction's are: the
+/// animation multiplies them by the project's extraction.scale (as given
+/// here, scaled when used).
 struct TextureFlowOptions {
   /// "auto": on when the water is painted, not left blank (its bare paper
   /// shows a ripple net, net_structure; with that off, at least min_strokes

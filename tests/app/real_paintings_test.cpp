@@ -198,22 +198,26 @@ TEST(RealPaintingsTighter, ThePaintedLakesStillMove) {
 }
 
 // A scan at 1.5 times the resolution the lengths suit: with extraction.scale
-// 1.5 Lan Ying's lake moves as at its own size; at the defaults its widest
-// bands are cut by ink-mass holes in the water and 40 % of it moves.
+// 1.5 the painted lakes move as at their own size; at the defaults Lan
+// Ying's widest bands are cut by ink-mass holes in the water and 40 % of it
+// moves. The scale reaches the water texture's lengths too (its shore margin
+// and reach): with them at 1 x, off the water was 0.0856 and 0.0886.
 TEST(RealPaintingsScale, AScanAtOneAndAHalfTimesWithScaleOneAndAHalf) {
-  test::RealPainting r = test::load_real_painting("lanying_lake");
-  test::rescale(r, 1.5);
-  const std::string file = test::write_real_project(r, "real_scale", {{"scale", 1.5}});
-  const Project q = pipeline::read_project_file(file);
-  NullProgress np;
-  const auto scene = pipeline::prepare_animation(q, file, std::nullopt, 1u, np);
-  const test::RealScore s = test::score_moving_ink(r, scene->moving);
-  std::printf(
-      "lanying_lake at 1.5x, extraction.scale 1.5: %zu strokes move; off the water %.4f; "
-      "painted water moving %.4f\n",
-      scene->animated_count(), s.off_water_fraction, s.water_moving_fraction);
-  EXPECT_GE(s.water_moving_fraction, 0.6);
-  EXPECT_LE(s.off_water_fraction, 0.1);
+  for (const std::string name : {"lanying_lake", "wangximeng_lake"}) {
+    test::RealPainting r = test::load_real_painting(name);
+    test::rescale(r, 1.5);
+    const std::string file = test::write_real_project(r, "real_scale", {{"scale", 1.5}});
+    const Project q = pipeline::read_project_file(file);
+    NullProgress np;
+    const auto scene = pipeline::prepare_animation(q, file, std::nullopt, 1u, np);
+    const test::RealScore s = test::score_moving_ink(r, scene->moving);
+    std::printf(
+        "%s at 1.5x, extraction.scale 1.5: %zu strokes move; off the water %.4f; "
+        "painted water moving %.4f\n",
+        name.c_str(), scene->animated_count(), s.off_water_fraction, s.water_moving_fraction);
+    EXPECT_GE(s.water_moving_fraction, 0.6) << name;
+    EXPECT_LE(s.off_water_fraction, 0.08) << name;
+  }
 }
 
 // What init and extract say when no water stroke is found, and what
