@@ -86,6 +86,34 @@ void rescale(RealPainting& p, double scale) {
     for (Vec2& v : line) v = v * scale;
 }
 
+void rotate_quarter(RealPainting& p, int quarters) {
+  quarters = ((quarters % 4) + 4) % 4;
+  for (int q = 0; q < quarters; ++q) {
+    // 90 degrees clockwise (y down): (x, y) -> (H - 1 - y, x).
+    const int H = p.painting.rows;
+    cv::rotate(p.painting, p.painting, cv::ROTATE_90_CLOCKWISE);
+    cv::rotate(p.water, p.water, cv::ROTATE_90_CLOCKWISE);
+    cv::rotate(p.land, p.land, cv::ROTATE_90_CLOCKWISE);
+    cv::rotate(p.ink, p.ink, cv::ROTATE_90_CLOCKWISE);
+    p.rect = {H - (p.rect.y + p.rect.height), p.rect.x, p.rect.height, p.rect.width};
+    p.direction = {-p.direction.y, p.direction.x};
+    for (Polyline& line : p.water_strokes)
+      for (Vec2& v : line) v = {H - 1 - v.y, v.x};
+  }
+}
+
+void mirror(RealPainting& p) {
+  const int W = p.painting.cols;
+  cv::flip(p.painting, p.painting, 1);
+  cv::flip(p.water, p.water, 1);
+  cv::flip(p.land, p.land, 1);
+  cv::flip(p.ink, p.ink, 1);
+  p.rect.x = W - (p.rect.x + p.rect.width);
+  p.direction.x = -p.direction.x;
+  for (Polyline& line : p.water_strokes)
+    for (Vec2& v : line) v.x = W - 1 - v.x;
+}
+
 RealPainting load_real_painting(const std::string& name) {
   const std::string path = real_set_dir() + "/" + name + ".json";
   const nlohmann::json j = read_json_file(path);
@@ -124,6 +152,8 @@ void apply_variations(RealPainting& p) {
   if (const char* d = std::getenv("REAL_DIRECTION"))
     std::sscanf(d, "%lf,%lf", &p.direction.x, &p.direction.y);
   if (const char* g = std::getenv("REAL_GROW")) use_rectangle(p, grown_rectangle(p, std::atoi(g)));
+  if (const char* f = std::getenv("REAL_FLIP"); f && std::atoi(f)) mirror(p);
+  if (const char* q = std::getenv("REAL_ROTATE")) rotate_quarter(p, std::atoi(q) / 90);
 }
 
 double traced_strokes_moving(const RealPainting& p, const cv::Mat& moving, double reach) {

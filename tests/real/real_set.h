@@ -58,10 +58,19 @@ Rect grown_rectangle(const RealPainting& p, int by);
 /// the ink weight recomputed from the resampled painting.
 void rescale(RealPainting& p, double scale);
 
+/// p turned quarters times 90 degrees clockwise (y down): painting, labels,
+/// rectangle, direction and traced strokes. The method has no favoured axis,
+/// so the figures should hold (a vertical river, a painting hung sideways).
+void rotate_quarter(RealPainting& p, int quarters);
+/// p mirrored left to right: painting, labels, rectangle, direction, strokes.
+void mirror(RealPainting& p);
+
 /// The variations a developer asks for in the environment, applied in this
 /// order: REAL_SCALE=s (rescale), REAL_DIRECTION=x,y (the flow direction),
-/// REAL_GROW=k (the rectangle grown by k px). How much the figures depend on
-/// what a user types and on the scan's size (README, Known limits).
+/// REAL_GROW=k (the rectangle grown by k px), REAL_FLIP=1 (mirror),
+/// REAL_ROTATE=90|180|270 (rotate_quarter). How much the figures depend on
+/// what a user types, on the scan's size and on its orientation (README,
+/// Known limits).
 void apply_variations(RealPainting& p);
 
 /// Writes the painting and a project for it (its rectangle and direction,
