@@ -160,6 +160,51 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
   return out;
 }
 
+/// Whether s is a line an orientation can be read from: long, thin and
+/// straight enough (the shape tests of the water strokes).
+bool is_line(const SkeletalStroke& s, const WaterStrokeOptions& o) {
+  if (s.skeleton.size() < 2 || s.length < o.min_length) return false;
+  if (s.mean_width <= 0 || s.length / s.mean_width < o.min_aspect) return false;
+  return distance(s.skeleton.front(), s.skeleton.back()) >= o.min_straightness * s.length;
+}
+
+/// The orientation holding the most line length (unit axis, x >= 0; zero
+/// when there are no lines): the peak of a length-weighted histogram of the
+/// lines' principal axes in 5-degree bins, each bin summing the lines within
+/// aligned_deg of its centre, refined by the doubled-angle mean of those.
+Vec2 dominant_lines(const StrokeSet& set, const WaterStrokeOptions& o) {
+  std::vector<std::pair<double, double>> lines;  // (angle in [0, pi), length)
+  for (const SkeletalStroke& s : set.strokes) {
+    if (!is_line(s, o)) continue;
+    const Vec2 a = principal_axis(s.skeleton);
+    double t = std::atan2(a.y, a.x);
+    if (t < 0) t += M_PI;
+    if (t >= M_PI) t -= M_PI;
+    lines.emplace_back(t, s.length);
+  }
+  if (lines.empty()) return {0, 0};
+  const double reach = o.aligned_deg * M_PI / 180.0;
+  auto gap = [](double a, double b) {
+    const double d = std::abs(a - b);
+    return std::min(d, M_PI - d);
+  };
+  double best = 0, best_sum = -1;
+  for (int bin = 0; bin < 36; ++bin) {
+    const double c = bin * M_PI / 36;
+    double sum = 0;
+    for (const auto& [t, len] : lines)
+      if (gap(t, c) <= reach) sum += len;
+    if (sum > best_sum) best_sum = sum, best = c;
+  }
+  double c2 = 0, s2 = 0;
+  for (const auto& [t, len] : lines)
+    if (gap(t, best) <= reach) c2 += len * std::cos(2 * t), s2 += len * std::sin(2 * t);
+  const double m = 0.5 * std::atan2(s2, c2);
+  Vec2 axis(std::cos(m), std::sin(m));
+  if (axis.x < 0 || (axis.x == 0 && axis.y < 0)) axis = axis * -1.0;
+  return axis;
+}
+
 /// The flow direction given, or the painted lines' orientation when it
 /// differs by more than min_direction_correction (see WaterStrokeOptions);
 /// unit, with the given sense.
@@ -175,9 +220,7 @@ Vec2 painted_direction(const StrokeSet& set, const Vec2& given, bool perpendicul
   for (int round = 0; round < 3; ++round) {
     double c2 = 0, s2 = 0;
     for (const SkeletalStroke& s : set.strokes) {
-      if (s.skeleton.size() < 2 || s.length < o.min_length) continue;
-      if (s.mean_width <= 0 || s.length / s.mean_width < o.min_aspect) continue;
-      if (distance(s.skeleton.front(), s.skeleton.back()) < o.min_straightness * s.length) continue;
+      if (!is_line(s, o)) continue;
       const Vec2 axis = principal_axis(s.skeleton);
       if (std::abs(dot(axis, along)) < cos_aligned) continue;
       const double a = 2 * std::atan2(axis.y, axis.x);
@@ -226,6 +269,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   out.features.resize(set.strokes.size());
   const Vec2 direction = painted_direction(set, given, perpendicular, o);
   out.direction = direction;
+  out.lines = dominant_lines(set, o);
   const cv::Rect rb = cv::boundingRect(region);
   if (rb.empty()) return out;
   // Ink and its roughness in a crop round the region (with context for the paper).

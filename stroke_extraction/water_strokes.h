@@ -166,6 +166,11 @@ struct WaterIdentification {
   /// The flow direction the tests used (unit; the given one, or the painted
   /// lines' when they differ by more than min_direction_correction).
   Vec2 direction;
+  /// The orientation most of the painted lines in the set run along (unit
+  /// axis, x >= 0), whatever the direction given; zero when there are none.
+  /// Lines more than aligned_deg from the direction given are not told water,
+  /// so where no water stroke is found the commands name it.
+  Vec2 lines;
 };
 
 /// Identifies the water strokes of a set extracted from painting (CV_8UC3

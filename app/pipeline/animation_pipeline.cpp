@@ -137,6 +137,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   out.water = id.water;
   out.ink = id.ink;
   out.water_direction = id.direction;
+  out.lines = id.lines;
   for (const auto& s : out.strokes.strokes) out.water_strokes += s.water;
   return out;
 }

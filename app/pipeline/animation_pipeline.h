@@ -69,6 +69,8 @@ struct StrokeWater {
   /// The direction water was identified along (unit): the project's, or the
   /// painted lines' where they differ (extraction.water.min_direction_correction).
   Vec2 water_direction;
+  /// The orientation most painted lines run along (WaterIdentification::lines).
+  Vec2 lines;
 };
 StrokeWater strokes_and_water(const Project& project, const std::string& project_path,
                               const cv::Mat& painting, const FlowRegions& regions,

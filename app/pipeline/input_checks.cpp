@@ -99,6 +99,27 @@ std::vector<Scribble> read_scribbles_file(const std::string& path, int width, in
   return out;
 }
 
+std::string lines_note(const Vec2& given, const Vec2& used, bool perpendicular, const Vec2& lines,
+                       double min_deg) {
+  if (norm(lines) == 0 || norm(given) == 0 || norm(used) == 0) return "";
+  const Vec2 u = normalized(used);
+  const Vec2 told = perpendicular ? perp(u) : u;  // the lines' orientation water was told along
+  const double off = std::acos(std::clamp(std::abs(dot(told, lines)), 0.0, 1.0)) * 180.0 / M_PI;
+  if (off <= min_deg) return "";
+  // The flow that follows the lines, in the sense nearest the one typed.
+  const Vec2 flow = normalized(given);
+  Vec2 f = perpendicular ? perp(lines) : lines;
+  if (dot(f, flow) < 0) f = f * -1.0;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "no water strokes along the direction given (%.1f deg, y down); most painted lines "
+                "in the region run at %.1f deg, %.0f deg from it: if they are the water's, give "
+                "--direction %.3f,%.3f",
+                std::atan2(flow.y, flow.x) * 180.0 / M_PI,
+                std::atan2(lines.y, lines.x) * 180.0 / M_PI, off, f.x, f.y);
+  return text;
+}
+
 std::string direction_note(const Vec2& given, const Vec2& used) {
   const double a = std::atan2(given.y, given.x) * 180.0 / M_PI;
   const double b = std::atan2(used.y, used.x) * 180.0 / M_PI;

@@ -45,6 +45,17 @@ std::vector<std::string> project_inputs(const Project& project, const std::strin
 /// line, or "" when they agree within half a degree.
 std::string direction_note(const Vec2& given, const Vec2& used);
 
+/// What the commands say instead of "the water is left blank" when no water
+/// stroke was found and the painted lines run more than min_deg
+/// (extraction.water.min_direction_correction) from the direction water was
+/// told along (used: the direction given, or the lines' within reach of it):
+/// one line naming their orientation and the --direction that follows them,
+/// or "" when they agree with it (or there are none). given, used: the flow
+/// (x right, y down); perpendicular: the painter's strokes run across the
+/// flow; lines: WaterIdentification::lines.
+std::string lines_note(const Vec2& given, const Vec2& used, bool perpendicular, const Vec2& lines,
+                       double min_deg);
+
 /// What the commands say when a region holds no water strokes (issue 11).
 inline constexpr const char* kBlankWater =
     "no water strokes found; the water is left blank (it stays still; transfer stroke groups "

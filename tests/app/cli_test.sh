@@ -181,6 +181,13 @@ grep -q "water strokes of" "$tmp/stdout" || { echo "FAIL: init does not report t
 # A direction typed 22 degrees off the painted lines: water is told along the lines, and init says so.
 expect 0 "init: a rough direction" -- "$bin" init "$tmp/p.png" --direction 1,0.4 -o "$tmp/out/rough.json"
 grep -q "the painted lines run at" "$tmp/stdout" || { echo "FAIL: init does not say it took the painted lines' orientation"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
+# Typed across the painted lines: no water strokes, and init names the lines' direction
+# instead of calling the water blank; the direction it names finds them.
+expect 0 "init: a direction across the lines" -- "$bin" init "$tmp/p.png" --direction 0,1 -o "$tmp/out/across.json"
+grep -q "no water strokes along the direction given (90.0 deg" "$tmp/stdout" && ! grep -q "left blank" "$tmp/stdout" || { echo "FAIL: init does not name the painted lines' direction"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
+named=$(sed -n 's/.*give --direction \([-0-9.,]*\).*/\1/p' "$tmp/stdout")
+expect 0 "init: the direction it names" -- "$bin" init "$tmp/p.png" --direction "${named:-1,0}" -o "$tmp/out/named.json"
+grep -q "): [1-9][0-9]* water strokes of" "$tmp/stdout" || { echo "FAIL: the direction init named finds no water strokes ($named)"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
 printf '[[10,10],[300,12]]' >"$tmp/badpoly.json"
 expect 2 "init: a polygon of two points" -- "$bin" init "$tmp/p.png" --polygon "$tmp/badpoly.json" -o "$tmp/out/bp.json"
 expect_msg "badpoly.json"

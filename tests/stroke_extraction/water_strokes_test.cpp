@@ -175,6 +175,29 @@ TEST(WaterStrokes, ADirectionTypedRoughlyTakesThePaintedLinesOrientation) {
   }
 }
 
+// Typed beyond reach of the painted lines (45 and 90 degrees off), nothing is
+// told water along them, but the identification still names the orientation
+// most lines run along (what init and extract then suggest), and water told
+// along it is the lake's.
+TEST(WaterStrokes, ADirectionBeyondReachStillNamesThePaintedLines) {
+  const HandMade h = hand_made();
+  const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
+  const StrokeSet extracted = extract_strokes(h.image, {}, {});
+  for (const double deg : {45.0, 90.0, -60.0}) {
+    const Vec2 typed(std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180));
+    StrokeSet set = extracted;
+    const WaterIdentification id = identify_water_strokes(h.image, region, set, typed, false);
+    const double lines = std::atan2(id.lines.y, id.lines.x) * 180 / M_PI;
+    std::printf("typed %+.0f deg: %d water strokes; the lines run at %.1f deg\n", deg,
+                id.water_strokes, lines);
+    EXPECT_LT(water_lengths(h, set).lake(), 0.5) << deg;
+    EXPECT_NEAR(lines, 0.0, 2.0) << deg;
+    StrokeSet again = extracted;
+    identify_water_strokes(h.image, region, again, id.lines, false);
+    EXPECT_GE(water_lengths(h, again).lake(), 0.9) << deg;
+  }
+}
+
 /// A lake of near-parallel ripple lines with a spit lying in it along the
 /// flow: a band of pale green sand (its chromaticity within the water mask's
 /// colour threshold, 15 delta E from the paper) outlined above and below by
