@@ -1,9 +1,11 @@
 #include "stroke_extraction/water_strokes.h"
 
 #include <cmath>
+#include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <unordered_map>
 
+#include "core/animation/texture_flow.h"
 #include "core/bspline.h"
 #include "core/error.h"
 #include "core/field/arc_strokes.h"
@@ -104,6 +106,7 @@ double side_contrast(const cv::Mat& lab, const cv::Mat& ink, const Sampled& sm, 
 struct WhirlRings {
   cv::Mat ink;  ///< CV_8UC1 work-crop-sized, 255 = their skeletons widened to flesh + 2 px
   std::vector<char> ring;  ///< per stroke (index into the set): one of the rings
+  std::vector<int> whirl;  ///< per stroke: which whirl's ring it is (-1: none)
 };
 
 /// Draws a stroke's skeleton widened to its flesh + 2 px into mask (crop frame).
@@ -120,6 +123,7 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
   WhirlRings out;
   out.ink = cv::Mat(work.size(), CV_8U, cv::Scalar(0));
   out.ring.assign(set.strokes.size(), 0);
+  out.whirl.assign(set.strokes.size(), -1);
   const Rect area{work.x, work.y, work.width, work.height};
   const std::vector<ArcStroke> arcs = find_arc_strokes(set.strokes, area);
   if (arcs.empty()) return out;
@@ -132,6 +136,7 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
   const Vec2 g = normalized(direction);
   for (std::size_t c = 0; c < stream.size(); ++c)
     stream.u[c] = static_cast<float>(g.x), stream.v[c] = static_cast<float>(g.y);
+  int whirls = 0;
   for (const CirculatingRegion& reg : regions_from_arcs(arcs, {}, stream, {}, {}, direction)) {
     const Vec2 c = reg.centre - Vec2(work.x, work.y);
     const int cx = static_cast<int>(std::lround(c.x)), cy = static_cast<int>(std::lround(c.y));
@@ -153,7 +158,11 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
       const double inked = cv::countNonZero(eye & ink & ~own);
       if (area_eye > 0 && inked > max_eye_ink * area_eye) continue;
     }
-    for (int id : reg.strokes) out.ring[index_of.at(id)] = 1;
+    for (int id : reg.strokes) {
+      out.ring[index_of.at(id)] = 1;
+      out.whirl[index_of.at(id)] = whirls;
+    }
+    ++whirls;
   }
   for (std::size_t k = 0; k < set.strokes.size(); ++k)
     if (out.ring[k]) draw_widened(out.ink, set.strokes[k], work.tl());
@@ -470,6 +479,56 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     for (std::size_t k = 0; k < n; ++k)
       if (out.features[k].reason.empty() && !rings.ring[k] && mates[k] == 0)
         out.features[k].reason = "isolated (its family is not water)";
+  }
+  // Water left blank takes no small families (blank_min_family): the
+  // families are the water strokes linked by backing (union-find).
+  {
+    const NetStructure net = net_structure(painting(work), water, seg.mask, direction,
+                                           perpendicular, o.net_sigma, o.net_margin);
+    const double water_px = cv::countNonZero(water);
+    const bool inked = water_px > 0 && cv::countNonZero(seg.mask & water) > 0.02 * water_px;
+    out.net = net.mean;
+    out.painted = inked && net.mean >= o.net_structure;
+    if (!out.painted && std::max(o.blank_min_family, o.blank_min_rings) > 1) {
+      std::vector<int> parent(n);
+      std::iota(parent.begin(), parent.end(), 0);
+      auto root = [&](int a) {
+        while (parent[a] != a) a = parent[a] = parent[parent[a]];
+        return a;
+      };
+      auto water_now = [&](int k) { return out.features[k].reason.empty(); };
+      for (const auto& [a, b] : backing)
+        if (water_now(a) && water_now(b)) parent[root(a)] = root(b);
+      std::vector<int> first_ring;  // a whirl's rings are one family
+      for (std::size_t k = 0; k < n; ++k) {
+        const int w = rings.whirl[k];
+        if (w < 0 || !water_now(static_cast<int>(k))) continue;
+        if (w >= static_cast<int>(first_ring.size())) first_ring.resize(w + 1, -1);
+        if (first_ring[w] < 0)
+          first_ring[w] = static_cast<int>(k);
+        else
+          parent[root(static_cast<int>(k))] = root(first_ring[w]);
+      }
+      // Its size, and whether a line of it reaches the land (a sandbar's or
+      // bank's edge runs on into it).
+      cv::Mat land_distance;
+      cv::distanceTransform(water, land_distance, cv::DIST_L2, cv::DIST_MASK_5);
+      std::vector<int> size(n, 0);
+      std::vector<char> ashore(n, 0);
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!water_now(static_cast<int>(k))) continue;
+        const int r = root(static_cast<int>(k));
+        ++size[r];
+        for (const Vec2& p : samples[k].points)
+          if (at_clamped<float>(land_distance, p) <= o.blank_reach) ashore[r] = 1;
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        const int r = root(static_cast<int>(k));
+        if (water_now(static_cast<int>(k)) && ashore[r] &&
+            size[r] < (rings.ring[k] ? o.blank_min_rings : o.blank_min_family))
+          out.features[k].reason = "a small family reaching the land on water left blank";
+      }
+    }
   }
   for (std::size_t k = 0; k < n; ++k) {
     WaterStrokeFeatures& f = out.features[k];

@@ -68,6 +68,26 @@ struct WaterStrokeOptions {
   /// (the outline of a spit, sandbar or bank: sand, mineral green or a wash
   /// on one side, water on the other), not a ripple. 0 = off.
   double max_side_contrast = 9.0;
+  /// Water left blank (liubai) takes no small families: where the water
+  /// holds under 2 % ink or its bare paper shows no ripple net (the mean
+  /// along-flow structure of the water less its ink and less net_margin round
+  /// the land, at net_sigma, below net_structure: as animation.texture tells
+  /// painted water), a water stroke's family (the water strokes linked to it
+  /// by backing, itself included) that reaches the land (a point of one of
+  /// its skeletons within blank_reach px of it) must hold at least
+  /// blank_min_family strokes, and a whirl (its rings are one family) at
+  /// least blank_min_rings rings. A marsh's sandbar and bank lines beside a
+  /// blank river run on into the land in twos and threes; painted ripples
+  /// come in fives and more, or lie out in the water. On the labelled real
+  /// set turned and mirrored, Zhao Mengfu's blank marsh moved 169-998 units
+  /// in four of five orientations and the bridge's blank water one 146-unit
+  /// arc turned 90 degrees; 0 in all with these. 0 = off.
+  int blank_min_family = 5;
+  int blank_min_rings = 3;
+  double blank_reach = 2.0;  ///< pixels
+  double net_structure = 0.25;
+  double net_sigma = 2.0;    ///< pixels
+  double net_margin = 12.0;  ///< pixels
   /// The direction a user types is rough. The painted lines that run within
   /// aligned_deg of it (at least min_length long, min_aspect elongated and
   /// min_straightness straight) give its orientation exactly: their
@@ -144,6 +164,22 @@ struct WaterStrokeOptions {
       {"", Range::between(0, 200),
        "a line whose two sides' paper differ by more than this delta E is a boundary (spit, bank "
        "outline), not water (0 = off)"});
+    v("blank_min_family", blank_min_family,
+      {"", Range::at_least(0),
+       "on water left blank (under 2 % ink, or its paper shows no ripple net) a water stroke's "
+       "family that reaches the land holds at least this many strokes (0 = off)"});
+    v("blank_min_rings", blank_min_rings,
+      {"", Range::at_least(0), "the same for a whirl's rings on water left blank (0 = off)"});
+    v("blank_reach", blank_reach,
+      {"px", Range::at_least(0),
+       "a family reaches the land when a point of its skeletons lies this near it"});
+    v("net_structure", net_structure,
+      {"", Range::between(0, 1),
+       "water whose bare paper's structure along the flow averages below this shows no ripple "
+       "net"});
+    v("net_sigma", net_sigma, {"px", Range::between(0.5, 50), "Gaussian of that measure"});
+    v("net_margin", net_margin,
+      {"px", Range::between(0, 200), "the bare paper keeps this far from the land"});
   }
 };
 
@@ -171,6 +207,11 @@ struct WaterIdentification {
   /// Lines more than aligned_deg from the direction given are not told water,
   /// so where no water stroke is found the commands name it.
   Vec2 lines;
+  /// The water's bare paper's mean structure along the flow (net_structure)
+  /// and whether the water is painted (at least 2 % ink and that measure at
+  /// least WaterStrokeOptions::net_structure) rather than left blank.
+  double net = 0;
+  bool painted = false;
 };
 
 /// Identifies the water strokes of a set extracted from painting (CV_8UC3

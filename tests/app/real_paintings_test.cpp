@@ -220,6 +220,30 @@ TEST(RealPaintingsScale, AScanAtOneAndAHalfTimesWithScaleOneAndAHalf) {
   }
 }
 
+// The blank crops stay still turned and mirrored: a marsh's sandbar lines
+// and a lone arc sit on the family and shore thresholds, and which of them
+// pass changes with the skeleton's asymmetries. Water left blank takes no
+// small families from the land (extraction.water.blank_min_family,
+// blank_min_rings, blank_reach):
+// without them Zhao Mengfu's marsh moved 169, 181, 185 and 998 units
+// (mirrored, turned 90, 180, 270 degrees) and the bridge's water 146 (90).
+TEST(RealPaintingsTurned, TheBlankCropsStayStillTurnedAndMirrored) {
+  for (const std::string name : {"zhaomengfu_marsh", "wangximeng_bridge"})
+    for (const int turn : {-1, 1, 2, 3}) {  // -1: mirrored
+      test::RealPainting r = test::load_real_painting(name);
+      if (turn < 0)
+        test::mirror(r);
+      else
+        test::rotate_quarter(r, turn);
+      const auto scene = prepare(r, "real_turned");
+      const test::RealScore s = test::score_moving_ink(r, scene->moving);
+      std::printf("%s %s: %zu strokes move, %.0f units of ink\n", name.c_str(),
+                  turn < 0 ? "mirrored" : (std::to_string(90 * turn) + " deg").c_str(),
+                  scene->animated_count(), s.moving_ink);
+      EXPECT_LE(s.moving_ink, 100) << name << " " << turn;
+    }
+}
+
 // What init and extract say when no water stroke is found, and what
 // switches the texture on: the painted lakes' paper shows a ripple net, the
 // blank crops' none (the bridge's silk has the structure, but its water

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <random>
@@ -291,6 +293,7 @@ std::pair<double, double> water_and_all(const cv::Mat& image, double max_eye_ink
                               : cv::Mat(image.size(), CV_8U, cv::Scalar(255));
   WaterStrokeOptions o;
   o.max_eye_ink = max_eye_ink;
+  if (max_eye_ink >= 1) o.blank_min_family = o.blank_min_rings = 0;  // every check off
   identify_water_strokes(image, region, set, {1, 0}, false, o);
   double water = 0, all = 0;
   for (const auto& s : set.strokes) {
@@ -316,11 +319,11 @@ TEST(WaterStrokes, ARocksCurledEndIsNoWhirlOnABlankRiver) {
   const Rect rect{0, 60, 1300, 420};  // the rectangle first tried by hand
   const auto [water, all] = water_and_all(r.painting, WaterStrokeOptions{}.max_eye_ink, rect);
   const auto [water_off, all_off] = water_and_all(r.painting, 1.0, rect);
-  std::printf("blank river: %.0f of %.0f px water (%.0f without the eye check)\n", water, all,
-              water_off);
+  std::printf("blank river: %.0f of %.0f px water (%.0f without the eye and blank checks)\n", water,
+              all, water_off);
   EXPECT_GT(all, 1000);
   EXPECT_EQ(water, 0);
-  EXPECT_GT(water_off, 100);  // the check is what keeps them still
+  EXPECT_GT(water_off, 100);  // the checks are what keep them still
 }
 
 // Only the water moves: ripple lines that run on out of the water (here the
@@ -501,12 +504,65 @@ TEST(WaterStrokes, AStrokeBackedOnlyByStrokesThatStayIsNoFamily) {
   EXPECT_EQ(id.features[1 - dash].reason, "isolated");
   EXPECT_EQ(id.features[dash].reason, "isolated (its family is not water)");
   EXPECT_EQ(id.water_strokes, 0);
-  // Three dashes beside each other are a family of water.
+  // Three dashes beside each other are a family of water (with the blank
+  // water's rule off: on bare paper they are a small family, below).
   cv::Mat three(320, 700, CV_8UC3, cv::Scalar(205, 222, 232));
   for (int y : {144, 160, 176})
     cv::line(three, {300, y}, {360, y}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
   StrokeSet set3 = extract_strokes(three, {}, {});
-  EXPECT_EQ(identify_water_strokes(three, region, set3, {1, 0}, false).water_strokes, 3);
+  WaterStrokeOptions any_family;
+  any_family.blank_min_family = 0;
+  EXPECT_EQ(identify_water_strokes(three, region, set3, {1, 0}, false, any_family).water_strokes,
+            3);
+}
+
+// Water left blank (bare paper, no ripple net) takes no small families that
+// reach the land: a marsh's sandbar lines come in twos and threes and run on
+// into their banks (Zhao Mengfu's blank river, turned and mirrored, moved up
+// to 998 units of them). Five such dashes still move, three out in the open
+// water do, and so do three on water whose paper shows a ripple net.
+TEST(WaterStrokes, WaterLeftBlankTakesNoSmallFamiliesFromTheLand) {
+  const cv::Mat region(320, 700, CV_8U, cv::Scalar(255));
+  auto dashes = [](int count, bool net, bool bank) {
+    cv::Mat img(320, 700, CV_8UC3, cv::Scalar(205, 222, 232));
+    if (net)  // a net of short horizontal dashes over the whole water, too short for strokes
+      for (int y = 5; y < 320; y += 10)
+        for (int x = (y / 10 % 2) * 7; x < 700; x += 14)
+          cv::line(img, {x, y}, {x + 4, y}, cv::Scalar(130, 145, 155), 2);
+    for (int k = 0; k < count; ++k)
+      cv::line(img, {290, 128 + 16 * k}, {bank ? 374 : 350, 128 + 16 * k}, cv::Scalar(80, 90, 100),
+               3, cv::LINE_AA);
+    return img;
+  };
+  struct Case {
+    int count;
+    bool net, bank;
+    int water;
+  };
+  // The bank: the land right of x = 360 (the water drawn by hand), the dashes running into it.
+  cv::Mat drawn = region.clone();
+  drawn.colRange(360, 700).setTo(0);
+  for (const Case c : {Case{3, false, true, 0}, Case{5, false, true, 5}, Case{3, false, false, 3},
+                       Case{3, true, true, 3}}) {
+    const cv::Mat img = dashes(c.count, c.net, c.bank);
+    StrokeSet set = extract_strokes(img, {}, {});
+    const WaterIdentification id =
+        identify_water_strokes(img, region, set, {1, 0}, false, {}, c.bank ? drawn : cv::Mat());
+    const double ink =
+        cv::countNonZero(id.ink & id.water) / std::max(1.0, 1.0 * cv::countNonZero(id.water));
+    std::printf("%d dashes%s%s: ink %.3f of the water, net %.3f, %s, %d water strokes of %zu\n",
+                c.count, c.net ? " on a ripple net" : "",
+                c.bank ? " into a bank" : " in open water", ink, id.net,
+                id.painted ? "painted" : "blank", id.water_strokes, set.strokes.size());
+    EXPECT_EQ(id.painted, c.net) << c.count;
+    EXPECT_EQ(id.water_strokes, c.water) << c.count << c.net << c.bank;
+    if (c.water == 0) {
+      int told = 0;
+      for (const auto& f : id.features)
+        told += f.reason == "a small family reaching the land on water left blank";
+      EXPECT_EQ(told, c.count);
+    }
+  }
 }
 
 TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
