@@ -510,9 +510,11 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
           parent[root(static_cast<int>(k))] = root(first_ring[w]);
       }
       // Its size, and whether a line of it reaches the land (a sandbar's or
-      // bank's edge runs on into it).
+      // bank's edge runs on into it): the region's ground that is not water,
+      // not the region's edge, where the user's rectangle cuts the water.
       cv::Mat land_distance;
-      cv::distanceTransform(water, land_distance, cv::DIST_L2, cv::DIST_MASK_5);
+      const cv::Mat land = reg & ~water;
+      cv::distanceTransform(~land, land_distance, cv::DIST_L2, cv::DIST_MASK_5);
       std::vector<int> size(n, 0);
       std::vector<char> ashore(n, 0);
       for (std::size_t k = 0; k < n; ++k) {

@@ -74,7 +74,8 @@ struct WaterStrokeOptions {
   /// the land, at net_sigma, below net_structure: as animation.texture tells
   /// painted water), a water stroke's family (the water strokes linked to it
   /// by backing, itself included) that reaches the land (a point of one of
-  /// its skeletons within blank_reach px of it) must hold at least
+  /// its skeletons within blank_reach px of the region's ground that is not
+  /// water; the region's edge is no land) must hold at least
   /// blank_min_family strokes, and a whirl (its rings are one family) at
   /// least blank_min_rings rings. A marsh's sandbar and bank lines beside a
   /// blank river run on into the land in twos and threes; painted ripples
