@@ -563,6 +563,17 @@ TEST(WaterStrokes, WaterLeftBlankTakesNoSmallFamiliesFromTheLand) {
       EXPECT_EQ(told, c.count);
     }
   }
+  // The region's edge is no land: three dashes cut by the user's rectangle still move.
+  const cv::Mat img = dashes(3, false, true);
+  StrokeSet set = extract_strokes(img, {}, {});
+  const cv::Mat cut = drawn.clone();  // the region ends at x = 360, the water unestimated there
+  const WaterIdentification id = identify_water_strokes(img, cut, set, {1, 0}, false);
+  int water = 0;
+  for (const auto& s : set.strokes) water += s.water;
+  std::printf("3 dashes cut by the region's edge: %d water strokes of %zu\n", water,
+              set.strokes.size());
+  EXPECT_FALSE(id.painted);
+  EXPECT_EQ(water, 3);
 }
 
 TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
