@@ -132,17 +132,12 @@ Command add_extract_command(CLI::App& app) {
               << a->out << "\n";
     if (const std::string note = direction_note(direction, id.direction); !note.empty())
       std::cout << note << "\n";
-    if (id.water_strokes == 0) {
-      if (const std::string lines = lines_note(direction, id.direction, across, id.lines,
-                                               a->o.water.min_direction_correction);
-          !lines.empty())
-        std::cout << lines << "\n";
-      else
-        std::cout << no_water_strokes_note(
-                         water_is_painted(painting, id.water, id.ink, id.direction, across,
-                                          scaled_lengths(TextureFlowOptions(), a->o.scale)))
-                  << "\n";
-    }
+    if (id.water_strokes == 0)
+      std::cout << no_water_strokes_line(painting, id.water, id.ink, direction, id.direction,
+                                         id.lines, across,
+                                         scaled_lengths(TextureFlowOptions(), a->o.scale),
+                                         a->o.water.min_direction_correction)
+                << "\n";
     return 0;
   };
 }

@@ -120,18 +120,13 @@ Command add_init_command(CLI::App& app) {
     if (const std::string note = direction_note(p.field.direction, w.water_direction);
         !note.empty())
       std::cout << note << "\n";
-    const bool across = p.field.relation == StrokeRelation::kPerpendicular;
-    if (w.water_strokes == 0) {
-      if (const std::string lines = lines_note(p.field.direction, w.water_direction, across,
-                                               w.lines, eo.water.min_direction_correction);
-          !lines.empty())
-        std::cout << lines << "\n";
-      else
-        std::cout << no_water_strokes_note(
-                         water_is_painted(painting, w.water, w.ink, w.water_direction, across,
-                                          scaled_lengths(p.animation.texture, eo.scale)))
-                  << "\n";
-    }
+    if (w.water_strokes == 0)
+      std::cout << no_water_strokes_line(painting, w.water, w.ink, p.field.direction,
+                                         w.water_direction, w.lines,
+                                         p.field.relation == StrokeRelation::kPerpendicular,
+                                         scaled_lengths(p.animation.texture, eo.scale),
+                                         eo.water.min_direction_correction)
+                << "\n";
     return 0;
   };
 }

@@ -159,6 +159,16 @@ const char* no_water_strokes_note(bool painted) {
   return painted ? kNetWater : kBlankWater;
 }
 
+std::string no_water_strokes_line(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
+                                  const Vec2& given, const Vec2& used, const Vec2& lines,
+                                  bool perpendicular, const TextureFlowOptions& texture,
+                                  double min_deg) {
+  if (std::string note = lines_note(given, used, perpendicular, lines, min_deg); !note.empty())
+    return note;
+  return no_water_strokes_note(
+      water_is_painted(painting, water, ink, used, perpendicular, texture));
+}
+
 std::vector<StrokeMesh> AnimationScene::meshes(double frame) const {
   std::vector<StrokeMesh> out;
   const auto& s = strokes.strokes;

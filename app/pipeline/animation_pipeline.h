@@ -92,6 +92,18 @@ bool water_is_painted(const cv::Mat& painting, const cv::Mat& water, const cv::M
 /// kNetWater.
 const char* no_water_strokes_note(bool painted);
 
+/// The line init and extract print when no water stroke was found: lines_note
+/// (input_checks.h) when most painted lines run away from the direction water
+/// was told along, else no_water_strokes_note of water_is_painted. painting,
+/// water, ink: as water_is_painted; given, used: the flow typed and the one
+/// water was told along (x right, y down); lines: WaterIdentification::lines;
+/// texture: its options with lengths scaled to the scan; min_deg:
+/// extraction.water.min_direction_correction.
+std::string no_water_strokes_line(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
+                                  const Vec2& given, const Vec2& used, const Vec2& lines,
+                                  bool perpendicular, const TextureFlowOptions& texture,
+                                  double min_deg);
+
 /// Everything the frames of one project need.
 struct AnimationScene {
   cv::Mat painting;    ///< CV_8UC3
