@@ -149,7 +149,7 @@ bool water_is_painted(const cv::Mat& painting, const cv::Mat& water, const cv::M
   const bool inked = water_px > 0 && cv::countNonZero(ink & water) > 0.02 * water_px;
   if (options.net_structure >= 1) return inked;
   NetStructure n = net_structure(painting, water, ink, direction, perpendicular, options.net_sigma,
-                                 options.shore_margin);
+                                 options.net_margin);
   const bool painted = inked && n.mean >= options.net_structure;
   if (net) *net = std::move(n);
   return painted;
@@ -334,13 +334,15 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     cv::Mat near_strokes;
     cv::dilate(covered, near_strokes, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     cv::Mat domain = sc->water & sc->region & ~sc->keep_out & ~near_strokes;
-    // Not within shore_margin of the land: the shore's own fringe ink stays.
-    if (to.shore_margin > 0) {
-      const int m = static_cast<int>(std::lround(to.shore_margin));
-      cv::Mat near_land;
-      cv::dilate(~(sc->water & sc->region), near_land,
+    // Not within shore_margin of the land (the shore's own fringe ink
+    // stays), but at most shore_share of the water's local half-width.
+    if (to.shore_margin > 0) domain &= off_the_shore(sc->water | ~sc->region, to);
+    if (to.region_margin > 0) {
+      const int m = static_cast<int>(std::lround(to.region_margin));
+      cv::Mat near_edge;
+      cv::dilate(~sc->region, near_edge,
                  cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
-      domain &= ~near_land;
+      domain &= ~near_edge;
     }
     // Only where the painting's structure runs along the flow: not bare sky or mist.
     if (to.min_structure > -1)

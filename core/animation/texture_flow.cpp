@@ -34,6 +34,67 @@ cv::Mat along_flow_structure(const cv::Mat& painting, const Vec2& direction, boo
   return r;
 }
 
+cv::Mat off_the_shore(const cv::Mat& water, const TextureFlowOptions& options) {
+  INKFLOW_CHECK_EQ(water.type(), CV_8UC1);
+  const double m = options.shore_margin;
+  if (m <= 0) return cv::Mat(water.size(), CV_8U, cv::Scalar(255));
+  // The land's pieces: shores (at least a disc of the margin's radius, or
+  // running on past the frame) and small islands standing in the water.
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(water == 0, labels, stats, centroids, 8, CV_32S);
+  std::vector<uchar> shore(n, 0);
+  for (int c = 1; c < n; ++c) {
+    const int x = stats.at<int>(c, cv::CC_STAT_LEFT), y = stats.at<int>(c, cv::CC_STAT_TOP);
+    const int w = stats.at<int>(c, cv::CC_STAT_WIDTH), h = stats.at<int>(c, cv::CC_STAT_HEIGHT);
+    shore[c] = stats.at<int>(c, cv::CC_STAT_AREA) >= M_PI * m * m || x == 0 || y == 0 ||
+               x + w == water.cols || y + h == water.rows;
+  }
+  cv::Mat shore_land(water.size(), CV_8U, cv::Scalar(0));
+  for (int y = 0; y < water.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    uchar* ps = shore_land.ptr<uchar>(y);
+    for (int x = 0; x < water.cols; ++x) ps[x] = shore[l[x]] ? 255 : 0;
+  }
+  // Distance to the shores; the frame's edge is not land (the water runs on
+  // past it), so the border repeats what is there.
+  const int b = static_cast<int>(std::ceil(2 * m)) + 1;
+  cv::Mat bordered;
+  cv::copyMakeBorder(shore_land == 0, bordered, b, b, b, b, cv::BORDER_REPLICATE);
+  cv::Mat d;
+  cv::distanceTransform(bordered, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  d = d(cv::Rect(b, b, water.cols, water.rows)).clone();
+  const int r = static_cast<int>(std::ceil(2 * m));
+  cv::Mat half_width;
+  cv::dilate(d, half_width, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}));
+  cv::Mat out(water.size(), CV_8U, cv::Scalar(0));
+  for (int y = 0; y < water.rows; ++y) {
+    const float* pd = d.ptr<float>(y);
+    const float* ph = half_width.ptr<float>(y);
+    uchar* po = out.ptr<uchar>(y);
+    for (int x = 0; x < water.cols; ++x)
+      po[x] = pd[x] > std::min(m, options.shore_share * ph[x]) ? 255 : 0;
+  }
+  // An island keeps a narrower still ring: a boat or a stake does not
+  // freeze a disc of the lake.
+  for (int c = 1; c < n; ++c) {
+    if (shore[c]) continue;
+    const double mc = std::min(m, options.island_margin);
+    if (mc <= 0) continue;
+    const int g = static_cast<int>(std::ceil(mc)) + 1;
+    const cv::Rect box =
+        cv::Rect(stats.at<int>(c, cv::CC_STAT_LEFT) - g, stats.at<int>(c, cv::CC_STAT_TOP) - g,
+                 stats.at<int>(c, cv::CC_STAT_WIDTH) + 2 * g,
+                 stats.at<int>(c, cv::CC_STAT_HEIGHT) + 2 * g) &
+        cv::Rect(0, 0, water.cols, water.rows);
+    cv::Mat ring;
+    const int k = static_cast<int>(std::lround(mc));
+    cv::dilate(labels(box) == c, ring,
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
+    out(box).setTo(0, ring);
+  }
+  return out;
+}
+
 NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
                            const Vec2& direction, bool perpendicular, double sigma, double margin) {
   INKFLOW_CHECK(water.size() == painting.size() && ink.size() == painting.size());

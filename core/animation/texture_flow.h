@@ -44,10 +44,27 @@ struct TextureFlowOptions {
   double structure_sigma = 8;  ///< Gaussian of that measure, pixels
   /// The texture stays still within this of the land (the estimated water's
   /// edge), pixels: a shore's and a rock's unextracted fringe ink belongs to
-  /// them. On the labelled real set 12 px took moving ink off the water from
-  /// 15.3% to 10.7% (Lan Ying) and 20.3% to 13.7% (Wang Ximeng) for 1.3 and
-  /// 4.2 points of the painted water's ink moving. 0 = off.
-  double shore_margin = 12;
+  /// them, and the estimate's edge is least sure where a bank's strata run
+  /// along the flow like ripples. But at most shore_share of the water's
+  /// local half-width (the largest distance to the land within twice the
+  /// margin), so a narrow river still moves along its middle; and an island
+  /// (a piece of land smaller than a disc of shore_margin's radius, standing
+  /// in the water: a boat, a stake, a rock) keeps a still ring of only
+  /// island_margin, so it does not freeze a disc of the lake. On the labelled
+  /// real set (24 / 0.7 / 12 against 12 everywhere) moving ink off the water
+  /// went from 8.8% to 8.5% (Lan Ying) and 8.9% to 4.9% (Wang Ximeng: a
+  /// spit's tapering strata and the silk between them) for 2.4 and 3.4
+  /// points of the painted water's ink moving. 0 = off.
+  double shore_margin = 24;
+  double shore_share = 0.7;
+  double island_margin = 12;
+  /// The texture stays still within this of the flow region's edge, pixels:
+  /// a user's rectangle is no shore, but it often runs through sky or mist
+  /// left as bare paper beside the water. 0 = off.
+  double region_margin = 12;
+  /// The paper within this of the land is left out of the net test below
+  /// (the shore's fringe ink is not the water's net), pixels.
+  double net_margin = 12;
   /// The texture moves only in pieces of water (connected parts of its
   /// domain) that come within this of a moving water stroke, pixels: paper
   /// cut off from every painted ripple (a corner of sky between rocks and
@@ -57,7 +74,7 @@ struct TextureFlowOptions {
   /// gave the same; 150 px 12.6% on Wang Ximeng). 0 = off.
   double support_reach = 60;
   /// Whether the water is painted: "auto" is on only where the water's bare
-  /// paper (net_structure: the water less its ink and less shore_margin round
+  /// paper (net_structure: the water less its ink and less net_margin round
   /// the land) has structure along the flow, its along_flow_structure at
   /// net_sigma averaging at least this. A ripple net too faint to split into
   /// strokes (a blue-green lake's fine net on a JPEG-blocked scan) has it; bare
@@ -99,15 +116,29 @@ struct TextureFlowOptions {
     v("shore_margin", shore_margin,
       {"px", Range::between(0, 200),
        "the texture stays still within this of the land (the estimated water's edge)"});
+    v("shore_share", shore_share,
+      {"", Range::between(0, 1),
+       "but at most this fraction of the water's local half-width (narrow water moves in its "
+       "middle)"});
+    v("island_margin", island_margin,
+      {"px", Range::between(0, 200),
+       "a piece of land standing in the water, smaller than a disc of shore_margin, keeps a "
+       "still ring this wide"});
     v("support_reach", support_reach,
       {"px", Range::at_least(0),
        "the texture moves only in water within this of a moving water stroke (0 = off)"});
+    v("region_margin", region_margin,
+      {"px", Range::between(0, 200),
+       "the texture stays still within this of the flow region's edge"});
     v("net_structure", net_structure,
       {"", Range::between(0, 1),
        "auto: on only where the water's bare paper's structure along the flow averages at "
        "least this (a ripple net; 1 = off: min_strokes decides)"});
     v("net_sigma", net_sigma,
       {"px", Range::between(0.5, 50), "Gaussian of that structure measure"});
+    v("net_margin", net_margin,
+      {"px", Range::between(0, 200),
+       "the paper within this of the land is left out of the net test"});
     v("net_piece", net_piece,
       {"", Range::between(0, 1),
        "a piece of water of at least this fraction of the texture's domain whose paper shows "
@@ -138,6 +169,19 @@ struct NetStructure {
 /// across it; sigma, margin: pixels.
 NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
                            const Vec2& direction, bool perpendicular, double sigma, double margin);
+
+/// Where the texture may move, away from the shore (issue 11: the shore's
+/// fringe ink and a bank's strata drawn along the flow stay still): water
+/// pixels farther than min(margin, share x h) from the land, margin =
+/// options.shore_margin, share = options.shore_share and h the water's local
+/// half-width (the largest distance to the land within 2 x margin of the
+/// pixel); island_margin round an island (a piece of land of less than
+/// pi x margin^2 pixels not touching the frame's edge). In a lake that is the
+/// margin; a river 2h wide keeps its middle.
+/// water: CV_8UC1, 255 = water (everything else is land; the frame's edge
+/// is not: the water runs on past it). Returns CV_8UC1 of its size, 255 = off the shore (all 255
+/// when the margin is 0).
+cv::Mat off_the_shore(const cv::Mat& water, const TextureFlowOptions& options);
 
 class TextureFlow {
  public:

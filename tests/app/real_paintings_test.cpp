@@ -55,9 +55,10 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
       scene->texture ? "moves" : "still");
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
-  // regress: off the water 0.088 and 0.089 where the estimated water leaks
-  // into paper sky and a green spit; painted water moving 0.729 and 0.734.
-  EXPECT_LE(s.off_water_fraction, 0.1) << r.name;
+  // regress: off the water 0.085 (Lan Ying: wash bands running past the
+  // drawn water) and 0.049 (Wang Ximeng: a boat's hull, a spit's strata);
+  // painted water moving 0.705 and 0.700.
+  EXPECT_LE(s.off_water_fraction, 0.09) << r.name;
   if (!r.water_strokes.empty()) {
     const double by_strokes = test::traced_strokes_moving(r, scene->ink_share > 0);
     const double all = test::traced_strokes_moving(r, moving);
@@ -66,7 +67,7 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
     EXPECT_GE(all, 0.6) << r.name;
   }
   if (!r.blank) {  // painted water
-    EXPECT_GE(s.water_moving_fraction, 0.7) << r.name;
+    EXPECT_GE(s.water_moving_fraction, 0.68) << r.name;
   } else {  // water left blank (liubai): next to nothing moves
     EXPECT_LE(s.moving_ink, 100) << r.name;
   }
@@ -99,6 +100,13 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
     cv::Mat(r.ink * 255 * 3).convertTo(held, CV_8U);
     held.setTo(0, ~(r.water & ~moving));
     write_image(std::string(dump) + "/" + r.name + "_stillwater.png", held);
+    write_image(std::string(dump) + "/" + r.name + "_water_est.png", scene->water);
+    cv::Mat inkw;
+    cv::Mat(r.ink * 255).convertTo(inkw, CV_8U);
+    write_image(std::string(dump) + "/" + r.name + "_inkw.png", inkw);
+    write_image(std::string(dump) + "/" + r.name + "_labwater.png", r.water);
+    write_image(std::string(dump) + "/" + r.name + "_labland.png", r.land);
+    write_image(std::string(dump) + "/" + r.name + "_movingmask.png", moving);
   }
   const double off10 = cv::countNonZero(d0 > 10) / static_cast<double>(W * H);
   std::vector<uchar> v(d0.begin<uchar>(), d0.end<uchar>());

@@ -185,6 +185,12 @@ std::string write_real_project(const RealPainting& r, const std::string& tag,
   if (const char* e = std::getenv("REAL_EXTRACT")) p.extraction = nlohmann::json::parse(e);
   const std::string file = (dir / "project.json").string();
   write_project(file, p);
+  // REAL_ANIMATE: a JSON merge patch on the project's "animation" section.
+  if (const char* a = std::getenv("REAL_ANIMATE")) {
+    nlohmann::json j = read_json_file(file);
+    j["animation"].merge_patch(nlohmann::json::parse(a));
+    write_json_file(file, j);
+  }
   return file;
 }
 

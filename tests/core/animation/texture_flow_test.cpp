@@ -158,6 +158,45 @@ TEST(NetStructure, AFaintNetAlongTheFlowIsToldFromIsotropicGrain) {
 namespace inkflow {
 namespace {
 
+// The texture keeps off the shore (shore_margin 24 px), less in a narrow
+// river (at most shore_share of its half-width) and round an island (a boat,
+// island_margin 12 px); the frame's edge is no shore.
+TEST(OffTheShore, AShoreAnIslandAndANarrowRiver) {
+  cv::Mat water(kH, kW, CV_8U, cv::Scalar(255));
+  water(cv::Rect(0, 0, kW, 100)).setTo(0);        // a bank along the top, y < 100
+  water(cv::Rect(0, 300, kW, 100)).setTo(0);      // land below y = 300 ...
+  water(cv::Rect(400, 300, 20, 100)).setTo(255);  // ... cut by a river 20 px wide
+  water(cv::Rect(200, 198, 30, 6)).setTo(0);      // a boat in the lake
+  const TextureFlowOptions o;
+  ASSERT_EQ(o.shore_margin, 24);
+  const cv::Mat off = off_the_shore(water, o);
+  auto at = [&](int x, int y) { return off.at<uchar>(y, x) != 0; };
+  // The bank: still up to 24 px off it, moving beyond.
+  EXPECT_FALSE(at(100, 100 + 23));
+  EXPECT_TRUE(at(100, 100 + 26));
+  EXPECT_FALSE(at(100, 300 - 23));
+  EXPECT_TRUE(at(100, 300 - 26));
+  // The boat: a 12 px ring, not 24.
+  EXPECT_FALSE(at(215, 198 - 11));
+  EXPECT_TRUE(at(215, 198 - 14));
+  EXPECT_FALSE(at(230 + 11, 200));
+  EXPECT_TRUE(at(230 + 14, 200));
+  // The river (half-width 10): its middle moves, its banks stay.
+  EXPECT_TRUE(at(410, 360));
+  EXPECT_FALSE(at(401, 360));
+  EXPECT_FALSE(at(418, 360));
+  // The frame's edge is not land: the lake moves up to it.
+  EXPECT_TRUE(at(0, 200));
+  EXPECT_TRUE(at(kW - 1, 200));
+  // Land itself never moves.
+  EXPECT_FALSE(at(100, 50));
+  EXPECT_FALSE(at(215, 200));
+  // 0 turns it off.
+  TextureFlowOptions none;
+  none.shore_margin = 0;
+  EXPECT_EQ(cv::countNonZero(off_the_shore(water, none)), kW * kH);
+}
+
 TEST(TextureFill, AStrokesHoleTakesThePapersToneNotAPaleRim) {
   // Grained paper (200 grey, sigma 4, seeded) with dark strokes 4 px wide
   // and soft edges every 14 px: the paper beside each reads brighter than
