@@ -117,15 +117,43 @@ cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat
     h.convertTo(in_hole, CV_32F, 1.0 / 255);
     copied -= weighted_blur(copied, in_hole, o.grain_sigma);
   }
-  cv::Mat out = painting.clone();
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      if (!h.at<uchar>(y, x)) continue;
-      const cv::Vec3f v = tone_f.at<cv::Vec3f>(y, x) + copied.at<cv::Vec3f>(y, x);
-      // Lifting ink only ever lightens: never darker than the painting.
-      cv::Vec3b& d = out.at<cv::Vec3b>(y, x);
-      for (int c = 0; c < 3; ++c) d[c] = std::max(d[c], cv::saturate_cast<uchar>(v[c]));
+  // The hole: tone plus the copied grain times gain, never darker than the
+  // painting (lifting ink only ever lightens).
+  auto compose = [&](double gain) {
+    cv::Mat out = painting.clone();
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        if (!h.at<uchar>(y, x)) continue;
+        const cv::Vec3f v = tone_f.at<cv::Vec3f>(y, x) + gain * copied.at<cv::Vec3f>(y, x);
+        cv::Vec3b& d = out.at<cv::Vec3b>(y, x);
+        for (int c = 0; c < 3; ++c) d[c] = std::max(d[c], cv::saturate_cast<uchar>(v[c]));
+      }
+    return out;
+  };
+  cv::Mat out = compose(1.0);
+  // The grain's strength matched to the paper round the hole (its texture
+  // energy, texture_energy): the source paper lies farther from the ink and
+  // the clamp above takes the grain's dark half where faint ink was lifted,
+  // so the copy alone reads smoother than the silk beside it.
+  if (o.max_grain_gain > 1) {
+    cv::Mat near, inner;
+    cv::dilate(h, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, {17, 17}));
+    cv::dilate(h, inner, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+    cv::Mat ring = near & ~inner;
+    if (!ink.empty()) ring &= ink == 0;
+    if (cv::countNonZero(ring) >= 50) {
+      const double target = texture_energy(painting, ring);
+      double gain = 1.0;
+      for (int pass = 0; pass < 3; ++pass) {
+        const double now = texture_energy(out, h);
+        if (now <= 0 || std::abs(now / target - 1) < 0.03) break;
+        const double next = std::clamp(gain * target / now, 1.0, o.max_grain_gain);
+        if (next == gain) break;
+        gain = next;
+        out = compose(gain);
+      }
     }
+  }
   return out;
 }
 

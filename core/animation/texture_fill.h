@@ -3,7 +3,8 @@
 // pale smudges where the paper's or silk's grain used to be; here the tone
 // comes from Telea, low-passed, and the grain (the painting minus its
 // low-pass) is copied from nearby clean paper, tile by tile, at an offset
-// searched so that the source holds neither the hole nor ink.
+// searched so that the source holds neither the hole nor ink, its strength
+// matched to the paper round the hole.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +19,10 @@ struct TextureFillOptions {
   double min_offset = 12.0;     ///< source offsets searched from this radius, pixels
   double max_offset = 96.0;     ///< ... to this, pixels
   std::uint64_t seed = 1;       ///< the search order of offsets
+  /// The copied grain is scaled so that the hole's texture energy
+  /// (texture_energy) matches the paper's round it (a ring 2-8 px out,
+  /// less ink), by at least 1 and at most this. 1 = copied as it is.
+  double max_grain_gain = 2.0;
 };
 
 /// Fills hole in painting (CV_8UC3 BGR) keeping the paper's grain.

@@ -231,5 +231,36 @@ TEST(TextureFill, AStrokesHoleTakesThePapersToneNotAPaleRim) {
   EXPECT_GT(texture_energy(filled, inner), 0.6 * texture_energy(painting, paper));
 }
 
+// The copied grain is as strong as the paper's round the hole (issue 11
+// item 4: 80-120 %), also where faint ink was lifted: the fill never goes
+// darker than the painting, which took the copy's dark half there.
+TEST(TextureFill, TheHolesGrainMatchesThePaperRoundIt) {
+  cv::Mat grey(160, 240, CV_32F);
+  cv::RNG rng(11);
+  rng.fill(grey, cv::RNG::NORMAL, 200, 5);
+  cv::Mat strokes(grey.size(), CV_32F, cv::Scalar(0));
+  for (int y = 20; y < 150; y += 16) cv::line(strokes, {10, y}, {230, y}, cv::Scalar(1), 6);
+  cv::GaussianBlur(strokes, strokes, {0, 0}, 1.0);
+  grey = grey.mul(1 - 0.03 * strokes);  // faint ink: 6 grey
+  cv::Mat g8, painting;
+  grey.convertTo(g8, CV_8U);
+  cv::cvtColor(g8, painting, cv::COLOR_GRAY2BGR);
+  const cv::Mat ink = strokes > 0.2;
+  cv::Mat hole(grey.size(), CV_8U, cv::Scalar(0));
+  for (int y = 52; y < 120; y += 16) cv::line(hole, {10, y}, {230, y}, cv::Scalar(255), 8);
+  cv::Mat ring, inner;
+  cv::dilate(hole, ring, cv::getStructuringElement(cv::MORPH_ELLIPSE, {17, 17}));
+  cv::dilate(hole, inner, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  ring &= ~inner & ~ink;
+  const double paper = texture_energy(painting, ring);
+  const double matched = texture_energy(texture_fill(painting, hole, ink), hole);
+  TextureFillOptions as_copied;
+  as_copied.max_grain_gain = 1;
+  const double copied = texture_energy(texture_fill(painting, hole, ink, as_copied), hole);
+  std::printf("grain: paper %.2f, hole %.2f (%.2f as copied)\n", paper, matched, copied);
+  EXPECT_NEAR(matched / paper, 1.0, 0.1);
+  EXPECT_LT(copied / paper, 0.9);
+}
+
 }  // namespace
 }  // namespace inkflow
