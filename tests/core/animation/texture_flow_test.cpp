@@ -197,24 +197,41 @@ TEST(OffTheShore, AShoreAnIslandAndANarrowRiver) {
   EXPECT_EQ(cv::countNonZero(off_the_shore(water, none)), kW * kH);
 }
 
+/// Grained paper (200 grey, grain sigma grey, seeded) with horizontal
+/// strokes width px wide, soft-edged, every spacing px, darkening the paper
+/// by the fraction dark: the painting (CV_8UC3), the strokes' weight (CV_32F
+/// in [0, 1]) and their ink (weight > 0.2).
+struct GrainedPaper {
+  cv::Mat painting, strokes, ink;
+};
+GrainedPaper grained_paper(int seed, double sigma, int spacing, int width, double dark) {
+  cv::Mat grey(160, 240, CV_32F);
+  cv::RNG rng(seed);
+  rng.fill(grey, cv::RNG::NORMAL, 200, sigma);
+  GrainedPaper g;
+  g.strokes = cv::Mat(grey.size(), CV_32F, cv::Scalar(0));
+  for (int y = 20; y < 150; y += spacing)
+    cv::line(g.strokes, {10, y}, {230, y}, cv::Scalar(1), width);
+  cv::GaussianBlur(g.strokes, g.strokes, {0, 0}, 1.0);
+  grey = grey.mul(1 - dark * g.strokes);
+  cv::Mat g8;
+  grey.convertTo(g8, CV_8U);
+  cv::cvtColor(g8, g.painting, cv::COLOR_GRAY2BGR);
+  g.ink = g.strokes > 0.2;
+  return g;
+}
+
 TEST(TextureFill, AStrokesHoleTakesThePapersToneNotAPaleRim) {
   // Grained paper (200 grey, sigma 4, seeded) with dark strokes 4 px wide
   // and soft edges every 14 px: the paper beside each reads brighter than
   // the paper after a plain low-pass, and copied into a hole that grain left
   // a pale rim where a stroke had been.
-  cv::Mat grey(160, 240, CV_32F);
-  cv::RNG rng(7);
-  rng.fill(grey, cv::RNG::NORMAL, 200, 4);
-  cv::Mat strokes(grey.size(), CV_32F, cv::Scalar(0));
-  for (int y = 20; y < 150; y += 14) cv::line(strokes, {10, y}, {230, y}, cv::Scalar(1), 4);
-  cv::GaussianBlur(strokes, strokes, {0, 0}, 1.0);
-  grey = grey.mul(1 - 0.7 * strokes);
-  cv::Mat g8, painting;
-  grey.convertTo(g8, CV_8U);
-  cv::cvtColor(g8, painting, cv::COLOR_GRAY2BGR);
-  const cv::Mat ink = strokes > 0.2;
+  const GrainedPaper g = grained_paper(7, 4, 14, 4, 0.7);
+  const cv::Mat &painting = g.painting, &ink = g.ink, &strokes = g.strokes;
+  cv::Mat g8;
+  cv::cvtColor(painting, g8, cv::COLOR_BGR2GRAY);
   // The hole: one stroke (the fourth) and its soft edge.
-  cv::Mat hole(grey.size(), CV_8U, cv::Scalar(0));
+  cv::Mat hole(painting.size(), CV_8U, cv::Scalar(0));
   cv::line(hole, {10, 62}, {230, 62}, cv::Scalar(255), 8);
   const cv::Mat filled = texture_fill(painting, hole, ink);
   cv::Mat fg;
@@ -235,18 +252,9 @@ TEST(TextureFill, AStrokesHoleTakesThePapersToneNotAPaleRim) {
 // item 4: 80-120 %), also where faint ink was lifted: the fill never goes
 // darker than the painting, which took the copy's dark half there.
 TEST(TextureFill, TheHolesGrainMatchesThePaperRoundIt) {
-  cv::Mat grey(160, 240, CV_32F);
-  cv::RNG rng(11);
-  rng.fill(grey, cv::RNG::NORMAL, 200, 5);
-  cv::Mat strokes(grey.size(), CV_32F, cv::Scalar(0));
-  for (int y = 20; y < 150; y += 16) cv::line(strokes, {10, y}, {230, y}, cv::Scalar(1), 6);
-  cv::GaussianBlur(strokes, strokes, {0, 0}, 1.0);
-  grey = grey.mul(1 - 0.03 * strokes);  // faint ink: 6 grey
-  cv::Mat g8, painting;
-  grey.convertTo(g8, CV_8U);
-  cv::cvtColor(g8, painting, cv::COLOR_GRAY2BGR);
-  const cv::Mat ink = strokes > 0.2;
-  cv::Mat hole(grey.size(), CV_8U, cv::Scalar(0));
+  const GrainedPaper g = grained_paper(11, 5, 16, 6, 0.03);  // faint ink: 6 grey
+  const cv::Mat &painting = g.painting, &ink = g.ink;
+  cv::Mat hole(painting.size(), CV_8U, cv::Scalar(0));
   for (int y = 52; y < 120; y += 16) cv::line(hole, {10, y}, {230, y}, cv::Scalar(255), 8);
   cv::Mat ring, inner;
   cv::dilate(hole, ring, cv::getStructuringElement(cv::MORPH_ELLIPSE, {17, 17}));
