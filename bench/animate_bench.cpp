@@ -17,6 +17,8 @@
 #include "app/pipeline/frame_renderer.h"
 #include "app/pipeline/scene_pipeline.h"
 #include "core/animation/boat_wake.h"
+#include "core/animation/texture_fill.h"
+#include "core/animation/texture_flow.h"
 #include "core/error.h"
 #include "core/synth/synthetic_painting.h"
 #include "tests/fixtures/synthetic_project.h"
@@ -200,6 +202,35 @@ void BM_AnimateTexture(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AnimateTexture)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The texture's domain off the shore (off_the_shore) on a 1920 x 1200 lake
+/// with a bank, a river and 60 boats ...
+void BM_OffTheShore(benchmark::State& state) {
+  cv::Mat water(1200, 1920, CV_8U, cv::Scalar(255));
+  water(cv::Rect(0, 0, 1920, 200)).setTo(0);
+  water(cv::Rect(0, 1000, 1920, 200)).setTo(0);
+  water(cv::Rect(900, 1000, 40, 200)).setTo(255);
+  for (int k = 0; k < 60; ++k) water(cv::Rect(100 + 29 * k, 300 + (k * 97) % 600, 30, 8)).setTo(0);
+  const inkflow::TextureFlowOptions o;
+  for (auto _ : state) benchmark::DoNotOptimize(inkflow::off_the_shore(water, o).data);
+}
+BENCHMARK(BM_OffTheShore)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// ... the texture-true background of the bench painting's moving strokes
+/// (the argument: TextureFillOptions::max_grain_gain, 1 = no grain match) ...
+void BM_TextureFill(benchmark::State& state) {
+  const auto& sc = scene();
+  inkflow::TextureFillOptions o;
+  o.max_grain_gain = static_cast<double>(state.range(0));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(inkflow::texture_fill(sc.painting, sc.hole, sc.ink, o).data);
+}
+BENCHMARK(BM_TextureFill)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 /// ... and the read-back of a finished frame.
 void BM_AnimateReadBack(benchmark::State& state) {

@@ -65,7 +65,9 @@ cv::Mat off_the_shore(const cv::Mat& water, const TextureFlowOptions& options) {
   d = d(cv::Rect(b, b, water.cols, water.rows)).clone();
   const int r = static_cast<int>(std::ceil(2 * m));
   cv::Mat half_width;
-  cv::dilate(d, half_width, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}));
+  // The largest distance within a square of half-side 2 x margin (a
+  // square, not a disc: separable, so fast on a whole scan).
+  cv::dilate(d, half_width, cv::getStructuringElement(cv::MORPH_RECT, {2 * r + 1, 2 * r + 1}));
   cv::Mat out(water.size(), CV_8U, cv::Scalar(0));
   for (int y = 0; y < water.rows; ++y) {
     const float* pd = d.ptr<float>(y);

@@ -46,13 +46,12 @@ struct TextureFlowOptions {
   /// edge), pixels: a shore's and a rock's unextracted fringe ink belongs to
   /// them, and the estimate's edge is least sure where a bank's strata run
   /// along the flow like ripples. But at most shore_share of the water's
-  /// local half-width (the largest distance to the land within twice the
-  /// margin), so a narrow river still moves along its middle; and an island
-  /// (a piece of land smaller than a disc of shore_margin's radius, standing
-  /// in the water: a boat, a stake, a rock) keeps a still ring of only
-  /// island_margin, so it does not freeze a disc of the lake. On the labelled
-  /// real set (24 / 0.7 / 12 against 12 everywhere) moving ink off the water
-  /// went from 8.8% to 8.5% (Lan Ying) and 8.9% to 4.9% (Wang Ximeng: a
+  /// local half-width (the largest distance to the land in a square of
+  /// half-side twice the margin round the pixel), so a narrow river still moves along its middle;
+  /// and an island (a piece of land smaller than a disc of shore_margin's radius, standing in the
+  /// water: a boat, a stake, a rock) keeps a still ring of only island_margin, so it does not
+  /// freeze a disc of the lake. On the labelled real set (24 / 0.7 / 12 against 12 everywhere)
+  /// moving ink off the water went from 8.8% to 8.5% (Lan Ying) and 8.9% to 4.9% (Wang Ximeng: a
   /// spit's tapering strata and the silk between them) for 2.4 and 3.4
   /// points of the painted water's ink moving. 0 = off.
   double shore_margin = 24;
@@ -174,8 +173,8 @@ NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const 
 /// fringe ink and a bank's strata drawn along the flow stay still): water
 /// pixels farther than min(margin, share x h) from the land, margin =
 /// options.shore_margin, share = options.shore_share and h the water's local
-/// half-width (the largest distance to the land within 2 x margin of the
-/// pixel); island_margin round an island (a piece of land of less than
+/// half-width (the largest distance to the land in a square of half-side
+/// 2 x margin round the pixel); island_margin round an island (a piece of land of less than
 /// pi x margin^2 pixels not touching the frame's edge). In a lake that is the
 /// margin; a river 2h wide keeps its middle.
 /// water: CV_8UC1, 255 = water (everything else is land; the frame's edge
