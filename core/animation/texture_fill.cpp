@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/photo.hpp>
 #include <vector>
 
 #include "core/error.h"
@@ -17,6 +16,48 @@ std::uint64_t splitmix(std::uint64_t& s) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
+}
+
+/// A CV_32F image as three equal channels.
+cv::Mat expand3(const cv::Mat& m) {
+  cv::Mat out;
+  cv::merge(std::vector<cv::Mat>{m, m, m}, out);
+  return out;
+}
+
+/// The image where weight is 1, carried smoothly across where it is 0 (a
+/// push-pull pyramid: the weighted image and its weight halved level by level
+/// until the weight covers everything, then each level's own values blended
+/// over the coarser estimate by its weight). CV_32FC3 image, CV_32F weight in
+/// [0, 1] of its size. Linear in the pixels, whatever the holes' size.
+cv::Mat push_pull(const cv::Mat& image, const cv::Mat& weight) {
+  std::vector<cv::Mat> num{image.mul(expand3(weight))}, den{weight.clone()};
+  while (std::min(num.back().cols, num.back().rows) > 4) {
+    cv::Mat n, d;
+    cv::pyrDown(num.back(), n);
+    cv::pyrDown(den.back(), d);
+    num.push_back(n);
+    den.push_back(d);
+  }
+  // The coarsest level: its weighted mean where nothing is known.
+  const cv::Scalar total = cv::sum(num.back()), w = cv::sum(den.back());
+  cv::Mat est = num.back() / cv::max(expand3(den.back()), 1e-6);
+  if (w[0] > 1e-9) {
+    const cv::Scalar mean = total / w[0];
+    for (int y = 0; y < est.rows; ++y)
+      for (int x = 0; x < est.cols; ++x)
+        if (den.back().at<float>(y, x) < 1e-6f)
+          est.at<cv::Vec3f>(y, x) = cv::Vec3f(mean[0], mean[1], mean[2]);
+  }
+  for (int l = static_cast<int>(num.size()) - 2; l >= 0; --l) {
+    cv::Mat up;
+    cv::pyrUp(est, up, num[l].size());
+    const cv::Mat a = cv::min(den[l] * 2.0, 1.0);  // half covered counts as known
+    const cv::Mat a3 = expand3(a);
+    const cv::Mat own = num[l] / cv::max(expand3(den[l]), 1e-6);
+    est = own.mul(a3) + up.mul(cv::Scalar::all(1) - a3);
+  }
+  return est;
 }
 
 /// A Gaussian (sigma pixels) of the CV_32FC3 image normalised to weight
@@ -38,10 +79,19 @@ cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat
   INKFLOW_CHECK(o.tile > 0 && o.max_offset >= o.min_offset && o.min_offset > 0);
   const cv::Mat h = hole != 0;
   if (cv::countNonZero(h) == 0) return painting.clone();
-  cv::Mat tone;
-  cv::inpaint(painting, h, tone, o.inpaint_radius, cv::INPAINT_TELEA);
+  // The tone across the hole: the ring round it (its boundary's tone, wash
+  // or paper, as Telea takes it), carried in by push-pull.
   cv::Mat tone_f, paint_f, low;
-  tone.convertTo(tone_f, CV_32FC3);
+  painting.convertTo(paint_f, CV_32FC3);
+  {
+    const int k = std::max(1, o.tone_ring);
+    cv::Mat ring;
+    cv::dilate(h, ring, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
+    ring &= ~h;
+    cv::Mat known;
+    ring.convertTo(known, CV_32F, 1.0 / 255);
+    tone_f = push_pull(paint_f, known);
+  }
   // The tone low-passed over the paper alone (a Gaussian normalised to the
   // pixels that are not ink outside the hole): ink beside the hole would
   // darken it.
@@ -50,7 +100,6 @@ cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat
     if (!ink.empty()) paper.setTo(0, (ink != 0) & ~h);
     tone_f = weighted_blur(tone_f, paper, o.grain_sigma);
   }
-  painting.convertTo(paint_f, CV_32FC3);
   cv::GaussianBlur(paint_f, low, {0, 0}, o.grain_sigma);
   const cv::Mat grain = paint_f - low;
   // Where grain may come from: clean paper, away from the hole and the ink.

@@ -1,7 +1,8 @@
 // A texture-true background behind moving strokes (TVCG 2016 Sec. 5.5: the
 // painting with its flow strokes removed). Smooth inpainting (Telea) leaves
 // pale smudges where the paper's or silk's grain used to be; here the tone
-// comes from Telea, low-passed, and the grain (the painting minus its
+// is the hole's boundary's, carried across it by a push-pull pyramid and
+// low-passed over the paper, and the grain (the painting minus its
 // low-pass) is copied from nearby clean paper, tile by tile, at an offset
 // searched so that the source holds neither the hole nor ink, its strength
 // matched to the paper round the hole.
@@ -13,12 +14,12 @@
 namespace inkflow {
 
 struct TextureFillOptions {
-  double inpaint_radius = 5.0;  ///< Telea neighbourhood for the tone, pixels
-  double grain_sigma = 5.0;     ///< Gaussian that splits tone from grain, pixels
-  int tile = 16;                ///< hole pixels share a source offset per tile this size, pixels
-  double min_offset = 12.0;     ///< source offsets searched from this radius, pixels
-  double max_offset = 96.0;     ///< ... to this, pixels
-  std::uint64_t seed = 1;       ///< the search order of offsets
+  int tone_ring = 3;         ///< the tone comes from a ring this wide round the hole, pixels
+  double grain_sigma = 5.0;  ///< Gaussian that splits tone from grain, pixels
+  int tile = 16;             ///< hole pixels share a source offset per tile this size, pixels
+  double min_offset = 12.0;  ///< source offsets searched from this radius, pixels
+  double max_offset = 96.0;  ///< ... to this, pixels
+  std::uint64_t seed = 1;    ///< the search order of offsets
   /// The copied grain is scaled so that the hole's texture energy
   /// (texture_energy) matches the paper's round it (a ring 2-8 px out,
   /// less ink), by at least 1 and at most this. 1 = copied as it is.
