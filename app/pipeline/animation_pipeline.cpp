@@ -3,7 +3,6 @@
 #include <cmath>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/photo.hpp>
 
 #include "app/pipeline/input_checks.h"
 #include "core/animation/background.h"

@@ -1,7 +1,6 @@
 #include "core/animation/background.h"
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/photo.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -68,17 +67,6 @@ cv::Mat mesh_coverage(const std::vector<StrokeFlesh>& meshes, cv::Size size) {
     mine(box).setTo(0);
   }
   return count;
-}
-
-cv::Mat inpaint_strokes(const cv::Mat& painting, const std::vector<SkeletalStroke>& strokes,
-                        const BackgroundOptions& o, const cv::Mat& keep) {
-  INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
-  INKFLOW_CHECK(keep.empty() || (keep.type() == CV_8UC1 && keep.size() == painting.size()));
-  cv::Mat mask = stroke_mask(strokes, painting.size(), o.margin);
-  if (!keep.empty()) mask.setTo(0, keep);
-  cv::Mat out;
-  cv::inpaint(painting, mask, out, o.inpaint_radius, cv::INPAINT_TELEA);
-  return out;
 }
 
 }  // namespace inkflow

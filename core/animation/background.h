@@ -10,11 +10,6 @@
 
 namespace inkflow {
 
-struct BackgroundOptions {
-  int margin = 2;             ///< pixels added round each stroke's flesh
-  double inpaint_radius = 5;  ///< cv::inpaint (Telea) neighbourhood, pixels
-};
-
 /// CV_8UC1 painting-sized mask of the strokes' flesh meshes (255 inside),
 /// grown by margin.
 cv::Mat stroke_mask(const std::vector<SkeletalStroke>& strokes, cv::Size size, int margin = 2);
@@ -26,11 +21,5 @@ cv::Mat stroke_mask(const std::vector<SkeletalStroke>& strokes, cv::Size size, i
 /// The renderer gives each mesh the share 1/count of the darkening at a pixel, so overlapping
 /// strokes in their painted places give back the painting once, not twice.
 cv::Mat mesh_coverage(const std::vector<StrokeFlesh>& meshes, cv::Size size);
-
-/// The painting (CV_8UC3) with the strokes' flesh inpainted (Telea). keep:
-/// optional CV_8UC1 painting-sized mask of pixels left as painted (obstacles,
-/// where no moving ink is ever drawn).
-cv::Mat inpaint_strokes(const cv::Mat& painting, const std::vector<SkeletalStroke>& strokes,
-                        const BackgroundOptions& options = {}, const cv::Mat& keep = cv::Mat());
 
 }  // namespace inkflow
