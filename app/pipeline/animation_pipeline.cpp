@@ -400,8 +400,9 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   // The fill is the slowest stage of a short job: cached by its inputs.
   CacheKey key("background-v6");  // bump the version when texture_fill changes
   key.add(painting).add(hole).add(sc->ink);
-  for (double v : {fill.grain_sigma, static_cast<double>(fill.tile), fill.min_offset,
-                   fill.max_offset, static_cast<double>(fill.seed), fill.max_grain_gain})
+  for (double v :
+       {static_cast<double>(fill.tone_ring), fill.grain_sigma, static_cast<double>(fill.tile),
+        fill.min_offset, fill.max_offset, static_cast<double>(fill.seed), fill.max_grain_gain})
     key.add(v);
   if (auto cached = stage_cache().get(key);
       cached && cached->size() == painting.size() && cached->type() == painting.type()) {

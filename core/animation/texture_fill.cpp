@@ -63,8 +63,8 @@ cv::Mat push_pull(const cv::Mat& image, const cv::Mat& weight) {
 /// A Gaussian (sigma pixels) of the CV_32FC3 image normalised to weight
 /// (CV_32F, 1 = counts, 0 = left out): sum(G w image) / sum(G w).
 cv::Mat weighted_blur(const cv::Mat& image, const cv::Mat& weight, double sigma) {
-  cv::Mat w3, num, den;
-  cv::merge(std::vector<cv::Mat>{weight, weight, weight}, w3);
+  const cv::Mat w3 = expand3(weight);
+  cv::Mat num, den;
   cv::GaussianBlur(image.mul(w3), num, {0, 0}, sigma);
   cv::GaussianBlur(w3, den, {0, 0}, sigma);
   return num / cv::max(den, 1e-3);
