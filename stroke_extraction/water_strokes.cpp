@@ -480,8 +480,8 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       if (out.features[k].reason.empty() && !rings.ring[k] && mates[k] == 0)
         out.features[k].reason = "isolated (its family is not water)";
   }
-  // Water left blank takes no small families (blank_min_family): the
-  // families are the water strokes linked by backing (union-find).
+  // Water left blank takes no families from the land (blank_min_family):
+  // the families are the water strokes linked by backing (union-find).
   {
     const NetStructure net = net_structure(painting(work), water, seg.mask, direction,
                                            perpendicular, o.net_sigma, o.net_margin);
@@ -515,20 +515,23 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       cv::Mat land_distance;
       const cv::Mat land = reg & ~water;
       cv::distanceTransform(~land, land_distance, cv::DIST_L2, cv::DIST_MASK_5);
-      std::vector<int> size(n, 0);
+      std::vector<int> size(n, 0), ring_count(n, 0);
       std::vector<char> ashore(n, 0);
       for (std::size_t k = 0; k < n; ++k) {
         if (!water_now(static_cast<int>(k))) continue;
         const int r = root(static_cast<int>(k));
         ++size[r];
+        ring_count[r] += rings.ring[k];
         for (const Vec2& p : samples[k].points)
           if (at_clamped<float>(land_distance, p) <= o.blank_reach) ashore[r] = 1;
       }
       for (std::size_t k = 0; k < n; ++k) {
         const int r = root(static_cast<int>(k));
-        if (water_now(static_cast<int>(k)) && ashore[r] &&
-            size[r] < (rings.ring[k] ? o.blank_min_rings : o.blank_min_family))
-          out.features[k].reason = "a small family reaching the land on water left blank";
+        if (!water_now(static_cast<int>(k))) continue;
+        if (rings.ring[k] ? ring_count[r] < o.blank_min_rings
+                          : ashore[r] && size[r] < o.blank_min_family)
+          out.features[k].reason = rings.ring[k] ? "a whirl of too few rings on water left blank"
+                                                 : "a family reaching the land on water left blank";
       }
     }
   }

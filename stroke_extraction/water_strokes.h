@@ -68,22 +68,23 @@ struct WaterStrokeOptions {
   /// (the outline of a spit, sandbar or bank: sand, mineral green or a wash
   /// on one side, water on the other), not a ripple. 0 = off.
   double max_side_contrast = 9.0;
-  /// Water left blank (liubai) takes no small families: where the water
-  /// holds under 2 % ink or its bare paper shows no ripple net (the mean
-  /// along-flow structure of the water less its ink and less net_margin round
-  /// the land, at net_sigma, below net_structure: as animation.texture tells
-  /// painted water), a water stroke's family (the water strokes linked to it
-  /// by backing, itself included) that reaches the land (a point of one of
-  /// its skeletons within blank_reach px of the region's ground that is not
-  /// water; the region's edge is no land) must hold at least
-  /// blank_min_family strokes, and a whirl (its rings are one family) at
-  /// least blank_min_rings rings. A marsh's sandbar and bank lines beside a
-  /// blank river run on into the land in twos and threes; painted ripples
-  /// come in fives and more, or lie out in the water. On the labelled real
-  /// set turned and mirrored, Zhao Mengfu's blank marsh moved 169-998 units
-  /// in four of five orientations and the bridge's blank water one 146-unit
-  /// arc turned 90 degrees; 0 in all with these. 0 = off.
-  int blank_min_family = 5;
+  /// Water left blank (liubai) takes no families from the land: where the water holds under 2 % ink
+  /// or its bare paper shows no ripple net (the mean along-flow structure of the water less its ink
+  /// and less net_margin round the land, at net_sigma, below net_structure: as animation.texture
+  /// tells painted water), a water stroke's family (the water strokes linked to it by backing,
+  /// itself included) that reaches the land (a point of one of its skeletons within blank_reach px
+  /// of the region's ground that is not water; the region's edge is no land) stays still unless it
+  /// holds at least blank_min_family strokes (so many lines are a painted lake the net test
+  /// missed); a whirl (its rings are one family), reaching the land or not, stays still unless it
+  /// has at least blank_min_rings rings. A marsh's sandbar and bank lines beside a blank river run
+  /// on into the land, in twos and threes or, with a generous rectangle over the banks, a dozen;
+  /// painted ripples on blank water lie out in it. On the labelled real set turned and mirrored,
+  /// Zhao Mengfu's blank marsh moved 169-998 units in four of five orientations and the bridge's
+  /// blank water one 146-unit arc turned 90 degrees; with the rectangle 60 and 80 px larger the
+  /// marsh's banks above moved 1082 and 2436 units (families of 9 and 13, when 5 strokes sufficed),
+  /// and the bridge's scanned at 1.25 times a shore's two arcs taken for a whirl 1094; 0 in all
+  /// with these. 0 = off.
+  int blank_min_family = 50;
   int blank_min_rings = 3;
   double blank_reach = 2.0;  ///< pixels
   double net_structure = 0.25;
@@ -168,9 +169,10 @@ struct WaterStrokeOptions {
     v("blank_min_family", blank_min_family,
       {"", Range::at_least(0),
        "on water left blank (under 2 % ink, or its paper shows no ripple net) a water stroke's "
-       "family that reaches the land holds at least this many strokes (0 = off)"});
+       "family that reaches the land stays still unless it holds this many strokes (0 = off)"});
     v("blank_min_rings", blank_min_rings,
-      {"", Range::at_least(0), "the same for a whirl's rings on water left blank (0 = off)"});
+      {"", Range::at_least(0),
+       "on water left blank a whirl stays still unless it has this many rings (0 = off)"});
     v("blank_reach", blank_reach,
       {"px", Range::at_least(0),
        "a family reaches the land when a point of its skeletons lies this near it"});

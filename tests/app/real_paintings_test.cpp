@@ -252,6 +252,33 @@ TEST(RealPaintingsTurned, TheBlankCropsStayStillTurnedAndMirrored) {
     }
 }
 
+// A generous rectangle and another scan leave the blank crops still too:
+// with the rectangle 40 and 80 px larger Zhao Mengfu's rectangle takes in
+// the marsh's banks above the river, families of 7 and 13 bank lines that
+// reach the land; scanned at 1.25 times, the bridge's shore outline gives
+// two arcs taken for a whirl of two rings and Zhao Mengfu's banks a family
+// of 6. They moved 1505, 2436, 1094 and 248 units while a family of 5
+// strokes, or a whirl of two rings out in the water, moved on water left
+// blank (extraction.water.blank_min_family, blank_min_rings).
+TEST(RealPaintingsGenerous, TheBlankCropsStayStillWithMoreShoreOrAnotherScan) {
+  struct Case {
+    std::string name;
+    int grow;
+    double scale;
+  };
+  for (const Case& c : {Case{"zhaomengfu_marsh", 40, 1}, Case{"zhaomengfu_marsh", 80, 1},
+                        Case{"zhaomengfu_marsh", 0, 1.25}, Case{"wangximeng_bridge", 0, 1.25}}) {
+    test::RealPainting r = test::load_real_painting(c.name);
+    if (c.scale != 1) test::rescale(r, c.scale);
+    if (c.grow != 0) test::use_rectangle(r, test::grown_rectangle(r, c.grow));
+    const auto scene = prepare(r, "real_generous");
+    const test::RealScore s = test::score_moving_ink(r, scene->moving);
+    std::printf("%s, rectangle %+d px, scan %.2f: %zu strokes move, %.0f units of ink\n",
+                c.name.c_str(), c.grow, c.scale, scene->animated_count(), s.moving_ink);
+    EXPECT_LE(s.moving_ink, 100) << c.name << " " << c.grow << " " << c.scale;
+  }
+}
+
 // What init and extract say when no water stroke is found, and what
 // switches the texture on: the painted lakes' paper shows a ripple net, the
 // blank crops' none (the bridge's silk has the structure, but its water

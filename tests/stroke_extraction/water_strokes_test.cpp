@@ -269,9 +269,9 @@ TEST(WaterStrokes, TheOutlinesOfASpitStayWhileTheRipplesRoundItMove) {
 
 /// Paper with a whirl painted in open water: four concentric ring arcs round
 /// a paper eye.
-cv::Mat painted_whirl(cv::Point centre) {
+cv::Mat painted_whirl(cv::Point centre, int rings = 4) {
   cv::Mat image(440, 460, CV_8UC3, cv::Scalar(205, 222, 232));
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < rings; ++k) {
     std::vector<cv::Point> pts;
     const double r = 22 + 12 * k;
     for (double a = 40.0 * k; a <= 40.0 * k + 200; a += 4)
@@ -284,8 +284,9 @@ cv::Mat painted_whirl(cv::Point centre) {
 
 /// Length of the water strokes and of all strokes (px) identified in image
 /// with the whole image as the region, or the given rectangle.
-std::pair<double, double> water_and_all(const cv::Mat& image, double max_eye_ink,
-                                        const std::optional<Rect>& rect = std::nullopt) {
+std::pair<double, double> water_and_all(
+    const cv::Mat& image, double max_eye_ink, const std::optional<Rect>& rect = std::nullopt,
+    int blank_min_rings = WaterStrokeOptions().blank_min_rings) {
   FlowRegions regions;
   if (rect) regions.rects.push_back(*rect);
   StrokeSet set = extract_strokes(image, regions, {});
@@ -293,6 +294,7 @@ std::pair<double, double> water_and_all(const cv::Mat& image, double max_eye_ink
                               : cv::Mat(image.size(), CV_8U, cv::Scalar(255));
   WaterStrokeOptions o;
   o.max_eye_ink = max_eye_ink;
+  o.blank_min_rings = blank_min_rings;
   if (max_eye_ink >= 1) o.blank_min_family = o.blank_min_rings = 0;  // every check off
   identify_water_strokes(image, region, set, {1, 0}, false, o);
   double water = 0, all = 0;
@@ -309,6 +311,21 @@ TEST(WaterStrokes, AWhirlsRingsRoundAPaperEyeMove) {
   std::printf("whirl rings: %.0f of %.0f px water\n", water, all);
   EXPECT_GT(all, 500);
   EXPECT_GE(water, 0.9 * all);
+}
+
+// On water left blank a whirl needs blank_min_rings rings, out in the water
+// too: on Wang Ximeng's bridge crop scanned at 1.25 times, two arcs of a
+// shore's outline were a whirl of two rings, apart from the land by the
+// width of the outline, and moved 1094 units.
+TEST(WaterStrokes, TwoRingsOnBlankWaterAreNoWhirl) {
+  const double eye = WaterStrokeOptions{}.max_eye_ink;
+  const auto [water, all] = water_and_all(painted_whirl({220, 220}, 2), eye);
+  const auto [water2, all2] = water_and_all(painted_whirl({220, 220}, 2), eye, std::nullopt, 2);
+  std::printf("two rings on blank paper: %.0f of %.0f px water (%.0f with blank_min_rings 2)\n",
+              water, all, water2);
+  EXPECT_GT(all, 200);
+  EXPECT_EQ(water, 0);
+  EXPECT_GE(water2, 0.9 * all2);
 }
 
 TEST(WaterStrokes, ARocksCurledEndIsNoWhirlOnABlankRiver) {
@@ -343,9 +360,13 @@ TEST(WaterStrokes, ALineRunningOutOfTheWaterIsCutWhereItLeaves) {
         len += s.length;
     return len;
   };
+  // (The synthetic paper is flat: its water shows no ripple net and would
+  // count as left blank, where no line reaching the land moves.)
+  WaterStrokeOptions o;
+  o.blank_min_family = 0;
   StrokeSet set = extracted;
   const WaterIdentification id =
-      identify_water_strokes(h.image, region, set, {1, 0}, false, {}, drawn);
+      identify_water_strokes(h.image, region, set, {1, 0}, false, o, drawn);
   ASSERT_EQ(id.features.size(), set.strokes.size());
   int cut = 0;
   double furthest = 0;
@@ -363,7 +384,7 @@ TEST(WaterStrokes, ALineRunningOutOfTheWaterIsCutWhereItLeaves) {
   EXPECT_NEAR(all_after, all_before, 0.05 * all_before);
   EXPECT_GT(lake_length(set, true), 0.5 * all_before);  // the water's part still moves
   // Without cutting, the whole lines move.
-  WaterStrokeOptions keep;
+  WaterStrokeOptions keep = o;
   keep.trim_margin = -1;
   StrokeSet whole = extracted;
   identify_water_strokes(h.image, region, whole, {1, 0}, false, keep, drawn);
@@ -516,12 +537,14 @@ TEST(WaterStrokes, AStrokeBackedOnlyByStrokesThatStayIsNoFamily) {
             3);
 }
 
-// Water left blank (bare paper, no ripple net) takes no small families that
-// reach the land: a marsh's sandbar lines come in twos and threes and run on
-// into their banks (Zhao Mengfu's blank river, turned and mirrored, moved up
-// to 998 units of them). Five such dashes still move, three out in the open
-// water do, and so do three on water whose paper shows a ripple net.
-TEST(WaterStrokes, WaterLeftBlankTakesNoSmallFamiliesFromTheLand) {
+// Water left blank (bare paper, no ripple net) takes no families that reach
+// the land: a marsh's sandbar and bank lines run on into their banks (Zhao
+// Mengfu's blank river, turned and mirrored, moved up to 998 units of them;
+// with a generous rectangle over its banks, families of 9 and 13). Three or
+// five such dashes stay still unless blank_min_family is at most their
+// number; three out in the open water move, and so do three on water whose
+// paper shows a ripple net.
+TEST(WaterStrokes, WaterLeftBlankTakesNoFamiliesFromTheLand) {
   const cv::Mat region(320, 700, CV_8U, cv::Scalar(255));
   auto dashes = [](int count, bool net, bool bank) {
     cv::Mat img(320, 700, CV_8UC3, cv::Scalar(205, 222, 232));
@@ -538,28 +561,34 @@ TEST(WaterStrokes, WaterLeftBlankTakesNoSmallFamiliesFromTheLand) {
     int count;
     bool net, bank;
     int water;
+    int min_family = WaterStrokeOptions().blank_min_family;
   };
   // The bank: the land right of x = 360 (the water drawn by hand), the dashes running into it.
   cv::Mat drawn = region.clone();
   drawn.colRange(360, 700).setTo(0);
-  for (const Case c : {Case{3, false, true, 0}, Case{5, false, true, 5}, Case{3, false, false, 3},
-                       Case{3, true, true, 3}}) {
+  for (const Case c :
+       {Case{3, false, true, 0}, Case{5, false, true, 0}, Case{5, false, true, 5, 5},
+        Case{5, false, true, 0, 6}, Case{3, false, false, 3}, Case{3, true, true, 3}}) {
     const cv::Mat img = dashes(c.count, c.net, c.bank);
     StrokeSet set = extract_strokes(img, {}, {});
+    WaterStrokeOptions o;
+    o.blank_min_family = c.min_family;
     const WaterIdentification id =
-        identify_water_strokes(img, region, set, {1, 0}, false, {}, c.bank ? drawn : cv::Mat());
+        identify_water_strokes(img, region, set, {1, 0}, false, o, c.bank ? drawn : cv::Mat());
     const double ink =
         cv::countNonZero(id.ink & id.water) / std::max(1.0, 1.0 * cv::countNonZero(id.water));
-    std::printf("%d dashes%s%s: ink %.3f of the water, net %.3f, %s, %d water strokes of %zu\n",
-                c.count, c.net ? " on a ripple net" : "",
-                c.bank ? " into a bank" : " in open water", ink, id.net,
-                id.painted ? "painted" : "blank", id.water_strokes, set.strokes.size());
+    std::printf(
+        "%d dashes%s%s (blank_min_family %d): ink %.3f of the water, net %.3f, %s, %d water "
+        "strokes of %zu\n",
+        c.count, c.net ? " on a ripple net" : "", c.bank ? " into a bank" : " in open water",
+        c.min_family, ink, id.net, id.painted ? "painted" : "blank", id.water_strokes,
+        set.strokes.size());
     EXPECT_EQ(id.painted, c.net) << c.count;
-    EXPECT_EQ(id.water_strokes, c.water) << c.count << c.net << c.bank;
+    EXPECT_EQ(id.water_strokes, c.water) << c.count << c.net << c.bank << c.min_family;
     if (c.water == 0) {
       int told = 0;
       for (const auto& f : id.features)
-        told += f.reason == "a small family reaching the land on water left blank";
+        told += f.reason == "a family reaching the land on water left blank";
       EXPECT_EQ(told, c.count);
     }
   }
