@@ -37,8 +37,16 @@ cv::Mat fill(const nlohmann::json& polys, cv::Size size, const std::string& src)
   return polygons_mask(list, size);
 }
 /// Ink weight of a painting: its density above the paper's noise, else 0.
+/// The ruler the scores are taken with is fixed here, as it was when the set
+/// was labelled (the extraction's defaults then), so that a change to the
+/// extraction's density does not move the ruler too.
 cv::Mat ink_weight(const cv::Mat& painting) {
-  const InkDensity d = compute_ink_density(painting);
+  InkDensityOptions ruler;
+  ruler.block = 32;
+  ruler.paper_percentile = 0.9;
+  ruler.paper_tolerance = 0.9;
+  ruler.denoise_sigma = 0;
+  const InkDensity d = compute_ink_density(painting, ruler);
   const double floor = std::max(0.06, 3 * d.noise);
   cv::Mat ink = d.density.clone();
   ink.setTo(0.f, d.density < floor);
