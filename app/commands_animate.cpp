@@ -149,6 +149,7 @@ Command add_animate_command(CLI::App& app) {
               << (scene->boats.empty() ? ""
                                        : std::to_string(scene->boats.size()) +
                                              (scene->boats.size() == 1 ? " boat, " : " boats, "))
+              << (scene->texture ? "the water's ripple net as a texture (animation.texture), " : "")
               << frames << " frames at " << a->fps << " fps, " << W << "x" << H
               << (a->loop ? ", looping" : "") << " -> " << dest << "\n";
     return 0;

@@ -291,6 +291,14 @@ expect 0 "animate" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/a.mp4" --
 [ -s "$tmp/out/a.mp4" ] || { echo "FAIL: animate wrote no MP4"; fails=$((fails + 1)); }
 [ "$(ls "$tmp/frames"/frame_*.png | wc -l)" -eq 10 ] || { echo "FAIL: animate wrote $(ls "$tmp/frames" | wc -l) frames, not 10"; fails=$((fails + 1)); }
 grep -q '"max_instances"' "$tmp/out/a.mp4.json" || { echo "FAIL: animate recorded no options beside the MP4"; fails=$((fails + 1)); }
+# The summary says when the water's ripple net moves as a texture (Wang Ximeng's
+# lake, from the labelled real set) and not on water left blank (the bridge's).
+expect 0 "init: a lake of ripple nets" -- "$bin" init "$2/tests/data/real/wangximeng_lake.jpg" --region 0,90,1000,510 -o "$tmp/out/net.json"
+expect 0 "animate: a lake of ripple nets" -- "$bin" animate "$tmp/out/net.json" -o "$tmp/out/net.mp4" --seconds 0.2 --fps 10
+grep -q "the water's ripple net as a texture" "$tmp/stdout" || { echo "FAIL: animate does not say the net moves as a texture"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
+expect 0 "init: water left blank" -- "$bin" init "$2/tests/data/real/wangximeng_bridge.jpg" --region 0,20,1200,470 -o "$tmp/out/blank.json"
+expect 0 "animate: water left blank" -- "$bin" animate "$tmp/out/blank.json" -o "$tmp/out/blank.mp4" --seconds 0.2 --fps 10
+if grep -q "texture" "$tmp/stdout"; then echo "FAIL: animate names a texture on water left blank"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); fi
 printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "field": {"max_stepz": 3}\n}\n' >"$tmp/badproj.json"
 expect 2 "animate: unknown key in the project" -- "$bin" animate "$tmp/badproj.json" -o "$tmp/out/b.mp4"
 expect_msg "line 4: field/max_stepz"
