@@ -136,7 +136,7 @@ Command add_extract_command(CLI::App& app) {
       std::cout << no_water_strokes_line(painting, id.water, id.ink, direction, id.direction,
                                          id.lines, across,
                                          scaled_lengths(TextureFlowOptions(), a->o.scale),
-                                         a->o.water.min_direction_correction)
+                                         a->o.water.min_direction_correction, id.painted)
                 << "\n";
     return 0;
   };

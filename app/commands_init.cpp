@@ -125,7 +125,7 @@ Command add_init_command(CLI::App& app) {
                                          w.water_direction, w.lines,
                                          p.field.relation == StrokeRelation::kPerpendicular,
                                          scaled_lengths(p.animation.texture, eo.scale),
-                                         eo.water.min_direction_correction)
+                                         eo.water.min_direction_correction, w.painted)
                 << "\n";
     return 0;
   };

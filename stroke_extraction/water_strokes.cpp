@@ -486,9 +486,30 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     const NetStructure net = net_structure(painting(work), water, seg.mask, direction,
                                            perpendicular, o.net_sigma, o.net_margin);
     const double water_px = cv::countNonZero(water);
-    const bool inked = water_px > 0 && cv::countNonZero(seg.mask & water) > 0.02 * water_px;
+    const double ink_px = cv::countNonZero(seg.mask & water);
+    const bool inked = water_px > 0 && ink_px > 0.02 * water_px;
     out.net = net.mean;
-    out.painted = inked && net.mean >= o.net_structure;
+    out.ink_fraction = water_px > 0 ? ink_px / water_px : 0;
+    // The ink (length x mean width x the share in the water) of the water
+    // strokes, and of the lines the line tests turned down: long, elongated
+    // and straight enough, but isolated, a shore, a boundary, across the
+    // flow, in clutter or mostly off the water. A net's short marks and arcs
+    // count for neither.
+    double carried = 0, refused = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const WaterStrokeFeatures& f = out.features[k];
+      const double ink = set.strokes[k].length * set.strokes[k].mean_width * f.in_water;
+      if (f.reason.empty())
+        carried += ink;
+      else if (f.length >= o.min_length && f.aspect >= o.min_aspect &&
+               f.straightness >= o.min_straightness)
+        refused += ink;
+    }
+    out.stroke_cover = carried + refused > 0 ? carried / (carried + refused) : 1;
+    // Much ink, and little of it the water's strokes: a marsh's strata.
+    const bool strata =
+        o.strata_ink > 0 && out.ink_fraction > o.strata_ink && out.stroke_cover < o.strata_cover;
+    out.painted = inked && net.mean >= o.net_structure && !strata;
     if (!out.painted && std::max(o.blank_min_family, o.blank_min_rings) > 1) {
       std::vector<int> parent(n);
       std::iota(parent.begin(), parent.end(), 0);

@@ -87,6 +87,23 @@ struct WaterStrokeOptions {
   int blank_min_family = 50;
   int blank_min_rings = 3;
   double blank_reach = 2.0;  ///< pixels
+  /// Water whose lines are mostly refused is left blank too: where the
+  /// segmented ink covers more than strata_ink of the water and the strokes
+  /// told water so far carry under strata_cover of the lines' ink (length x
+  /// mean width x in_water, over the water strokes and the lines that pass
+  /// min_length, min_aspect and min_straightness but fail a later test:
+  /// isolated, a shore, a boundary, across the flow, in clutter, off the
+  /// water), the ink is a marsh's banks and reeds drawn as strata along the
+  /// flow, whose bare paper shows the structure of a net. A net's short marks
+  /// and arcs count for neither, so a net of dashes stays painted. A painted
+  /// lake's dense ink is its strokes (Lan Ying: 35 % ink, its water strokes
+  /// carry 0.85 of the lines, 0.43 at least over the real set's variations),
+  /// and a net too faint to split lies under the
+  /// segmentation (Wang Ximeng: 2-4 % ink, its lines mostly refused shores).
+  /// Zhao Mengfu's marsh flats: 24 % ink, 0.21 carried by three strata told
+  /// water. 0 = off.
+  double strata_ink = 0.1;
+  double strata_cover = 0.3;
   double net_structure = 0.25;
   double net_sigma = 2.0;    ///< pixels
   double net_margin = 12.0;  ///< pixels
@@ -176,6 +193,12 @@ struct WaterStrokeOptions {
     v("blank_reach", blank_reach,
       {"px", Range::at_least(0),
        "a family reaches the land when a point of its skeletons lies this near it"});
+    v("strata_ink", strata_ink,
+      {"", Range::between(0, 1),
+       "water whose ink covers more than this of it, with under strata_cover of its lines' ink "
+       "water strokes (the rest refused lines), is left blank (a marsh's strata; 0 = off)"});
+    v("strata_cover", strata_cover,
+      {"", Range::between(0, 1), "see strata_ink: the water strokes' share of the lines' ink"});
     v("net_structure", net_structure,
       {"", Range::between(0, 1),
        "water whose bare paper's structure along the flow averages below this shows no ripple "
@@ -212,9 +235,14 @@ struct WaterIdentification {
   Vec2 lines;
   /// The water's bare paper's mean structure along the flow (net_structure)
   /// and whether the water is painted (at least 2 % ink and that measure at
-  /// least WaterStrokeOptions::net_structure) rather than left blank.
+  /// least WaterStrokeOptions::net_structure, and not strata: strata_ink)
+  /// rather than left blank.
   double net = 0;
   bool painted = false;
+  double ink_fraction = 0;  ///< the water's segmented ink / its pixels
+  /// The strokes told water before the blank rules: their share of the
+  /// lines' ink (strata_ink; 1 when the water holds no lines).
+  double stroke_cover = 1;
 };
 
 /// Identifies the water strokes of a set extracted from painting (CV_8UC3

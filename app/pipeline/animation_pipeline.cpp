@@ -136,6 +136,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   out.water = id.water;
   out.ink = id.ink;
   out.water_direction = id.direction;
+  out.painted = id.painted;
   out.lines = id.lines;
   for (const auto& s : out.strokes.strokes) out.water_strokes += s.water;
   return out;
@@ -161,11 +162,11 @@ const char* no_water_strokes_note(bool painted) {
 std::string no_water_strokes_line(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
                                   const Vec2& given, const Vec2& used, const Vec2& lines,
                                   bool perpendicular, const TextureFlowOptions& texture,
-                                  double min_deg) {
+                                  double min_deg, bool identified_painted) {
   if (std::string note = lines_note(given, used, perpendicular, lines, min_deg); !note.empty())
     return note;
   return no_water_strokes_note(
-      water_is_painted(painting, water, ink, used, perpendicular, texture));
+      identified_painted && water_is_painted(painting, water, ink, used, perpendicular, texture));
 }
 
 std::vector<StrokeMesh> AnimationScene::meshes(double frame) const {
@@ -219,12 +220,14 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   const ExtractOptions extract_options = ExtractOptions().with_json(p.extraction, path);
   sc->region = region_mask(regions, painting.cols, painting.rows);
   Vec2 water_direction = p.field.direction;  // the painted lines' orientation
+  bool identified_painted = false;           // WaterIdentification::painted
   {
     const StrokeWater w = strokes_and_water(p, path, painting, regions, extract_options, progress);
     sc->strokes = w.strokes;
     sc->water = w.water;
     sc->ink = w.ink;
     water_direction = w.water_direction;
+    identified_painted = w.painted;
   }
   // Only the water's strokes move; the rest of the ink stays as painted.
   {
@@ -316,9 +319,12 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   // (min_strokes then plays no part); with it off, enough strokes move.
   const bool use_net = to.mode != "off" && to.net_structure < 1;
   NetStructure net;
-  const bool painted =
-      to.mode != "off" && water_is_painted(painting, sc->water & sc->region & ~sc->obstacles,
-                                           sc->ink, water_direction, across, to, &net);
+  // Painted by the identification's tests (ink, net, strata) and by this
+  // water's own (less obstacles), both.
+  const bool painted = to.mode != "off" &&
+                       water_is_painted(painting, sc->water & sc->region & ~sc->obstacles, sc->ink,
+                                        water_direction, across, to, &net) &&
+                       identified_painted;
   const bool texture =
       to.mode == "on" || (to.mode == "auto" && painted &&
                           (use_net || static_cast<int>(sc->animated_count()) >= to.min_strokes) &&

@@ -71,6 +71,9 @@ struct StrokeWater {
   Vec2 water_direction;
   /// The orientation most painted lines run along (WaterIdentification::lines).
   Vec2 lines;
+  /// Whether the identification told the water painted, not left blank
+  /// (WaterIdentification::painted: its ink, net and strata tests).
+  bool painted = false;
 };
 StrokeWater strokes_and_water(const Project& project, const std::string& project_path,
                               const cv::Mat& painting, const FlowRegions& regions,
@@ -98,11 +101,12 @@ const char* no_water_strokes_note(bool painted);
 /// water, ink: as water_is_painted; given, used: the flow typed and the one
 /// water was told along (x right, y down); lines: WaterIdentification::lines;
 /// texture: its options with lengths scaled to the scan; min_deg:
-/// extraction.water.min_direction_correction.
+/// extraction.water.min_direction_correction; identified_painted:
+/// WaterIdentification::painted (false: the water is blank whatever the net).
 std::string no_water_strokes_line(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
                                   const Vec2& given, const Vec2& used, const Vec2& lines,
                                   bool perpendicular, const TextureFlowOptions& texture,
-                                  double min_deg);
+                                  double min_deg, bool identified_painted);
 
 /// Everything the frames of one project need.
 struct AnimationScene {

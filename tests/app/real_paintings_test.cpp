@@ -235,8 +235,10 @@ TEST(RealPaintingsScale, AScanAtOneAndAHalfTimesWithScaleOneAndAHalf) {
 // blank_min_rings, blank_reach):
 // without them Zhao Mengfu's marsh moved 169, 181, 185 and 998 units
 // (mirrored, turned 90, 180, 270 degrees) and the bridge's water 146 (90).
+// Strata on water told painted are blank too (extraction.water.strata_ink):
+// without it Zhao Mengfu's flats moved 622, 600, 618 and 1319.
 TEST(RealPaintingsTurned, TheBlankCropsStayStillTurnedAndMirrored) {
-  for (const std::string name : {"zhaomengfu_marsh", "wangximeng_bridge"})
+  for (const std::string name : {"zhaomengfu_marsh", "wangximeng_bridge", "zhaomengfu_flats"})
     for (const int turn : {-1, 1, 2, 3}) {  // -1: mirrored
       test::RealPainting r = test::load_real_painting(name);
       if (turn < 0)
@@ -292,12 +294,14 @@ TEST(RealPaintingsNet, OnlyThePaintedLakesAreToldPainted) {
     const pipeline::StrokeWater w = pipeline::strokes_and_water(
         q, file, r.painting, FlowRegions{q.regions, {}}, ExtractOptions(), np);
     NetStructure net;
-    const bool painted =
+    const bool by_net =
         pipeline::water_is_painted(r.painting, w.water, w.ink, w.water_direction, false, {}, &net);
-    std::printf("%s: the water's paper along the flow %.3f, ink %.3f of it: %s\n", name.c_str(),
+    const bool painted = by_net && w.painted;
+    std::printf("%s: the water's paper along the flow %.3f, ink %.3f of it: %s%s\n", name.c_str(),
                 net.mean,
                 cv::countNonZero(w.ink & w.water) / std::max(1.0, 1.0 * cv::countNonZero(w.water)),
-                painted ? "painted" : "blank");
+                painted ? "painted" : "blank",
+                by_net && !w.painted ? " (strata: most of its lines are refused)" : "");
     EXPECT_EQ(painted, !r.blank) << name;
   }
 }

@@ -605,6 +605,58 @@ TEST(WaterStrokes, WaterLeftBlankTakesNoFamiliesFromTheLand) {
   EXPECT_EQ(water, 3);
 }
 
+// Water told painted by its net, whose lines are mostly refused (a marsh's
+// strata running into the bank, isolated from each other) is left blank
+// (strata_ink, strata_cover): the dashes reaching the bank stay still too.
+// A lake whose ripple family carries most of the lines stays painted, and
+// so does a net whose short marks are most of its ink.
+TEST(WaterStrokes, StrataOnWaterToldPaintedStayStill) {
+  const cv::Mat region(320, 700, CV_8U, cv::Scalar(255));
+  cv::Mat drawn = region.clone();  // the bank: the land right of x = 360
+  drawn.colRange(360, 700).setTo(0);
+  auto painting = [](const std::vector<int>& strata, int ripples) {
+    cv::Mat img(320, 700, CV_8UC3, cv::Scalar(205, 222, 232));
+    // A net of short horizontal dashes over the whole water, too short for strokes.
+    for (int y = 5; y < 320; y += 10)
+      for (int x = (y / 10 % 2) * 7; x < 700; x += 14)
+        cv::line(img, {x, y}, {x + 4, y}, cv::Scalar(130, 145, 155), 2);
+    for (int k = 0; k < 3; ++k)  // three dashes running into the bank
+      cv::line(img, {290, 128 + 16 * k}, {374, 128 + 16 * k}, cv::Scalar(80, 90, 100), 3,
+               cv::LINE_AA);
+    for (const int y : strata)  // long lines into the bank, too far apart for a family
+      cv::line(img, {20, y}, {374, y}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+    for (int k = 0; k < ripples; ++k)  // a family of ripple lines out in the water
+      cv::line(img, {100, 190 + 12 * k}, {330, 190 + 12 * k}, cv::Scalar(80, 90, 100), 3,
+               cv::LINE_AA);
+    return img;
+  };
+  struct Case {
+    std::vector<int> strata;
+    int ripples;
+    double strata_ink;
+    bool painted;
+    int water;
+  };
+  for (const Case& c :
+       {Case{{}, 0, 0.1, true, 3}, Case{{20, 75, 215, 290}, 0, 0.1, false, 0},
+        Case{{20, 75, 215, 290}, 0, 0, true, 3}, Case{{20, 75}, 9, 0.1, true, 12}}) {
+    const cv::Mat img = painting(c.strata, c.ripples);
+    StrokeSet set = extract_strokes(img, {}, {});
+    WaterStrokeOptions o;
+    o.strata_ink = c.strata_ink;
+    const WaterIdentification id =
+        identify_water_strokes(img, region, set, {1, 0}, false, o, drawn);
+    std::printf(
+        "%zu strata, %d ripples (strata_ink %.1f): ink %.3f of the water, the water strokes "
+        "carry %.3f of the lines, net %.3f, %s, %d water strokes of %zu\n",
+        c.strata.size(), c.ripples, c.strata_ink, id.ink_fraction, id.stroke_cover, id.net,
+        id.painted ? "painted" : "blank", id.water_strokes, set.strokes.size());
+    EXPECT_EQ(id.painted, c.painted) << c.strata.size() << " " << c.ripples << " " << c.strata_ink;
+    EXPECT_EQ(id.water_strokes, c.water)
+        << c.strata.size() << " " << c.ripples << " " << c.strata_ink;
+  }
+}
+
 TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
   const HandMade h = hand_made();
   const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
