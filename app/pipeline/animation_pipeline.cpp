@@ -353,6 +353,10 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     if (to.min_structure > -1)
       domain &= along_flow_structure(painting, p.field.direction, across, to.structure_sigma) >
                 to.min_structure;
+    // Only where the paper round it shows the net: not the sky or mist the
+    // estimate joins to the lake (net_local_sigma, net_local_min).
+    if (to.net_local_sigma > 0 && !net.structure.empty())
+      domain &= local_net_structure(net, to.net_local_sigma) >= to.net_local_min;
     cv::morphologyEx(domain, domain, cv::MORPH_OPEN,
                      cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     if (!boat_cover.empty()) domain.setTo(0, boat_cover);

@@ -112,6 +112,20 @@ NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const 
   return out;
 }
 
+cv::Mat local_net_structure(const NetStructure& net, double sigma) {
+  INKFLOW_CHECK(net.structure.type() == CV_32F && net.paper.size() == net.structure.size());
+  INKFLOW_CHECK_GT(sigma, 0);
+  cv::Mat paper;
+  net.paper.convertTo(paper, CV_32F, 1.0 / 255);
+  cv::Mat num = net.structure.mul(paper), den;
+  cv::GaussianBlur(num, num, {0, 0}, sigma);
+  cv::GaussianBlur(paper, den, {0, 0}, sigma);
+  cv::Mat out;
+  cv::divide(num, cv::max(den, 1e-3), out);
+  out.setTo(0, den < 1e-3);
+  return out;
+}
+
 namespace {
 /// Gaussian blur of image over mask's pixels only (normalised by the mask's blur).
 cv::Mat masked_blur(const cv::Mat& image, const cv::Mat& mask01, double sigma) {

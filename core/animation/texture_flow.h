@@ -87,6 +87,22 @@ struct TextureFlowOptions {
   double net_structure = 0.25;
   double net_sigma = 2;  ///< pixels
   double net_piece = 0.1;
+  /// The texture moves only where the water's bare paper round the pixel
+  /// shows the net: net_structure's measure averaged over the paper with a
+  /// Gaussian of net_local_sigma pixels at least net_local_min. The water
+  /// estimate joins a misty sky or a far shore's bare paper to the lake (one
+  /// piece, kept whole by support_reach), and there the texture drifted the
+  /// faint distant hills; their paper measures 0.1-0.3 at 60 px, a painted
+  /// lake's 0.4-0.9. On Lan Ying's lake with a rectangle reaching 140 px up
+  /// into the sky, the sky's pixels changing by over 3 grey within 3 s went
+  /// from 54 % to 2 % (the lake's 55 % either way); at the labels both lakes'
+  /// figures are unchanged, and with the rectangle 60 and 80 px larger Lan
+  /// Ying's moving ink off the water went 16.8 % to 13.6 % and 17.0 % to
+  /// 13.7 %. Wang Ximeng's net is patchier: at 24 px and 0.3 it lost 6 points
+  /// of its water moving, at 60 px and 0.25 none (scanned at 2 times 1.3).
+  /// 0 = off.
+  double net_local_sigma = 60;
+  double net_local_min = 0.25;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -138,6 +154,11 @@ struct TextureFlowOptions {
     v("net_margin", net_margin,
       {"px", Range::between(0, 200),
        "the paper within this of the land is left out of the net test"});
+    v("net_local_sigma", net_local_sigma,
+      {"px", Range::between(0, 1000),
+       "the texture moves only where the paper's net structure, averaged with a Gaussian of "
+       "this, is at least net_local_min (0 = off)"});
+    v("net_local_min", net_local_min, {"", Range::between(-1, 1), "see net_local_sigma"});
     v("net_piece", net_piece,
       {"", Range::between(0, 1),
        "a piece of water of at least this fraction of the texture's domain whose paper shows "
@@ -168,6 +189,12 @@ struct NetStructure {
 /// across it; sigma, margin: pixels.
 NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
                            const Vec2& direction, bool perpendicular, double sigma, double margin);
+
+/// net's structure averaged over its paper only (a Gaussian of sigma px of
+/// structure x paper over one of paper): how much the bare paper round each
+/// pixel shows a net along the flow. CV_32F of the painting's size; 0 where no
+/// paper lies within reach.
+cv::Mat local_net_structure(const NetStructure& net, double sigma);
 
 /// Where the texture may move, away from the shore (issue 11: the shore's
 /// fringe ink and a bank's strata drawn along the flow stay still): water

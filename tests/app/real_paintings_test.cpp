@@ -15,6 +15,7 @@
 #include "app/pipeline/frame_renderer.h"
 #include "core/animation/texture_fill.h"
 #include "core/image_io.h"
+#include "core/json_io.h"
 #include "core/project.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "tests/real/real_set.h"
@@ -278,6 +279,53 @@ TEST(RealPaintingsGenerous, TheBlankCropsStayStillWithMoreShoreOrAnotherScan) {
     std::printf("%s, rectangle %+d px, scan %.2f: %zu strokes move, %.0f units of ink\n",
                 c.name.c_str(), c.grow, c.scale, scene->animated_count(), s.moving_ink);
     EXPECT_LE(s.moving_ink, 100) << c.name << " " << c.grow << " " << c.scale;
+  }
+}
+
+// The water estimate joins the misty sky above Lan Ying's lake to the lake
+// (bare paper both, one piece of water): with a rectangle reaching 140 px
+// up into it the texture drifted the faint distant hills. It moves only
+// where the paper round it shows the net (animation.texture.net_local_sigma,
+// net_local_min): without that 54 % of the sky's pixels (the rectangle's
+// upper 100 rows) changed by more than 3 grey within 3 s, with it 2 %; the
+// lake's changed 55 % either way.
+TEST(RealPaintingsSky, TheSkyJoinedToTheLakeStaysStill) {
+  test::RealPainting r;
+  r.name = "lanying_sky";
+  const cv::Mat scan =
+      read_image_bgr(std::string(INKFLOW_SOURCE_DIR) + "/samples/lanying_lake/lanying_lake_01.jpg");
+  r.painting = scan(cv::Rect(400, 300, 900, 500)).clone();
+  r.rect = {0, 100, 900, 400};  // the lake's far shore lies at y 200-240, its water below
+  r.direction = {1, 0};
+  for (const double sigma : {TextureFlowOptions().net_local_sigma, 0.0}) {
+    const std::string file = test::write_real_project(r, "real_sky");
+    nlohmann::json j = read_json_file(file);
+    j["animation"]["texture"]["net_local_sigma"] = sigma;
+    write_json_file(file, j);
+    NullProgress np;
+    const auto scene =
+        pipeline::prepare_animation(pipeline::read_project_file(file), file, std::nullopt, 1u, np);
+    pipeline::FrameRenderer renderer(*scene, r.painting.cols, r.painting.rows);
+    const cv::Mat f0 = renderer.render(0);
+    cv::Mat changed = cv::Mat::zeros(f0.size(), CV_8U);
+    for (int f = 10; f <= 90; f += 10) {
+      cv::Mat d;
+      cv::absdiff(renderer.render(f), f0, d);
+      std::vector<cv::Mat> ch;
+      cv::split(d, ch);
+      changed |= cv::max(cv::max(ch[0], ch[1]), ch[2]) > 3;
+    }
+    const cv::Rect sky(0, 100, 900, 100), lake(250, 240, 350, 150);
+    const double in_sky = cv::countNonZero(changed(sky)) / static_cast<double>(sky.area());
+    const double in_lake = cv::countNonZero(changed(lake)) / static_cast<double>(lake.area());
+    std::printf("net_local_sigma %.0f: %.3f of the sky's pixels change, %.3f of the lake's\n",
+                sigma, in_sky, in_lake);
+    EXPECT_GE(in_lake, 0.5) << sigma;
+    if (sigma > 0) {
+      EXPECT_LE(in_sky, 0.05);
+    } else {
+      EXPECT_GE(in_sky, 0.1);  // the measure sees the drift
+    }
   }
 }
 
