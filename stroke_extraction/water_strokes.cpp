@@ -509,7 +509,20 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     // Much ink, and little of it the water's strokes: a marsh's strata.
     const bool strata =
         o.strata_ink > 0 && out.ink_fraction > o.strata_ink && out.stroke_cover < o.strata_cover;
-    out.painted = inked && net.mean >= o.net_structure && !strata;
+    // The net round the strokes: a misty sky the estimate joins to the lake
+    // dilutes the whole water's mean.
+    out.net_near_strokes = net.mean;
+    if (o.net_local_sigma > 0 && !net.structure.empty()) {
+      const cv::Mat local = local_net_structure(net, o.net_local_sigma);
+      double sum = 0;
+      int count = 0;
+      for (std::size_t k = 0; k < n; ++k)
+        if (out.features[k].reason.empty())
+          for (const Vec2& p : samples[k].points) sum += at_clamped<float>(local, p), ++count;
+      if (count > 0) out.net_near_strokes = sum / count;
+    }
+    out.painted =
+        inked && !strata && (net.mean >= o.net_structure || out.net_near_strokes >= o.net_near_min);
     if (!out.painted && std::max(o.blank_min_family, o.blank_min_rings) > 1) {
       std::vector<int> parent(n);
       std::iota(parent.begin(), parent.end(), 0);

@@ -104,6 +104,19 @@ struct WaterStrokeOptions {
   /// water. 0 = off.
   double strata_ink = 0.1;
   double strata_cover = 0.3;
+  /// The net test reads the paper round the strokes too: a misty sky the
+  /// estimate joins to the lake dilutes the whole water's mean (Lan Ying's
+  /// lake cut from the sample scan with 100-140 px of sky in the rectangle:
+  /// 0.18-0.24, so all its strokes stayed as if on blank water). The water is
+  /// also painted where the net measure averaged with a Gaussian of
+  /// net_local_sigma px over the bare paper, read along the strokes told water
+  /// so far, is at least net_near_min: 0.62-0.83 on Lan Ying's lake over every
+  /// variation of the real set (0.63 with the sky), at most 0.44 on the blank
+  /// crops' false strokes (a bank line's own edges give its paper some
+  /// structure; Zhao Mengfu's flats 0.57, told blank by strata_ink). 0 = the
+  /// whole water's mean only.
+  double net_local_sigma = 60;
+  double net_near_min = 0.55;
   double net_structure = 0.25;
   double net_sigma = 2.0;    ///< pixels
   double net_margin = 12.0;  ///< pixels
@@ -197,6 +210,11 @@ struct WaterStrokeOptions {
       {"", Range::between(0, 1),
        "water whose ink covers more than this of it, with under strata_cover of its lines' ink "
        "water strokes (the rest refused lines), is left blank (a marsh's strata; 0 = off)"});
+    v("net_local_sigma", net_local_sigma,
+      {"px", Range::between(0, 1000),
+       "the water is painted too where the net measure averaged with a Gaussian of this, read "
+       "along the water strokes, reaches net_near_min (0 = the whole water's mean only)"});
+    v("net_near_min", net_near_min, {"", Range::between(-1, 1), "see net_local_sigma"});
     v("strata_cover", strata_cover,
       {"", Range::between(0, 1), "see strata_ink: the water strokes' share of the lines' ink"});
     v("net_structure", net_structure,
@@ -240,6 +258,9 @@ struct WaterIdentification {
   double net = 0;
   bool painted = false;
   double ink_fraction = 0;  ///< the water's segmented ink / its pixels
+  /// The net measure along the strokes told water before the blank rules
+  /// (net_local_sigma; net when none are or it is off).
+  double net_near_strokes = 0;
   /// The strokes told water before the blank rules: their share of the
   /// lines' ink (strata_ink; 1 when the water holds no lines).
   double stroke_cover = 1;

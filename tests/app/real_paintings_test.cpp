@@ -329,6 +329,38 @@ TEST(RealPaintingsSky, TheSkyJoinedToTheLakeStaysStill) {
   }
 }
 
+// A rectangle over the whole section takes in the misty sky and the hills
+// above Lan Ying's lake: the sky's bare paper diluted the whole water's net
+// measure below 0.25 (0.18), so the lake was told blank and every ripple
+// band, reaching the shore, stayed still. The net read along the strokes
+// (extraction.water.net_local_sigma, net_near_min) tells it painted.
+TEST(RealPaintingsSky, TheLakeUnderAWideSkyIsToldPainted) {
+  test::RealPainting r;
+  r.name = "lanying_wide";
+  const cv::Mat scan =
+      read_image_bgr(std::string(INKFLOW_SOURCE_DIR) + "/samples/lanying_lake/lanying_lake_01.jpg");
+  r.painting = scan(cv::Rect(400, 300, 900, 500)).clone();
+  r.rect = {0, 0, 900, 500};
+  r.direction = {1, 0};
+  for (const double sigma : {WaterStrokeOptions().net_local_sigma, 0.0}) {
+    const nlohmann::json extraction = {{"water", {{"net_local_sigma", sigma}}}};
+    const std::string file = test::write_real_project(r, "real_wide", extraction);
+    const Project q = pipeline::read_project_file(file);
+    NullProgress np;
+    const pipeline::StrokeWater w =
+        pipeline::strokes_and_water(q, file, r.painting, FlowRegions{q.regions, {}},
+                                    ExtractOptions().with_json(q.extraction, file), np);
+    std::printf("extraction.water.net_local_sigma %.0f: %s, %d water strokes of %zu\n", sigma,
+                w.painted ? "painted" : "blank", w.water_strokes, w.strokes.strokes.size());
+    EXPECT_EQ(w.painted, sigma > 0);
+    if (sigma > 0) {
+      EXPECT_GE(w.water_strokes, 10);
+    } else {
+      EXPECT_EQ(w.water_strokes, 0);
+    }
+  }
+}
+
 // What init and extract say when no water stroke is found, and what
 // switches the texture on: the painted lakes' paper shows a ripple net, the
 // blank crops' none (the bridge's silk has the structure, but its water
