@@ -282,6 +282,20 @@ TEST(RealPaintingsGenerous, TheBlankCropsStayStillWithMoreShoreOrAnotherScan) {
   }
 }
 
+/// Lan Ying's lake cut from the sample scan (source 400,300,900,500) with
+/// the misty sky and hills above it, unlabelled; rect: the user's rectangle
+/// in the crop, direction +x.
+test::RealPainting lake_under_the_sky(const std::string& name, const Rect& rect) {
+  test::RealPainting r;
+  r.name = name;
+  const cv::Mat scan =
+      read_image_bgr(std::string(INKFLOW_SOURCE_DIR) + "/samples/lanying_lake/lanying_lake_01.jpg");
+  r.painting = scan(cv::Rect(400, 300, 900, 500)).clone();
+  r.rect = rect;
+  r.direction = {1, 0};
+  return r;
+}
+
 // The water estimate joins the misty sky above Lan Ying's lake to the lake
 // (bare paper both, one piece of water): with a rectangle reaching 140 px
 // up into it the texture drifted the faint distant hills. It moves only
@@ -290,13 +304,8 @@ TEST(RealPaintingsGenerous, TheBlankCropsStayStillWithMoreShoreOrAnotherScan) {
 // upper 100 rows) changed by more than 3 grey within 3 s, with it 2 %; the
 // lake's changed 55 % either way.
 TEST(RealPaintingsSky, TheSkyJoinedToTheLakeStaysStill) {
-  test::RealPainting r;
-  r.name = "lanying_sky";
-  const cv::Mat scan =
-      read_image_bgr(std::string(INKFLOW_SOURCE_DIR) + "/samples/lanying_lake/lanying_lake_01.jpg");
-  r.painting = scan(cv::Rect(400, 300, 900, 500)).clone();
-  r.rect = {0, 100, 900, 400};  // the lake's far shore lies at y 200-240, its water below
-  r.direction = {1, 0};
+  // The lake's far shore lies at y 200-240, its water below.
+  const test::RealPainting r = lake_under_the_sky("lanying_sky", {0, 100, 900, 400});
   for (const double sigma : {TextureFlowOptions().net_local_sigma, 0.0}) {
     const std::string file = test::write_real_project(r, "real_sky");
     nlohmann::json j = read_json_file(file);
@@ -335,13 +344,7 @@ TEST(RealPaintingsSky, TheSkyJoinedToTheLakeStaysStill) {
 // band, reaching the shore, stayed still. The net read along the strokes
 // (extraction.water.net_local_sigma, net_near_min) tells it painted.
 TEST(RealPaintingsSky, TheLakeUnderAWideSkyIsToldPainted) {
-  test::RealPainting r;
-  r.name = "lanying_wide";
-  const cv::Mat scan =
-      read_image_bgr(std::string(INKFLOW_SOURCE_DIR) + "/samples/lanying_lake/lanying_lake_01.jpg");
-  r.painting = scan(cv::Rect(400, 300, 900, 500)).clone();
-  r.rect = {0, 0, 900, 500};
-  r.direction = {1, 0};
+  const test::RealPainting r = lake_under_the_sky("lanying_wide", {0, 0, 900, 500});
   for (const double sigma : {WaterStrokeOptions().net_local_sigma, 0.0}) {
     const nlohmann::json extraction = {{"water", {{"net_local_sigma", sigma}}}};
     const std::string file = test::write_real_project(r, "real_wide", extraction);
