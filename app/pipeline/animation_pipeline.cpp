@@ -137,6 +137,8 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   out.ink = id.ink;
   out.water_direction = id.direction;
   out.painted = id.painted;
+  out.painted_near_strokes = id.painted && id.net < water_options.net_structure &&
+                             id.net_near_strokes >= water_options.net_near_min;
   out.lines = id.lines;
   for (const auto& s : out.strokes.strokes) out.water_strokes += s.water;
   return out;
@@ -221,6 +223,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   sc->region = region_mask(regions, painting.cols, painting.rows);
   Vec2 water_direction = p.field.direction;  // the painted lines' orientation
   bool identified_painted = false;           // WaterIdentification::painted
+  bool painted_near_strokes = false;         // StrokeWater::painted_near_strokes
   {
     const StrokeWater w = strokes_and_water(p, path, painting, regions, extract_options, progress);
     sc->strokes = w.strokes;
@@ -228,6 +231,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     sc->ink = w.ink;
     water_direction = w.water_direction;
     identified_painted = w.painted;
+    painted_near_strokes = w.painted_near_strokes;
   }
   // Only the water's strokes move; the rest of the ink stays as painted.
   {
@@ -320,11 +324,16 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   const bool use_net = to.mode != "off" && to.net_structure < 1;
   NetStructure net;
   // Painted by the identification's tests (ink, net, strata) and by this
-  // water's own (less obstacles), both.
-  const bool painted = to.mode != "off" &&
-                       water_is_painted(painting, sc->water & sc->region & ~sc->obstacles, sc->ink,
-                                        water_direction, across, to, &net) &&
-                       identified_painted;
+  // water's own (less obstacles), both; where the identification read the
+  // net along its strokes only (a wide sky dilutes the mean), this water's
+  // own ink test and the texture's local net (net_local_sigma) suffice.
+  const cv::Mat own_water = sc->water & sc->region & ~sc->obstacles;
+  const bool own_net = to.mode != "off" && water_is_painted(painting, own_water, sc->ink,
+                                                            water_direction, across, to, &net);
+  const bool own_ink = cv::countNonZero(sc->ink & own_water) > 0.02 * cv::countNonZero(own_water);
+  const bool painted = to.mode != "off" && identified_painted &&
+                       (own_net || (painted_near_strokes && own_ink && to.net_local_sigma > 0 &&
+                                    !net.structure.empty()));
   const bool texture =
       to.mode == "on" || (to.mode == "auto" && painted &&
                           (use_net || static_cast<int>(sc->animated_count()) >= to.min_strokes) &&

@@ -74,6 +74,10 @@ struct StrokeWater {
   /// Whether the identification told the water painted, not left blank
   /// (WaterIdentification::painted: its ink, net and strata tests).
   bool painted = false;
+  /// Whether it did so by the net read along its strokes alone, the whole
+  /// water's mean being under net_structure (a wide sky joined to the lake:
+  /// extraction.water.net_near_min).
+  bool painted_near_strokes = false;
 };
 StrokeWater strokes_and_water(const Project& project, const std::string& project_path,
                               const cv::Mat& painting, const FlowRegions& regions,

@@ -342,7 +342,9 @@ TEST(RealPaintingsSky, TheSkyJoinedToTheLakeStaysStill) {
 // above Lan Ying's lake: the sky's bare paper diluted the whole water's net
 // measure below 0.25 (0.18), so the lake was told blank and every ripple
 // band, reaching the shore, stayed still. The net read along the strokes
-// (extraction.water.net_local_sigma, net_near_min) tells it painted.
+// (extraction.water.net_local_sigma, net_near_min) tells it painted, and
+// the texture then moves on the lake (not the sky: net_local_min) though
+// the animation's own whole-water net is under 0.25 too.
 TEST(RealPaintingsSky, TheLakeUnderAWideSkyIsToldPainted) {
   const test::RealPainting r = lake_under_the_sky("lanying_wide", {0, 0, 900, 500});
   for (const double sigma : {WaterStrokeOptions().net_local_sigma, 0.0}) {
@@ -358,6 +360,18 @@ TEST(RealPaintingsSky, TheLakeUnderAWideSkyIsToldPainted) {
     EXPECT_EQ(w.painted, sigma > 0);
     if (sigma > 0) {
       EXPECT_GE(w.water_strokes, 10);
+      EXPECT_TRUE(w.painted_near_strokes);
+      // The texture moves too, on the lake only: the sky and hills above
+      // the far shore (y < 180) stay still.
+      const auto scene = pipeline::prepare_animation(q, file, std::nullopt, 1u, np);
+      const cv::Rect sky(0, 0, 900, 180), lake(250, 240, 350, 150);
+      const double in_sky = cv::countNonZero(scene->moving(sky)) / double(sky.area());
+      const double in_lake = cv::countNonZero(scene->moving(lake)) / double(lake.area());
+      std::printf("  texture %s; moving: %.3f of the sky, %.3f of the lake\n",
+                  scene->texture ? "moves" : "still", in_sky, in_lake);
+      EXPECT_TRUE(scene->texture != nullptr);
+      EXPECT_LE(in_sky, 0.01);
+      EXPECT_GE(in_lake, 0.6);
     } else {
       EXPECT_EQ(w.water_strokes, 0);
     }
