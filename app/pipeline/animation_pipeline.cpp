@@ -144,11 +144,15 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   return out;
 }
 
+bool water_is_inked(const cv::Mat& water, const cv::Mat& ink) {
+  const double water_px = cv::countNonZero(water);
+  return water_px > 0 && cv::countNonZero(ink & water) > 0.02 * water_px;
+}
+
 bool water_is_painted(const cv::Mat& painting, const cv::Mat& water, const cv::Mat& ink,
                       const Vec2& direction, bool perpendicular, const TextureFlowOptions& options,
                       NetStructure* net) {
-  const double water_px = cv::countNonZero(water);
-  const bool inked = water_px > 0 && cv::countNonZero(ink & water) > 0.02 * water_px;
+  const bool inked = water_is_inked(water, ink);
   if (options.net_structure >= 1) return inked;
   NetStructure n = net_structure(painting, water, ink, direction, perpendicular, options.net_sigma,
                                  options.net_margin);
@@ -330,10 +334,9 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   const cv::Mat own_water = sc->water & sc->region & ~sc->obstacles;
   const bool own_net = to.mode != "off" && water_is_painted(painting, own_water, sc->ink,
                                                             water_direction, across, to, &net);
-  const bool own_ink = cv::countNonZero(sc->ink & own_water) > 0.02 * cv::countNonZero(own_water);
   const bool painted = to.mode != "off" && identified_painted &&
-                       (own_net || (painted_near_strokes && own_ink && to.net_local_sigma > 0 &&
-                                    !net.structure.empty()));
+                       (own_net || (painted_near_strokes && water_is_inked(own_water, sc->ink) &&
+                                    to.net_local_sigma > 0 && !net.structure.empty()));
   const bool texture =
       to.mode == "on" || (to.mode == "auto" && painted &&
                           (use_net || static_cast<int>(sc->animated_count()) >= to.min_strokes) &&

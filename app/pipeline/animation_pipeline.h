@@ -83,6 +83,10 @@ StrokeWater strokes_and_water(const Project& project, const std::string& project
                               const cv::Mat& painting, const FlowRegions& regions,
                               const ExtractOptions& options, ProgressSink& progress);
 
+/// Whether the water holds ink enough to be painted: its ink covers more than
+/// 2 % of it. water, ink: CV_8UC1 of one size, 255 = water / ink.
+bool water_is_inked(const cv::Mat& water, const cv::Mat& ink);
+
 /// Whether the water is painted for the texture's "auto" mode (issue 11 item
 /// 2): its ink covers at least 2 % of it and, unless net_structure is off,
 /// its bare paper shows a ripple net (TextureFlowOptions::net_structure).
