@@ -1,6 +1,7 @@
 // inkflow init: a starter project file for a painting, with every parameter of
 // every stage at its default (docs/project.md).
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 
@@ -8,6 +9,7 @@
 #include "app/commands.h"
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/input_checks.h"
+#include "app/pipeline/scan_scale.h"
 #include "app/stderr_progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -32,7 +34,7 @@ Command add_init_command(CLI::App& app) {
     std::string polygon, water_png, water_polygon;
     std::vector<std::string> regions;
     bool extract = false;
-    double scale = 1;
+    std::string scale = "auto";
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("painting", a->painting, "the scanned painting")->required();
@@ -50,10 +52,23 @@ Command add_init_command(CLI::App& app) {
                 "extract the strokes now and cache them beside the project (<name>.strokes.json)");
   cmd->add_option("--scale", a->scale,
                   "the scan's resolution against the one the lengths suit (about 2400 px across a "
-                  "scroll section): written as extraction.scale (default 1)");
+                  "scroll section), or auto: the one of 1, 1.5, 2, 3 at which the water's line "
+                  "strokes are found (default auto); written as extraction.scale");
   cmd->add_option("-o,--output", a->out, "project.json to write")->required();
   return [a]() {
-    if (!(a->scale >= 0.1 && a->scale <= 20)) throw InputError("--scale", "must lie in [0.1, 20]");
+    const bool auto_scale = a->scale == "auto";
+    double scale = 1;
+    if (!auto_scale) {
+      std::size_t used = 0;
+      try {
+        scale = std::stod(a->scale, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != a->scale.size() || !std::isfinite(scale))
+        throw InputError("--scale", "must be a number or auto, not '" + a->scale + "'");
+      if (!(scale >= 0.1 && scale <= 20)) throw InputError("--scale", "must lie in [0.1, 20]");
+    }
     check_output_path(a->out);
     // Never over an input (issue 18): the painting, the mask, the polygon files.
     const std::vector<std::string> inputs{a->painting, a->obstacles, a->polygon, a->water_polygon};
@@ -91,12 +106,25 @@ Command add_init_command(CLI::App& app) {
     p.field.direction = parse_direction(a->direction);
     p.field.relation = parse_relation(a->relation, "--relation");
     ExtractOptions eo;
-    eo.scale = a->scale;
+    eo.scale = scale;
+    StderrProgress progress;
+    if (auto_scale) {
+      // A finer scan than the lengths suit: the scale at which the water's
+      // line strokes are found (choose_scan_scale).
+      const pipeline::ScanScaleChoice c =
+          pipeline::choose_scan_scale(p, a->out, painting, regions, eo, progress);
+      eo.scale = c.scale;
+      if (c.scale != 1)
+        std::cout << "scale " << c.scale << " chosen: the water strokes cover "
+                  << static_cast<long long>(std::llround(c.area)) << " px^2 there, "
+                  << static_cast<long long>(std::llround(c.stroke_area.front()))
+                  << " at scale 1 (the scan is finer than the lengths suit; --scale 1 keeps them)"
+                  << "\n";
+    }
     p.extraction = eo.to_json();
     p.animation = AnimationOptions();
     p.scene_options = options_to_json(SceneOptions());
     // The strokes and the water, found now to report them (and cached with --extract).
-    StderrProgress progress;
     const StrokeWater w = strokes_and_water(p, a->out, painting, regions, eo, progress);
     if (!a->water_png.empty()) write_image(a->water_png, w.water);
     if (a->extract) {

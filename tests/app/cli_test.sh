@@ -260,6 +260,9 @@ expect_msg "--scale: must lie in [0.1, 20]"
 expect_absent "$tmp/out/psc.json"
 expect 0 "init: --scale 2" -- "$bin" init "$tmp/p.png" -o "$tmp/out/psc2.json" --scale 2
 grep -q '"scale": 2' "$tmp/out/psc2.json" || { echo "FAIL: init --scale 2 not written as extraction.scale"; fails=$((fails + 1)); }
+expect 2 "init: --scale neither a number nor auto" -- "$bin" init "$tmp/p.png" -o "$tmp/out/psc3.json" --scale 2x
+expect_msg "--scale: must be a number or auto, not '2x'"
+expect_absent "$tmp/out/psc3.json"
 echo '{"scribbles":[{"path":[[10,10],[100,10]],"speed":1e6}]}' >"$tmp/fastscribble.json"
 expect 2 "field: a scribble file with a huge speed" -- "$bin" field "$tmp/p.png" --region 0,0,320,240 --strokes "$tmp/out/ok.json" --scribble "$tmp/fastscribble.json" -o "$tmp/out/fz.exr"
 expect_msg "fastscribble.json: scribbles[0].speed"

@@ -13,6 +13,7 @@
 
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/frame_renderer.h"
+#include "app/pipeline/scan_scale.h"
 #include "core/animation/texture_fill.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
@@ -25,10 +26,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The scale `inkflow init` writes when none is given (choose_scan_scale),
+/// into the project file unless its extraction section names one; returns it.
+double init_scale(const std::string& file) {
+  Project q = pipeline::read_project_file(file);
+  if (q.extraction.contains("scale")) return q.extraction["scale"].get<double>();
+  const cv::Mat painting = read_image_bgr(q.resolve(q.painting));
+  const FlowRegions regions{q.regions, q.polygons};
+  const ExtractOptions base = ExtractOptions().with_json(q.extraction, file + ": extraction");
+  NullProgress np;
+  const pipeline::ScanScaleChoice c =
+      pipeline::choose_scan_scale(q, file, painting, regions, base, np);
+  q.extraction["scale"] = c.scale;
+  if (std::getenv("REAL_SCALE_DEBUG")) {
+    std::printf("scale choice: ink %.0f cover %.3f areas", c.ink_area, c.cover);
+    for (double a : c.stroke_area) std::printf(" %.0f", a);
+    std::printf(" -> %g\n", c.scale);
+  }
+  write_project(file, q);
+  return c.scale;
+}
+
 /// tag: the project's folder (tests that run side by side must not share one).
+/// The project is what `inkflow init` writes, the scale included.
 std::unique_ptr<pipeline::AnimationScene> prepare(const test::RealPainting& r,
                                                   const std::string& tag = "real") {
   const std::string file = test::write_real_project(r, tag);
+  if (const double k = init_scale(file); k != 1)
+    std::printf("%s: init chose scale %g\n", r.name.c_str(), k);
   const Project q = pipeline::read_project_file(file);
   NullProgress np;
   return pipeline::prepare_animation(q, file, std::nullopt, 1u, np);
@@ -226,6 +251,46 @@ TEST(RealPaintingsScale, AScanAtOneAndAHalfTimesWithScaleOneAndAHalf) {
         name.c_str(), scene->animated_count(), s.off_water_fraction, s.water_moving_fraction);
     EXPECT_GE(s.water_moving_fraction, 0.6) << name;
     EXPECT_LE(s.off_water_fraction, 0.08) << name;
+  }
+}
+
+// Init chooses the scale of a scan finer than the lengths suit
+// (choose_scan_scale): Lan Ying's lake at twice its size is given scale 2
+// and moves as at its own size; at scale 1 its wide wash bands were ink
+// masses and 0.228 of the painted water moved (off the water 0.101). At its
+// own size it keeps scale 1, and so does Wang Ximeng's net at 1 and 2 times
+// (its few strokes say nothing of the scale).
+TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
+  struct Case {
+    const char* name;
+    double scan, scale;
+  };
+  for (const Case c :
+       {Case{"lanying_lake", 1, 1}, Case{"lanying_lake", 2, 2}, Case{"wangximeng_lake", 2, 1}}) {
+    test::RealPainting r = test::load_real_painting(c.name);
+    if (c.scan != 1) test::rescale(r, c.scan);
+    const std::string file = test::write_real_project(r, "real_init_scale");
+    Project q = pipeline::read_project_file(file);
+    const cv::Mat painting = read_image_bgr(q.resolve(q.painting));
+    NullProgress np;
+    const pipeline::ScanScaleChoice k = pipeline::choose_scan_scale(
+        q, file, painting, {q.regions, q.polygons}, ExtractOptions(), np);
+    std::printf("%s at %gx: scale %g chosen; water strokes cover", c.name, c.scan, k.scale);
+    for (double a : k.stroke_area) std::printf(" %.0f", a);
+    std::printf(" px^2; %.3f of the water's ink at scale 1\n", k.cover);
+    EXPECT_EQ(k.scale, c.scale) << c.name << " " << c.scan;
+    if (c.scan == 2 && c.scale == 2) {
+      q.extraction = ExtractOptions().to_json();
+      q.extraction["scale"] = k.scale;
+      write_project(file, q);
+      const auto scene = pipeline::prepare_animation(pipeline::read_project_file(file), file,
+                                                     std::nullopt, 1u, np);
+      const test::RealScore s = test::score_moving_ink(r, scene->moving);
+      std::printf("  then: off the water %.4f; painted water moving %.4f\n", s.off_water_fraction,
+                  s.water_moving_fraction);
+      EXPECT_GE(s.water_moving_fraction, 0.58);
+      EXPECT_LE(s.off_water_fraction, 0.1);
+    }
   }
 }
 

@@ -1,0 +1,46 @@
+#include "app/pipeline/scan_scale.h"
+
+#include <cstdlib>
+#include <opencv2/core.hpp>
+
+#include "app/pipeline/animation_pipeline.h"
+#include "core/error.h"
+
+namespace inkflow::pipeline {
+
+ScanScaleChoice choose_scan_scale(const Project& project, const std::string& project_path,
+                                  const cv::Mat& painting, const FlowRegions& regions,
+                                  const ExtractOptions& base, ProgressSink& progress,
+                                  const ScanScaleOptions& o) {
+  INKFLOW_CHECK(!o.candidates.empty() && o.candidates.front() == 1.0);
+  INKFLOW_CHECK(project.strokes.empty());
+  ScanScaleChoice out;
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < o.candidates.size(); ++i) {
+    ExtractOptions eo = base;
+    eo.scale = o.candidates[i];
+    const StrokeWater w = strokes_and_water(project, project_path, painting, regions, eo, progress);
+    double area = 0;
+    for (const SkeletalStroke& s : w.strokes.strokes)
+      if (s.water) area += s.length * s.mean_width;
+    out.stroke_area.push_back(area);
+    if (i == 0) {
+      out.ink_area = cv::countNonZero(w.ink & w.water);
+      out.cover = out.ink_area > 0 ? area / out.ink_area : 0;
+      out.area = area;
+      // Water drawn as a texture or left blank: its strokes say nothing of the scale.
+      if (out.cover < o.min_cover) return out;
+    }
+    // Up while the strokes cover more: past the scan's scale the lines are
+    // too thin and short for the lengths and fewer are told water.
+    if (i > 0 && area <= out.stroke_area[i - 1]) break;
+    best = i;
+  }
+  if (out.stroke_area[best] >= o.min_gain * out.stroke_area[0]) {
+    out.scale = o.candidates[best];
+    out.area = out.stroke_area[best];
+  }
+  return out;
+}
+
+}  // namespace inkflow::pipeline

@@ -1,0 +1,66 @@
+// Choosing extraction.scale for a scan finer than the development scans
+// (issue 11: the same painting scanned at 1.5 or 2 times moved 0.38 or 0.23
+// of its painted water at scale 1, against 0.71 at its own size).
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/progress.h"
+#include "core/project.h"
+#include "stroke_extraction/extract_strokes.h"
+
+namespace inkflow::pipeline {
+
+/// How init chooses the scan's scale when none is given.
+struct ScanScaleOptions {
+  /// The scales tried, in increasing order; 1 must be first.
+  std::vector<double> candidates{1.0, 1.5, 2.0, 3.0};
+  /// A larger scale is taken only when its water strokes cover at least this
+  /// many times the area they cover at scale 1.
+  double min_gain = 1.25;
+  /// ... and only when at scale 1 the water strokes already cover at least
+  /// this fraction of the water's segmented ink: water drawn in lines (Lan
+  /// Ying's lake: 0.52-0.86 at 0.75-2 times its size). Water painted as a
+  /// net, whose few strokes come and go with the scale (Wang Ximeng's lake:
+  /// 0.07-0.33 turned, mirrored or rescaled), or left blank keeps scale 1.
+  double min_cover = 0.4;
+};
+
+/// What was tried and what was chosen.
+struct ScanScaleChoice {
+  double scale = 1;  ///< the one chosen
+  double area = 0;   ///< the area its water strokes cover (px^2)
+  /// Per candidate tried (ScanScaleOptions::candidates' order, up to where
+  /// the climb stopped): the area the water strokes cover (sum of length x
+  /// mean width, px^2, painting pixels).
+  std::vector<double> stroke_area;
+  /// At scale 1: the water's segmented ink, px^2, and the share of it the
+  /// water strokes cover (stroke_area[0] / ink_area).
+  double ink_area = 0, cover = 0;
+};
+
+/// Chooses extraction.scale (ExtractOptions::scale) for a scan whose
+/// resolution is not known: extracts the strokes and tells the water at each
+/// candidate scale (strokes_and_water, the project's regions, direction and
+/// water polygons; base's other options), climbing from scale 1 to the next
+/// candidate while the water strokes cover more area, and keeps the scale it
+/// stops at when its area is at least min_gain times scale 1's and scale 1's
+/// strokes already cover min_cover of the water's ink (else scale 1). The
+/// climb stops at the first step down: a scan's area against scale is one
+/// hill (Lan Ying's lake at 2x: 44875, 114448, 141375, 101744 px^2 at 1, 1.5,
+/// 2, 3), while a net's few strokes come and go (Wang Ximeng's at 1.5x:
+/// 6333, 1212, 0, 22430).
+/// Lengths (the widest stroke, the wash, the family and side distances) suit
+/// a scan of about 2400 px across a scroll section; on a finer scan the wide
+/// wash bands become ink masses and the water's strokes stay still, and at
+/// the right scale they are found again. project: as init writes it, with no
+/// cached strokes; painting: CV_8UC3 BGR; regions: in painting pixels.
+/// Runs the extraction once per candidate (its progress on progress).
+ScanScaleChoice choose_scan_scale(const Project& project, const std::string& project_path,
+                                  const cv::Mat& painting, const FlowRegions& regions,
+                                  const ExtractOptions& base, ProgressSink& progress,
+                                  const ScanScaleOptions& options = {});
+
+}  // namespace inkflow::pipeline
