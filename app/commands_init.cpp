@@ -4,6 +4,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "app/cli_parsing.h"
 #include "app/commands.h"
@@ -108,12 +109,14 @@ Command add_init_command(CLI::App& app) {
     ExtractOptions eo;
     eo.scale = scale;
     StderrProgress progress;
+    std::optional<StrokeWater> found;
     if (auto_scale) {
       // A finer scan than the lengths suit: the scale at which the water's
       // line strokes are found (choose_scan_scale).
-      const pipeline::ScanScaleChoice c =
+      pipeline::ScanScaleChoice c =
           pipeline::choose_scan_scale(p, a->out, painting, regions, eo, progress);
       eo.scale = c.scale;
+      found = std::move(c.result);
       if (c.scale != 1)
         std::cout << "scale " << c.scale << " chosen: the water strokes cover "
                   << static_cast<long long>(std::llround(c.area)) << " px^2 there, "
@@ -125,7 +128,8 @@ Command add_init_command(CLI::App& app) {
     p.animation = AnimationOptions();
     p.scene_options = options_to_json(SceneOptions());
     // The strokes and the water, found now to report them (and cached with --extract).
-    const StrokeWater w = strokes_and_water(p, a->out, painting, regions, eo, progress);
+    const StrokeWater w =
+        found ? std::move(*found) : strokes_and_water(p, a->out, painting, regions, eo, progress);
     if (!a->water_png.empty()) write_image(a->water_png, w.water);
     if (a->extract) {
       const std::string strokes =

@@ -15,11 +15,12 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
   INKFLOW_CHECK(!o.candidates.empty() && o.candidates.front() == 1.0);
   INKFLOW_CHECK(project.strokes.empty());
   ScanScaleChoice out;
+  StrokeWater top;  // the climb's highest so far (scale 1's is out.result)
   std::size_t best = 0;
   for (std::size_t i = 0; i < o.candidates.size(); ++i) {
     ExtractOptions eo = base;
     eo.scale = o.candidates[i];
-    const StrokeWater w = strokes_and_water(project, project_path, painting, regions, eo, progress);
+    StrokeWater w = strokes_and_water(project, project_path, painting, regions, eo, progress);
     double area = 0;
     for (const SkeletalStroke& s : w.strokes.strokes)
       if (s.water) area += s.length * s.mean_width;
@@ -28,17 +29,21 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
       out.ink_area = cv::countNonZero(w.ink & w.water);
       out.cover = out.ink_area > 0 ? area / out.ink_area : 0;
       out.area = area;
+      out.result = std::move(w);
       // Water drawn as a texture or left blank: its strokes say nothing of the scale.
       if (out.cover < o.min_cover) return out;
+      continue;
     }
     // Up while the strokes cover more: past the scan's scale the lines are
     // too thin and short for the lengths and fewer are told water.
-    if (i > 0 && area <= out.stroke_area[i - 1]) break;
+    if (area <= out.stroke_area[i - 1]) break;
     best = i;
+    top = std::move(w);
   }
-  if (out.stroke_area[best] >= o.min_gain * out.stroke_area[0]) {
+  if (best > 0 && out.stroke_area[best] >= o.min_gain * out.stroke_area[0]) {
     out.scale = o.candidates[best];
     out.area = out.stroke_area[best];
+    out.result = std::move(top);
   }
   return out;
 }

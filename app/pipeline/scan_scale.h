@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/pipeline/animation_pipeline.h"
 #include "core/progress.h"
 #include "core/project.h"
 #include "stroke_extraction/extract_strokes.h"
@@ -32,6 +33,8 @@ struct ScanScaleOptions {
 struct ScanScaleChoice {
   double scale = 1;  ///< the one chosen
   double area = 0;   ///< the area its water strokes cover (px^2)
+  /// The strokes and the water found at it (strokes_and_water).
+  StrokeWater result;
   /// Per candidate tried (ScanScaleOptions::candidates' order, up to where
   /// the climb stopped): the area the water strokes cover (sum of length x
   /// mean width, px^2, painting pixels).
