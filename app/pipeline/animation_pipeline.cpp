@@ -341,12 +341,19 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
       to.mode == "on" || (to.mode == "auto" && painted &&
                           (use_net || static_cast<int>(sc->animated_count()) >= to.min_strokes) &&
                           covered_px < to.auto_below * water_ink_px);
-  cv::Mat still_ink = (sc->ink & ~covered) | still_strokes;
-  if (texture) still_ink = (sc->ink & ~covered & ~sc->water) | still_strokes;
+  // A moving stroke carries the water's ink under it, a still stroke's
+  // mark there included (a short ripple on a wash band moves with the band);
+  // off the water a still stroke under it (a tree's foot) stays.
+  const cv::Mat carried = covered & sc->water;
+  const cv::Mat still_marks = still_strokes & ~carried;
+  cv::Mat still_ink = (sc->ink & ~covered) | still_marks;
+  if (texture) still_ink = (sc->ink & ~covered & ~sc->water) | still_marks;
   still_ink &= sc->region;
   if (!boat_cover.empty()) still_ink.setTo(0, boat_cover);
   sc->keep_out = sc->obstacles | still_ink;
-  sc->moving = covered.clone();
+  // Under keep_out the background is the painting, so a moving stroke's
+  // darkening (painting / background) is none there: that ink stays.
+  sc->moving = covered & ~sc->keep_out;
   if (texture) {
     cv::Mat near_strokes;
     cv::dilate(covered, near_strokes, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));

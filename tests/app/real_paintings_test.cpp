@@ -14,6 +14,7 @@
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/frame_renderer.h"
 #include "app/pipeline/scan_scale.h"
+#include "core/animation/background.h"
 #include "core/animation/texture_fill.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
@@ -81,9 +82,9 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
       scene->texture ? "moves" : "still");
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
-  // regress: off the water 0.085 (Lan Ying: wash bands running past the
-  // drawn water) and 0.049 (Wang Ximeng: a boat's hull, a spit's strata);
-  // painted water moving 0.705 and 0.700.
+  // regress: off the water 0.081 (Lan Ying: wash bands running past the
+  // drawn water) and 0.048 (Wang Ximeng: a boat's hull, a spit's strata);
+  // painted water moving 0.690 and 0.700.
   EXPECT_LE(s.off_water_fraction, 0.09) << r.name;
   if (!r.water_strokes.empty()) {
     const double by_strokes = test::traced_strokes_moving(r, scene->ink_share > 0);
@@ -150,6 +151,11 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   cv::Mat g0;
   cv::cvtColor(r.painting, g0, cv::COLOR_BGR2GRAY);
   const double mean0 = cv::mean(g0, scene->region)[0];
+  // Still strokes' marks on the water under a moving stroke move with it
+  // (a short ripple on a wash band): their ink is carried, not kept out.
+  const cv::Mat carried = (scene->ink_share > 0) & scene->water & scene->ink &
+                          stroke_mask(scene->still, r.painting.size(), 0);
+  cv::Mat carried_moved(r.painting.size(), CV_8U, cv::Scalar(0));
   int changed_still = 0, changed_outside = 0;
   double drift = 0;
   for (int frame = 0; frame <= 1800; frame += 60) {
@@ -158,6 +164,7 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
     cv::absdiff(f, r.painting, d);
     cv::Mat any;
     cv::transform(d, any, cv::Matx13f(1, 1, 1));
+    carried_moved |= (any > 30) & carried;
     changed_still += cv::countNonZero((any > 0) & still);
     changed_outside += cv::countNonZero((any > 0) & outside);
     cv::Mat g;
@@ -171,6 +178,16 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   EXPECT_EQ(changed_still, 0);
   EXPECT_EQ(changed_outside, 0);
   EXPECT_LE(drift, 1.0);
+  if (const int n = cv::countNonZero(carried); n > 0) {
+    const double share = static_cast<double>(cv::countNonZero(carried_moved)) / n;
+    std::printf(
+        "%s: still marks on the water under moving strokes: %d px, %.3f of them change "
+        "by over 10 grey\n",
+        r.name.c_str(), n, share);
+    if (n >= 200) {
+      EXPECT_GE(share, 0.5) << r.name;
+    }
+  }
 
   // The moving texture never flickers: frame-to-frame change inside it is
   // small and even (no step much above the typical one), over 1.5 periods.
