@@ -1,6 +1,5 @@
 #include "app/pipeline/scan_scale.h"
 
-#include <cstdlib>
 #include <opencv2/core.hpp>
 
 #include "app/pipeline/animation_pipeline.h"

@@ -27,24 +27,31 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The scale `inkflow init` writes when none is given (choose_scan_scale),
-/// into the project file unless its extraction section names one; returns it.
-double init_scale(const std::string& file) {
+/// What `inkflow init` does when no scale is given (choose_scan_scale): the
+/// choice, written into the project file as its extraction.scale.
+pipeline::ScanScaleChoice choose_scale_as_init(const std::string& file) {
   Project q = pipeline::read_project_file(file);
-  if (q.extraction.contains("scale")) return q.extraction["scale"].get<double>();
   const cv::Mat painting = read_image_bgr(q.resolve(q.painting));
-  const FlowRegions regions{q.regions, q.polygons};
   const ExtractOptions base = ExtractOptions().with_json(q.extraction, file + ": extraction");
   NullProgress np;
-  const pipeline::ScanScaleChoice c =
-      pipeline::choose_scan_scale(q, file, painting, regions, base, np);
+  pipeline::ScanScaleChoice c =
+      pipeline::choose_scan_scale(q, file, painting, {q.regions, q.polygons}, base, np);
   q.extraction["scale"] = c.scale;
+  write_project(file, q);
+  return c;
+}
+
+/// The scale `inkflow init` writes, into the project file unless its
+/// extraction section names one; returns it.
+double init_scale(const std::string& file) {
+  const Project q = pipeline::read_project_file(file);
+  if (q.extraction.contains("scale")) return q.extraction["scale"].get<double>();
+  const pipeline::ScanScaleChoice c = choose_scale_as_init(file);
   if (std::getenv("REAL_SCALE_DEBUG")) {
     std::printf("scale choice: ink %.0f cover %.3f areas", c.ink_area, c.cover);
     for (double a : c.stroke_area) std::printf(" %.0f", a);
     std::printf(" -> %g\n", c.scale);
   }
-  write_project(file, q);
   return c.scale;
 }
 
@@ -287,19 +294,13 @@ TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
     test::RealPainting r = test::load_real_painting(c.name);
     if (c.scan != 1) test::rescale(r, c.scan);
     const std::string file = test::write_real_project(r, "real_init_scale");
-    Project q = pipeline::read_project_file(file);
-    const cv::Mat painting = read_image_bgr(q.resolve(q.painting));
-    NullProgress np;
-    const pipeline::ScanScaleChoice k = pipeline::choose_scan_scale(
-        q, file, painting, {q.regions, q.polygons}, ExtractOptions(), np);
+    const pipeline::ScanScaleChoice k = choose_scale_as_init(file);
     std::printf("%s at %gx: scale %g chosen; water strokes cover", c.name, c.scan, k.scale);
     for (double a : k.stroke_area) std::printf(" %.0f", a);
     std::printf(" px^2; %.3f of the water's ink at scale 1\n", k.cover);
     EXPECT_EQ(k.scale, c.scale) << c.name << " " << c.scan;
     if (c.scan == 2 && c.scale == 2) {
-      q.extraction = ExtractOptions().to_json();
-      q.extraction["scale"] = k.scale;
-      write_project(file, q);
+      NullProgress np;
       const auto scene = pipeline::prepare_animation(pipeline::read_project_file(file), file,
                                                      std::nullopt, 1u, np);
       const test::RealScore s = test::score_moving_ink(r, scene->moving);
