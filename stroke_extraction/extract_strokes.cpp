@@ -76,6 +76,14 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
   const cv::Mat crop = painting(work);
   const cv::Mat region = full_region(work);
   InkDensity ink = compute_ink_density(crop, o.density);
+  // The scan's levels: a pale reproduction's density raised to the one the
+  // thresholds suit.
+  const double darkest = scan_darkest_ink(painting, o.density);
+  const double gain = contrast_gain(darkest, o.density);
+  set.params["density"]["noise"] = ink.noise;
+  apply_contrast_gain(ink, gain);
+  set.params["density"]["darkest_ink"] = darkest;
+  set.params["density"]["gain_used"] = gain;
   ink.density.setTo(0.f, region == 0);  // nothing outside the flow regions is profiled
   prog.report("extract", 0.15);
   InkSegmentation seg = segment_ink(ink.density, ink.noise, o.segmentation);

@@ -1,6 +1,7 @@
 #include "stroke_extraction/ink_density.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -158,6 +159,38 @@ InkDensity compute_ink_density(const cv::Mat& image, const InkDensityOptions& o)
     out.noise = s[s.size() / 2] / 0.6745;
   }
   return out;
+}
+
+double scan_darkest_ink(const cv::Mat& painting, const InkDensityOptions& o, double max_pixels) {
+  INKFLOW_CHECK(!painting.empty());
+  INKFLOW_CHECK_GT(max_pixels, 0.0);
+  cv::Mat small = painting;
+  InkDensityOptions at = o;
+  const double k = std::sqrt(max_pixels / (static_cast<double>(painting.cols) * painting.rows));
+  if (k < 1) {
+    const cv::Size size(std::max(1, cvRound(painting.cols * k)),
+                        std::max(1, cvRound(painting.rows * k)));
+    cv::resize(painting, small, size, 0, 0, cv::INTER_AREA);
+    at.block = std::max(4, cvRound(o.block * k));
+  }
+  const cv::Mat d = compute_ink_density(small, at).density;
+  std::vector<float> v(d.begin<float>(), d.end<float>());
+  const std::size_t n = std::min(v.size() - 1, static_cast<std::size_t>(0.9999 * v.size()));
+  std::nth_element(v.begin(), v.begin() + n, v.end());
+  return v[n];
+}
+
+double contrast_gain(double darkest, const InkDensityOptions& o) {
+  if (o.contrast_reference <= 0 || darkest <= 0) return 1.0;
+  return std::clamp(o.contrast_reference / darkest, 1.0, 2.0);
+}
+
+void apply_contrast_gain(InkDensity& ink, double gain) {
+  INKFLOW_CHECK_GE(gain, 1.0);
+  if (gain == 1.0) return;
+  ink.density.convertTo(ink.density, CV_32F, gain);
+  cv::min(ink.density, 1.0, ink.density);
+  ink.noise *= gain;
 }
 
 }  // namespace inkflow

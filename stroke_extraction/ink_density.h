@@ -16,6 +16,11 @@ struct InkDensityOptions {
       0.9;  ///< a block is paper when >= this fraction of its brightest neighbour
   double denoise_sigma =
       0.0;  ///< Gaussian pre-filter of the density map, pixels (segmentation smooths on its own)
+  /// Darkest-ink density (scan_darkest_ink) the thresholds on density are set
+  /// for: a scan whose darkest ink reads paler (flat levels, lifted blacks,
+  /// faded ink) has its density raised to it, by at most 2 times
+  /// (contrast_gain). 0 = the density as measured.
+  double contrast_reference = 0.70;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -28,6 +33,10 @@ struct InkDensityOptions {
        "a block is paper when at least this fraction of its brightest neighbour"});
     v("denoise_sigma", denoise_sigma,
       {"px", Range::between(0, 20), "Gaussian pre-filter of the density map (0 = none)"});
+    v("contrast_reference", contrast_reference,
+      {"", Range::between(0, 1),
+       "darkest-ink density the thresholds suit: a paler scan's density is raised to it, "
+       "at most 2 times (0 = as measured)"});
   }
 };
 
@@ -43,6 +52,25 @@ struct InkDensity {
 /// paper); ink-covered blocks are filled from the paper around them; the result
 /// is smoothed and enlarged bicubically. density = (background - grey) / background.
 InkDensity compute_ink_density(const cv::Mat& image, const InkDensityOptions& options = {});
+
+/// The scan's darkest ink: the 99.99th percentile of compute_ink_density over
+/// the whole painting (CV_8UC3 BGR or CV_8UC1, any size), taken at most
+/// max_pixels large (area-averaged, the paper blocks as large on the
+/// painting). In [0, 1]. It reads the scan's levels (a flat or pale
+/// reproduction reads low), not a region's: pale ripples on a painting with
+/// dark trees keep their density, and so does a pale painting with a few dark
+/// accents (the percentile is high: 1 pixel in 10 000).
+double scan_darkest_ink(const cv::Mat& painting, const InkDensityOptions& options = {},
+                        double max_pixels = 1.5e6);
+
+/// The factor a scan's density is multiplied by: contrast_reference /
+/// darkest within [1, 2]; 1 where contrast_reference is 0 (or darkest is
+/// not above 0).
+double contrast_gain(double darkest, const InkDensityOptions& options);
+
+/// density := min(1, gain density), noise := gain noise (the thresholds that
+/// follow the paper noise keep their place). gain >= 1.
+void apply_contrast_gain(InkDensity& ink, double gain);
 
 /// Converts a BGR scan to the grey used for ink (weighted toward red, where
 /// yellowed paper and stains differ least from clean paper). CV_32F 0..255.

@@ -249,6 +249,27 @@ Vec2 painted_direction(const StrokeSet& set, const Vec2& given, bool perpendicul
   return perpendicular ? perp(along) * -1.0 : along;
 }
 
+/// The segmentation the strokes were extracted with: its thresholds as used
+/// (set.params "segmentation" low_used / high_used), so that the water's ink
+/// is the ink the strokes came from; the defaults where the set has none.
+InkSegmentationOptions extraction_segmentation(const StrokeSet& set) {
+  InkSegmentationOptions o;
+  const auto it = set.params.find("segmentation");
+  if (it == set.params.end() || !it->is_object()) return o;
+  const double low = it->value("low_used", 0.0), high = it->value("high_used", 0.0);
+  if (low > 0 && low < 1 && high > 0 && high < 1) o.low = low, o.high = high;
+  return o;
+}
+
+/// The contrast gain the strokes' density had (set.params "density"
+/// gain_used), 1 where the set has none.
+double extraction_gain(const StrokeSet& set) {
+  const auto it = set.params.find("density");
+  if (it == set.params.end() || !it->is_object()) return 1.0;
+  const double g = it->value("gain_used", 1.0);
+  return g >= 1 && g <= 2 ? g : 1.0;
+}
+
 /// A stroke rebuilt from its skeleton samples [a, b] (inclusive), with the
 /// extraction's fit options.
 SkeletalStroke stroke_piece(const SkeletalStroke& s, std::size_t a, std::size_t b, int id, int W,
@@ -286,8 +307,9 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   const cv::Rect work =
       cv::Rect(rb.x - kPad, rb.y - kPad, rb.width + 2 * kPad, rb.height + 2 * kPad) &
       cv::Rect(0, 0, W, H);
-  const InkDensity ink = compute_ink_density(painting(work));
-  const InkSegmentation seg = segment_ink(ink.density, ink.noise);
+  InkDensity ink = compute_ink_density(painting(work));
+  apply_contrast_gain(ink, extraction_gain(set));
+  const InkSegmentation seg = segment_ink(ink.density, ink.noise, extraction_segmentation(set));
   seg.mask.copyTo(out.ink(work));
   cv::Mat masses(work.size(), CV_8U, cv::Scalar(0));
   for (const InkMass& m : set.obstacles) fill_polygon(masses, m.outline, 255, -work.tl());

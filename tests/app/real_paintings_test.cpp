@@ -82,11 +82,13 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   const test::RealScore s = test::score_moving_ink(r, moving);
   std::printf(
       "%s: %zu strokes move (%zu still); moving ink off the water %.4f of %.0f; "
-      "painted water moving %.4f of %.0f; texture %s\n",
+      "painted water moving %.4f of %.0f; texture %s; darkest ink %.3f, noise %.4f\n",
       r.name.c_str(), scene->animated_count(),
       scene->still.size() + scene->strokes.strokes.size() - scene->animated_count(),
       s.off_water_fraction, s.moving_ink, s.water_moving_fraction, s.water_ink,
-      scene->texture ? "moves" : "still");
+      scene->texture ? "moves" : "still",
+      scene->strokes.params.value("/density/darkest_ink"_json_pointer, 0.0),
+      scene->strokes.params.value("/density/noise"_json_pointer, 0.0));
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
   // regress: off the water 0.081 (Lan Ying: wash bands running past the
@@ -252,6 +254,38 @@ TEST(RealPaintingsTighter, ThePaintedLakesStillMove) {
     EXPECT_TRUE(scene->texture) << name;
     EXPECT_GE(s.water_moving_fraction, 0.6) << name;
     EXPECT_LE(s.off_water_fraction, 0.12) << name;
+  }
+}
+
+// A flatter reproduction of the same lakes (levels 0.15 + 0.85 x: the
+// paper lighter by 0.15, the ink 0.77 times as dense): the density is raised
+// to the one the thresholds suit by the scan's darkest ink
+// (density.contrast_reference, contrast_gain). Without it Lan Ying moved
+// 0.098 of its ink off the water and Wang Ximeng 0.129; the blank bridge at
+// 0.3 + 0.7 x moved 8861 units of ink (945 with it).
+TEST(RealPaintingsTone, AFlatterScanOfThePaintedLakes) {
+  struct Case {
+    const char* name;
+    double offset, gain, max_off, min_water, max_units;
+  };
+  for (const Case c : {Case{"lanying_lake", 0.15, 0.85, 0.09, 0.58, 1e30},
+                       Case{"wangximeng_lake", 0.15, 0.85, 0.115, 0.6, 1e30},
+                       Case{"wangximeng_bridge", 0.3, 0.7, 1, 0, 2000}}) {
+    test::RealPainting r = test::load_real_painting(c.name);
+    test::relevel(r, c.offset, c.gain, 1.0);
+    const auto scene = prepare(r, "real_tone");
+    const test::RealScore s = test::score_moving_ink(r, scene->moving);
+    std::printf(
+        "%s at levels %g + %g x: darkest ink %.3f, gain %.3f; %zu strokes move; off the water "
+        "%.4f of %.0f; painted water moving %.4f\n",
+        c.name, c.offset, c.gain,
+        scene->strokes.params.value("/density/darkest_ink"_json_pointer, 0.0),
+        scene->strokes.params.value("/density/gain_used"_json_pointer, 0.0),
+        scene->animated_count(), s.off_water_fraction, s.moving_ink, s.water_moving_fraction);
+    EXPECT_GT(scene->strokes.params.value("/density/gain_used"_json_pointer, 0.0), 1.05) << c.name;
+    EXPECT_LE(s.off_water_fraction, c.max_off) << c.name;
+    EXPECT_GE(s.water_moving_fraction, c.min_water) << c.name;
+    EXPECT_LE(s.moving_ink, c.max_units) << c.name;
   }
 }
 

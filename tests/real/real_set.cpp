@@ -155,7 +155,22 @@ RealPainting load_real_painting(const std::string& name) {
   return p;
 }
 
+void relevel(RealPainting& p, double offset, double gain, double gamma) {
+  // out = 255 (offset + gain (in / 255)^gamma): a paler, flatter or darker scan
+  // of the same painting (the labels' ink weights stay the original's).
+  cv::Mat f;
+  p.painting.convertTo(f, CV_32F, 1.0 / 255);
+  if (gamma != 1.0) cv::pow(f, gamma, f);
+  f = f * gain + offset;
+  f.convertTo(p.painting, CV_8U, 255.0);
+}
+
 void apply_variations(RealPainting& p) {
+  if (const char* l = std::getenv("REAL_LEVELS")) {
+    double offset = 0, gain = 1, gamma = 1;
+    std::sscanf(l, "%lf,%lf,%lf", &offset, &gain, &gamma);
+    relevel(p, offset, gain, gamma);
+  }
   if (const char* k = std::getenv("REAL_SCALE")) rescale(p, std::atof(k));
   if (const char* d = std::getenv("REAL_DIRECTION"))
     std::sscanf(d, "%lf,%lf", &p.direction.x, &p.direction.y);

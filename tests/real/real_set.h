@@ -64,10 +64,13 @@ void rescale(RealPainting& p, double scale);
 void rotate_quarter(RealPainting& p, int quarters);
 /// p mirrored left to right: painting, labels, rectangle, direction, strokes.
 void mirror(RealPainting& p);
+/// p's painting re-levelled: 255 (offset + gain (in / 255)^gamma) per channel
+/// (a paler, flatter or darker scan); the labels keep the original's ink.
+void relevel(RealPainting& p, double offset, double gain, double gamma);
 
 /// The variations a developer asks for in the environment, applied in this
-/// order: REAL_SCALE=s (rescale), REAL_DIRECTION=x,y (the flow direction),
-/// REAL_GROW=k (the rectangle grown by k px), REAL_FLIP=1 (mirror),
+/// order: REAL_LEVELS=offset,gain[,gamma] (relevel), REAL_SCALE=s (rescale), REAL_DIRECTION=x,y
+/// (the flow direction), REAL_GROW=k (the rectangle grown by k px), REAL_FLIP=1 (mirror),
 /// REAL_ROTATE=90|180|270 (rotate_quarter). How much the figures depend on
 /// what a user types, on the scan's size and on its orientation (README,
 /// Known limits).

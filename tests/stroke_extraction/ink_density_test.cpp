@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 
 #include "stroke_extraction/ink_segmentation.h"
@@ -35,6 +36,74 @@ TEST(InkDensity, LargeDarkMassStaysInk) {
   EXPECT_GT(d.density.at<float>(150, 200), 0.65);
   EXPECT_GT(d.density.at<float>(40, 200), 0.7);
   EXPECT_LT(d.density.at<float>(250, 50), 0.03);
+}
+
+/// A painting on paper grey 219 (ink_grey of 200, 220, 230): a dark blob of
+/// density 0.72 (the scan's darkest ink) and five pale strokes of density
+/// 0.30; and the same painting re-levelled to 0.3 + 0.7 x (a flat scan).
+struct TwoScans {
+  cv::Mat full, flat;
+  cv::Mat strokes;  ///< CV_8UC1, the pale strokes drawn
+};
+
+TwoScans two_scans() {
+  TwoScans t;
+  t.full = cv::Mat(300, 400, CV_8UC3, cv::Scalar(200, 220, 230));
+  t.strokes = cv::Mat::zeros(t.full.size(), CV_8U);
+  cv::circle(t.full, {330, 230}, 25, cv::Scalar(61, 61, 61), cv::FILLED);
+  for (int k = 0; k < 5; ++k) {
+    const cv::Point a(30, 40 + 40 * k), b(270, 55 + 40 * k);
+    cv::line(t.full, a, b, cv::Scalar(153, 153, 153), 5);
+    cv::line(t.strokes, a, b, 255, 5);
+  }
+  t.full.convertTo(t.flat, CV_8U, 0.7, 0.3 * 255);
+  return t;
+}
+
+double iou(const cv::Mat& a, const cv::Mat& b) {
+  const double u = cv::countNonZero(a | b);
+  return u > 0 ? cv::countNonZero(a & b) / u : 0.0;
+}
+
+TEST(InkDensity, TheScansDarkestInkReadsItsLevels) {
+  const TwoScans t = two_scans();
+  const double full = scan_darkest_ink(t.full), flat = scan_darkest_ink(t.flat);
+  // The blob's density, 1 - 61 / 219 = 0.721; re-levelled 1 - 119.2 / 229.8 = 0.481.
+  EXPECT_NEAR(full, 0.721, 0.02);
+  EXPECT_NEAR(flat, 0.481, 0.02);
+  const InkDensityOptions o;
+  EXPECT_EQ(contrast_gain(full, o), 1.0);
+  EXPECT_NEAR(contrast_gain(flat, o), o.contrast_reference / flat, 1e-12);
+  EXPECT_EQ(contrast_gain(0.1, o), 2.0);  // at most twice
+  InkDensityOptions off;
+  off.contrast_reference = 0;
+  EXPECT_EQ(contrast_gain(flat, off), 1.0);
+  // Reduced to fit a pixel budget, the darkest ink reads the same.
+  EXPECT_NEAR(scan_darkest_ink(t.full, o, 3e4), full, 0.03);
+}
+
+// The flat scan's pale strokes fall under the segmentation's seed threshold
+// (0.24: their density is 0.20 there); raised by the contrast gain, the ink
+// found is the full scan's.
+TEST(InkDensity, AFlatScansPaleStrokesAreFoundWithTheContrastGain) {
+  const TwoScans t = two_scans();
+  InkDensity full = compute_ink_density(t.full);
+  apply_contrast_gain(full, contrast_gain(scan_darkest_ink(t.full), {}));
+  const cv::Mat full_ink = segment_ink(full.density, full.noise).mask;
+  InkDensity flat = compute_ink_density(t.flat);
+  const cv::Mat flat_ink = segment_ink(flat.density, flat.noise).mask;
+  const double gain = contrast_gain(scan_darkest_ink(t.flat), {});
+  apply_contrast_gain(flat, gain);
+  const cv::Mat raised_ink = segment_ink(flat.density, flat.noise).mask;
+  const double a = iou(full_ink & t.strokes, t.strokes), b = iou(flat_ink & t.strokes, t.strokes),
+               c = iou(raised_ink, full_ink);
+  std::printf("strokes found: full %.3f, flat %.3f; flat raised (gain %.3f) vs full IoU %.3f\n", a,
+              b, gain, c);
+  EXPECT_GT(a, 0.9);
+  EXPECT_LT(b, 0.1);
+  EXPECT_GT(c, 0.9);
+  // The density itself comes back within 5 % on the strokes' centres.
+  EXPECT_NEAR(flat.density.at<float>(128, 150), full.density.at<float>(128, 150), 0.015);
 }
 
 }  // namespace
