@@ -1,6 +1,7 @@
 // inkflow init: a starter project file for a painting, with every parameter of
 // every stage at its default (docs/project.md).
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -149,6 +150,17 @@ Command add_init_command(CLI::App& app) {
               << (p.strokes.empty() ? "" : ", strokes cached in " + p.strokes)
               << "): " << w.water_strokes << " water strokes of " << w.strokes.strokes.size()
               << "\n";
+    if (const double gain = w.strokes.params.value("/density/gain_used"_json_pointer, 1.0);
+        gain > 1.001) {
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "the scan's darkest ink is pale (density %.3f, under %g: flat levels or "
+                    "faded ink): its ink density is raised %.2f times "
+                    "(extraction.density.contrast_reference 0 keeps it as scanned)",
+                    w.strokes.params.value("/density/darkest_ink"_json_pointer, 0.0),
+                    eo.density.contrast_reference, gain);
+      std::cout << line << "\n";
+    }
     if (const std::string note = direction_note(p.field.direction, w.water_direction);
         !note.empty())
       std::cout << note << "\n";
