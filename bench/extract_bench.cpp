@@ -7,6 +7,7 @@
 #include "core/field/build_field.h"
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "stroke_extraction/ink_density.h"
 
 namespace {
 
@@ -26,6 +27,24 @@ void BM_ExtractStrokes(benchmark::State& state) {
   state.counters["strokes"] = static_cast<double>(strokes);
 }
 BENCHMARK(BM_ExtractStrokes)->Args({640, 480})->Args({1600, 1000})->Unit(benchmark::kMillisecond);
+
+/// The scan's darkest ink (extraction reads it on the whole painting, reduced
+/// to at most 1.5 Mpx) on a synthetic painting of the given size.
+void BM_ScanDarkestInk(benchmark::State& state) {
+  cv::setNumThreads(1);
+  inkflow::SynthOptions o = inkflow::SynthOptions::dense_aged(7);
+  o.width = static_cast<int>(state.range(0));
+  o.height = static_cast<int>(state.range(1));
+  o.strokes = o.width * o.height / 4800;
+  const auto painting = inkflow::generate_synthetic_painting(o);
+  double d = 0;
+  for (auto _ : state) {
+    d = inkflow::scan_darkest_ink(painting.image);
+    benchmark::DoNotOptimize(d);
+  }
+  state.counters["darkest"] = d;
+}
+BENCHMARK(BM_ScanDarkestInk)->Args({1600, 1000})->Args({2400, 1500})->Unit(benchmark::kMillisecond);
 
 /// The whole field builder (inkflow field) on a 640x480 synthetic painting's
 /// extracted strokes, 256x256 grid.

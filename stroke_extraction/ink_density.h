@@ -20,7 +20,7 @@ struct InkDensityOptions {
   /// for: a scan whose darkest ink reads paler (flat levels, lifted blacks,
   /// faded ink) has its density raised to it, by at most 2 times
   /// (contrast_gain). 0 = the density as measured.
-  double contrast_reference = 0.70;
+  double contrast_reference = 0.56;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>

@@ -266,7 +266,7 @@ expect_absent "$tmp/out/psc3.json"
 # A pale scan (faded ink): init says its density is raised, and by how much; the clean one is not.
 "$bin" synth -o "$tmp/faded.png" --seed 3 --size 320x240 --strokes 12 --faded 0.6 >/dev/null
 expect 0 "init: a faded painting" -- "$bin" init "$tmp/faded.png" -o "$tmp/out/pfaded.json"
-grep -q "darkest ink is pale (density 0\.[0-9]*, under 0.7: flat levels or faded ink): its ink density is raised 1\.[0-9]* times" "$tmp/stdout" || { echo "FAIL: init does not report the contrast gain of a faded painting"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
+grep -q "darkest ink is pale (density 0\.[0-9]*, under 0.56: flat levels or faded ink): its ink density is raised 1\.[0-9]* times" "$tmp/stdout" || { echo "FAIL: init does not report the contrast gain of a faded painting"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
 expect 0 "init: a clean painting" -- "$bin" init "$tmp/p.png" -o "$tmp/out/pclean.json"
 grep -q "darkest ink is pale" "$tmp/stdout" && { echo "FAIL: a clean painting reported pale"; fails=$((fails + 1)); }
 echo '{"scribbles":[{"path":[[10,10],[100,10]],"speed":1e6}]}' >"$tmp/fastscribble.json"

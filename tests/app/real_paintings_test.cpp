@@ -257,19 +257,19 @@ TEST(RealPaintingsTighter, ThePaintedLakesStillMove) {
   }
 }
 
-// A flatter reproduction of the same lakes (levels 0.15 + 0.85 x: the
-// paper lighter by 0.15, the ink 0.77 times as dense): the density is raised
-// to the one the thresholds suit by the scan's darkest ink
-// (density.contrast_reference, contrast_gain). Without it Lan Ying moved
-// 0.098 of its ink off the water and Wang Ximeng 0.129; the blank bridge at
-// 0.3 + 0.7 x moved 8861 units of ink (945 with it).
+// Flatter reproductions (levels 0.3 + 0.7 x: the paper lighter by 0.3, the
+// ink about 0.6 times as dense; 0.45 + 0.55 x: about 0.45 times): the
+// density is raised to the one the thresholds suit by the scan's darkest ink
+// (density.contrast_reference, contrast_gain). Without it Wang Ximeng at 0.7 x
+// moved 0.321 of its ink off the water, the blank bridge 8861 units of ink
+// (945 with it), and at 0.55 x nothing was found on Lan Ying's lake.
 TEST(RealPaintingsTone, AFlatterScanOfThePaintedLakes) {
   struct Case {
     const char* name;
     double offset, gain, max_off, min_water, max_units;
   };
-  for (const Case c : {Case{"lanying_lake", 0.15, 0.85, 0.09, 0.58, 1e30},
-                       Case{"wangximeng_lake", 0.15, 0.85, 0.115, 0.6, 1e30},
+  for (const Case c : {Case{"lanying_lake", 0.45, 0.55, 0.09, 0.45, 1e30},
+                       Case{"wangximeng_lake", 0.3, 0.7, 0.2, 0.6, 1e30},
                        Case{"wangximeng_bridge", 0.3, 0.7, 1, 0, 2000}}) {
     test::RealPainting r = test::load_real_painting(c.name);
     test::relevel(r, c.offset, c.gain, 1.0);

@@ -39,7 +39,7 @@ TEST(InkDensity, LargeDarkMassStaysInk) {
 }
 
 /// A painting on paper grey 219 (ink_grey of 200, 220, 230): a dark blob of
-/// density 0.72 (the scan's darkest ink) and five pale strokes of density
+/// density 0.58 (the scan's darkest ink, above the reference 0.56) and five pale strokes of density
 /// 0.30; and the same painting re-levelled to 0.3 + 0.7 x (a flat scan).
 struct TwoScans {
   cv::Mat full, flat;
@@ -50,7 +50,7 @@ TwoScans two_scans() {
   TwoScans t;
   t.full = cv::Mat(300, 400, CV_8UC3, cv::Scalar(200, 220, 230));
   t.strokes = cv::Mat::zeros(t.full.size(), CV_8U);
-  cv::circle(t.full, {330, 230}, 25, cv::Scalar(61, 61, 61), cv::FILLED);
+  cv::circle(t.full, {330, 230}, 25, cv::Scalar(92, 92, 92), cv::FILLED);
   for (int k = 0; k < 5; ++k) {
     const cv::Point a(30, 40 + 40 * k), b(270, 55 + 40 * k);
     cv::line(t.full, a, b, cv::Scalar(153, 153, 153), 5);
@@ -68,9 +68,9 @@ double iou(const cv::Mat& a, const cv::Mat& b) {
 TEST(InkDensity, TheScansDarkestInkReadsItsLevels) {
   const TwoScans t = two_scans();
   const double full = scan_darkest_ink(t.full), flat = scan_darkest_ink(t.flat);
-  // The blob's density, 1 - 61 / 219 = 0.721; re-levelled 1 - 119.2 / 229.8 = 0.481.
-  EXPECT_NEAR(full, 0.721, 0.02);
-  EXPECT_NEAR(flat, 0.481, 0.02);
+  // The blob's density, 1 - 92 / 219 = 0.580; re-levelled 1 - 140.9 / 229.8 = 0.387.
+  EXPECT_NEAR(full, 0.580, 0.02);
+  EXPECT_NEAR(flat, 0.387, 0.02);
   const InkDensityOptions o;
   EXPECT_EQ(contrast_gain(full, o), 1.0);
   EXPECT_NEAR(contrast_gain(flat, o), o.contrast_reference / flat, 1e-12);
