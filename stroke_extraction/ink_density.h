@@ -19,7 +19,9 @@ struct InkDensityOptions {
   /// Darkest-ink density (scan_darkest_ink) the thresholds on density are set
   /// for: a scan whose darkest ink reads paler (flat levels, lifted blacks,
   /// faded ink) has its density raised to it, by at most 2 times
-  /// (contrast_gain). 0 = the density as measured.
+  /// (contrast_gain). 0 = the density as measured. 0.56 lies just under the
+  /// palest material the thresholds were tuned on (faded synthetic paintings
+  /// 0.58-0.60, Xie Shichen's scan 0.66, the labelled crops 0.70-0.94).
   double contrast_reference = 0.56;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
