@@ -77,13 +77,14 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
   const cv::Mat region = full_region(work);
   InkDensity ink = compute_ink_density(crop, o.density);
   // The scan's levels: a pale reproduction's density raised to the one the
-  // thresholds suit.
-  const double darkest = scan_darkest_ink(painting, o.density);
+  // thresholds suit (not read where the gain is off: darkest_ink 0).
+  const double darkest =
+      o.density.contrast_reference > 0 ? scan_darkest_ink(painting, o.density) : 0.0;
   const double gain = contrast_gain(darkest, o.density);
   set.params["density"]["noise"] = ink.noise;
-  apply_contrast_gain(ink, gain);
   set.params["density"]["darkest_ink"] = darkest;
   set.params["density"]["gain_used"] = gain;
+  apply_contrast_gain(ink, gain);
   ink.density.setTo(0.f, region == 0);  // nothing outside the flow regions is profiled
   prog.report("extract", 0.15);
   InkSegmentation seg = segment_ink(ink.density, ink.noise, o.segmentation);
