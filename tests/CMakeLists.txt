@@ -11,7 +11,8 @@ inkflow_add_test(core_tests
           core/animation/stroke_timeline_test.cpp core/animation/boat_wake_test.cpp
           core/animation/texture_flow_test.cpp core/transfer/poisson_blend_test.cpp core/transfer/stroke_transform_test.cpp core/transfer/group_fill_test.cpp core/transfer/group_transfer_test.cpp
           core/field/painterly_fields_test.cpp core/field/horn_schunck_test.cpp core/painterly/brush_strokes_test.cpp core/painterly/paint_regions_test.cpp core/painterly/density_control_test.cpp core/painterly/stroke_animation_test.cpp
-  DEPS inkflow::core opencv_imgproc opencv_imgcodecs opencv_photo opencv_video OpenImageIO::OpenImageIO)
+  DEPS inkflow::core opencv_imgproc opencv_imgcodecs opencv_photo opencv_video OpenImageIO::OpenImageIO
+  SHARDS 4 COST 30)
 
 # The hand-labelled real set (tests/data/real): a development tool that scores
 # extraction and water identification on it.
@@ -26,13 +27,15 @@ inkflow_add_test(stroke_extraction_tests
           stroke_extraction/ink_density_test.cpp stroke_extraction/wash_stroke_test.cpp
           stroke_extraction/field_scoring.cpp stroke_extraction/field_from_strokes_test.cpp
           stroke_extraction/project_sample_test.cpp stroke_extraction/water_strokes_test.cpp
-  DEPS inkflow::stroke_extraction inkflow_real_set opencv_imgproc)
+  DEPS inkflow::stroke_extraction inkflow_real_set opencv_imgproc
+  SHARDS 4 COST 30)
 
 inkflow_add_test(walkthrough_tests
   SOURCES walkthrough/headless_gl_test.cpp walkthrough/stroke_renderer_test.cpp walkthrough/object_mesh_test.cpp
           walkthrough/gltf_export_test.cpp walkthrough/gltf_import_test.cpp walkthrough/scene_builder_test.cpp
           walkthrough/screen_picking_test.cpp walkthrough/viewer_test.cpp walkthrough/camera_controller_test.cpp
-  DEPS inkflow::walkthrough OpenGL::OpenGL opencv_imgproc TinyGLTF::TinyGLTF glfw)
+  DEPS inkflow::walkthrough OpenGL::OpenGL opencv_imgproc TinyGLTF::TinyGLTF glfw
+  SHARDS 2 COST 10)
 # The viewer's window tests need a display: a virtual one where xvfb-run exists.
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
@@ -43,9 +46,12 @@ if(XVFB_RUN)
 endif()
 
 # The command line, run as a user would: exit codes, messages, no partial output.
-add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:inkflow>
-         ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 300)
+# In three parts that run side by side (one took 255 s under the sanitizers, near its timeout).
+foreach(part 1 2 3)
+  add_test(NAME cli.bad_input_${part} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh
+           $<TARGET_FILE:inkflow> ${PROJECT_SOURCE_DIR} ${part})
+  set_tests_properties(cli.bad_input_${part} PROPERTIES TIMEOUT 300 COST 90)
+endforeach()
 
 # Formatting: every C++ file matches the committed .clang-format.
 find_program(CLANG_FORMAT clang-format)
@@ -69,7 +75,8 @@ inkflow_add_test(app_tests
   SOURCES app/animate_test.cpp app/shot_test.cpp app/boat_test.cpp app/real_paintings_test.cpp
           app/cli_parsing_test.cpp app/options_doc_test.cpp app/video_test.cpp app/tour_test.cpp app/transfer_test.cpp app/paint_test.cpp app/paint_animation_test.cpp app/edit_test.cpp app/paint_edit_test.cpp
           stroke_extraction/extraction_scoring.cpp
-  DEPS inkflow::pipeline inkflow::cli inkflow_test_projects inkflow_real_set opencv_imgproc opencv_video opencv_imgcodecs opencv_photo)
+  DEPS inkflow::pipeline inkflow::cli inkflow_test_projects inkflow_real_set opencv_imgproc opencv_video opencv_imgcodecs opencv_photo
+  COST 20)
 
 # glTF: the Khronos validator (npm, tools/gltf_validator) must report 0 errors, 0 warnings.
 add_executable(write_test_glb walkthrough/write_test_glb.cpp)
@@ -89,7 +96,7 @@ target_link_libraries(image_compare PRIVATE inkflow::core opencv_imgproc)
 if(NODE)
   add_test(NAME web.exhibit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/web_test.sh $<TARGET_FILE:inkflow>
            $<TARGET_FILE:image_compare> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(web.exhibit PROPERTIES TIMEOUT 300)
+  set_tests_properties(web.exhibit PROPERTIES TIMEOUT 300 COST 50)
 endif()
 
 add_executable(real_score real/real_score_tool.cpp)
@@ -104,5 +111,5 @@ foreach(target project strokes polygons scribbles glb)
   add_test(NAME fuzz.${target}
            COMMAND inkflow_fuzz ${target} --corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
                    --seconds 20 --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/fuzz_findings)
-  set_tests_properties(fuzz.${target} PROPERTIES TIMEOUT 120)
+  set_tests_properties(fuzz.${target} PROPERTIES TIMEOUT 120 COST 21)
 endforeach()

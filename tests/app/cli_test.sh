@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
 # The inkflow command line as a user meets it: exit codes, one clear message,
-# and no partial output on bad input.   usage: cli_test.sh INKFLOW REPO_ROOT
+# and no partial output on bad input.   usage: cli_test.sh INKFLOW REPO_ROOT [PART]
+# PART (1, 2 or 3; all when left out) runs one third of the checks, after the
+# shared setup below, so ctest runs the thirds side by side (each command
+# takes a second or two under the sanitizers, most of it loading libraries).
 set -u
 bin=$1
+part=${3:-all}
+in_part() { [ "$part" = all ] || [ "$part" = "$1" ]; }
 tmp=$(mktemp -d)
 export INKFLOW_CACHE_DIR="$tmp/cache"  # the stage cache, fresh for this run
 trap 'rm -rf "$tmp"' EXIT
@@ -39,6 +44,24 @@ expect_absent() {
 }
 
 mkdir -p "$tmp/out"
+
+# Shared by the parts: a painting, its strokes, a project and a scene.
+expect 0 "synth" -- "$bin" synth -o "$tmp/p.png" --seed 3 --size 320x240 --strokes 12
+[ -s "$tmp/p.png" ] && [ -s "$tmp/p.png.truth.json" ] && [ -s "$tmp/p.png.obstacles.png" ] || { echo "FAIL: synth outputs missing"; fails=$((fails + 1)); }
+expect 0 "extract" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/ok.json" --png "$tmp/out/ok.png" --svg "$tmp/out/ok.svg"
+grep -q '"strokes"' "$tmp/out/ok.json" || { echo "FAIL: strokes.json lacks strokes"; fails=$((fails + 1)); }
+[ -s "$tmp/out/ok.png" ] && [ -s "$tmp/out/ok.svg" ] || { echo "FAIL: overlay or svg missing"; fails=$((fails + 1)); }
+expect 0 "init" -- "$bin" init "$tmp/p.png" --region 0,0,320,240 -o "$tmp/out/proj.json"
+grep -q '"inkflow_project"' "$tmp/out/proj.json" || { echo "FAIL: init wrote no project"; fails=$((fails + 1)); }
+# inkflow scene
+scene_proj() {  # $1: file, $2: the scene objects JSON
+  printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "regions": [[0, 120, 320, 120]],\n "scene": {"water_depth": 4, "objects": %s}\n}\n' "$2" >"$1"
+}
+scene_proj "$tmp/scene.json" '[{"name": "rock", "polygon": [[100, 40], [180, 40], [190, 100], [110, 110]], "depth": 50, "heights": [{"path": [[140, 70], [150, 75]], "height": 20}]}, {"name": "isle", "scribble": [[220, 60], [280, 60], [280, 110], [220, 110]], "depth": 30}]'
+expect 0 "scene" -- "$bin" scene "$tmp/scene.json" -o "$tmp/out/scene.glb"
+[ "$(head -c 4 "$tmp/out/scene.glb")" = "glTF" ] || { echo "FAIL: scene wrote no GLB"; fails=$((fails + 1)); }
+
+if in_part 1; then
 expect 0 "--version" -- "$bin" --version
 grep -q "inkflow" "$tmp/stdout" || { echo "FAIL: --version prints no name"; fails=$((fails + 1)); }
 expect 0 "extract --help" -- "$bin" extract --help
@@ -46,15 +69,10 @@ expect 0 "synth --help" -- "$bin" synth --help
 expect 2 "no subcommand" -- "$bin"
 expect 2 "unknown option" -- "$bin" extract x.png -o "$tmp/out/s.json" --bogus
 
-expect 0 "synth" -- "$bin" synth -o "$tmp/p.png" --seed 3 --size 320x240 --strokes 12
-[ -s "$tmp/p.png" ] && [ -s "$tmp/p.png.truth.json" ] && [ -s "$tmp/p.png.obstacles.png" ] || { echo "FAIL: synth outputs missing"; fails=$((fails + 1)); }
 expect 2 "synth nonsense size" -- "$bin" synth -o "$tmp/out/q.png" --size 10x10
 expect_msg "--size"
 expect_absent "$tmp/out/q.png" "$tmp/out/q.png.truth.json"
 
-expect 0 "extract" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/ok.json" --png "$tmp/out/ok.png" --svg "$tmp/out/ok.svg"
-grep -q '"strokes"' "$tmp/out/ok.json" || { echo "FAIL: strokes.json lacks strokes"; fails=$((fails + 1)); }
-[ -s "$tmp/out/ok.png" ] && [ -s "$tmp/out/ok.svg" ] || { echo "FAIL: overlay or svg missing"; fails=$((fails + 1)); }
 # One vocabulary: --region before the painting does not swallow it, and repeats.
 expect 0 "extract: water told along a direction" -- "$bin" extract "$tmp/p.png" --direction 1,0 -o "$tmp/out/dir.json"
 expect_quiet "extract --direction"
@@ -149,8 +167,6 @@ expect 2 "field: unwritable output" -- "$bin" field "$tmp/p.png" --region 0,0,32
 expect_msg "missing_dir"
 
 # inkflow init
-expect 0 "init" -- "$bin" init "$tmp/p.png" --region 0,0,320,240 -o "$tmp/out/proj.json"
-grep -q '"inkflow_project"' "$tmp/out/proj.json" || { echo "FAIL: init wrote no project"; fails=$((fails + 1)); }
 expect 2 "init: missing painting" -- "$bin" init "$tmp/nope.png" -o "$tmp/out/pa.json"
 expect_msg "nope.png"
 expect_absent "$tmp/out/pa.json"
@@ -294,6 +310,9 @@ expect 2 "animate: nonsense texture mode" -- "$bin" animate "$tmp/badtex.json" -
 expect_msg "line 4: animation/texture/mode"
 expect_absent "$tmp/out/t.mp4"
 
+fi
+
+if in_part 2; then
 # inkflow animate
 mkdir -p "$tmp/frames"
 expect 0 "animate" -- "$bin" animate "$tmp/out/proj.json" -o "$tmp/out/a.mp4" --seconds 1 --fps 10 --frames "$tmp/frames"
@@ -363,13 +382,6 @@ expect 2 "animate: a moving object whose path has no length" -- "$bin" animate "
 expect_msg "path has no length"
 expect_absent "$tmp/out/i.mp4"
 
-# inkflow scene
-scene_proj() {  # $1: file, $2: the scene objects JSON
-  printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "regions": [[0, 120, 320, 120]],\n "scene": {"water_depth": 4, "objects": %s}\n}\n' "$2" >"$1"
-}
-scene_proj "$tmp/scene.json" '[{"name": "rock", "polygon": [[100, 40], [180, 40], [190, 100], [110, 110]], "depth": 50, "heights": [{"path": [[140, 70], [150, 75]], "height": 20}]}, {"name": "isle", "scribble": [[220, 60], [280, 60], [280, 110], [220, 110]], "depth": 30}]'
-expect 0 "scene" -- "$bin" scene "$tmp/scene.json" -o "$tmp/out/scene.glb"
-[ "$(head -c 4 "$tmp/out/scene.glb")" = "glTF" ] || { echo "FAIL: scene wrote no GLB"; fails=$((fails + 1)); }
 # The stage cache: a second shot reads what the first stored; --no-cache stores nothing.
 rm -rf "$tmp/cache"
 expect 0 "shot: first (fills the cache)" -- "$bin" shot "$tmp/scene.json" --size 160x90 -o "$tmp/out/c1.png"
@@ -471,6 +483,9 @@ expect 2 "paint: a mask sequence of another length" -- "$bin" paint "$tmp/p.png"
 expect_msg "sequence of 2"
 expect_absent "$tmp/out/seqbad.mp4"
 
+fi
+
+if in_part 3; then
 # inkflow web: bad input leaves no folder behind
 mkdir -p "$tmp/out/full_exhibit" && echo x >"$tmp/out/full_exhibit/keep.txt"
 expect 2 "web: the exhibit folder is not empty" -- "$bin" web "$tmp/scene.json" -o "$tmp/out/full_exhibit"
@@ -665,5 +680,7 @@ expect 2 "animate: a number that overflows a double" -- "$bin" animate "$tmp/ove
 expect_msg "overflow.json: line 3: a number out of range (1e999)"
 expect_absent "$tmp/out/ov.mp4"
 
-echo "cli: $pass passed, $fails failed"
+fi
+
+echo "cli (part $part): $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
