@@ -67,6 +67,31 @@ std::unique_ptr<pipeline::AnimationScene> prepare(const test::RealPainting& r,
   return pipeline::prepare_animation(q, file, std::nullopt, 1u, np);
 }
 
+/// REAL_OFF_DEBUG: where the moving ink lies, on and off the labelled
+/// water, per moving stroke and for the texture (with REAL_DUMP, their masks).
+void print_off_water_by_stroke(const test::RealPainting& r, const pipeline::AnimationScene& sc) {
+  const char* dump = std::getenv("REAL_DUMP");
+  const auto save = [&](const std::string& what, const cv::Mat& m) {
+    if (dump) write_image(std::string(dump) + "/" + r.name + "_" + what + ".png", m);
+  };
+  if (sc.texture) {
+    const cv::Mat tex = sc.moving & ~(sc.ink_share > 0);
+    save("texture", tex);
+    save("sceneink", sc.ink);
+    std::printf("  texture: off %.0f on %.0f\n", test::ink_over(r.ink, r.land & tex),
+                test::ink_over(r.ink, r.water & tex));
+  }
+  for (std::size_t k = 0; k < sc.strokes.strokes.size(); ++k) {
+    if (!sc.timeline->animated(static_cast<int>(k))) continue;
+    const cv::Mat m = (mesh_coverage({sc.ribbons[k]}, sc.moving.size()) > 0) & sc.moving;
+    save("stroke" + std::to_string(k), m);
+    const cv::Rect b = cv::boundingRect(m);
+    std::printf("  stroke %zu: off %.0f on %.0f, box %d,%d %dx%d\n", k,
+                test::ink_over(r.ink, m & r.land), test::ink_over(r.ink, m & r.water), b.x, b.y,
+                b.width, b.height);
+  }
+}
+
 class RealPaintings : public testing::TestWithParam<std::string> {};
 
 TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
@@ -89,28 +114,7 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
       scene->texture ? "moves" : "still",
       scene->strokes.params.value("/density/darkest_ink"_json_pointer, 0.0),
       scene->strokes.params.value("/density/noise"_json_pointer, 0.0));
-  if (std::getenv("REAL_OFF_DEBUG")) {  // where the ink off the water moves: by stroke, texture
-    const cv::Mat tex = scene->texture ? moving & ~(scene->ink_share > 0) : cv::Mat();
-    const auto ink_in = [&](const cv::Mat& mask) {
-      cv::Mat f;
-      mask.convertTo(f, CV_32F, 1 / 255.0);
-      return cv::sum(r.ink.mul(f))[0];
-    };
-    if (const char* dump = std::getenv("REAL_DUMP"); dump && !tex.empty())
-      write_image(std::string(dump) + "/" + r.name + "_texture.png", tex),
-          write_image(std::string(dump) + "/" + r.name + "_sceneink.png", scene->ink);
-    if (!tex.empty())
-      std::printf("  texture: off %.0f on %.0f\n", ink_in(r.land & tex), ink_in(r.water & tex));
-    for (std::size_t k = 0; k < scene->strokes.strokes.size(); ++k) {
-      if (!scene->timeline->animated(static_cast<int>(k))) continue;
-      const cv::Mat m = (mesh_coverage({scene->ribbons[k]}, moving.size()) > 0) & moving;
-      const cv::Rect b = cv::boundingRect(m);
-      if (const char* dump = std::getenv("REAL_DUMP"))
-        write_image(std::string(dump) + "/" + r.name + "_stroke" + std::to_string(k) + ".png", m);
-      std::printf("  stroke %zu: off %.0f on %.0f, box %d,%d %dx%d\n", k, ink_in(m & r.land),
-                  ink_in(m & r.water), b.x, b.y, b.width, b.height);
-    }
-  }
+  if (std::getenv("REAL_OFF_DEBUG")) print_off_water_by_stroke(r, *scene);
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
   // regress: off the water 0.081 (Lan Ying: wash bands running past the

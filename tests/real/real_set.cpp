@@ -217,14 +217,11 @@ std::string write_real_project(const RealPainting& r, const std::string& tag,
   return file;
 }
 
-namespace {
-/// Sum of ink over the non-zero pixels of mask.
 double ink_over(const cv::Mat& ink, const cv::Mat& mask) {
   cv::Mat m;
   cv::Mat(mask != 0).convertTo(m, CV_32F, 1.0 / 255);
   return cv::sum(ink.mul(m))[0];
 }
-}  // namespace
 
 RealScore score_moving_ink(const RealPainting& p, const cv::Mat& moving) {
   INKFLOW_CHECK(moving.type() == CV_8UC1 && moving.size() == p.painting.size());

@@ -92,6 +92,8 @@ struct RealScore {
   double water_ink = 0;              ///< ink weight of the labelled water
   double water_moving_fraction = 0;  ///< moving water ink / water ink (0 when no water ink)
 };
+/// Sum of ink (RealPainting::ink, CV_32F) over the non-zero pixels of mask (CV_8UC1, its size).
+double ink_over(const cv::Mat& ink, const cv::Mat& mask);
 RealScore score_moving_ink(const RealPainting& p, const cv::Mat& moving);
 
 }  // namespace inkflow::test
