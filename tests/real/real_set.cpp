@@ -161,7 +161,7 @@ void relevel(RealPainting& p, double offset, double gain, double gamma) {
   cv::Mat f;
   p.painting.convertTo(f, CV_32F, 1.0 / 255);
   if (gamma != 1.0) cv::pow(f, gamma, f);
-  f = f * gain + offset;
+  f.convertTo(f, -1, gain, offset);  // every channel (a MatExpr warns on 3 channels)
   f.convertTo(p.painting, CV_8U, 255.0);
 }
 
