@@ -150,6 +150,8 @@ Command add_init_command(CLI::App& app) {
               << (p.strokes.empty() ? "" : ", strokes cached in " + p.strokes)
               << "): " << w.water_strokes << " water strokes of " << w.strokes.strokes.size()
               << "\n";
+    if (const std::string still = still_reasons_line(w.still_reasons); !still.empty())
+      std::cout << still << "\n";
     if (const double gain = w.strokes.params.value("/density/gain_used"_json_pointer, 1.0);
         gain > 1.001) {
       char line[256];

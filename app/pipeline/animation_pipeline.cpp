@@ -1,6 +1,8 @@
 #include "app/pipeline/animation_pipeline.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
@@ -141,7 +143,31 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
                              id.net_near_strokes >= water_options.net_near_min;
   out.lines = id.lines;
   for (const auto& s : out.strokes.strokes) out.water_strokes += s.water;
+  if (!cached) {
+    std::map<std::string, int> count;
+    for (const WaterStrokeFeatures& f : id.features)
+      if (!f.water && !f.reason.empty()) ++count[f.reason];
+    out.still_reasons.assign(count.begin(), count.end());
+    std::stable_sort(out.still_reasons.begin(), out.still_reasons.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+  }
   return out;
+}
+
+std::string still_reasons_line(const std::vector<std::pair<std::string, int>>& reasons,
+                               std::size_t most) {
+  if (reasons.empty()) return "";
+  std::string line = "still:";
+  int other = 0;
+  for (std::size_t k = 0; k < reasons.size(); ++k) {
+    if (k >= most) {
+      other += reasons[k].second;
+      continue;
+    }
+    line += (k ? ", " : " ") + std::to_string(reasons[k].second) + " " + reasons[k].first;
+  }
+  if (other > 0) line += ", " + std::to_string(other) + " other";
+  return line;
 }
 
 bool water_is_inked(const cv::Mat& water, const cv::Mat& ink) {

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/animation/boat_wake.h"
@@ -78,6 +79,10 @@ struct StrokeWater {
   /// water's mean being under net_structure (a wide sky joined to the lake:
   /// extraction.water.net_near_min).
   bool painted_near_strokes = false;
+  /// Why the strokes that are not water stay still
+  /// (WaterStrokeFeatures::reason) and how many give each reason, most first;
+  /// empty when the strokes come from a cached file (its flags stand).
+  std::vector<std::pair<std::string, int>> still_reasons;
 };
 StrokeWater strokes_and_water(const Project& project, const std::string& project_path,
                               const cv::Mat& painting, const FlowRegions& regions,
@@ -115,6 +120,12 @@ std::string no_water_strokes_line(const cv::Mat& painting, const cv::Mat& water,
                                   const Vec2& given, const Vec2& used, const Vec2& lines,
                                   bool perpendicular, const TextureFlowOptions& texture,
                                   double min_deg, bool identified_painted);
+
+/// The line init prints on why the other strokes stay still: "still: 40 off
+/// the water, 12 short, ..." (StrokeWater::still_reasons, at most `most`
+/// reasons, the rest counted as "other"); "" when there are none.
+std::string still_reasons_line(const std::vector<std::pair<std::string, int>>& reasons,
+                               std::size_t most = 5);
 
 /// Everything the frames of one project need.
 struct AnimationScene {
