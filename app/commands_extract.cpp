@@ -130,6 +130,8 @@ Command add_extract_command(CLI::App& app) {
               << " water, " << set.strokes.size() - id.water_strokes << " still) and "
               << set.obstacles.size() << " obstacle candidates from " << a->painting << " -> "
               << a->out << "\n";
+    if (const std::string still = still_reasons_line(still_reasons(id)); !still.empty())
+      std::cout << still << "\n";
     if (const std::string note = direction_note(direction, id.direction); !note.empty())
       std::cout << note << "\n";
     if (id.water_strokes == 0)

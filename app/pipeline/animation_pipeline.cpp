@@ -143,14 +143,17 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
                              id.net_near_strokes >= water_options.net_near_min;
   out.lines = id.lines;
   for (const auto& s : out.strokes.strokes) out.water_strokes += s.water;
-  if (!cached) {
-    std::map<std::string, int> count;
-    for (const WaterStrokeFeatures& f : id.features)
-      if (!f.water && !f.reason.empty()) ++count[f.reason];
-    out.still_reasons.assign(count.begin(), count.end());
-    std::stable_sort(out.still_reasons.begin(), out.still_reasons.end(),
-                     [](const auto& a, const auto& b) { return a.second > b.second; });
-  }
+  if (!cached) out.still_reasons = still_reasons(id);
+  return out;
+}
+
+std::vector<std::pair<std::string, int>> still_reasons(const WaterIdentification& id) {
+  std::map<std::string, int> count;
+  for (const WaterStrokeFeatures& f : id.features)
+    if (!f.water && !f.reason.empty()) ++count[f.reason];
+  std::vector<std::pair<std::string, int>> out(count.begin(), count.end());
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
   return out;
 }
 

@@ -23,6 +23,7 @@
 #include "core/project.h"
 #include "core/stroke.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "stroke_extraction/water_strokes.h"
 #include "walkthrough/scene_builder.h"
 
 namespace inkflow::pipeline {
@@ -121,7 +122,11 @@ std::string no_water_strokes_line(const cv::Mat& painting, const cv::Mat& water,
                                   bool perpendicular, const TextureFlowOptions& texture,
                                   double min_deg, bool identified_painted);
 
-/// The line init prints on why the other strokes stay still: "still: 40 off
+/// Why the strokes that are not water stay still (WaterStrokeFeatures::reason)
+/// and how many give each reason, most first.
+std::vector<std::pair<std::string, int>> still_reasons(const WaterIdentification& id);
+
+/// The line init and extract print on why the other strokes stay still: "still: 40 off
 /// the water, 12 short, ..." (StrokeWater::still_reasons, at most `most`
 /// reasons, the rest counted as "other"); "" when there are none.
 std::string still_reasons_line(const std::vector<std::pair<std::string, int>>& reasons,

@@ -50,14 +50,18 @@ expect 0 "synth" -- "$bin" synth -o "$tmp/p.png" --seed 3 --size 320x240 --strok
 [ -s "$tmp/p.png" ] && [ -s "$tmp/p.png.truth.json" ] && [ -s "$tmp/p.png.obstacles.png" ] || { echo "FAIL: synth outputs missing"; fails=$((fails + 1)); }
 expect 0 "extract" -- "$bin" extract "$tmp/p.png" -o "$tmp/out/ok.json" --png "$tmp/out/ok.png" --svg "$tmp/out/ok.svg"
 grep -q '"strokes"' "$tmp/out/ok.json" || { echo "FAIL: strokes.json lacks strokes"; fails=$((fails + 1)); }
+# The reasons extract gives for the still strokes add up to its count of them.
+still_sum() {  # $1: a command's stdout; prints the sum of the counts on its "still: " line
+  awk '/^still: /{sub(/^still: /, ""); n = split($0, part, ", "); for (i = 1; i <= n; i++) { split(part[i], f, " "); s += f[1] } } END { print s + 0 }' "$1"
+}
+still=$(sed -n 's/.* water, \([0-9]*\) still).*/\1/p' "$tmp/stdout")
+[ -n "$still" ] && [ "$still" -gt 0 ] && [ "$(still_sum "$tmp/stdout")" = "$still" ] || { echo "FAIL: extract's still reasons do not add up to its $still still strokes"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
 [ -s "$tmp/out/ok.png" ] && [ -s "$tmp/out/ok.svg" ] || { echo "FAIL: overlay or svg missing"; fails=$((fails + 1)); }
 expect 0 "init" -- "$bin" init "$tmp/p.png" --region 0,0,320,240 -o "$tmp/out/proj.json"
 grep -q '"inkflow_project"' "$tmp/out/proj.json" || { echo "FAIL: init wrote no project"; fails=$((fails + 1)); }
 # init says why the other strokes stay still, and its counts add up to the strokes it found.
-counts=$(awk '/ water strokes of /{w = $(NF - 4); t = $NF}
-  /^still: /{sub(/^still: /, ""); n = split($0, part, ", "); for (i = 1; i <= n; i++) { split(part[i], f, " "); s += f[1] } }
-  END { print w + s, t }' "$tmp/stdout")
-[ -n "$counts" ] && [ "${counts% *}" = "${counts#* }" ] && grep -q "^still: [1-9]" "$tmp/stdout" || { echo "FAIL: init's still reasons do not add up to its strokes ($counts)"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
+counts=$(awk '/ water strokes of /{print $(NF - 4), $NF}' "$tmp/stdout")
+[ -n "$counts" ] && [ $((${counts% *} + $(still_sum "$tmp/stdout"))) = "${counts#* }" ] && grep -q "^still: [1-9]" "$tmp/stdout" || { echo "FAIL: init's still reasons do not add up to its strokes ($counts)"; sed 's/^/  | /' "$tmp/stdout"; fails=$((fails + 1)); }
 # inkflow scene
 scene_proj() {  # $1: file, $2: the scene objects JSON
   printf '{\n "inkflow_project": 1,\n "painting": "p.png",\n "regions": [[0, 120, 320, 120]],\n "scene": {"water_depth": 4, "objects": %s}\n}\n' "$2" >"$1"
