@@ -16,6 +16,7 @@
 #include "core/project.h"
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "stroke_extraction/water_strokes.h"
 #include "tests/core/animation/pop_check.h"
 #include "tests/fixtures/synthetic_project.h"
 
@@ -159,6 +160,30 @@ TEST(Animate, LoopLeadsBackIntoTheFirstFrame) {
   EXPECT_LE(jump, worst + 1e-9);
   EXPECT_LE(again, 0.01);
   EXPECT_LE(mad(frames[0], sc.painting, sc.region), 4.0);
+}
+
+// init and extract say why the other strokes stay still: a long lone line is
+// isolated, the dash beside it is backed only by that line; each reason is
+// counted once, most first, and past `most` reasons the rest are "other".
+TEST(StillReasons, EachReasonCountedMostFirst) {
+  cv::Mat img(320, 700, CV_8UC3, cv::Scalar(205, 222, 232));
+  cv::line(img, {80, 160}, {620, 160}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  cv::line(img, {300, 176}, {360, 176}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  const cv::Mat region(img.size(), CV_8U, cv::Scalar(255));
+  StrokeSet set = extract_strokes(img, {}, {});
+  ASSERT_EQ(set.strokes.size(), 2u);
+  const WaterIdentification id = identify_water_strokes(img, region, set, {1, 0}, false);
+  const auto reasons = pipeline::still_reasons(id);
+  ASSERT_EQ(reasons.size(), 2u);
+  EXPECT_EQ(reasons[0].second + reasons[1].second, 2);
+  EXPECT_EQ(pipeline::still_reasons_line(reasons).rfind("still: 1 ", 0), 0u);
+  EXPECT_EQ(pipeline::still_reasons_line({}), "");
+  const std::vector<std::pair<std::string, int>> many = {
+      {"off the water", 9},  {"short", 5},      {"curled", 3},
+      {"isolated", 2},       {"in clutter", 2}, {"a shore (land on one side)", 1},
+      {"across the flow", 1}};
+  EXPECT_EQ(pipeline::still_reasons_line(many, 3),
+            "still: 9 off the water, 5 short, 3 curled, 6 other");
 }
 
 }  // namespace
