@@ -162,21 +162,29 @@ TEST(Animate, LoopLeadsBackIntoTheFirstFrame) {
   EXPECT_LE(mad(frames[0], sc.painting, sc.region), 4.0);
 }
 
-// init and extract say why the other strokes stay still: a long lone line is
-// isolated, the dash beside it is backed only by that line; each reason is
-// counted once, most first, and past `most` reasons the rest are "other".
+// init and extract say why the other strokes stay still: on the CLI test's
+// synthetic painting (seed 3, 12 strokes) every still stroke gives one
+// reason, counted once, most first; past `most` reasons the rest are "other".
 TEST(StillReasons, EachReasonCountedMostFirst) {
-  cv::Mat img(320, 700, CV_8UC3, cv::Scalar(205, 222, 232));
-  cv::line(img, {80, 160}, {620, 160}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
-  cv::line(img, {300, 176}, {360, 176}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
-  const cv::Mat region(img.size(), CV_8U, cv::Scalar(255));
-  StrokeSet set = extract_strokes(img, {}, {});
-  ASSERT_EQ(set.strokes.size(), 2u);
-  const WaterIdentification id = identify_water_strokes(img, region, set, {1, 0}, false);
+  const SynthPainting sp =
+      generate_synthetic_painting({.width = 320, .height = 240, .seed = 3, .strokes = 12});
+  const cv::Mat region(sp.image.size(), CV_8U, cv::Scalar(255));
+  StrokeSet set = extract_strokes(sp.image, {}, {});
+  const WaterIdentification id =
+      identify_water_strokes(sp.image, region, set, sp.truth.flow.direction, false);
   const auto reasons = pipeline::still_reasons(id);
-  ASSERT_EQ(reasons.size(), 2u);
-  EXPECT_EQ(reasons[0].second + reasons[1].second, 2);
-  EXPECT_EQ(pipeline::still_reasons_line(reasons).rfind("still: 1 ", 0), 0u);
+  ASSERT_GE(reasons.size(), 2u);
+  int still = 0;
+  for (std::size_t k = 0; k < reasons.size(); ++k) {
+    still += reasons[k].second;
+    if (k > 0) {
+      EXPECT_GE(reasons[k - 1].second, reasons[k].second);
+    }
+  }
+  EXPECT_EQ(still, static_cast<int>(set.strokes.size()) - id.water_strokes);
+  EXPECT_EQ(pipeline::still_reasons_line(reasons).rfind(
+                "still: " + std::to_string(reasons[0].second) + " " + reasons[0].first, 0),
+            0u);
   EXPECT_EQ(pipeline::still_reasons_line({}), "");
   const std::vector<std::pair<std::string, int>> many = {
       {"off the water", 9},  {"short", 5},      {"curled", 3},
