@@ -150,7 +150,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
 std::vector<std::pair<std::string, int>> still_reasons(const WaterIdentification& id) {
   std::map<std::string, int> count;
   for (const WaterStrokeFeatures& f : id.features)
-    if (!f.water && !f.reason.empty()) ++count[f.reason];
+    if (!f.reason.empty()) ++count[f.reason];  // (a stroke is water when it has none)
   std::vector<std::pair<std::string, int>> out(count.begin(), count.end());
   std::stable_sort(out.begin(), out.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });
