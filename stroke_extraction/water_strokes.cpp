@@ -19,6 +19,54 @@ namespace inkflow {
 
 namespace {
 
+/// Families of strokes: union-find over their indices.
+struct Families {
+  std::vector<int> parent;
+  explicit Families(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int root(int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  }
+  void join(int a, int b) { parent[root(a)] = root(b); }
+};
+
+/// Islands in the water for the boat rule (WaterStrokeOptions::boat_max_family):
+/// the pieces of land (region & ~water) that touch neither the region's edge
+/// nor an ink mass, are smaller than a disc of radius px and stand across the
+/// flow t (extent across at least across_ratio times the extent along).
+/// All masks CV_8UC1 of one size; returns 255 = island.
+cv::Mat water_islands(const cv::Mat& region, const cv::Mat& water, const cv::Mat& masses,
+                      const Vec2& t, double radius, double across_ratio) {
+  const cv::Mat land = region & ~water;
+  cv::Mat edge;  // the region's edge: outside it, grown by a pixel, and the crop's border
+  cv::dilate(~region, edge, cv::Mat(), {-1, -1}, 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  edge |= masses;
+  cv::Mat labels, stats, centroids;
+  const int nl = cv::connectedComponentsWithStats(land, labels, stats, centroids, 8, CV_32S);
+  const Vec2 nrm = perp(t);
+  std::vector<double> lo_t(nl, 1e30), hi_t(nl, -1e30), lo_n(nl, 1e30), hi_n(nl, -1e30);
+  std::vector<uchar> keep(nl, 1);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) {
+      const int l = labels.at<int>(y, x);
+      if (l == 0) continue;
+      if (edge.at<uchar>(y, x)) keep[l] = 0;
+      const double a = x * t.x + y * t.y, b = x * nrm.x + y * nrm.y;
+      lo_t[l] = std::min(lo_t[l], a), hi_t[l] = std::max(hi_t[l], a);
+      lo_n[l] = std::min(lo_n[l], b), hi_n[l] = std::max(hi_n[l], b);
+    }
+  const double max_area = M_PI * radius * radius;
+  for (int l = 1; l < nl; ++l)
+    keep[l] = keep[l] && stats.at<int>(l, cv::CC_STAT_AREA) < max_area &&
+              hi_n[l] - lo_n[l] + 1 >= across_ratio * (hi_t[l] - lo_t[l] + 1);
+  keep[0] = 0;
+  cv::Mat islands(land.size(), CV_8U, cv::Scalar(0));
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x)
+      if (keep[labels.at<int>(y, x)]) islands.at<uchar>(y, x) = 255;
+  return islands;
+}
+
 struct Sampled {
   Polyline points;
   std::vector<Vec2> tangents;
@@ -502,6 +550,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       if (out.features[k].reason.empty() && !rings.ring[k] && mates[k] == 0)
         out.features[k].reason = "isolated (its family is not water)";
   }
+  auto water_now = [&](int k) { return out.features[k].reason.empty(); };
   // Water left blank takes no families from the land (blank_min_family):
   // the families are the water strokes linked by backing (union-find).
   {
@@ -546,15 +595,10 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     out.painted =
         inked && !strata && (net.mean >= o.net_structure || out.net_near_strokes >= o.net_near_min);
     if (!out.painted && std::max(o.blank_min_family, o.blank_min_rings) > 1) {
-      std::vector<int> parent(n);
-      std::iota(parent.begin(), parent.end(), 0);
-      auto root = [&](int a) {
-        while (parent[a] != a) a = parent[a] = parent[parent[a]];
-        return a;
-      };
-      auto water_now = [&](int k) { return out.features[k].reason.empty(); };
+      Families fam(n);
+      auto root = [&](int a) { return fam.root(a); };
       for (const auto& [a, b] : backing)
-        if (water_now(a) && water_now(b)) parent[root(a)] = root(b);
+        if (water_now(a) && water_now(b)) fam.join(a, b);
       std::vector<int> first_ring;  // a whirl's rings are one family
       for (std::size_t k = 0; k < n; ++k) {
         const int w = rings.whirl[k];
@@ -563,7 +607,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
         if (first_ring[w] < 0)
           first_ring[w] = static_cast<int>(k);
         else
-          parent[root(static_cast<int>(k))] = root(first_ring[w]);
+          fam.join(static_cast<int>(k), first_ring[w]);
       }
       // Its size, and whether a line of it reaches the land (a sandbar's or
       // bank's edge runs on into it): the region's ground that is not water,
@@ -588,6 +632,34 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
                           : ashore[r] && size[r] < o.blank_min_family)
           out.features[k].reason = rings.ring[k] ? "a whirl of too few rings on water left blank"
                                                  : "a family reaching the land on water left blank";
+      }
+    }
+  }
+  // A boat's lines are no ripples (boat_max_family): a small family that
+  // reaches an island in the water (a boat's cabin or figures).
+  if (o.boat_max_family > 0) {
+    const Vec2 t = normalized(perpendicular ? perp(direction) : direction);
+    cv::Mat islands = water_islands(reg, water, masses, t, o.boat_island_radius, o.object_across);
+    if (cv::countNonZero(islands) > 0) {
+      cv::Mat island_distance;
+      cv::distanceTransform(~islands, island_distance, cv::DIST_L2, cv::DIST_MASK_5);
+      Families fam(n);
+      for (const auto& [a, b] : backing)
+        if (water_now(a) && water_now(b)) fam.join(a, b);
+      std::vector<int> size(n, 0);
+      std::vector<char> reaches(n, 0);
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!water_now(static_cast<int>(k)) || rings.ring[k]) continue;
+        const int r = fam.root(static_cast<int>(k));
+        ++size[r];
+        for (const Vec2& p : samples[k].points)
+          if (at_clamped<float>(island_distance, p) <= o.boat_reach) reaches[r] = 1;
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!water_now(static_cast<int>(k)) || rings.ring[k]) continue;
+        const int r = fam.root(static_cast<int>(k));
+        if (reaches[r] && size[r] <= o.boat_max_family)
+          out.features[k].reason = "a boat's lines (a small family reaching an island)";
       }
     }
   }

@@ -132,6 +132,23 @@ struct WaterStrokeOptions {
   /// than trim_min_length px are left on. trim_margin < 0 = no cutting.
   double trim_margin = 4.0;
   double trim_min_length = 10.0;
+  /// A boat's lines are no ripples: a family of at most boat_max_family water
+  /// strokes (those linked by backing, as for blank_min_family) one of whose
+  /// skeletons comes within boat_reach px of an island stays still. An island
+  /// is land inside the water: a piece of the region's ground that is not
+  /// water, touches neither the region's edge nor an ink mass (a rock), is
+  /// smaller than a disc of boat_island_radius px and stands across the flow
+  /// (its extent across it at least object_across times its extent along it):
+  /// a boat's cabin, its figures and their poles, which the rough-ink test
+  /// takes out of the water. A hull drawn along the flow in two or three
+  /// pieces backs itself as a family: on Wang Ximeng's lake its three pieces
+  /// (234 units of ink, all of it off the water) were the only moving strokes.
+  /// A painted lake's ripples form larger families, and ripples pass a rock
+  /// (an ink mass) or run beside a wavy line the rough-ink test cut out (an
+  /// island along the flow). 0 = off.
+  int boat_max_family = 3;
+  double boat_island_radius = 24.0;
+  double boat_reach = 2.0;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -188,6 +205,18 @@ struct WaterStrokeOptions {
        "stays still (< 0 = never)"});
     v("trim_min_length", trim_min_length,
       {"px", Range::at_least(0), "shorter ends out of the water are left on"});
+    v("boat_max_family", boat_max_family,
+      {"", Range::at_least(0),
+       "a family of at most this many water strokes that reaches an island (a boat's cabin or "
+       "figures) is a boat's lines and stays still (0 = off)"});
+    v("boat_island_radius", boat_island_radius,
+      {"px", Range::between(0, 1000),
+       "islands: land inside the water smaller than a disc of this radius, standing across the "
+       "flow, no ink mass"});
+    v("boat_reach", boat_reach,
+      {"px", Range::at_least(0),
+       "a family reaches an island when a point of its skeletons lies "
+       "this near it"});
     v("min_direction_correction", min_direction_correction,
       {"deg", Range::between(0, 90),
        "the painted lines' mean orientation replaces the given direction when they differ by "

@@ -118,9 +118,10 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
   // regress: off the water 0.081 (Lan Ying: wash bands running past the
-  // drawn water) and 0.048 (Wang Ximeng: a boat's hull, a spit's strata);
-  // painted water moving 0.690 and 0.700.
-  EXPECT_LE(s.off_water_fraction, 0.09) << r.name;
+  // drawn water) and 0.036 (Wang Ximeng: a spit's strata; 0.048 until its
+  // boat's hull stayed, extraction.water.boat_max_family); painted water
+  // moving 0.690 and 0.700.
+  EXPECT_LE(s.off_water_fraction, r.name == "wangximeng_lake" ? 0.045 : 0.09) << r.name;
   if (!r.water_strokes.empty()) {
     const double by_strokes = test::traced_strokes_moving(r, scene->ink_share > 0);
     const double all = test::traced_strokes_moving(r, moving);
@@ -267,7 +268,8 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
 // A user's rectangle is rough. 20 px tighter all round, the painted lakes
 // still move: Wang Ximeng's faint ripple net by its own structure along the
 // flow (animation.texture.net_structure), not by the few strokes found
-// inside (2 there, both off the water; before the net test nothing moved).
+// inside (2 there, both off the water, until they were told as a boat's
+// hull; before the net test nothing moved).
 TEST(RealPaintingsTighter, ThePaintedLakesStillMove) {
   for (const std::string name : {"lanying_lake", "wangximeng_lake"}) {
     test::RealPainting r = test::load_real_painting(name);

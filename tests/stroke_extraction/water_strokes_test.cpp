@@ -200,6 +200,33 @@ TEST(WaterStrokes, ADirectionBeyondReachStillNamesThePaintedLines) {
   }
 }
 
+/// Skeleton length of the strokes whose mean point lies inside a box and of
+/// the rest, and how much of each is water; prints each stroke inside.
+struct InsideOutside {
+  double in = 0, in_water = 0, out = 0, out_water = 0;
+  double in_share() const { return in > 0 ? in_water / in : 0; }
+  double out_share() const { return out > 0 ? out_water / out : 0; }
+};
+
+InsideOutside water_inside(const StrokeSet& set, const WaterIdentification& id, const cv::Rect& box,
+                           const char* what) {
+  InsideOutside r;
+  for (std::size_t k = 0; k < set.strokes.size(); ++k) {
+    const SkeletalStroke& s = set.strokes[k];
+    Vec2 c;
+    for (const Vec2& v : s.skeleton) c += v;
+    c = c / static_cast<double>(s.skeleton.size());
+    const bool inside = box.contains(cv::Point(cvRound(c.x), cvRound(c.y)));
+    (inside ? r.in : r.out) += s.length;
+    if (s.water) (inside ? r.in_water : r.out_water) += s.length;
+    if (inside)
+      std::printf("  %s at %.0f,%.0f: side contrast %.1f, family %.2f, sides %.2f -> %s\n", what,
+                  c.x, c.y, id.features[k].side_contrast, id.features[k].family,
+                  id.features[k].sides, s.water ? "water" : id.features[k].reason.c_str());
+  }
+  return r;
+}
+
 /// A lake of near-parallel ripple lines with a spit lying in it along the
 /// flow: a band of pale green sand (its chromaticity within the water mask's
 /// colour threshold, 15 delta E from the paper) outlined above and below by
@@ -237,26 +264,13 @@ TEST(WaterStrokes, TheOutlinesOfASpitStayWhileTheRipplesRoundItMove) {
     WaterStrokeOptions o;
     o.max_side_contrast = max_side_contrast;
     const WaterIdentification id = identify_water_strokes(h.image, region, set, {1, 0}, false, o);
-    double ripples = 0, ripples_water = 0, spit = 0, spit_water = 0;
-    for (std::size_t k = 0; k < set.strokes.size(); ++k) {
-      const SkeletalStroke& s = set.strokes[k];
-      Vec2 c;
-      for (const Vec2& v : s.skeleton) c += v;
-      c = c / static_cast<double>(s.skeleton.size());
-      const bool on_spit = outlines.contains(cv::Point(cvRound(c.x), cvRound(c.y)));
-      (on_spit ? spit : ripples) += s.length;
-      if (s.water) (on_spit ? spit_water : ripples_water) += s.length;
-      if (on_spit)
-        std::printf("  spit outline at y %.0f: side contrast %.1f, family %.2f, sides %.2f -> %s\n",
-                    c.y, id.features[k].side_contrast, id.features[k].family, id.features[k].sides,
-                    s.water ? "water" : id.features[k].reason.c_str());
-    }
+    const InsideOutside w = water_inside(set, id, outlines, "spit outline");
     std::printf(
         "max_side_contrast %.0f: ripples %.0f of %.0f px water, spit outlines %.0f of %.0f\n",
-        max_side_contrast, ripples_water, ripples, spit_water, spit);
-    EXPECT_GT(ripples, 5000);
-    EXPECT_GT(spit, 400);
-    return std::pair{ripples > 0 ? ripples_water / ripples : 0, spit > 0 ? spit_water / spit : 0};
+        max_side_contrast, w.out_water, w.out, w.in_water, w.in);
+    EXPECT_GT(w.out, 5000);
+    EXPECT_GT(w.in, 400);
+    return std::pair{w.out_share(), w.in_share()};
   };
   const auto [ripples, spit] = score(WaterStrokeOptions{}.max_side_contrast);
   EXPECT_GE(ripples, 0.9);
@@ -655,6 +669,72 @@ TEST(WaterStrokes, StrataOnWaterToldPaintedStayStill) {
     EXPECT_EQ(id.water_strokes, c.water)
         << c.strata.size() << " " << c.ripples << " " << c.strata_ink;
   }
+}
+
+/// A lake of ripple lines with a boat in a calm band across its middle: a
+/// hull drawn along the flow in three staggered pieces (each backing the
+/// next, like Wang Ximeng's largest boat) and a figure standing at its stern,
+/// a compact blob of ink the water mask cuts out as an object.
+struct BoatInALake {
+  cv::Mat image;
+  cv::Rect boat;  ///< the hull's pieces and the figure
+  cv::Point stake{500, 81};
+};
+
+BoatInALake boat_in_a_lake() {
+  BoatInALake b;
+  b.image = cv::Mat(440, 720, CV_8UC3, cv::Scalar(205, 222, 232));
+  const cv::Scalar ink(80, 90, 100);
+  for (int k = 0; k < 12; ++k) {  // ripples 14 px apart, none within 50 px of the hull
+    const int y = 60 + 14 * k + (k >= 6 ? 150 : 0);
+    std::vector<cv::Point> pts;
+    for (int x = 80; x <= 640; x += 4)
+      pts.emplace_back(x, y + static_cast<int>(std::lround(2.0 * std::sin(x * 0.05 + k))));
+    cv::polylines(b.image, pts, false, ink, 3, cv::LINE_AA);
+  }
+  const int y = 200;
+  cv::line(b.image, {250, y}, {320, y}, ink, 3, cv::LINE_AA);
+  cv::line(b.image, {300, y + 10}, {370, y + 10}, ink, 3, cv::LINE_AA);
+  cv::line(b.image, {350, y}, {420, y}, ink, 3, cv::LINE_AA);
+  cv::ellipse(b.image, {431, y - 8}, {7, 10}, 0, 0, 360, ink, cv::FILLED, cv::LINE_AA);
+  b.boat = {244, y - 22, 200, 36};
+  // A stake standing among the upper ripples: an island too, but the lines
+  // passing it are a family of six.
+  cv::ellipse(b.image, b.stake, {4, 5}, 0, 0, 360, ink, cv::FILLED, cv::LINE_AA);
+  return b;
+}
+
+// A boat's hull drawn along the flow backs itself as a family of a few
+// pieces; the figure standing at its end is an island in the water, so the
+// pieces stay still while the lake's ripples move (issue 11: on Wang
+// Ximeng's lake the hull's three pieces, 234 units of ink, all of it off the
+// water, were the only moving strokes).
+TEST(WaterStrokes, ABoatsHullStaysWhileTheRipplesRoundItMove) {
+  const BoatInALake b = boat_in_a_lake();
+  const cv::Mat region(b.image.size(), CV_8U, cv::Scalar(255));
+  auto score = [&](int boat_max_family) {
+    StrokeSet set = extract_strokes(b.image, {}, {});
+    WaterStrokeOptions o;
+    o.boat_max_family = boat_max_family;
+    const WaterIdentification id = identify_water_strokes(b.image, region, set, {1, 0}, false, o);
+    EXPECT_EQ(id.water.at<uchar>(b.stake), 0);  // the stake is land in the water
+    const InsideOutside w = water_inside(set, id, b.boat, "boat's line");
+    std::printf("boat_max_family %d: ripples %.0f of %.0f px water, the boat %.0f of %.0f\n",
+                boat_max_family, w.out_water, w.out, w.in_water, w.in);
+    EXPECT_GT(w.out, 5000);
+    EXPECT_GT(w.in, 180);
+    return std::pair{w.out_share(), w.in_share()};
+  };
+  const auto [ripples, hull] = score(WaterStrokeOptions{}.boat_max_family);
+  EXPECT_GE(ripples, 0.9);
+  EXPECT_LE(hull, 0.05);
+  // The lines passing the stake reach it too: they move because they are a
+  // family of six (with boat_max_family 6 the upper half stops).
+  EXPECT_LE(score(6).first, 0.6);
+  // Without the rule the hull's pieces pass every other one.
+  const auto [ripples_off, hull_off] = score(0);
+  EXPECT_GE(ripples_off, 0.9);
+  EXPECT_GE(hull_off, 0.6);
 }
 
 TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
