@@ -210,6 +210,14 @@ InitialField build_initial_field(const std::vector<SkeletalStroke>& strokes, int
     }
     propagate_fill(out.field, out.known, solid, o.max_fill_iterations);
     propagate_fill(out.axial, out.known, solid, o.max_fill_iterations);
+    if (o.fill_at_s_field)  // open water at the field's mean speed, not the fringe's
+      for (std::size_t c = 0; c < n; ++c) {
+        if (out.known[c] || (!solid.empty() && solid[c])) continue;
+        const double m = std::hypot(out.field.u[c], out.field.v[c]);
+        if (m <= 1e-9) continue;
+        out.field.u[c] = static_cast<float>(out.field.u[c] / m * o.strength_scale);
+        out.field.v[c] = static_cast<float>(out.field.v[c] / m * o.strength_scale);
+      }
     relax_fill(out.field, out.known, solid, o.relax_sweeps);
     relax_fill(out.axial, out.known, solid, o.relax_sweeps);
   } else {

@@ -33,6 +33,15 @@ struct InitialFieldOptions {
   double min_strength = 0.3;    ///< strength clamp, in units of S_field
   double max_strength = 2.5;
   int max_fill_iterations = 10000;  ///< propagation sweeps for the unknown cells
+  /// The filled cells (no stroke samples) take their direction from the
+  /// propagation and S_field as their strength, which relax_sweeps then blends
+  /// into the strokes' own. Propagated as it is, the strength of open water is
+  /// that of the strokes' fringe cells, where the splat's falloff leaves little
+  /// sample weight and the density clamps at min_strength: on Lan Ying's lake
+  /// the field's median speed was 0.30 S_field (0.65 with this), and on Wang
+  /// Ximeng's 0.29 with four strokes found against 1.00 with none. false = the
+  /// propagated strength.
+  bool fill_at_s_field = true;
   /// Gauss–Seidel sweeps that then relax the filled cells to the mean of their
   /// neighbours (a membrane between the strokes instead of flat patches).
   int relax_sweeps = 60;
@@ -61,6 +70,10 @@ struct InitialFieldOptions {
     v("max_strength", max_strength, {"S_field", Range::above(0), "strength clamp, high"});
     v("max_fill_iterations", max_fill_iterations,
       {"", Range::at_least(0), "propagation sweeps for the unknown cells"});
+    v("fill_at_s_field", fill_at_s_field,
+      {"", Range::any(),
+       "cells without stroke samples move at S_field in their propagated direction (false = "
+       "the propagated strength, that of the strokes' fringe)"});
     v.rule(max_strength >= min_strength, "max_strength", "must be >= min_strength");
   }
 };
@@ -87,6 +100,9 @@ struct InitialField {
 /// length of the axial directions, in [0, 1]; osc = mean oscillation
 /// magnitude / mean width of the strokes sampled there), then normalised so its
 /// mean is S_field and clamped to [min_strength, max_strength] * S_field.
+/// Cells without samples take their direction from their neighbours
+/// (propagate_fill) and, with fill_at_s_field, the strength S_field; then
+/// relax_sweeps blend them into the strokes' cells (relax_fill).
 InitialField build_initial_field(const std::vector<SkeletalStroke>& strokes, int nx, int ny,
                                  const Rect& region, const std::vector<unsigned char>& solid,
                                  const Vec2& direction, StrokeRelation relation,

@@ -2,6 +2,7 @@
 // known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -244,6 +245,36 @@ TEST(InitialField, FollowsTheStrokesOrientedByTheGlobalDirection) {
   const InitialField g =
       build_initial_field(strokes, 64, 64, region, {}, {0, 1}, StrokeRelation::kPerpendicular);
   EXPECT_LT(angle_between_deg(g.field.at(32, 32), perp(d) * (perp(d).y > 0 ? 1.0 : -1.0)), 3.0);
+}
+
+// Open water far from the few strokes a lake holds moves at S_field, the
+// field's mean speed. Propagated as it is, its strength was that of the
+// strokes' fringe cells, clamped at min_strength (Wang Ximeng's lake with
+// four strokes found ran at 0.29 S_field, with none at 1.00).
+TEST(InitialField, OpenWaterFarFromTheStrokesMovesAtTheFieldsMeanSpeed) {
+  const std::vector<SkeletalStroke> strokes = {line_stroke(0, {100, 120}, {160, 120}),
+                                               line_stroke(1, {100, 130}, {160, 130})};
+  const Rect region{0, 0, 512, 256};
+  auto open_speed = [&](bool fill_at_s_field) {
+    InitialFieldOptions o;
+    o.strength_scale = 1.5;
+    o.fill_at_s_field = fill_at_s_field;
+    const InitialField f =
+        build_initial_field(strokes, 128, 64, region, {}, {1, 0}, StrokeRelation::kParallel, o);
+    std::vector<double> far;  // cells over 24 cells (96 px) from the strokes' cells
+    for (int j = 0; j < f.field.ny; ++j)
+      for (int i = 0; i < f.field.nx; ++i)
+        if (std::hypot(std::max(0, std::abs(i - 32) - 8), j - 31) > 24)
+          far.push_back(norm(f.field.at(i, j)));
+    EXPECT_GT(far.size(), 4000u);
+    std::nth_element(far.begin(), far.begin() + far.size() / 2, far.end());
+    const double median = far[far.size() / 2];
+    std::printf("fill_at_s_field %d: open water's median speed %.3f px/frame (S_field 1.5)\n",
+                fill_at_s_field, median);
+    return median;
+  };
+  EXPECT_NEAR(open_speed(true), 1.5, 0.1);
+  EXPECT_LT(open_speed(false), 1.0);  // the fringe's strength
 }
 
 /// A stroke whose skeleton is an arc of radius r round c from angle a0 over span radians.
