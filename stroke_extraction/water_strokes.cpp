@@ -30,6 +30,34 @@ struct Families {
   void join(int a, int b) { parent[root(a)] = root(b); }
 };
 
+/// Each connected component's extent along t and across it (pixels, the
+/// bounding box in the flow's frame), indexed by label; labels CV_32S from
+/// cv::connectedComponents with n labels, t unit.
+std::vector<Vec2> component_extents(const cv::Mat& labels, int n, const Vec2& t) {
+  const Vec2 nrm = perp(t);
+  std::vector<double> lo_t(n, 1e30), hi_t(n, -1e30), lo_n(n, 1e30), hi_n(n, -1e30);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) {
+      const int l = labels.at<int>(y, x);
+      if (l == 0) continue;
+      const double a = x * t.x + y * t.y, b = x * nrm.x + y * nrm.y;
+      lo_t[l] = std::min(lo_t[l], a), hi_t[l] = std::max(hi_t[l], a);
+      lo_n[l] = std::min(lo_n[l], b), hi_n[l] = std::max(hi_n[l], b);
+    }
+  std::vector<Vec2> extent(n);
+  for (int l = 1; l < n; ++l) extent[l] = {hi_t[l] - lo_t[l] + 1, hi_n[l] - lo_n[l] + 1};
+  return extent;
+}
+
+/// 255 where the component's label is kept (keep indexed by label).
+cv::Mat kept_components(const cv::Mat& labels, const std::vector<uchar>& keep) {
+  cv::Mat out(labels.size(), CV_8U, cv::Scalar(0));
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x)
+      if (keep[labels.at<int>(y, x)]) out.at<uchar>(y, x) = 255;
+  return out;
+}
+
 /// Islands in the water for the boat rule (WaterStrokeOptions::boat_max_family):
 /// the pieces of land (region & ~water) that touch neither the region's edge
 /// nor an ink mass, are smaller than a disc of radius px and stand across the
@@ -43,28 +71,17 @@ cv::Mat water_islands(const cv::Mat& region, const cv::Mat& water, const cv::Mat
   edge |= masses;
   cv::Mat labels, stats, centroids;
   const int nl = cv::connectedComponentsWithStats(land, labels, stats, centroids, 8, CV_32S);
-  const Vec2 nrm = perp(t);
-  std::vector<double> lo_t(nl, 1e30), hi_t(nl, -1e30), lo_n(nl, 1e30), hi_n(nl, -1e30);
   std::vector<uchar> keep(nl, 1);
+  keep[0] = 0;
   for (int y = 0; y < labels.rows; ++y)
-    for (int x = 0; x < labels.cols; ++x) {
-      const int l = labels.at<int>(y, x);
-      if (l == 0) continue;
-      if (edge.at<uchar>(y, x)) keep[l] = 0;
-      const double a = x * t.x + y * t.y, b = x * nrm.x + y * nrm.y;
-      lo_t[l] = std::min(lo_t[l], a), hi_t[l] = std::max(hi_t[l], a);
-      lo_n[l] = std::min(lo_n[l], b), hi_n[l] = std::max(hi_n[l], b);
-    }
+    for (int x = 0; x < labels.cols; ++x)
+      if (edge.at<uchar>(y, x)) keep[labels.at<int>(y, x)] = 0;
+  const std::vector<Vec2> extent = component_extents(labels, nl, t);
   const double max_area = M_PI * radius * radius;
   for (int l = 1; l < nl; ++l)
     keep[l] = keep[l] && stats.at<int>(l, cv::CC_STAT_AREA) < max_area &&
-              hi_n[l] - lo_n[l] + 1 >= across_ratio * (hi_t[l] - lo_t[l] + 1);
-  keep[0] = 0;
-  cv::Mat islands(land.size(), CV_8U, cv::Scalar(0));
-  for (int y = 0; y < labels.rows; ++y)
-    for (int x = 0; x < labels.cols; ++x)
-      if (keep[labels.at<int>(y, x)]) islands.at<uchar>(y, x) = 255;
-  return islands;
+              extent[l].y >= across_ratio * extent[l].x;
+  return kept_components(labels, keep);
 }
 
 struct Sampled {
@@ -371,31 +388,18 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     cv::Mat est = estimate_water_mask(painting(work), ink.density, rough, masses, reg, o.mask);
     // Objects standing in the water (stakes, posts, trees, figures): ink
     // blobs not drawn along the flow are land, with a margin.
-    const Vec2 t = normalized(perpendicular ? perp(direction) : direction), nrm = perp(t);
+    const Vec2 t = normalized(perpendicular ? perp(direction) : direction);
     cv::Mat labels, stats, centroids;
     // (The whirl's rings taken out first: a stream line touching a ring is
     // not an object either.)
     const cv::Mat blobs = seg.mask & est & ~rings.ink;
     const int nb = cv::connectedComponentsWithStats(blobs, labels, stats, centroids, 8, CV_32S);
-    std::vector<double> lo_t(nb, 1e30), hi_t(nb, -1e30), lo_n(nb, 1e30), hi_n(nb, -1e30);
-    for (int y = 0; y < labels.rows; ++y)
-      for (int x = 0; x < labels.cols; ++x) {
-        const int l = labels.at<int>(y, x);
-        if (l == 0) continue;
-        const double a = x * t.x + y * t.y, b = x * nrm.x + y * nrm.y;
-        lo_t[l] = std::min(lo_t[l], a), hi_t[l] = std::max(hi_t[l], a);
-        lo_n[l] = std::min(lo_n[l], b), hi_n[l] = std::max(hi_n[l], b);
-      }
+    const std::vector<Vec2> extent = component_extents(labels, nb, t);
     std::vector<uchar> object(nb, 0);
-    for (int l = 1; l < nb; ++l) {
-      const double along = hi_t[l] - lo_t[l] + 1, across = hi_n[l] - lo_n[l] + 1;
+    for (int l = 1; l < nb; ++l)
       object[l] = stats.at<int>(l, cv::CC_STAT_AREA) >= o.object_min_area &&
-                  across >= o.object_across * along;
-    }
-    cv::Mat objects(est.size(), CV_8U, cv::Scalar(0));
-    for (int y = 0; y < labels.rows; ++y)
-      for (int x = 0; x < labels.cols; ++x)
-        if (object[labels.at<int>(y, x)]) objects.at<uchar>(y, x) = 255;
+                  extent[l].y >= o.object_across * extent[l].x;
+    cv::Mat objects = kept_components(labels, object);
     const int m = static_cast<int>(std::lround(o.object_margin));
     cv::dilate(objects, objects,
                cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
@@ -596,7 +600,6 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
         inked && !strata && (net.mean >= o.net_structure || out.net_near_strokes >= o.net_near_min);
     if (!out.painted && std::max(o.blank_min_family, o.blank_min_rings) > 1) {
       Families fam(n);
-      auto root = [&](int a) { return fam.root(a); };
       for (const auto& [a, b] : backing)
         if (water_now(a) && water_now(b)) fam.join(a, b);
       std::vector<int> first_ring;  // a whirl's rings are one family
@@ -619,14 +622,14 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       std::vector<char> ashore(n, 0);
       for (std::size_t k = 0; k < n; ++k) {
         if (!water_now(static_cast<int>(k))) continue;
-        const int r = root(static_cast<int>(k));
+        const int r = fam.root(static_cast<int>(k));
         ++size[r];
         ring_count[r] += rings.ring[k];
         for (const Vec2& p : samples[k].points)
           if (at_clamped<float>(land_distance, p) <= o.blank_reach) ashore[r] = 1;
       }
       for (std::size_t k = 0; k < n; ++k) {
-        const int r = root(static_cast<int>(k));
+        const int r = fam.root(static_cast<int>(k));
         if (!water_now(static_cast<int>(k))) continue;
         if (rings.ring[k] ? ring_count[r] < o.blank_min_rings
                           : ashore[r] && size[r] < o.blank_min_family)
