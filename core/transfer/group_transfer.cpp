@@ -72,17 +72,21 @@ std::optional<PlacedOmega> place_omega(const GroupTile& tile, const Similarity& 
   const cv::Rect image(0, 0, target.width, target.height);
   const cv::Rect clipped = box & image;
   if (clipped.area() == 0) return std::nullopt;
+  // Ω is warped whole, not only where the box meets the image: a piece of
+  // it beyond the border, apart from the rest (a stroke of the group lying
+  // off by itself), must refuse the placement too.
   cv::Mat warped;
-  cv::warpAffine(tile.omega, warped, shifted(m, tile.box.tl(), clipped.tl()), clipped.size(),
+  cv::warpAffine(tile.omega, warped, shifted(m, tile.box.tl(), box.tl()), box.size(),
                  cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
-  PlacedOmega p;
-  p.mask = warped >= 128;
+  const cv::Mat whole = warped >= 128;
   // Ω must keep one pixel of ∂Ω inside the image on every side.
   const cv::Rect inner(1, 1, target.width - 2, target.height - 2);
-  const cv::Rect used = cv::boundingRect(p.mask);
+  const cv::Rect used = cv::boundingRect(whole);
   if (used.area() == 0) return std::nullopt;
-  const cv::Rect in_image(used.x + clipped.x, used.y + clipped.y, used.width, used.height);
+  const cv::Rect in_image(used.x + box.x, used.y + box.y, used.width, used.height);
   if ((in_image & inner) != in_image) return std::nullopt;
+  PlacedOmega p;
+  p.mask = whole(clipped - box.tl()).clone();
   p.box = clipped;
   return p;
 }

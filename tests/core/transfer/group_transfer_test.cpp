@@ -122,5 +122,28 @@ TEST(GroupTransfer, APlacementOffTheTargetDoesNotFit) {
   EXPECT_TRUE(place_omega(tiles[0], s, {400, 300}).has_value());
 }
 
+// A group whose strokes lie apart (Ω in two pieces, 240 px between them):
+// the piece that would land beyond the image's edge refuses the placement
+// though the piece inside fits. Until 2026-12-17 only the part of Ω over the
+// image was checked, and the sample transfer wrote strokes 17-102 px off
+// the target's left edge that its own strokes.json reader then refused.
+TEST(GroupTransfer, APieceOfTheGroupBeyondTheEdgeDoesNotFit) {
+  const cv::Size size(640, 480);
+  const GroupTile tile = make_group_tile(0,
+                                         {test::line_stroke({100, 100}, {160, 100}, 4, size),
+                                          test::line_stroke({400, 100}, {460, 100}, 4, size)},
+                                         size, {1, 0});
+  Similarity s;
+  s.about = {280, 100};
+  s.to = {100, 150};  // the left piece at x -80..-20, the right one at 220..280
+  EXPECT_FALSE(place_omega(tile, s, {400, 300}).has_value());
+  s.to = {300, 150};  // 120..180, and 420..480 beyond the right edge
+  EXPECT_FALSE(place_omega(tile, s, {400, 300}).has_value());
+  s.to = {200, 150};  // 20..80 and 320..380: both inside
+  const auto om = place_omega(tile, s, {400, 300});
+  ASSERT_TRUE(om.has_value());
+  EXPECT_GT(cv::countNonZero(om->mask), 2 * 60 * 4);  // both pieces
+}
+
 }  // namespace
 }  // namespace inkflow
