@@ -24,7 +24,11 @@ struct WaterMaskOptions {
   /// Radius of the window over which rough ink is averaged, pixels.
   double clutter_radius = 10.0;
   /// Mean rough ink density in that window above which a pixel is land, [0, 1].
-  double clutter_threshold = 0.035;
+  /// 0.03 (0.035 until 2026-12-17): on the labelled real set the moving ink
+  /// off the water fell in 16 of 20 variations of the two painted lakes (the
+  /// houses below Lan Ying's lake stopped being water), for at most 2.9
+  /// points of the painted water moving.
+  double clutter_threshold = 0.03;
   /// Pixels round ink masses (rocks, banks) that are land too.
   double mass_margin = 4.0;
   /// Land is closed by a disc of this radius (foliage dots join into one tree), pixels.

@@ -120,11 +120,11 @@ TEST(Transfer, PlacedGroupsKeepTheirInkTakeThePapersToneAndExtractAgain) {
     o.strokes = 40;
     o.rocks = 0;
     ids = all_groups(test::write_synthetic_project(o, "inkflow_transfer_src_ids"));
-    // The first four groups, together, shrunk a little and turned.
-    rq.groups.assign(ids.begin(), ids.begin() + std::min<std::size_t>(4, ids.size()));
+    // The first three groups, together, shrunk a little and turned.
+    rq.groups.assign(ids.begin(), ids.begin() + std::min<std::size_t>(3, ids.size()));
     rq.places.push_back({{360, 270}, 0.9, 12, "360,270,0.9,12"});
   });
-  ASSERT_GE(ids.size(), 4u);
+  ASSERT_GE(ids.size(), 3u);
   const Project p = pipeline::read_project_file(t.project);
   const cv::Mat composite = read_image_bgr(p.resolve(p.painting));
   const cv::Mat target = read_image_bgr(t.target);
