@@ -114,17 +114,18 @@ std::vector<SynthStroke> as_truth(const std::vector<SkeletalStroke>& strokes) {
 
 TEST(Transfer, PlacedGroupsKeepTheirInkTakeThePapersToneAndExtractAgain) {
   std::vector<int> ids;
+  const double place_scale = 0.8;  // the placement's scale: the ink mass scales by its square
   const Transferred t = run("place", [&](pipeline::TransferRequest& rq) {
     SynthOptions o;
     o.seed = 23;
     o.strokes = 40;
     o.rocks = 0;
     ids = all_groups(test::write_synthetic_project(o, "inkflow_transfer_src_ids"));
-    // The first three groups, together, shrunk a little and turned.
-    rq.groups.assign(ids.begin(), ids.begin() + std::min<std::size_t>(3, ids.size()));
-    rq.places.push_back({{360, 270}, 0.9, 12, "360,270,0.9,12"});
+    // The first four groups, together, shrunk and turned.
+    rq.groups.assign(ids.begin(), ids.begin() + std::min<std::size_t>(4, ids.size()));
+    rq.places.push_back({{360, 270}, place_scale, 12, "360,270,0.8,12"});
   });
-  ASSERT_GE(ids.size(), 3u);
+  ASSERT_GE(ids.size(), 4u);
   const Project p = pipeline::read_project_file(t.project);
   const cv::Mat composite = read_image_bgr(p.resolve(p.painting));
   const cv::Mat target = read_image_bgr(t.target);
@@ -166,7 +167,7 @@ TEST(Transfer, PlacedGroupsKeepTheirInkTakeThePapersToneAndExtractAgain) {
     for (int y = 0; y < src.rows; ++y)
       for (int x = 0; x < src.cols; ++x)
         if (on.at<uchar>(y, x)) src_mass += 1 - gs.at<double>(y, x) / paper_s.at<double>(y, x);
-    src_mass *= 0.9 * 0.9;
+    src_mass *= place_scale * place_scale;
     const cv::Mat on_target = stroke_mask(moved.strokes, target.size(), 3);
     cv::Mat paper_t;  // the target's paper without its grain
     cv::GaussianBlur(gt, paper_t, {0, 0}, 3);
