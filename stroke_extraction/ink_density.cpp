@@ -100,10 +100,34 @@ InkDensity compute_ink_density(const cv::Mat& image, const InkDensityOptions& o)
   // the blocks, refitted without blocks far darker than it: those hold ink).
   cv::Mat model = quadratic_paper_model(grid);
   cv::Mat valid = cv::Mat::zeros(by, bx, CV_32F);
+  // A block darker than the model is still paper when its neighbourhood's
+  // paper is as dark (the 90th-percentile block within local_paper_radius):
+  // one quadratic over the whole area bends to a bright band at one side and
+  // overshoots at the far corner, where aged or shaded silk then read as
+  // ink-covered blocks filled from brighter paper (and its faint ripples as
+  // ink). A rock or bank leaves paper in its neighbourhood, so it stays ink;
+  // and no shading is taken for paper below kShadeFloor of the model, so a
+  // mass wider than the neighbourhood stays ink too.
+  constexpr double kLocalPercentile = 0.9;
+  constexpr double kShadeFloor = 0.75;
+  const int lr = o.local_paper_radius;
+  std::vector<float> near;
   for (int j = 0; j < by; ++j)
-    for (int i = 0; i < bx; ++i)
-      if (grid.at<float>(j, i) >= o.paper_tolerance * model.at<float>(j, i))
-        valid.at<float>(j, i) = 1.f;
+    for (int i = 0; i < bx; ++i) {
+      const float v = grid.at<float>(j, i);
+      bool paper = v >= o.paper_tolerance * model.at<float>(j, i);
+      if (!paper && lr > 0 && v >= kShadeFloor * model.at<float>(j, i)) {
+        near.clear();
+        for (int jj = std::max(0, j - lr); jj <= std::min(by - 1, j + lr); ++jj)
+          for (int ii = std::max(0, i - lr); ii <= std::min(bx - 1, i + lr); ++ii)
+            near.push_back(grid.at<float>(jj, ii));
+        const std::size_t k =
+            std::min(near.size() - 1, static_cast<std::size_t>(kLocalPercentile * near.size()));
+        std::nth_element(near.begin(), near.begin() + k, near.end());
+        paper = v >= o.paper_tolerance * near[k];
+      }
+      if (paper) valid.at<float>(j, i) = 1.f;
+    }
   // Fill ink-covered blocks from the paper around them (normalised convolution, growing outward).
   cv::Mat filled = grid.mul(valid), known = valid.clone();
   for (int iter = 0; iter < bx + by; ++iter) {

@@ -12,8 +12,20 @@ namespace inkflow {
 struct InkDensityOptions {
   int block = 32;                 ///< background block size, pixels
   double paper_percentile = 0.9;  ///< brightness percentile taken as a block's paper tone
-  double paper_tolerance =
-      0.9;  ///< a block is paper when >= this fraction of its brightest neighbour
+  /// A block is paper when its tone is at least this fraction of the
+  /// lighting model's there (or of its neighbourhood's paper,
+  /// local_paper_radius); darker blocks hold ink and are filled from the
+  /// paper round them.
+  double paper_tolerance = 0.9;
+  /// A block darker than the lighting model is still paper when it is at
+  /// least paper_tolerance of the 90th-percentile block within this many
+  /// blocks of it (the paper round it is as dark: aged or shaded silk at a
+  /// corner that the model, one quadratic over the whole area, does not
+  /// follow). 0 = the model alone (until 2026-12-17). 6 (192 px at block
+  /// 32): Wang Ximeng's lake with the rectangle 60 px larger read its shaded
+  /// corner's ripple net as ink there (density 0.094 -> 0.168), so the
+  /// corner became land and 54 % of its painted water moved (68 % now).
+  int local_paper_radius = 6;
   double denoise_sigma =
       0.0;  ///< Gaussian pre-filter of the density map, pixels (segmentation smooths on its own)
   /// Darkest-ink density (scan_darkest_ink) the thresholds on density are set
@@ -32,7 +44,12 @@ struct InkDensityOptions {
       {"", Range::between(0, 1), "brightness percentile taken as a block's paper tone"});
     v("paper_tolerance", paper_tolerance,
       {"", Range::between(0, 1),
-       "a block is paper when at least this fraction of its brightest neighbour"});
+       "a block is paper when at least this fraction of the lighting model (or of its "
+       "neighbourhood's paper)"});
+    v("local_paper_radius", local_paper_radius,
+      {"blocks", Range::between(0, 64),
+       "a block darker than the lighting model is paper when near the 90th-percentile block "
+       "within this many blocks (0 = the model alone)"});
     v("denoise_sigma", denoise_sigma,
       {"px", Range::between(0, 20), "Gaussian pre-filter of the density map (0 = none)"});
     v("contrast_reference", contrast_reference,
@@ -49,10 +66,13 @@ struct InkDensity {
 };
 
 /// Computes the ink density map of a CV_8UC3 (BGR) or CV_8UC1 scan.
-/// Paper blocks are found as the brightest percentile of each block that is not
-/// much darker than its brightest neighbours (so rocks and banks do not pass for
-/// paper); ink-covered blocks are filled from the paper around them; the result
-/// is smoothed and enlarged bicubically. density = (background - grey) / background.
+/// Each block's paper tone is its paper_percentile brightness. Paper blocks
+/// are those near a smooth lighting model (a quadratic over the blocks,
+/// refitted without the darker ones) or near the paper of their own
+/// neighbourhood (local_paper_radius), so rocks and banks do not pass for
+/// paper while shaded corners do; ink-covered blocks are filled from the
+/// paper around them; the result is smoothed and enlarged bicubically.
+/// density = (background - grey) / background.
 InkDensity compute_ink_density(const cv::Mat& image, const InkDensityOptions& options = {});
 
 /// The scan's darkest ink: the 99.99th percentile of compute_ink_density over

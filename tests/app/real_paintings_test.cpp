@@ -117,11 +117,12 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   if (std::getenv("REAL_OFF_DEBUG")) print_off_water_by_stroke(r, *scene);
   // Issue 11 asks for <= 5 % off the water and >= 60 % of painted water
   // moving; these bounds hold today's figures (README) so they cannot
-  // regress: off the water 0.078 (Lan Ying: wash bands running past the
-  // drawn water; 0.081 until water.mask.clutter_threshold 0.03) and 0.035
+  // regress: off the water 0.073 (Lan Ying: wash bands running past the
+  // drawn water; 0.081 until water.mask.clutter_threshold 0.03, 0.078 until
+  // extraction.density.local_paper_radius) and 0.035
   // (Wang Ximeng: a spit's strata; 0.048 until its boat's hull stayed,
   // extraction.water.boat_max_family); painted water moving 0.688 and 0.698.
-  EXPECT_LE(s.off_water_fraction, r.name == "wangximeng_lake" ? 0.045 : 0.085) << r.name;
+  EXPECT_LE(s.off_water_fraction, r.name == "wangximeng_lake" ? 0.045 : 0.08) << r.name;
   if (!r.water_strokes.empty()) {
     const double by_strokes = test::traced_strokes_moving(r, scene->ink_share > 0);
     const double all = test::traced_strokes_moving(r, moving);

@@ -46,6 +46,7 @@ cv::Mat ink_weight(const cv::Mat& painting) {
   ruler.paper_percentile = 0.9;
   ruler.paper_tolerance = 0.9;
   ruler.denoise_sigma = 0;
+  ruler.local_paper_radius = 0;
   const InkDensity d = compute_ink_density(painting, ruler);
   const double floor = std::max(0.06, 3 * d.noise);
   cv::Mat ink = d.density.clone();

@@ -5,8 +5,10 @@
 
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "stroke_extraction/ink_segmentation.h"
+#include "tests/real/real_set.h"
 
 namespace inkflow {
 namespace {
@@ -36,6 +38,52 @@ TEST(InkDensity, LargeDarkMassStaysInk) {
   EXPECT_GT(d.density.at<float>(150, 200), 0.65);
   EXPECT_GT(d.density.at<float>(40, 200), 0.7);
   EXPECT_LT(d.density.at<float>(250, 50), 0.03);
+}
+
+TEST(InkDensity, AMassWiderThanTheNeighbourhoodStaysInk) {
+  // A dark mountain 560 x 480 px: blocks at its heart see only the mountain
+  // within local_paper_radius (6 blocks, 192 px), yet they stay ink.
+  cv::Mat img(700, 900, CV_8UC3, cv::Scalar(200, 220, 230));
+  cv::rectangle(img, {170, 110}, {730, 590}, cv::Scalar(70, 70, 70), cv::FILLED);
+  const InkDensity d = compute_ink_density(img);
+  EXPECT_GT(d.density.at<float>(350, 450), 0.6);
+  EXPECT_LT(d.density.at<float>(40, 40), 0.03);
+}
+
+/// Median density over a box of d (painting frame) for a crop taken from
+/// row y0 down.
+double median_density(const InkDensity& d, const cv::Rect& box, int y0) {
+  std::vector<float> v;
+  const cv::Mat m = d.density(box - cv::Point(0, y0));
+  for (int y = 0; y < m.rows; ++y)
+    for (int x = 0; x < m.cols; ++x) v.push_back(m.at<float>(y, x));
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// Wang Ximeng's lake: the silk darkens towards the crop's bottom-right corner.
+// Taken from row 58 (the label's rectangle with its margin) or from row 0 (60
+// px more: the spit above the lake), the lighting model (one quadratic over
+// the area) bends differently and, from row 0, took the corner's blocks for
+// ink-covered ones, filled them from the brighter silk round them and read
+// the faint ripple net there as ink (density 0.094 -> 0.168). The
+// neighbourhood's own paper keeps the corner paper whatever the crop.
+TEST(InkDensity, AShadedCornerReadsTheSameWhateverTheCrop) {
+  const test::RealPainting p = test::load_real_painting("wangximeng_lake");
+  const cv::Rect corner(780, 470, 220, 130);
+  auto at = [&](int y0, const InkDensityOptions& o) {
+    const cv::Mat crop = p.painting(cv::Rect(0, y0, p.painting.cols, p.painting.rows - y0));
+    return median_density(compute_ink_density(crop, o), corner, y0);
+  };
+  const InkDensityOptions defaults;
+  const double tight = at(58, defaults), wide = at(0, defaults);
+  InkDensityOptions model_only;
+  model_only.local_paper_radius = 0;
+  const double tight_model = at(58, model_only), wide_model = at(0, model_only);
+  std::printf("corner density: from row 58 %.3f, from row 0 %.3f (model alone %.3f, %.3f)\n", tight,
+              wide, tight_model, wide_model);
+  EXPECT_NEAR(wide, tight, 0.015);
+  EXPECT_GT(wide_model - tight_model, 0.05);  // what it was
 }
 
 /// A painting on paper grey 219 (ink_grey of 200, 220, 230): a dark blob of
