@@ -335,6 +335,31 @@ double extraction_gain(const StrokeSet& set) {
   return g >= 1 && g <= 2 ? g : 1.0;
 }
 
+/// The density options the strokes were extracted with: set.params
+/// "density" (its option keys; the figures extraction adds, noise,
+/// darkest_ink and gain_used, aside) with their lengths times params "scale",
+/// as extract_strokes ran them (ExtractOptions::effective), so that the
+/// water's ink is measured as the strokes' was; the defaults where the set has
+/// none or they do not read.
+InkDensityOptions extraction_density(const StrokeSet& set) {
+  InkDensityOptions o;
+  const auto it = set.params.find("density");
+  if (it != set.params.end() && it->is_object()) {
+    const nlohmann::json keys = options_to_json(o);
+    nlohmann::json own = nlohmann::json::object();
+    for (const auto& [k, v] : it->items())
+      if (keys.contains(k)) own[k] = v;
+    try {
+      o = options_from_json(own, "strokes.json params density", o);
+    } catch (const InputError&) {
+      o = {};
+    }
+  }
+  const auto sc = set.params.find("scale");
+  const double s = sc != set.params.end() && sc->is_number() ? sc->get<double>() : 1.0;
+  return s > 0 && s != 1 ? scaled_lengths(o, s) : o;
+}
+
 /// A stroke rebuilt from its skeleton samples [a, b] (inclusive), with the
 /// extraction's fit options.
 SkeletalStroke stroke_piece(const SkeletalStroke& s, std::size_t a, std::size_t b, int id, int W,
@@ -372,7 +397,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   const cv::Rect work =
       cv::Rect(rb.x - kPad, rb.y - kPad, rb.width + 2 * kPad, rb.height + 2 * kPad) &
       cv::Rect(0, 0, W, H);
-  InkDensity ink = compute_ink_density(painting(work));
+  InkDensity ink = compute_ink_density(painting(work), extraction_density(set));
   apply_contrast_gain(ink, extraction_gain(set));
   const InkSegmentation seg = segment_ink(ink.density, ink.noise, extraction_segmentation(set));
   seg.mask.copyTo(out.ink(work));

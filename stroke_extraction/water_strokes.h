@@ -304,6 +304,9 @@ struct WaterIdentification {
 /// with features of their own. water_override: CV_8UC1 painting-sized
 /// water mask given by the user (empty = estimate it). Sets every stroke's
 /// `water` flag in set and returns the mask and each stroke's features.
+/// The ink is measured as the extraction measured it, from set.params: its
+/// density options (lengths times its scale), contrast gain and segmentation
+/// thresholds as used; the defaults where the set records none.
 WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Mat& region,
                                            StrokeSet& set, const Vec2& direction,
                                            bool perpendicular,

@@ -14,6 +14,8 @@
 #include "core/animation/background.h"
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
+#include "stroke_extraction/ink_density.h"
+#include "stroke_extraction/ink_segmentation.h"
 #include "tests/real/real_set.h"
 
 namespace inkflow {
@@ -752,6 +754,33 @@ TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
       EXPECT_LT(v.y, 300 + 2 * s.mean_width);
     }
   }
+}
+
+// The water's ink is measured as the strokes' was: a project's density
+// options (here a smoothed density) and its scale (the block doubled)
+// reach the identification, so its ink mask is the extraction's. It used the
+// default density options whatever the project said.
+TEST(WaterStrokes, TheWatersInkIsMeasuredWithTheExtractionsDensityOptions) {
+  const HandMade h = hand_made();
+  const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
+  ExtractOptions o;
+  o.density.denoise_sigma = 2;
+  o.scale = 2;
+  StrokeSet set = extract_strokes(h.image, {}, o);
+  const WaterIdentification id = identify_water_strokes(h.image, region, set, {1, 0}, false);
+  // The extraction's ink: its density options with the lengths scaled, its
+  // gain and its thresholds as used.
+  InkDensity ink = compute_ink_density(h.image, o.effective().density);
+  apply_contrast_gain(ink, set.params["density"].value("gain_used", 1.0));
+  InkSegmentationOptions so;
+  so.low = set.params["segmentation"].value("low_used", 0.0);
+  so.high = set.params["segmentation"].value("high_used", 0.0);
+  const cv::Mat expected = segment_ink(ink.density, ink.noise, so).mask;
+  const int inked = cv::countNonZero(expected);
+  const int differ = cv::countNonZero(expected != id.ink);
+  std::printf("ink mask: %d px inked, %d px differ from the extraction's\n", inked, differ);
+  ASSERT_GT(inked, 1000);
+  EXPECT_LE(differ, inked / 100);
 }
 
 }  // namespace
