@@ -61,15 +61,17 @@ std::vector<cv::Point> outline_points(const cv::Mat& comp, cv::Point offset = {}
 
 /// Streak of a blob: (G_across - G_along) / (G_across + G_along), the
 /// density gradient's energy across and along the axis (tx, ty) over the
-/// blob's interior (eroded by 4 px, clear of its own outline's edge).
+/// blob's interior (eroded by 8 / 3 gradient_sigma, 4 px at the default, clear
+/// of its own outline's edge), after a Gaussian of gradient_sigma.
 /// comp: the blob's mask over roi of density.
 double streak(const cv::Mat& comp, const cv::Rect& roi, const cv::Mat& density, double tx,
-              double ty) {
+              double ty, double gradient_sigma) {
   cv::Mat blurred, gx, gy, inner;
-  cv::GaussianBlur(density(roi), blurred, cv::Size(), 1.5);
+  cv::GaussianBlur(density(roi), blurred, cv::Size(), gradient_sigma);
   cv::Sobel(blurred, gx, CV_32F, 1, 0);
   cv::Sobel(blurred, gy, CV_32F, 0, 1);
-  cv::erode(comp, inner, cv::Mat(), {-1, -1}, 4);
+  const int inset = std::max(1, static_cast<int>(std::lround(gradient_sigma * 8.0 / 3.0)));
+  cv::erode(comp, inner, cv::Mat(), {-1, -1}, inset);
   double along = 0, across = 0;
   for (int y = 0; y < inner.rows; ++y)
     for (int x = 0; x < inner.cols; ++x) {
@@ -109,7 +111,7 @@ std::vector<int> wash_groups(const cv::Mat& labels, const cv::Mat& stats, int n,
     if (thickness > o.max_wash_width) continue;
     plain[i] = o.wash_elongation > 0 && axis.length >= o.wash_elongation * thickness;
     if (o.min_streak > 0 && !density.empty())
-      streaky[i] = streak(comp, roi, density, axis.tx, axis.ty) >= o.min_streak;
+      streaky[i] = streak(comp, roi, density, axis.tx, axis.ty, o.gradient_sigma) >= o.min_streak;
     if (streaky[i]) boxes[i] = roi;
   }
   int next = 1;
@@ -175,7 +177,7 @@ std::vector<cv::Mat> peel_bands(const cv::Mat& comp, const cv::Rect& roi, const 
                                 const InkMassOptions& o) {
   std::vector<cv::Mat> out;
   cv::Mat blurred, gx, gy;
-  cv::GaussianBlur(density(roi), blurred, cv::Size(), 1.5);
+  cv::GaussianBlur(density(roi), blurred, cv::Size(), o.gradient_sigma);
   cv::Sobel(blurred, gx, CV_32F, 1, 0);
   cv::Sobel(blurred, gy, CV_32F, 0, 1);
   // The structure tensor at each pixel (over about a band's thickness) and

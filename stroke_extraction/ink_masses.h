@@ -40,6 +40,14 @@ struct InkMassOptions {
   /// ring max_stroke_width / 2 + 2 px round it is paper (a streaky stratum
   /// inside a rock, ink all round, stays the rock's).
   double peel_paper = 0.2;
+  /// Gaussian of the density before its gradient is taken for the streak and
+  /// the peeling's structure tensor, pixels; a blob's streak is read inside it
+  /// eroded by 8 / 3 of this (4 px at 1.5). A length like the others: on a
+  /// scan at 2 times (extraction.scale 2) the fixed 1.5 px blur read the
+  /// finer brush grain across Lan Ying's right-hand lake's top band, which
+  /// stayed part of the hill's mass (51 % of the painted water moving as
+  /// strokes; 54 % with it scaled).
+  double gradient_sigma = 1.5;
   /// A mass's outline runs where its ink's density falls to this fraction of
   /// its median (the half-coverage edge; the outermost 2 px only), when the
   /// density is given. 0 = the ink mask's own edge.
@@ -73,6 +81,9 @@ struct InkMassOptions {
     v("peel_paper", peel_paper,
       {"", Range::between(0, 1),
        "a peeled band has at least this fraction of paper in the ring round it"});
+    v("gradient_sigma", gradient_sigma,
+      {"px", Range::between(0.3, 20),
+       "Gaussian of the density before the gradient of the streak and the peeling"});
     v("edge_fraction", edge_fraction,
       {"", Range::between(0, 1),
        "a mass's outline runs where its density falls to this fraction of its median (0 = the "

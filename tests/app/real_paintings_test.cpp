@@ -344,9 +344,13 @@ TEST(RealPaintingsScale, AScanAtOneAndAHalfTimesWithScaleOneAndAHalf) {
 // Init chooses the scale of a scan finer than the lengths suit
 // (choose_scan_scale): Lan Ying's lake at twice its size is given scale 2
 // and moves as at its own size; at scale 1 its wide wash bands were ink
-// masses and 0.228 of the painted water moved (off the water 0.101). At its
-// own size it keeps scale 1, and so does Wang Ximeng's net at 1 and 2 times
-// (its few strokes say nothing of the scale).
+// masses and 0.228 of the painted water moved (off the water 0.101). At
+// scale 2 the density's gradient blur for the wash bands' streak
+// (extraction.masses.gradient_sigma) scales too: with it fixed at 1.5 px the
+// right-hand lake's top band stayed in the hill's mass and 0.595 moved (off
+// 0.084), under the 60 % goal. At its own size it keeps scale 1, and so does
+// Wang Ximeng's net at 1 and 2 times (its few strokes say nothing of the
+// scale).
 TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
   struct Case {
     const char* name;
@@ -369,8 +373,8 @@ TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
       const test::RealScore s = test::score_moving_ink(r, scene->moving);
       std::printf("  then: off the water %.4f; painted water moving %.4f\n", s.off_water_fraction,
                   s.water_moving_fraction);
-      EXPECT_GE(s.water_moving_fraction, 0.58);
-      EXPECT_LE(s.off_water_fraction, 0.1);
+      EXPECT_GE(s.water_moving_fraction, 0.6);
+      EXPECT_LE(s.off_water_fraction, 0.09);
     }
   }
 }

@@ -5,7 +5,8 @@
 //   that painting, scored with that rectangle instead of its label's, or with
 //   the label's grown by k pixels on every side (shrunk when negative): how
 //   much the result depends on the rectangle a user types. REAL_SCALE,
-//   REAL_DIRECTION and REAL_GROW vary every painting (test::apply_variations).
+//   REAL_DIRECTION and REAL_GROW vary every painting (test::apply_variations);
+//   REAL_EXTRACT is the extraction section (JSON), e.g. {"scale": 2}.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -44,10 +45,14 @@ int main(int argc, char** argv) {
     }
     FlowRegions regions;
     regions.rects.push_back(p.rect);
-    StrokeSet set = extract_strokes(p.painting, regions);
+    // REAL_EXTRACT: the project's extraction section (JSON), e.g. {"scale": 2}.
+    ExtractOptions eo;
+    if (const char* e = std::getenv("REAL_EXTRACT"))
+      eo = eo.with_json(nlohmann::json::parse(e), "REAL_EXTRACT");
+    StrokeSet set = extract_strokes(p.painting, regions, eo);
     const cv::Mat region = region_mask(regions, p.painting.cols, p.painting.rows);
     const WaterIdentification id =
-        identify_water_strokes(p.painting, region, set, p.direction, false);
+        identify_water_strokes(p.painting, region, set, p.direction, false, eo.effective().water);
     std::vector<SkeletalStroke> water;
     for (const auto& s : set.strokes)
       if (s.water) water.push_back(s);
