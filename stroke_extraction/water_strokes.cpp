@@ -314,18 +314,6 @@ Vec2 painted_direction(const StrokeSet& set, const Vec2& given, bool perpendicul
   return perpendicular ? perp(along) * -1.0 : along;
 }
 
-/// The segmentation the strokes were extracted with: its thresholds as used
-/// (set.params "segmentation" low_used / high_used), so that the water's ink
-/// is the ink the strokes came from; the defaults where the set has none.
-InkSegmentationOptions extraction_segmentation(const StrokeSet& set) {
-  InkSegmentationOptions o;
-  const auto it = set.params.find("segmentation");
-  if (it == set.params.end() || !it->is_object()) return o;
-  const double low = it->value("low_used", 0.0), high = it->value("high_used", 0.0);
-  if (low > 0 && low < 1 && high > 0 && high < 1) o.low = low, o.high = high;
-  return o;
-}
-
 /// The contrast gain the strokes' density had (set.params "density"
 /// gain_used), 1 where the set has none.
 double extraction_gain(const StrokeSet& set) {
@@ -335,22 +323,22 @@ double extraction_gain(const StrokeSet& set) {
   return g >= 1 && g <= 2 ? g : 1.0;
 }
 
-/// The density options the strokes were extracted with: set.params
-/// "density" (its option keys; the figures extraction adds, noise,
-/// darkest_ink and gain_used, aside) with their lengths times params "scale",
-/// as extract_strokes ran them (ExtractOptions::effective), so that the
-/// water's ink is measured as the strokes' was; the defaults where the set has
-/// none or they do not read.
-InkDensityOptions extraction_density(const StrokeSet& set) {
-  InkDensityOptions o;
-  const auto it = set.params.find("density");
+/// Options of type T the strokes were extracted with: set.params[key] (its
+/// option keys only; the figures extraction adds beside them, such as
+/// gain_used or low_used, aside), with their lengths times params "scale" as
+/// extract_strokes ran them (ExtractOptions::effective); the defaults where
+/// the set has none or they do not read.
+template <class T>
+T extraction_options(const StrokeSet& set, const char* key) {
+  T o;
+  const auto it = set.params.find(key);
   if (it != set.params.end() && it->is_object()) {
     const nlohmann::json keys = options_to_json(o);
     nlohmann::json own = nlohmann::json::object();
     for (const auto& [k, v] : it->items())
       if (keys.contains(k)) own[k] = v;
     try {
-      o = options_from_json(own, "strokes.json params density", o);
+      o = options_from_json(own, std::string("strokes.json params ") + key, o);
     } catch (const InputError&) {
       o = {};
     }
@@ -358,6 +346,18 @@ InkDensityOptions extraction_density(const StrokeSet& set) {
   const auto sc = set.params.find("scale");
   const double s = sc != set.params.end() && sc->is_number() ? sc->get<double>() : 1.0;
   return s > 0 && s != 1 ? scaled_lengths(o, s) : o;
+}
+
+/// The segmentation the strokes were extracted with (extraction_options) and
+/// its thresholds as used (set.params "segmentation" low_used / high_used),
+/// so that the water's ink is the ink the strokes came from.
+InkSegmentationOptions extraction_segmentation(const StrokeSet& set) {
+  InkSegmentationOptions o = extraction_options<InkSegmentationOptions>(set, "segmentation");
+  const auto it = set.params.find("segmentation");
+  if (it == set.params.end() || !it->is_object()) return o;
+  const double low = it->value("low_used", 0.0), high = it->value("high_used", 0.0);
+  if (low > 0 && low < 1 && high > 0 && high < 1) o.low = low, o.high = high;
+  return o;
 }
 
 /// A stroke rebuilt from its skeleton samples [a, b] (inclusive), with the
@@ -397,7 +397,8 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
   const cv::Rect work =
       cv::Rect(rb.x - kPad, rb.y - kPad, rb.width + 2 * kPad, rb.height + 2 * kPad) &
       cv::Rect(0, 0, W, H);
-  InkDensity ink = compute_ink_density(painting(work), extraction_density(set));
+  InkDensity ink =
+      compute_ink_density(painting(work), extraction_options<InkDensityOptions>(set, "density"));
   apply_contrast_gain(ink, extraction_gain(set));
   const InkSegmentation seg = segment_ink(ink.density, ink.noise, extraction_segmentation(set));
   seg.mask.copyTo(out.ink(work));

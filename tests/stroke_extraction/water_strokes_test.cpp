@@ -756,10 +756,11 @@ TEST(WaterStrokes, UserWaterPolygonOverridesTheEstimate) {
   }
 }
 
-// The water's ink is measured as the strokes' was: a project's density
-// options (here a smoothed density) and its scale (the block doubled)
-// reach the identification, so its ink mask is the extraction's. It used the
-// default density options whatever the project said.
+// The water's ink is measured as the strokes' was: a project's density and
+// segmentation options (here a smoothed density) and its scale (the block,
+// the smoothing and the areas) reach the identification, so its ink mask is
+// the extraction's. It used the default options whatever the project said
+// (all but the thresholds used).
 TEST(WaterStrokes, TheWatersInkIsMeasuredWithTheExtractionsDensityOptions) {
   const HandMade h = hand_made();
   const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
@@ -768,11 +769,11 @@ TEST(WaterStrokes, TheWatersInkIsMeasuredWithTheExtractionsDensityOptions) {
   o.scale = 2;
   StrokeSet set = extract_strokes(h.image, {}, o);
   const WaterIdentification id = identify_water_strokes(h.image, region, set, {1, 0}, false);
-  // The extraction's ink: its density options with the lengths scaled, its
-  // gain and its thresholds as used.
+  // The extraction's ink: its density and segmentation options with the
+  // lengths scaled, its gain and its thresholds as used.
   InkDensity ink = compute_ink_density(h.image, o.effective().density);
   apply_contrast_gain(ink, set.params["density"].value("gain_used", 1.0));
-  InkSegmentationOptions so;
+  InkSegmentationOptions so = o.effective().segmentation;
   so.low = set.params["segmentation"].value("low_used", 0.0);
   so.high = set.params["segmentation"].value("high_used", 0.0);
   const cv::Mat expected = segment_ink(ink.density, ink.noise, so).mask;
