@@ -349,9 +349,9 @@ TEST(RealPaintingsScale, AScanAtOneAndAHalfTimesWithScaleOneAndAHalf) {
 // (extraction.masses.gradient_sigma) scales too: with it fixed at 1.5 px the
 // right-hand lake's top band stayed in the hill's mass and 0.595 moved (off
 // 0.084), under the 60 % goal; 0.631 (off 0.080) before the water
-// identification segmented the ink with the extraction's scaled options. At its own size it keeps scale 1, and so does
-// Wang Ximeng's net at 1 and 2 times (its few strokes say nothing of the
-// scale).
+// identification segmented the ink with the extraction's scaled options. At
+// its own size it keeps scale 1, and so does Wang Ximeng's net at 1 and 2
+// times (its few strokes say nothing of the scale).
 TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
   struct Case {
     const char* name;
