@@ -121,18 +121,21 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
       prog.report("extract", 0.65 + 0.35 * c / std::max<std::size_t>(1, chains.size()));
     const auto& chain = chains[c];
     if (polyline_length(chain) < 0.5 * o.min_stroke_length) continue;
-    StrokeProfile prof = refine_stroke_profile(chain, ink.density, dist, o.profile);
-    if (prof.centre.size() < 2) continue;
-    const double len = polyline_length(prof.centre);
-    double wmean = 0;
-    for (double w : prof.width) wmean += w;
-    wmean /= prof.width.size();
-    if (len < o.min_stroke_length || len < o.min_aspect * wmean) continue;
-    for (auto& p : prof.centre) p += Vec2(work.x, work.y);
-    SkeletalStroke s =
-        fit_skeletal_stroke(prof.centre, prof.width, prof.ink, prof.dry_brush_ratio, W, H, o.fit);
-    s.id = id++;
-    set.strokes.push_back(std::move(s));
+    const StrokeProfile whole = refine_stroke_profile(chain, ink.density, dist, o.profile);
+    if (whole.centre.size() < 2) continue;
+    // (Two strokes laid tip to tip are one trace: cut where the second begins.)
+    for (StrokeProfile& prof : split_at_steps(whole, o.profile.spacing, o.split)) {
+      const double len = polyline_length(prof.centre);
+      double wmean = 0;
+      for (double w : prof.width) wmean += w;
+      wmean /= prof.width.size();
+      if (len < o.min_stroke_length || len < o.min_aspect * wmean) continue;
+      for (auto& p : prof.centre) p += Vec2(work.x, work.y);
+      SkeletalStroke s =
+          fit_skeletal_stroke(prof.centre, prof.width, prof.ink, prof.dry_brush_ratio, W, H, o.fit);
+      s.id = id++;
+      set.strokes.push_back(std::move(s));
+    }
   }
   prog.report("extract", 1.0);
   return set;

@@ -17,6 +17,7 @@
 #include "stroke_extraction/skeletal_stroke_fit.h"
 #include "stroke_extraction/skeleton_graph.h"
 #include "stroke_extraction/stroke_profile.h"
+#include "stroke_extraction/stroke_splitting.h"
 #include "stroke_extraction/stroke_tracing.h"
 #include "stroke_extraction/wash_stroke.h"
 #include "stroke_extraction/water_strokes.h"
@@ -31,6 +32,7 @@ struct ExtractOptions {
   SkeletonGraphOptions graph;
   StrokeTracingOptions tracing;
   StrokeProfileOptions profile;
+  StrokeSplitOptions split;  ///< cutting traces where another stroke begins
   WashStrokeOptions wash;
   SkeletalStrokeOptions fit;
   WaterStrokeOptions water;        ///< telling water strokes from the rest (identify_water_strokes)
@@ -78,6 +80,7 @@ struct ExtractOptions {
     v("tracing", tracing, {"", {}, "stroke tracing through junctions"});
     v("wash", wash, {"", {}, "broad wash strokes"});
     v("profile", profile, {"", {}, "stroke profiles: centre and width"});
+    v("split", split, {"", {}, "cutting a trace where another stroke begins (tip to tip)"});
     v("fit", fit, {"", {}, "two-level skeletal strokes"});
     v("water", water, {"", {}, "telling the water's strokes from other ink (issue 11)"});
     v("min_stroke_length", min_stroke_length,

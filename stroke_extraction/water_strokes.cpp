@@ -374,6 +374,21 @@ SkeletalStroke stroke_piece(const SkeletalStroke& s, std::size_t a, std::size_t 
 
 }  // namespace
 
+namespace {
+
+/// Whether two strokes are the pieces of one trace that extraction cut where
+/// a second stroke begins (split_at_steps): the cut sample ends one and starts
+/// the other, so they share an end point exactly. One line is no family.
+bool pieces_of_one_trace(const SkeletalStroke& a, const SkeletalStroke& b) {
+  if (a.skeleton.empty() || b.skeleton.empty()) return false;
+  for (const Vec2& p : {a.skeleton.front(), a.skeleton.back()})
+    for (const Vec2& q : {b.skeleton.front(), b.skeleton.back()})
+      if (p.x == q.x && p.y == q.y) return true;
+  return false;
+}
+
+}  // namespace
+
 WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Mat& region,
                                            StrokeSet& set, const Vec2& given, bool perpendicular,
                                            const WaterStrokeOptions& o,
@@ -531,6 +546,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
                                                                   static_cast<int>(i));
       }
   std::vector<std::pair<int, int>> backing;  // (stroke, the neighbour that backs it)
+  std::vector<int> backed_samples(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
     if (!candidate[k]) continue;
     const SkeletalStroke& s = set.strokes[k];
@@ -545,7 +561,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       for (int yy = std::max(0, cy - rc); yy <= std::min(gy - 1, cy + rc) && !found; ++yy)
         for (int xx = std::max(0, cx - rc); xx <= std::min(gx - 1, cx + rc) && !found; ++xx)
           for (const auto& [t, j] : grid[static_cast<std::size_t>(yy) * gx + xx]) {
-            if (t == static_cast<int>(k)) continue;
+            if (t == static_cast<int>(k) || pieces_of_one_trace(s, set.strokes[t])) continue;
             const Vec2 q = samples[t].points[j];
             const double d = distance(p, q);
             const double apart = 0.25 * (s.mean_width + set.strokes[t].mean_width);
@@ -562,8 +578,31 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
           }
       backed += found;
     }
+    backed_samples[k] = backed;
+  }
+  // The pieces of one cut trace are judged as the line they were: their
+  // family is the share of all their samples that neighbours back.
+  std::vector<int> trace(n);
+  for (std::size_t k = 0; k < n; ++k) trace[k] = static_cast<int>(k);
+  const auto root = [&](int k) {
+    while (trace[k] != k) k = trace[k] = trace[trace[k]];
+    return k;
+  };
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t t = k + 1; t < n; ++t)
+      if (candidate[k] && candidate[t] && pieces_of_one_trace(set.strokes[k], set.strokes[t]))
+        trace[root(static_cast<int>(t))] = root(static_cast<int>(k));
+  std::vector<double> trace_backed(n, 0), trace_samples(n, 0);
+  for (std::size_t k = 0; k < n; ++k)
+    if (candidate[k]) {
+      trace_backed[root(static_cast<int>(k))] += backed_samples[k];
+      trace_samples[root(static_cast<int>(k))] += samples[k].points.size();
+    }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!candidate[k]) continue;
+    const int r = root(static_cast<int>(k));
     WaterStrokeFeatures& f = out.features[k];
-    f.family = sm.points.empty() ? 0 : static_cast<double>(backed) / sm.points.size();
+    f.family = trace_samples[r] > 0 ? trace_backed[r] / trace_samples[r] : 0;
     if (rings.ring[k]) continue;  // the other rings are its family
     if (f.family < o.min_family)
       f.reason = "isolated";

@@ -27,6 +27,7 @@ inkflow_add_test(stroke_extraction_tests
           stroke_extraction/ink_density_test.cpp stroke_extraction/wash_stroke_test.cpp
           stroke_extraction/field_scoring.cpp stroke_extraction/field_from_strokes_test.cpp
           stroke_extraction/project_sample_test.cpp stroke_extraction/water_strokes_test.cpp
+          stroke_extraction/stroke_splitting_test.cpp
   DEPS inkflow::stroke_extraction inkflow_real_set opencv_imgproc
   SHARDS 4 COST 30)
 
