@@ -1,8 +1,10 @@
 #include "stroke_extraction/water_strokes.h"
 
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
+#include <set>
 #include <unordered_map>
 
 #include "core/animation/texture_flow.h"
@@ -372,19 +374,22 @@ SkeletalStroke stroke_piece(const SkeletalStroke& s, std::size_t a, std::size_t 
   return piece;
 }
 
-}  // namespace
-
-namespace {
-
-/// Whether two strokes are the pieces of one trace that extraction cut where
-/// a second stroke begins (split_at_steps): the cut sample ends one and starts
-/// the other, so they share an end point exactly. One line is no family.
-bool pieces_of_one_trace(const SkeletalStroke& a, const SkeletalStroke& b) {
-  if (a.skeleton.empty() || b.skeleton.empty()) return false;
-  for (const Vec2& p : {a.skeleton.front(), a.skeleton.back()})
-    for (const Vec2& q : {b.skeleton.front(), b.skeleton.back()})
-      if (p.x == q.x && p.y == q.y) return true;
-  return false;
+/// The traces the strokes were cut from: extraction cuts a trace where a
+/// second stroke begins (split_at_steps), and the cut sample ends one piece
+/// and starts the next, so pieces of one trace share an end point exactly.
+/// Families over the strokes' indices, one per trace.
+Families traces_of(const std::vector<SkeletalStroke>& strokes) {
+  Families traces(strokes.size());
+  std::map<std::pair<double, double>, int> ends;
+  for (std::size_t k = 0; k < strokes.size(); ++k) {
+    if (strokes[k].skeleton.empty()) continue;
+    for (const Vec2& p : {strokes[k].skeleton.front(), strokes[k].skeleton.back()}) {
+      const auto [it, added] =
+          ends.emplace(std::pair<double, double>{p.x, p.y}, static_cast<int>(k));
+      if (!added) traces.join(static_cast<int>(k), it->second);
+    }
+  }
+  return traces;
 }
 
 }  // namespace
@@ -545,6 +550,11 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
         grid[static_cast<std::size_t>(cy) * gx + cx].emplace_back(static_cast<int>(k),
                                                                   static_cast<int>(i));
       }
+  // Pieces of one cut trace are one line: no family of each other, and
+  // judged together (below).
+  Families traces = traces_of(set.strokes);
+  std::vector<int> trace(n);
+  for (std::size_t k = 0; k < n; ++k) trace[k] = traces.root(static_cast<int>(k));
   std::vector<std::pair<int, int>> backing;  // (stroke, the neighbour that backs it)
   std::vector<int> backed_samples(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
@@ -561,7 +571,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       for (int yy = std::max(0, cy - rc); yy <= std::min(gy - 1, cy + rc) && !found; ++yy)
         for (int xx = std::max(0, cx - rc); xx <= std::min(gx - 1, cx + rc) && !found; ++xx)
           for (const auto& [t, j] : grid[static_cast<std::size_t>(yy) * gx + xx]) {
-            if (t == static_cast<int>(k) || pieces_of_one_trace(s, set.strokes[t])) continue;
+            if (t == static_cast<int>(k) || trace[t] == trace[k]) continue;
             const Vec2 q = samples[t].points[j];
             const double d = distance(p, q);
             const double apart = 0.25 * (s.mean_width + set.strokes[t].mean_width);
@@ -581,26 +591,16 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     backed_samples[k] = backed;
   }
   // The pieces of one cut trace are judged as the line they were: their
-  // family is the share of all their samples that neighbours back.
-  std::vector<int> trace(n);
-  for (std::size_t k = 0; k < n; ++k) trace[k] = static_cast<int>(k);
-  const auto root = [&](int k) {
-    while (trace[k] != k) k = trace[k] = trace[trace[k]];
-    return k;
-  };
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t t = k + 1; t < n; ++t)
-      if (candidate[k] && candidate[t] && pieces_of_one_trace(set.strokes[k], set.strokes[t]))
-        trace[root(static_cast<int>(t))] = root(static_cast<int>(k));
+  // family is the share of all their (candidates') samples that neighbours back.
   std::vector<double> trace_backed(n, 0), trace_samples(n, 0);
   for (std::size_t k = 0; k < n; ++k)
     if (candidate[k]) {
-      trace_backed[root(static_cast<int>(k))] += backed_samples[k];
-      trace_samples[root(static_cast<int>(k))] += samples[k].points.size();
+      trace_backed[trace[k]] += backed_samples[k];
+      trace_samples[trace[k]] += samples[k].points.size();
     }
   for (std::size_t k = 0; k < n; ++k) {
     if (!candidate[k]) continue;
-    const int r = root(static_cast<int>(k));
+    const int r = trace[k];
     WaterStrokeFeatures& f = out.features[k];
     f.family = trace_samples[r] > 0 ? trace_backed[r] / trace_samples[r] : 0;
     if (rings.ring[k]) continue;  // the other rings are its family
@@ -685,10 +685,11 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       cv::distanceTransform(~land, land_distance, cv::DIST_L2, cv::DIST_MASK_5);
       std::vector<int> size(n, 0), ring_count(n, 0);
       std::vector<char> ashore(n, 0);
+      std::set<std::pair<int, int>> counted;  // (family, trace): a cut line counts once
       for (std::size_t k = 0; k < n; ++k) {
         if (!water_now(static_cast<int>(k))) continue;
         const int r = fam.root(static_cast<int>(k));
-        ++size[r];
+        size[r] += counted.emplace(r, trace[k]).second;
         ring_count[r] += rings.ring[k];
         for (const Vec2& p : samples[k].points)
           if (at_clamped<float>(land_distance, p) <= o.blank_reach) ashore[r] = 1;
@@ -716,10 +717,11 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
         if (water_now(a) && water_now(b)) fam.join(a, b);
       std::vector<int> size(n, 0);
       std::vector<char> reaches(n, 0);
+      std::set<std::pair<int, int>> counted;  // (family, trace): a cut line counts once
       for (std::size_t k = 0; k < n; ++k) {
         if (!water_now(static_cast<int>(k)) || rings.ring[k]) continue;
         const int r = fam.root(static_cast<int>(k));
-        ++size[r];
+        size[r] += counted.emplace(r, trace[k]).second;
         for (const Vec2& p : samples[k].points)
           if (at_clamped<float>(island_distance, p) <= o.boat_reach) reaches[r] = 1;
       }

@@ -553,6 +553,37 @@ TEST(WaterStrokes, AStrokeBackedOnlyByStrokesThatStayIsNoFamily) {
             3);
 }
 
+// A line that extraction cut where a second stroke begins (a pale thin one
+// tip to tip with a darker broad one) is judged as the one line it was: a
+// dash beside the pale piece backs about half of that piece (its samples
+// within 40 px) but under a quarter of the line, so neither piece has a family (Zhao Mengfu's marsh
+// turned 270 deg moved two strokes, 332 units of ink, when the pieces were judged apart).
+TEST(WaterStrokes, ThePiecesOfOneCutLineAreJudgedAsTheLine) {
+  cv::Mat img(320, 700, CV_8UC3, cv::Scalar(205, 222, 232));
+  cv::line(img, {80, 160}, {300, 160}, cv::Scalar(150, 160, 168), 3, cv::LINE_AA);
+  cv::line(img, {292, 160}, {660, 160}, cv::Scalar(80, 90, 100), 5, cv::LINE_AA);
+  cv::line(img, {200, 176}, {250, 176}, cv::Scalar(150, 160, 168), 3, cv::LINE_AA);
+  const cv::Mat region(img.size(), CV_8U, cv::Scalar(255));
+  StrokeSet set = extract_strokes(img, {}, {});
+  ASSERT_EQ(set.strokes.size(), 3u);
+  int pale = -1, dark = -1;
+  for (int k = 0; k < 3; ++k) {
+    const SkeletalStroke& s = set.strokes[k];
+    const double x0 = std::min(s.skeleton.front().x, s.skeleton.back().x);
+    const double y = s.skeleton.front().y;
+    if (y > 170) continue;  // the dash
+    (x0 < 150 ? pale : dark) = k;
+  }
+  ASSERT_GE(pale, 0);
+  ASSERT_GE(dark, 0);
+  const WaterIdentification id = identify_water_strokes(img, region, set, {1, 0}, false);
+  EXPECT_LT(id.features[pale].family, 0.25);
+  EXPECT_NEAR(id.features[pale].family, id.features[dark].family, 1e-9);
+  EXPECT_EQ(id.features[pale].reason, "isolated");
+  EXPECT_EQ(id.features[dark].reason, "isolated");
+  EXPECT_EQ(id.water_strokes, 0);
+}
+
 // Water left blank (bare paper, no ripple net) takes no families that reach
 // the land: a marsh's sandbar and bank lines run on into their banks (Zhao
 // Mengfu's blank river, turned and mirrored, moved up to 998 units of them;
