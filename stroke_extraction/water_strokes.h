@@ -31,9 +31,13 @@ struct WaterStrokeOptions {
   /// widths, whichever is larger), pixels. A neighbour lies beside the
   /// stroke: its offset across the stroke's tangent is at least the two half
   /// widths, so the pieces of one broken line (a boat's or a roof's, end to
-  /// end) are no family of each other. A family is strokes that are water
-  /// together: a stroke backed only by strokes that fail a rule themselves
-  /// is "isolated (its family is not water)".
+  /// end) are no family of each other. The pieces of one trace that
+  /// extraction cut where a second stroke begins (extraction.split; they
+  /// share the cut point) are one line: their family is the share of all
+  /// their samples that neighbours back, and the family counts below count
+  /// them once. A family is strokes that are water together: a stroke backed
+  /// only by strokes that fail a rule themselves is "isolated (its family is
+  /// not water)".
   double family_distance = 40.0;
   double family_widths = 3.0;
   double family_deg = 25.0;  ///< neighbours' tangents within this of the stroke's
