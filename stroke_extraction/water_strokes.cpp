@@ -510,7 +510,13 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
         left += left_mass;
       else if (wash && 2 * right_mass >= total)
         right += right_mass;
-      f.sides = total > 0 ? static_cast<double>(std::min(left, right)) / total : 0;
+      // A band broader than the side test's reach is the water's own surface:
+      // its better side decides.
+      const bool broad = o.broad_band_width > 0 && s.mean_width >= o.broad_band_width;
+      f.sides =
+          total > 0
+              ? static_cast<double>(broad ? std::max(left, right) : std::min(left, right)) / total
+              : 0;
     }
     f.side_contrast = side_contrast(lab, seg.mask, sm, s.mean_width, o.side_distance);
     if (rings.ring[k]) {

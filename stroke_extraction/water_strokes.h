@@ -62,6 +62,15 @@ struct WaterStrokeOptions {
   /// counts as water (a band laid along a rock's foot, peeled off it by
   /// find_ink_masses). 0 = never.
   double wash_width = 14.0;
+  /// Strokes at least this wide (mean, pixels) need water on one side only:
+  /// a band this broad is a piece of the water's surface, wider than the
+  /// side test looks (twice side_distance), never a shore's outline. The
+  /// lake's last band before its bank has the bank on one side. Lan Ying's
+  /// lake scanned with a darker gamma (255 x^1.3): its 42-px band read as a
+  /// shore, and the painted water moving fell from 69 % to 33 % (61 % now).
+  /// Narrower bands (a marsh's 16-px strata turned on its side) keep the
+  /// two-sided test. 0 = never.
+  double broad_band_width = 28.0;
   /// A whirl's rings are water only when its eye (a disc of 0.7 times the
   /// innermost ring's radius round the centre) is paper: at most this
   /// fraction of it inked, the rings' own ink aside. The curled outline of a
@@ -199,6 +208,10 @@ struct WaterStrokeOptions {
       {"px", Range::at_least(0),
        "strokes this wide are wash bands: a side along an ink mass for half their length counts "
        "as water (0 = never)"});
+    v("broad_band_width", broad_band_width,
+      {"px", Range::at_least(0),
+       "strokes this wide need water on one side only (a band of the water's surface, no "
+       "outline; 0 = never)"});
     v("max_eye_ink", max_eye_ink,
       {"", Range::between(0, 1),
        "a whirl's rings are water only when at most this fraction of its eye is inked (1 = no "
@@ -263,9 +276,10 @@ struct WaterStrokeOptions {
 /// What decided one stroke.
 struct WaterStrokeFeatures {
   double length = 0, aspect = 0, straightness = 0, in_water = 0, alignment = 0;
-  double family = 0;         ///< fraction of the stroke with a near-parallel neighbour
-  double clutter = 0;        ///< mean rough ink round the stroke
-  double sides = 0;          ///< fraction of looks to its poorer side that find water
+  double family = 0;   ///< fraction of the stroke with a near-parallel neighbour
+  double clutter = 0;  ///< mean rough ink round the stroke
+  double sides =
+      0;  ///< fraction of looks to its poorer side that find water (better side: a broad band)
   double side_contrast = 0;  ///< delta E between the paper on its two sides
   bool water = false;
   std::string reason;  ///< why it is not water ("" when it is)

@@ -485,12 +485,96 @@ TEST(WaterStrokes, AWashBandAlongARocksFootMovesWhileTheRockStays) {
   // round it is clutter.
   WaterStrokeOptions lines;
   lines.wash_width = 0;
+  lines.broad_band_width = 0;
   StrokeSet as_lines = extracted;
   const WaterIdentification li =
       identify_water_strokes(img, region, as_lines, {1, 0}, false, lines);
   EXPECT_FALSE(as_lines.strokes[band].water);
   EXPECT_LT(li.features[band].sides, lines.min_sides);
   EXPECT_GT(li.features[band].clutter, lines.max_clutter);
+}
+
+/// A lake's last band before its bank: six ripple lines, below them a broad
+/// streaky wash band (46 px thick along y = 200 from x = 100 to 560) or, with
+/// outline, a 3-px bank outline there instead, and below it a bank of
+/// foliage dots (land that is no ink mass: clutter).
+cv::Mat band_before_a_bank(bool outline) {
+  cv::Mat img(380, 660, CV_8UC3, cv::Scalar(205, 222, 232));
+  cv::Mat ink = cv::Mat::zeros(img.size(), CV_32F);
+  if (!outline)
+    for (int y = 176; y <= 224; ++y)
+      for (int x = 100; x <= 560; ++x) {
+        const double taper = std::clamp(std::min(x - 100, 560 - x) / 40.0, 0.0, 1.0);
+        if (std::abs(y - 200) <= 23 * taper)
+          ink.at<float>(y, x) =
+              static_cast<float>(0.45 * taper * (0.75 + 0.25 * std::sin(2 * M_PI * y / 6)));
+      }
+  std::mt19937 engine(7);
+  std::uniform_real_distribution<double> jitter(-2.5, 2.5);
+  for (int y = 236; y < 370; y += 9)
+    for (int x = 60; x < 620; x += 9)
+      cv::circle(ink, {x + static_cast<int>(jitter(engine)), y + static_cast<int>(jitter(engine))},
+                 3, cv::Scalar(0.7), cv::FILLED, cv::LINE_AA);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      auto& p = img.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c)
+        p[c] = cv::saturate_cast<uchar>(p[c] * (1.0 - ink.at<float>(y, x)));
+    }
+  for (int k = 0; k < 6; ++k) {
+    std::vector<cv::Point> pts;
+    for (int x = 110 + 10 * k; x <= 540 - 8 * k; x += 4)
+      pts.emplace_back(x,
+                       60 + 18 * k + static_cast<int>(std::lround(2.0 * std::sin(x * 0.05 + k))));
+    cv::polylines(img, pts, false, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  }
+  if (outline) cv::line(img, {100, 210}, {560, 210}, cv::Scalar(80, 90, 100), 3, cv::LINE_AA);
+  return img;
+}
+
+// A band broader than the side test's reach is the water's own surface, and
+// the lake's last band has the bank on one side; a bank's outline there is
+// still a shore (issue 11: on Lan Ying's lake scanned darker, 255 x^1.3, its
+// 42-px band read as a shore and the painted water moving fell to 33 %).
+TEST(WaterStrokes, TheLakesLastBroadBandBeforeItsBankMovesWhileTheBanksOutlineStays) {
+  auto longest = [](const StrokeSet& set, double min_width) {
+    int best = -1;
+    for (std::size_t k = 0; k < set.strokes.size(); ++k)
+      if (set.strokes[k].mean_width >= min_width &&
+          std::abs(set.strokes[k].skeleton.front().y - 205) < 20 &&
+          (best < 0 || set.strokes[k].length > set.strokes[best].length))
+        best = static_cast<int>(k);
+    return best;
+  };
+  auto judge = [&](bool outline, double broad_band_width) {
+    const cv::Mat img = band_before_a_bank(outline);
+    const cv::Mat region(img.size(), CV_8U, cv::Scalar(255));
+    StrokeSet set = extract_strokes(img, {}, {});
+    WaterStrokeOptions o;
+    o.broad_band_width = broad_band_width;
+    const WaterIdentification id = identify_water_strokes(img, region, set, {1, 0}, false, o);
+    const int k = longest(set, outline ? 0 : 28);
+    EXPECT_GE(k, 0);
+    if (k < 0) return std::pair<bool, std::string>{false, "none"};
+    EXPECT_GT(set.strokes[k].length, 300);
+    int ripples = 0;
+    for (const auto& s : set.strokes) ripples += s.water && s.mean_width < 8 && s.length > 200;
+    EXPECT_GE(ripples, 4);
+    std::printf("%s, broad_band_width %.0f: %.0f px long, %.1f px wide; sides %.2f -> %s\n",
+                outline ? "outline" : "band", broad_band_width, set.strokes[k].length,
+                set.strokes[k].mean_width, id.features[k].sides,
+                id.features[k].reason.empty() ? "water" : id.features[k].reason.c_str());
+    return std::pair{set.strokes[k].water, id.features[k].reason};
+  };
+  const double broad = WaterStrokeOptions{}.broad_band_width;
+  EXPECT_TRUE(judge(false, broad).first);
+  // Judged by its poorer side, the band is a shore.
+  const auto as_line = judge(false, 0);
+  EXPECT_FALSE(as_line.first);
+  EXPECT_EQ(as_line.second, "a shore (land on one side)");
+  // A bank's outline is no band.
+  const auto outline = judge(true, broad);
+  EXPECT_FALSE(outline.first);
 }
 
 /// A dashed horizontal line (five 60-px pieces, 14 px gaps) at height y.
