@@ -112,8 +112,8 @@ Command add_init_command(CLI::App& app) {
     StderrProgress progress;
     std::optional<StrokeWater> found;
     if (auto_scale) {
-      // A finer scan than the lengths suit: the scale at which the water's
-      // line strokes are found (choose_scan_scale).
+      // A finer or coarser scan than the lengths suit: the scale at which the
+      // water's line strokes are found (choose_scan_scale).
       pipeline::ScanScaleChoice c =
           pipeline::choose_scan_scale(p, a->out, painting, regions, eo, progress);
       eo.scale = c.scale;
@@ -122,7 +122,8 @@ Command add_init_command(CLI::App& app) {
         std::cout << "scale " << c.scale << " chosen: the water strokes cover "
                   << static_cast<long long>(std::llround(c.area)) << " px^2 there, "
                   << static_cast<long long>(std::llround(c.stroke_area.front()))
-                  << " at scale 1 (the scan is finer than the lengths suit; --scale 1 keeps them)"
+                  << " at scale 1 (the scan is " << (c.scale > 1 ? "finer" : "coarser")
+                  << " than the lengths suit; --scale 1 keeps them)"
                   << "\n";
     }
     p.extraction = eo.to_json();

@@ -29,8 +29,9 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
       out.cover = out.ink_area > 0 ? area / out.ink_area : 0;
       out.area = area;
       out.result = std::move(w);
-      // Water drawn as a texture or left blank: its strokes say nothing of the scale.
-      if (out.cover < o.min_cover) return out;
+      // Water drawn as a texture or left blank: its strokes say nothing of
+      // the finer scales. (A line drawing scanned coarse reads so too: below.)
+      if (out.cover < o.min_cover) break;
       continue;
     }
     // Up while the strokes cover more: past the scan's scale the lines are
@@ -39,10 +40,32 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     best = i;
     top = std::move(w);
   }
-  if (best > 0 && out.stroke_area[best] >= o.min_gain * out.stroke_area[0]) {
+  if (best > 0 && out.cover >= o.min_cover &&
+      out.stroke_area[best] >= o.min_gain * out.stroke_area[0]) {
     out.scale = o.candidates[best];
     out.area = out.stroke_area[best];
     out.result = std::move(top);
+    return out;
+  }
+  // A coarser scan: the lengths a little too long for it.
+  for (double s : o.below) {
+    INKFLOW_CHECK(s > 0 && s < 1);
+    ExtractOptions eo = base;
+    eo.scale = s;
+    StrokeWater w = strokes_and_water(project, project_path, painting, regions, eo, progress);
+    double area = 0;
+    for (const SkeletalStroke& st : w.strokes.strokes)
+      if (st.water) area += st.length * st.mean_width;
+    out.below_area.push_back(area);
+    // Lines at this scale: the water strokes cover min_cover of the water's
+    // ink here (a net's or a blank river's few strokes do not).
+    const double ink = cv::countNonZero(w.ink & w.water);
+    const bool lines = ink > 0 && area >= o.min_cover * ink;
+    if (lines && area >= o.min_gain_below * out.stroke_area[0] && area > out.area) {
+      out.scale = s;
+      out.area = area;
+      out.result = std::move(w);
+    }
   }
   return out;
 }

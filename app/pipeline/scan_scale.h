@@ -25,8 +25,24 @@ struct ScanScaleOptions {
   /// this fraction of the water's segmented ink: water drawn in lines (Lan
   /// Ying's lake: 0.52-0.86 at 0.75-2 times its size). Water painted as a
   /// net, whose few strokes come and go with the scale (Wang Ximeng's lake:
-  /// 0.07-0.33 turned, mirrored or rescaled), or left blank keeps scale 1.
+  /// 0.07-0.33 turned, mirrored or rescaled), or left blank keeps scale 1,
+  /// unless its strokes cover this much at a scale below 1 (a line drawing
+  /// scanned coarse: Lan Ying's lake at 0.6 times, below).
   double min_cover = 0.4;
+  /// Scales below 1 tried when no larger one is taken (a scan coarser than
+  /// the development scans: a museum's web image), each of them: the water
+  /// strokes' area against scale is no clean hill below 1 (Lan Ying's lake
+  /// at 0.75 times: 17230, 17075, 21352 px^2 at 1, 0.9, 0.8). Empty = none.
+  std::vector<double> below{0.9, 0.8};
+  /// The best of them is taken when its water strokes cover at least this
+  /// many times scale 1's area, and min_cover of the water's ink there (a
+  /// net's or a blank river's few strokes do not: Wang Ximeng's lake at 2
+  /// times covers 2.1 times the area at 0.8, 0.13 of its ink at 1). Lan
+  /// Ying's lake: 1.24 at 0.75 times (0.8) and 2.15 at 0.6 times (0.8), but
+  /// 1.02 at its own size, 1.12 with the rectangle 40 or 60 px larger and
+  /// 1.14 at 0.9 times (0.9): below 1.2 the measure does not tell a coarser
+  /// scan from a larger rectangle, so 0.9 times keeps scale 1.
+  double min_gain_below = 1.2;
 };
 
 /// What was tried and what was chosen.
@@ -39,6 +55,9 @@ struct ScanScaleChoice {
   /// the climb stopped): the area the water strokes cover (sum of length x
   /// mean width, px^2, painting pixels).
   std::vector<double> stroke_area;
+  /// Per ScanScaleOptions::below tried (none when a larger scale was taken
+  /// or the water is no line drawing): the area its water strokes cover.
+  std::vector<double> below_area;
   /// At scale 1: the water's segmented ink, px^2, and the share of it the
   /// water strokes cover (stroke_area[0] / ink_area).
   double ink_area = 0, cover = 0;
@@ -54,7 +73,9 @@ struct ScanScaleChoice {
 /// climb stops at the first step down: a scan's area against scale is one
 /// hill (Lan Ying's lake at 2x: 44875, 114448, 141375, 101744 px^2 at 1, 1.5,
 /// 2, 3), while a net's few strokes come and go (Wang Ximeng's at 1.5x:
-/// 6333, 1212, 0, 22430).
+/// 6333, 1212, 0, 22430). When no larger scale is taken, each of below is
+/// tried and the one whose water strokes cover the most is kept when that is
+/// at least min_gain_below times scale 1's (a coarser scan); else scale 1.
 /// Lengths (the widest stroke, the wash, the family and side distances) suit
 /// a scan of about 2400 px across a scroll section; on a finer scan the wide
 /// wash bands become ink masses and the water's strokes stay still, and at

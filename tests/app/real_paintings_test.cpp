@@ -50,6 +50,8 @@ double init_scale(const std::string& file) {
   if (std::getenv("REAL_SCALE_DEBUG")) {
     std::printf("scale choice: ink %.0f cover %.3f areas", c.ink_area, c.cover);
     for (double a : c.stroke_area) std::printf(" %.0f", a);
+    std::printf(" below 1:");
+    for (double a : c.below_area) std::printf(" %.0f", a);
     std::printf(" -> %g\n", c.scale);
   }
   return c.scale;
@@ -369,7 +371,9 @@ TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
     const pipeline::ScanScaleChoice k = choose_scale_as_init(file);
     std::printf("%s at %gx: scale %g chosen; water strokes cover", c.name, c.scan, k.scale);
     for (double a : k.stroke_area) std::printf(" %.0f", a);
-    std::printf(" px^2; %.3f of the water's ink at scale 1\n", k.cover);
+    std::printf(" px^2 (below 1:");
+    for (double a : k.below_area) std::printf(" %.0f", a);
+    std::printf("); %.3f of the water's ink at scale 1\n", k.cover);
     EXPECT_EQ(k.scale, c.scale) << c.name << " " << c.scan;
     if (c.scan == 2 && c.scale == 2) {
       NullProgress np;
@@ -381,6 +385,34 @@ TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
       EXPECT_GE(s.water_moving_fraction, 0.6);
       EXPECT_LE(s.off_water_fraction, 0.1);
     }
+  }
+}
+
+// A coarser scan than the development scans (a museum's web image): the
+// lengths are a little too long for it, its outer bands find land on one side
+// and are told shores. At 0.75 and 0.6 times Lan Ying's lake moved 58 % and
+// 31 % of its painted water at scale 1; init now chooses 0.8 for both (the
+// water strokes cover 1.24 and 2.15 times the area there).
+TEST(RealPaintingsScale, InitChoosesTheScaleOfACoarserScan) {
+  for (const double scan : {0.75, 0.6}) {
+    test::RealPainting r = test::load_real_painting("lanying_lake");
+    test::rescale(r, scan);
+    const std::string file = test::write_real_project(r, "real_init_coarse");
+    const pipeline::ScanScaleChoice k = choose_scale_as_init(file);
+    std::printf("lanying_lake at %gx: scale %g chosen; water strokes cover", scan, k.scale);
+    for (double a : k.stroke_area) std::printf(" %.0f", a);
+    std::printf(" px^2 (below 1:");
+    for (double a : k.below_area) std::printf(" %.0f", a);
+    std::printf(")\n");
+    EXPECT_LT(k.scale, 1) << scan;
+    NullProgress np;
+    const auto scene =
+        pipeline::prepare_animation(pipeline::read_project_file(file), file, std::nullopt, 1u, np);
+    const test::RealScore s = test::score_moving_ink(r, scene->moving);
+    std::printf("  then: off the water %.4f; painted water moving %.4f\n", s.off_water_fraction,
+                s.water_moving_fraction);
+    EXPECT_GE(s.water_moving_fraction, 0.6) << scan;
+    EXPECT_LE(s.off_water_fraction, 0.1) << scan;
   }
 }
 
