@@ -278,8 +278,8 @@ struct WaterStrokeFeatures {
   double length = 0, aspect = 0, straightness = 0, in_water = 0, alignment = 0;
   double family = 0;   ///< fraction of the stroke with a near-parallel neighbour
   double clutter = 0;  ///< mean rough ink round the stroke
-  double sides =
-      0;  ///< fraction of looks to its poorer side that find water (better side: a broad band)
+  /// fraction of looks to its poorer side that find water (its better side: a broad band)
+  double sides = 0;
   double side_contrast = 0;  ///< delta E between the paper on its two sides
   bool water = false;
   std::string reason;  ///< why it is not water ("" when it is)

@@ -6,6 +6,22 @@
 #include "core/error.h"
 
 namespace inkflow::pipeline {
+namespace {
+
+/// The area the water strokes cover: sum of length x mean width, px^2.
+double water_stroke_area(const StrokeSet& set) {
+  double area = 0;
+  for (const SkeletalStroke& s : set.strokes)
+    if (s.water) area += s.length * s.mean_width;
+  return area;
+}
+
+/// The water's segmented ink, px^2.
+double water_ink_area(const StrokeWater& w) {
+  return cv::countNonZero(w.ink & w.water);
+}
+
+}  // namespace
 
 ScanScaleChoice choose_scan_scale(const Project& project, const std::string& project_path,
                                   const cv::Mat& painting, const FlowRegions& regions,
@@ -20,12 +36,10 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     ExtractOptions eo = base;
     eo.scale = o.candidates[i];
     StrokeWater w = strokes_and_water(project, project_path, painting, regions, eo, progress);
-    double area = 0;
-    for (const SkeletalStroke& s : w.strokes.strokes)
-      if (s.water) area += s.length * s.mean_width;
+    const double area = water_stroke_area(w.strokes);
     out.stroke_area.push_back(area);
     if (i == 0) {
-      out.ink_area = cv::countNonZero(w.ink & w.water);
+      out.ink_area = water_ink_area(w);
       out.cover = out.ink_area > 0 ? area / out.ink_area : 0;
       out.area = area;
       out.result = std::move(w);
@@ -47,19 +61,20 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     out.result = std::move(top);
     return out;
   }
-  // A coarser scan: the lengths a little too long for it.
+  // A coarser scan: the lengths a little too long for it. (Water where scale
+  // 1 tells no water stroke, blank or a net moved as a texture, has nothing
+  // to grow: it keeps scale 1 without the extractions.)
+  if (out.stroke_area[0] <= 0) return out;
   for (double s : o.below) {
     INKFLOW_CHECK(s > 0 && s < 1);
     ExtractOptions eo = base;
     eo.scale = s;
     StrokeWater w = strokes_and_water(project, project_path, painting, regions, eo, progress);
-    double area = 0;
-    for (const SkeletalStroke& st : w.strokes.strokes)
-      if (st.water) area += st.length * st.mean_width;
+    const double area = water_stroke_area(w.strokes);
     out.below_area.push_back(area);
     // Lines at this scale: the water strokes cover min_cover of the water's
     // ink here (a net's or a blank river's few strokes do not).
-    const double ink = cv::countNonZero(w.ink & w.water);
+    const double ink = water_ink_area(w);
     const bool lines = ink > 0 && area >= o.min_cover * ink;
     if (lines && area >= o.min_gain_below * out.stroke_area[0] && area > out.area) {
       out.scale = s;

@@ -56,7 +56,7 @@ struct ScanScaleChoice {
   /// mean width, px^2, painting pixels).
   std::vector<double> stroke_area;
   /// Per ScanScaleOptions::below tried (none when a larger scale was taken
-  /// or the water is no line drawing): the area its water strokes cover.
+  /// or scale 1 tells no water stroke): the area its water strokes cover.
   std::vector<double> below_area;
   /// At scale 1: the water's segmented ink, px^2, and the share of it the
   /// water strokes cover (stroke_area[0] / ink_area).
@@ -74,8 +74,10 @@ struct ScanScaleChoice {
 /// hill (Lan Ying's lake at 2x: 44875, 114448, 141375, 101744 px^2 at 1, 1.5,
 /// 2, 3), while a net's few strokes come and go (Wang Ximeng's at 1.5x:
 /// 6333, 1212, 0, 22430). When no larger scale is taken, each of below is
-/// tried and the one whose water strokes cover the most is kept when that is
-/// at least min_gain_below times scale 1's (a coarser scan); else scale 1.
+/// tried (when scale 1 tells any water stroke) and the one whose water
+/// strokes cover the most is kept when that is at least min_gain_below times
+/// scale 1's and min_cover of the water's ink there (a coarser scan drawn in
+/// lines); else scale 1.
 /// Lengths (the widest stroke, the wash, the family and side distances) suit
 /// a scan of about 2400 px across a scroll section; on a finer scan the wide
 /// wash bands become ink masses and the water's strokes stay still, and at
