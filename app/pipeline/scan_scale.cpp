@@ -29,13 +29,16 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
                                   const ScanScaleOptions& o) {
   INKFLOW_CHECK(!o.candidates.empty() && o.candidates.front() == 1.0);
   INKFLOW_CHECK(project.strokes.empty());
+  const auto at_scale = [&](double scale) {
+    ExtractOptions eo = base;
+    eo.scale = scale;
+    return strokes_and_water(project, project_path, painting, regions, eo, progress);
+  };
   ScanScaleChoice out;
   StrokeWater top;  // the climb's highest so far (scale 1's is out.result)
   std::size_t best = 0;
   for (std::size_t i = 0; i < o.candidates.size(); ++i) {
-    ExtractOptions eo = base;
-    eo.scale = o.candidates[i];
-    StrokeWater w = strokes_and_water(project, project_path, painting, regions, eo, progress);
+    StrokeWater w = at_scale(o.candidates[i]);
     const double area = water_stroke_area(w.strokes);
     out.stroke_area.push_back(area);
     if (i == 0) {
@@ -67,9 +70,7 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
   if (out.stroke_area[0] <= 0) return out;
   for (double s : o.below) {
     INKFLOW_CHECK(s > 0 && s < 1);
-    ExtractOptions eo = base;
-    eo.scale = s;
-    StrokeWater w = strokes_and_water(project, project_path, painting, regions, eo, progress);
+    StrokeWater w = at_scale(s);
     const double area = water_stroke_area(w.strokes);
     out.below_area.push_back(area);
     // Lines at this scale: the water strokes cover min_cover of the water's

@@ -41,6 +41,27 @@ pipeline::ScanScaleChoice choose_scale_as_init(const std::string& file) {
   return c;
 }
 
+/// Prints the areas a scale choice measured: " A B ... px^2 (below 1: C D)".
+void print_areas(const pipeline::ScanScaleChoice& c) {
+  for (double a : c.stroke_area) std::printf(" %.0f", a);
+  std::printf(" px^2 (below 1:");
+  for (double a : c.below_area) std::printf(" %.0f", a);
+  std::printf(")");
+}
+
+/// The project file's animation moves the painted water (at least 0.6 of its
+/// ink) and little else (at most 0.1 of the moving ink off the water).
+void expect_the_water_moves(const test::RealPainting& r, const std::string& file) {
+  NullProgress np;
+  const auto scene =
+      pipeline::prepare_animation(pipeline::read_project_file(file), file, std::nullopt, 1u, np);
+  const test::RealScore s = test::score_moving_ink(r, scene->moving);
+  std::printf("  then: off the water %.4f; painted water moving %.4f\n", s.off_water_fraction,
+              s.water_moving_fraction);
+  EXPECT_GE(s.water_moving_fraction, 0.6) << r.name;
+  EXPECT_LE(s.off_water_fraction, 0.1) << r.name;
+}
+
 /// The scale `inkflow init` writes, into the project file unless its
 /// extraction section names one; returns it.
 double init_scale(const std::string& file) {
@@ -49,9 +70,7 @@ double init_scale(const std::string& file) {
   const pipeline::ScanScaleChoice c = choose_scale_as_init(file);
   if (std::getenv("REAL_SCALE_DEBUG")) {
     std::printf("scale choice: ink %.0f cover %.3f areas", c.ink_area, c.cover);
-    for (double a : c.stroke_area) std::printf(" %.0f", a);
-    std::printf(" below 1:");
-    for (double a : c.below_area) std::printf(" %.0f", a);
+    print_areas(c);
     std::printf(" -> %g\n", c.scale);
   }
   return c.scale;
@@ -370,21 +389,10 @@ TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
     const std::string file = test::write_real_project(r, "real_init_scale");
     const pipeline::ScanScaleChoice k = choose_scale_as_init(file);
     std::printf("%s at %gx: scale %g chosen; water strokes cover", c.name, c.scan, k.scale);
-    for (double a : k.stroke_area) std::printf(" %.0f", a);
-    std::printf(" px^2 (below 1:");
-    for (double a : k.below_area) std::printf(" %.0f", a);
-    std::printf("); %.3f of the water's ink at scale 1\n", k.cover);
+    print_areas(k);
+    std::printf("; %.3f of the water's ink at scale 1\n", k.cover);
     EXPECT_EQ(k.scale, c.scale) << c.name << " " << c.scan;
-    if (c.scan == 2 && c.scale == 2) {
-      NullProgress np;
-      const auto scene = pipeline::prepare_animation(pipeline::read_project_file(file), file,
-                                                     std::nullopt, 1u, np);
-      const test::RealScore s = test::score_moving_ink(r, scene->moving);
-      std::printf("  then: off the water %.4f; painted water moving %.4f\n", s.off_water_fraction,
-                  s.water_moving_fraction);
-      EXPECT_GE(s.water_moving_fraction, 0.6);
-      EXPECT_LE(s.off_water_fraction, 0.1);
-    }
+    if (c.scan == 2 && c.scale == 2) expect_the_water_moves(r, file);
   }
 }
 
@@ -400,19 +408,10 @@ TEST(RealPaintingsScale, InitChoosesTheScaleOfACoarserScan) {
     const std::string file = test::write_real_project(r, "real_init_coarse");
     const pipeline::ScanScaleChoice k = choose_scale_as_init(file);
     std::printf("lanying_lake at %gx: scale %g chosen; water strokes cover", scan, k.scale);
-    for (double a : k.stroke_area) std::printf(" %.0f", a);
-    std::printf(" px^2 (below 1:");
-    for (double a : k.below_area) std::printf(" %.0f", a);
-    std::printf(")\n");
+    print_areas(k);
+    std::printf("\n");
     EXPECT_LT(k.scale, 1) << scan;
-    NullProgress np;
-    const auto scene =
-        pipeline::prepare_animation(pipeline::read_project_file(file), file, std::nullopt, 1u, np);
-    const test::RealScore s = test::score_moving_ink(r, scene->moving);
-    std::printf("  then: off the water %.4f; painted water moving %.4f\n", s.off_water_fraction,
-                s.water_moving_fraction);
-    EXPECT_GE(s.water_moving_fraction, 0.6) << scan;
-    EXPECT_LE(s.off_water_fraction, 0.1) << scan;
+    expect_the_water_moves(r, file);
   }
 }
 

@@ -411,6 +411,16 @@ TEST(WaterStrokes, ALineRunningOutOfTheWaterIsCutWhereItLeaves) {
   EXPECT_GT(whole_furthest, 410);
 }
 
+/// Darkens img (CV_8UC3) by the ink map (CV_32F, its size, 0 = paper, 1 = black).
+void darken_by(cv::Mat& img, const cv::Mat& ink) {
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      auto& p = img.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c)
+        p[c] = cv::saturate_cast<uchar>(p[c] * (1.0 - ink.at<float>(y, x)));
+    }
+}
+
 /// A lake under a long rock: a broad streaky wash band laid along the rock's
 /// foot (its ink joins the rock's), and six ripple lines below it.
 cv::Mat rock_and_band() {
@@ -430,12 +440,7 @@ cv::Mat rock_and_band() {
         if (std::abs(y - 150) <= 16 * taper) a = std::max<float>(a, static_cast<float>(b));
       }
     }
-  for (int y = 0; y < img.rows; ++y)
-    for (int x = 0; x < img.cols; ++x) {
-      auto& p = img.at<cv::Vec3b>(y, x);
-      for (int c = 0; c < 3; ++c)
-        p[c] = cv::saturate_cast<uchar>(p[c] * (1.0 - ink.at<float>(y, x)));
-    }
+  darken_by(img, ink);
   for (int k = 0; k < 6; ++k) {  // ripples below, 18 px apart
     std::vector<cv::Point> pts;
     const int y = 200 + 18 * k;
@@ -515,12 +520,7 @@ cv::Mat band_before_a_bank(bool outline) {
     for (int x = 60; x < 620; x += 9)
       cv::circle(ink, {x + static_cast<int>(jitter(engine)), y + static_cast<int>(jitter(engine))},
                  3, cv::Scalar(0.7), cv::FILLED, cv::LINE_AA);
-  for (int y = 0; y < img.rows; ++y)
-    for (int x = 0; x < img.cols; ++x) {
-      auto& p = img.at<cv::Vec3b>(y, x);
-      for (int c = 0; c < 3; ++c)
-        p[c] = cv::saturate_cast<uchar>(p[c] * (1.0 - ink.at<float>(y, x)));
-    }
+  darken_by(img, ink);
   for (int k = 0; k < 6; ++k) {
     std::vector<cv::Point> pts;
     for (int x = 110 + 10 * k; x <= 540 - 8 * k; x += 4)
