@@ -68,7 +68,7 @@ Command add_animate_command(CLI::App& app) {
   cmd->add_option("--crf", a->video.crf,
                   "quality: H.264 0..51, VP9 0..63, lower is better (default: visually lossless, "
                   "10 H.264, 20 VP9)");
-  cmd->add_option("--preset", a->video.preset, "x264 speed preset (default medium)");
+  cmd->add_option("--preset", a->video.preset, "x264 speed preset (default fast)");
   cmd->add_option("--keyframe-seconds", a->video.keyframe_seconds,
                   "seconds between keyframes (default: one keyframe for loops and clips up to "
                   "20 s, else every 10 s)");

@@ -9,8 +9,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
 #include <future>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/camera_tour.h"
@@ -20,7 +22,9 @@
 #include "core/animation/texture_fill.h"
 #include "core/animation/texture_flow.h"
 #include "core/error.h"
+#include "core/image_io.h"
 #include "core/synth/synthetic_painting.h"
+#include "core/video_writer.h"
 #include "tests/fixtures/synthetic_project.h"
 #include "walkthrough/headless_gl.h"
 #include "walkthrough/scene_builder.h"
@@ -344,5 +348,46 @@ void BM_TourFrame(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_TourFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Encoding one second (30 frames) of a 1920 x 1212 clip of the Lan Ying
+/// sample's scan at the default CRF, by x264 preset (0 "medium", x264's own
+/// default; 1 "fast", inkflow's; 2 "faster"): the frames are the scan with a
+/// band of its lake sliding a pixel a frame, so the encoder meets still paper
+/// and moving ink as in a clip of the animation.
+void BM_EncodeH264(benchmark::State& state) {
+  using namespace inkflow;
+  static const char* presets[] = {"medium", "fast", "faster"};
+  cv::Mat scan =
+      read_image_bgr(std::string(INKFLOW_SOURCE_DIR) + "/samples/lanying_lake/lanying_lake_01.jpg");
+  cv::resize(scan, scan, {1920, 1212}, 0, 0, cv::INTER_AREA);
+  std::vector<cv::Mat> frames;
+  for (int t = 0; t < 30; ++t) {
+    cv::Mat f = scan.clone();
+    const cv::Rect band(400, 380, 800, 280);
+    cv::Mat moved;
+    cv::warpAffine(scan(band), moved, cv::Matx23d(1, 0, t, 0, 1, 0), band.size(), cv::INTER_LINEAR,
+                   cv::BORDER_REFLECT);
+    moved.copyTo(f(band));
+    frames.push_back(f);
+  }
+  VideoOptions options;
+  options.preset = presets[state.range(0)];
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "inkflow_bench_encode.mp4").string();
+  for (auto _ : state) {
+    VideoWriter w(path, VideoFormat::kH264, {1920, 1212, 30, 30, false}, options);
+    for (const cv::Mat& f : frames) w.write(f);
+    w.finish();
+  }
+  std::filesystem::remove(path);
+  state.SetLabel(options.preset);
+}
+BENCHMARK(BM_EncodeH264)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 }  // namespace

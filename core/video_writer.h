@@ -37,8 +37,10 @@ struct VideoOptions {
   /// the frame before the wrap is as sharp as the keyframe after it.
   int crf = -1;
   /// x264 speed preset (ultrafast ... veryslow); slower packs the same
-  /// quality into fewer bytes.
-  std::string preset = "medium";
+  /// quality into fewer bytes. "fast" (x264's own default is "medium"): on a
+  /// 1920 x 1920 clip of Wang Ximeng's lake at CRF 10 it encoded 10 s in 34.8
+  /// s against 43.7 s (2 cores), 49.3 dB against 49.6 dB PSNR, 2 % smaller.
+  std::string preset = "fast";
   /// Seconds between keyframes. 0 = chosen for the clip: a clip of up to 20 s
   /// (and every loop) has one keyframe, at its first frame, so still paper
   /// never pulses; longer clips get one every 10 s for seeking.
