@@ -3,6 +3,7 @@
 // background) and one frame of the moving painting, per painting.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "app/pipeline/animation_pipeline.h"
@@ -53,6 +54,22 @@ BENCHMARK_CAPTURE(BM_RealFrame, lanying_lake, std::string("lanying_lake"))
 BENCHMARK_CAPTURE(BM_RealFrame, wangximeng_lake, std::string("wangximeng_lake"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+/// One frame of the bundled sample (samples/lanying_lake: the 2400 x 1516
+/// scan, a 920 x 340 region) at 1920 wide, the size `animate` writes by
+/// default: the regions' box is a tenth of the frame.
+void BM_SampleFrame(benchmark::State& state) {
+  const std::string file = std::string(INKFLOW_SOURCE_DIR) + "/samples/lanying_lake/project.json";
+  const Project p = pipeline::read_project_file(file);
+  NullProgress np;
+  const auto scene = pipeline::prepare_animation(p, file, std::nullopt, 1u, np);
+  const int height =
+      static_cast<int>(std::lround(1920.0 * scene->painting.rows / scene->painting.cols)) & ~1;
+  pipeline::FrameRenderer renderer(*scene, 1920, height);
+  double frame = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(frame += 1));
+}
+BENCHMARK(BM_SampleFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace inkflow

@@ -108,10 +108,17 @@ void HeadlessGlContext::finish() const {
 }
 
 cv::Mat HeadlessGlContext::read_pixels() const {
-  cv::Mat rgba(height_, width_, CV_8UC4);
+  return read_pixels({0, 0, width_, height_});
+}
+
+cv::Mat HeadlessGlContext::read_pixels(const cv::Rect& box) const {
+  INKFLOW_CHECK(box.width > 0 && box.height > 0 && (box & cv::Rect(0, 0, width_, height_)) == box);
+  cv::Mat rgba(box.height, box.width, CV_8UC4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+  // GL's rows count from the bottom.
+  glReadPixels(box.x, height_ - box.y - box.height, box.width, box.height, GL_RGBA,
+               GL_UNSIGNED_BYTE, rgba.data);
   cv::Mat flipped, bgr;
   cv::flip(rgba, flipped, 0);  // GL's first row is the bottom one
   cv::cvtColor(flipped, bgr, cv::COLOR_RGBA2BGR);

@@ -29,6 +29,10 @@ class HeadlessGlContext {
   void bind() const;
   /// Reads the framebuffer as a CV_8UC3 BGR image, top row first.
   cv::Mat read_pixels() const;
+  /// Reads the part box of the framebuffer (pixels, origin top-left, y down;
+  /// CHECKed to lie inside it) as a CV_8UC3 BGR image of box's size, top row
+  /// first: the same pixels as read_pixels()(box).
+  cv::Mat read_pixels(const cv::Rect& box) const;
   /// Waits until the GL has finished drawing (glFinish).
   void finish() const;
 

@@ -40,6 +40,19 @@ struct StrokeRenderer::Impl {
   std::vector<StrokeKeepOutPart> parts;
   int width = 0, height = 0;
   GLint u_view = -1, u_mode = -1, u_image = -1;
+  /// What update_background changed and a texture does not hold yet (painting
+  /// pixels): each texture is brought up to date when a draw uses it, so a
+  /// frame uploads only the copy it draws from (animate draws the painting
+  /// 1:1 from blit_texture or scaled from background, rarely both).
+  cv::Rect stale_background, stale_blit;
+  bool stale_scaled = false;
+  cv::Mat upload_rgba, upload_flipped;  ///< reused between uploads
+
+  /// The textures' stale parts uploaded from background_bgr.
+  void refresh_background();
+  void refresh_blit();
+  /// The background resized to width x height as a copy source (scaled_fbo).
+  void rebuild_scaled(int width, int height);
 };
 
 namespace {
@@ -95,6 +108,43 @@ std::vector<float> run_quads(const cv::Mat& mask, std::vector<StrokeKeepOutPart>
 }
 
 }  // namespace
+
+void StrokeRenderer::Impl::refresh_background() {
+  Impl& m = *this;
+  const cv::Rect b = m.stale_background;
+  if (b.empty()) return;
+  cv::cvtColor(m.background_bgr(b), m.upload_rgba, cv::COLOR_BGR2RGBA);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glBindTexture(GL_TEXTURE_2D, m.background);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, b.x, b.y, b.width, b.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                  m.upload_rgba.data);
+  m.stale_background = {};
+}
+
+void StrokeRenderer::Impl::refresh_blit() {
+  Impl& m = *this;
+  const cv::Rect b = m.stale_blit;
+  if (b.empty()) return;
+  // The copy source is stored bottom row first.
+  cv::cvtColor(m.background_bgr(b), m.upload_rgba, cv::COLOR_BGR2RGBA);
+  cv::flip(m.upload_rgba, m.upload_flipped, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glBindTexture(GL_TEXTURE_2D, m.blit_texture);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, b.x, m.height - b.y - b.height, b.width, b.height, GL_RGBA,
+                  GL_UNSIGNED_BYTE, m.upload_flipped.data);
+  m.stale_blit = {};
+}
+
+void StrokeRenderer::Impl::rebuild_scaled(int width, int height) {
+  Impl& m = *this;
+  if (m.scaled_fbo) glDeleteFramebuffers(1, &m.scaled_fbo);
+  if (m.scaled_texture) glDeleteTextures(1, &m.scaled_texture);
+  cv::Mat small;
+  cv::resize(m.background_bgr, small, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  copy_source(small, m.scaled_texture, m.scaled_fbo);
+  m.scaled_w = width, m.scaled_h = height;
+  m.stale_scaled = false;
+}
 
 StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& background,
                                const cv::Mat& keep_out, const cv::Mat& ink_share)
@@ -177,33 +227,21 @@ void StrokeRenderer::update_background(const cv::Mat& background, const cv::Rect
   const cv::Rect b = box & cv::Rect(0, 0, m.width, m.height);
   if (b.empty()) return;
   background(b).copyTo(m.background_bgr(b));
-  cv::Mat rgba, flipped;
-  cv::cvtColor(background(b), rgba, cv::COLOR_BGR2RGBA);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glBindTexture(GL_TEXTURE_2D, m.background);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, b.x, b.y, b.width, b.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                  rgba.data);
-  // The copy source is stored bottom row first.
-  cv::flip(rgba, flipped, 0);
-  glBindTexture(GL_TEXTURE_2D, m.blit_texture);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, b.x, m.height - b.y - b.height, b.width, b.height, GL_RGBA,
-                  GL_UNSIGNED_BYTE, flipped.data);
-  if (m.scaled_fbo) set_copy_size(m.scaled_w, m.scaled_h);
+  m.stale_background |= b;
+  m.stale_blit |= b;
+  if (m.scaled_fbo) m.stale_scaled = true;
 }
 
 void StrokeRenderer::set_copy_size(int width, int height) {
-  Impl& m = *impl_;
   INKFLOW_CHECK(width > 0 && height > 0);
-  if (m.scaled_fbo) glDeleteFramebuffers(1, &m.scaled_fbo);
-  if (m.scaled_texture) glDeleteTextures(1, &m.scaled_texture);
-  cv::Mat small;
-  cv::resize(m.background_bgr, small, cv::Size(width, height), 0, 0, cv::INTER_AREA);
-  copy_source(small, m.scaled_texture, m.scaled_fbo);
-  m.scaled_w = width, m.scaled_h = height;
+  impl_->rebuild_scaled(width, height);
 }
 
-void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& view) const {
-  const Impl& m = *impl_;
+void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& view,
+                          const cv::Rect& clip) const {
+  // The textures are brought up to date here (a cache of background_bgr):
+  // the draw is const for its callers.
+  Impl& m = *impl_;
   glUseProgram(m.program);
   glUniform4f(m.u_view, static_cast<float>(view.x), static_cast<float>(view.y),
               static_cast<float>(view.width), static_cast<float>(view.height));
@@ -220,13 +258,32 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   const bool whole = vp[0] == 0 && vp[1] == 0 && view == Rect{0, 0, m.width, m.height};
   const bool full = whole && vp[2] == m.width && vp[3] == m.height;
   const bool scaled = whole && m.scaled_fbo && vp[2] == m.scaled_w && vp[3] == m.scaled_h;
+  // The clip in GL's frame (rows from the bottom of the viewport, which here
+  // starts at the framebuffer's origin whenever the background is copied).
+  const int gx0 = clip.x, gy0 = vp[1] + vp[3] - clip.y - clip.height;
+  if (full)
+    m.refresh_blit();
+  else if (scaled && m.stale_scaled)
+    m.rebuild_scaled(m.scaled_w, m.scaled_h);
   if (full || scaled) {
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, full ? m.blit_fbo : m.scaled_fbo);
-    glBlitFramebuffer(0, 0, vp[2], vp[3], 0, 0, vp[2], vp[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    // The copy is limited by its own rectangle, not by a scissor: with one
+    // it ran slower on llvmpipe (a 1000 x 600 frame 5.5 -> 7.8 ms).
+    if (clip.empty())
+      glBlitFramebuffer(0, 0, vp[2], vp[3], 0, 0, vp[2], vp[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    else
+      glBlitFramebuffer(gx0, gy0, gx0 + clip.width, gy0 + clip.height, gx0, gy0, gx0 + clip.width,
+                        gy0 + clip.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(target));
-  } else {
+  }
+  if (!clip.empty()) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(gx0, gy0, clip.width, clip.height);
+  }
+  if (!(full || scaled)) {
+    m.refresh_background();
     const float x0 = static_cast<float>(view.x), y0 = static_cast<float>(view.y);
     const float x1 = x0 + view.width, y1 = y0 + view.height;
     const float W = static_cast<float>(m.width), H = static_cast<float>(m.height);
@@ -281,6 +338,7 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   // Keep-out: the obstacles' pixels are drawn again from the background over
   // whatever ink reached them.
   if (m.keep_out_vertices > 0 && !data.empty()) {
+    m.refresh_background();
     glUniform1i(m.u_mode, 0);
     glBindTexture(GL_TEXTURE_2D, m.background);
     glBindBuffer(GL_ARRAY_BUFFER, m.keep_out);
@@ -305,6 +363,7 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
                           reinterpret_cast<void*>(2 * sizeof(float)));
   }
+  if (!clip.empty()) glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);
 }
 

@@ -35,8 +35,12 @@ class StrokeRenderer {
   StrokeRenderer& operator=(const StrokeRenderer&) = delete;
 
   /// Draws the background and the strokes into the bound framebuffer, showing
-  /// the painting rectangle view over the whole viewport.
-  void draw(const std::vector<StrokeMesh>& strokes, const Rect& view) const;
+  /// the painting rectangle view over the whole viewport. clip: framebuffer
+  /// pixels (origin top-left, y down) outside which nothing is drawn and the
+  /// framebuffer keeps what it held (the GL scissor); empty = everywhere. Inside
+  /// it the pixels are the same as drawn without it.
+  void draw(const std::vector<StrokeMesh>& strokes, const Rect& view,
+            const cv::Rect& clip = {}) const;
 
   /// Replaces the background's pixels inside box (painting pixels) with
   /// background's (CV_8UC3 of the painting's size), e.g. the water's moving

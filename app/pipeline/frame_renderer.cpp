@@ -12,6 +12,9 @@ FrameRenderer::FrameRenderer(const AnimationScene& scene, int width, int height)
   if (scene.texture) base_ = scene.background.clone();
   cv::resize(scene.painting, outside_, cv::Size(width, height), 0, 0, cv::INTER_AREA);
   cv::resize(scene.region, inside_, cv::Size(width, height), 0, 0, cv::INTER_NEAREST);
+  const cv::Rect frame(0, 0, width, height);
+  const cv::Rect r = cv::boundingRect(inside_);
+  box_ = r.empty() ? frame : (cv::Rect(r.x - 2, r.y - 2, r.width + 4, r.height + 4) & frame);
 }
 
 cv::Mat FrameRenderer::render(double frame) {
@@ -20,9 +23,12 @@ cv::Mat FrameRenderer::render(double frame) {
     scene_.texture->apply(frame, base_);
     renderer_->update_background(base_, scene_.texture->box());
   }
-  renderer_->draw(scene_.meshes(frame), {0, 0, scene_.painting.cols, scene_.painting.rows});
-  cv::Mat img = gl_.read_pixels();
-  outside_.copyTo(img, inside_ == 0);
+  // Only the regions' box is drawn and read: outside the regions the frame
+  // is the painting, so the pixels there need no GL (on Lan Ying's sample a
+  // tenth of the frame is drawn).
+  renderer_->draw(scene_.meshes(frame), {0, 0, scene_.painting.cols, scene_.painting.rows}, box_);
+  cv::Mat img = outside_.clone();
+  gl_.read_pixels(box_).copyTo(img(box_), inside_(box_));
   composite_boats(scene_, frame, img);
   return img;
 }

@@ -25,6 +25,9 @@ class FrameRenderer {
   HeadlessGlContext gl_;
   std::unique_ptr<StrokeRenderer> renderer_;
   cv::Mat outside_, inside_;
+  /// The regions' bounding box in frame pixels (2 px wider, in the frame):
+  /// GL draws and is read only there; the rest is outside_.
+  cv::Rect box_;
   cv::Mat base_;  ///< the background with the water's texture at the frame
 };
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 
@@ -29,6 +31,29 @@ TEST(HeadlessGl, ClearsAndReadsBackTopRowFirst) {
   EXPECT_NEAR(bottom[0], 204, 1);
   EXPECT_NEAR(bottom[1], 102, 1);
   EXPECT_NEAR(bottom[2], 51, 1);
+}
+
+// read_pixels(box) takes its box top-left, y down, as the rest of inkflow
+// does: a box near the top-left corner is read from there.
+TEST(HeadlessGl, ReadsABoxBackTopRowFirst) {
+  HeadlessGlContext ctx(64, 48);
+  ctx.bind();
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  // Green at rows 3..12, columns 5..24 (GL's y is up: rows 35..44 from the bottom).
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(5, 35, 20, 10);
+  glClearColor(0, 1, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  const cv::Mat img = ctx.read_pixels();
+  const cv::Rect part(2, 1, 30, 20);  // off the centre, so a flipped read differs
+  const cv::Mat read = ctx.read_pixels(part);
+  ASSERT_EQ(read.size(), part.size());
+  EXPECT_EQ(cv::norm(read, img(part), cv::NORM_INF), 0);
+  EXPECT_EQ(read.at<cv::Vec3b>(2, 3), cv::Vec3b(0, 255, 0));  // frame (3, 5)
+  EXPECT_EQ(read.at<cv::Vec3b>(12, 3), cv::Vec3b(0, 0, 0));   // frame (13, 5)
+  EXPECT_EQ(read.at<cv::Vec3b>(2, 23), cv::Vec3b(0, 0, 0));   // frame (3, 25)
 }
 
 }  // namespace

@@ -13,6 +13,9 @@
 #include "core/error.h"
 #include "walkthrough/headless_gl.h"
 
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+
 namespace inkflow {
 namespace {
 
@@ -70,6 +73,37 @@ TEST(StrokeRenderer, AMovedStrokeCarriesItsInk) {
   const cv::Mat img = ctx.read_pixels();
   EXPECT_NEAR(img.at<cv::Vec3b>(55 + 40, 70 + 30)[0], 60, 2);  // ink at the new place
   EXPECT_NEAR(img.at<cv::Vec3b>(55, 70)[0], 200, 2);           // background at the old one
+}
+
+// A clipped draw (FrameRenderer draws only its regions' box) gives the same
+// pixels inside the clip and leaves the rest as it was, with the background
+// copied 1:1 (a blit) and drawn scaled (a textured quad).
+TEST(StrokeRenderer, AClippedDrawIsTheSameInsideTheClipAndLeavesTheRest) {
+  const Scene sc;
+  StrokeMesh moved = sc.mesh;
+  for (auto& v : moved.vertices) v += Vec2(10, 25);  // across the clip's edge
+  for (const cv::Size size : {cv::Size(160, 120), cv::Size(80, 60)}) {
+    HeadlessGlContext ctx(size.width, size.height);
+    ctx.bind();
+    glViewport(0, 0, size.width, size.height);
+    StrokeRenderer r(sc.painting, sc.background);
+    r.draw({moved}, {0, 0, 160, 120});
+    const cv::Mat whole = ctx.read_pixels();
+    glClearColor(1, 0, 1, 1);  // magenta: what the framebuffer held before
+    glClear(GL_COLOR_BUFFER_BIT);
+    const cv::Rect clip(size.width / 8, size.height / 2, size.width / 2, size.height / 3);
+    r.draw({moved}, {0, 0, 160, 120}, clip);
+    const cv::Mat clipped = ctx.read_pixels();
+    EXPECT_EQ(cv::norm(clipped(clip), whole(clip), cv::NORM_INF), 0) << size;
+    cv::Mat outside(size, CV_8U, cv::Scalar(255));
+    outside(clip).setTo(0);
+    cv::Mat magenta;
+    cv::inRange(clipped, cv::Scalar(255, 0, 255), cv::Scalar(255, 0, 255), magenta);
+    EXPECT_EQ(cv::countNonZero(magenta & outside), cv::countNonZero(outside)) << size;
+    EXPECT_EQ(cv::countNonZero(magenta & ~outside), 0) << size;
+    // The stroke's ink is inside the clip: the test sees ink, not only paper.
+    EXPECT_LT(cv::mean(whole(clip))[0], cv::mean(sc.background)[0] - 5) << size;
+  }
 }
 
 TEST(StrokeRenderer, OverlappingInkLayersMultiply) {
