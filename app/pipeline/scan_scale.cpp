@@ -35,48 +35,65 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     return strokes_and_water(project, project_path, painting, regions, eo, progress);
   };
   ScanScaleChoice out;
-  StrokeWater top;  // the climb's highest so far (scale 1's is out.result)
+  {
+    StrokeWater w = at_scale(1.0);
+    out.area = water_stroke_area(w.strokes);
+    out.stroke_area.push_back(out.area);
+    out.ink_area = water_ink_area(w);
+    out.cover = out.ink_area > 0 ? out.area / out.ink_area : 0;
+    out.result = std::move(w);
+  }
+  // Water where scale 1 tells no water stroke, blank or a net moved as a
+  // texture, has nothing to grow: it keeps scale 1 without more extractions.
+  if (out.area <= 0) return out;
+  // Lines at a scale: its water strokes cover min_cover of the water's ink
+  // there (a net's or a blank river's few strokes do not).
+  const auto cover_of = [&](double area, const StrokeWater& w) {
+    const double ink = water_ink_area(w);
+    return ink > 0 ? area / ink : 0.0;
+  };
+  // Up while the strokes cover more: past the scan's scale the lines are too
+  // thin and short for the lengths and fewer are told water. Where scale 1's
+  // strokes are lines, that is the climb. Where they are not, the scan may be
+  // so fine that at scale 1 the wide bands become ink masses (Lan Ying's
+  // lake at 3 times: 0.38 of the water's ink at scale 1), or the water a net
+  // whose strokes grow with the lengths too, its meshes merging into blobs.
+  // There each step must also explain more of the water's ink, at least
+  // min_cover of it, and the climb must take two steps: Lan Ying at 3 times
+  // read 0.38, 0.62, 0.77, 0.92 of its ink at 1, 1.5, 2, 3; Wang Ximeng's
+  // lake re-levelled 0.98 x, 255 x^1.3 or mirrored 0.20-0.32 at 1.5 (241,
+  // 1949, 3173, 17482 px^2 of strokes at 1, 1.5, 2, 3), and flattened to
+  // 0.3 + 0.7 x 0.39, 0.54, 0.46 at 1, 1.5, 2.
+  const bool lined = out.cover >= o.min_cover;
+  StrokeWater top;
   std::size_t best = 0;
-  for (std::size_t i = 0; i < o.candidates.size(); ++i) {
+  double cover = out.cover;
+  for (std::size_t i = 1; i < o.candidates.size(); ++i) {
     StrokeWater w = at_scale(o.candidates[i]);
     const double area = water_stroke_area(w.strokes);
     out.stroke_area.push_back(area);
-    if (i == 0) {
-      out.ink_area = water_ink_area(w);
-      out.cover = out.ink_area > 0 ? area / out.ink_area : 0;
-      out.area = area;
-      out.result = std::move(w);
-      // Water drawn as a texture or left blank: its strokes say nothing of
-      // the finer scales. (A line drawing scanned coarse reads so too: below.)
-      if (out.cover < o.min_cover) break;
-      continue;
-    }
-    // Up while the strokes cover more: past the scan's scale the lines are
-    // too thin and short for the lengths and fewer are told water.
     if (area <= out.stroke_area[i - 1]) break;
+    if (!lined) {
+      const double c = cover_of(area, w);
+      if (c <= cover || c < o.min_cover) break;
+      cover = c;
+    }
     best = i;
     top = std::move(w);
   }
-  if (best > 0 && out.cover >= o.min_cover &&
-      out.stroke_area[best] >= o.min_gain * out.stroke_area[0]) {
+  if (best >= (lined ? 1u : 2u) && out.stroke_area[best] >= o.min_gain * out.area) {
     out.scale = o.candidates[best];
     out.area = out.stroke_area[best];
     out.result = std::move(top);
     return out;
   }
-  // A coarser scan: the lengths a little too long for it. (Water where scale
-  // 1 tells no water stroke, blank or a net moved as a texture, has nothing
-  // to grow: it keeps scale 1 without the extractions.)
-  if (out.stroke_area[0] <= 0) return out;
+  // A coarser scan: the lengths a little too long for it.
   for (double s : o.below) {
     INKFLOW_CHECK(s > 0 && s < 1);
     StrokeWater w = at_scale(s);
     const double area = water_stroke_area(w.strokes);
     out.below_area.push_back(area);
-    // Lines at this scale: the water strokes cover min_cover of the water's
-    // ink here (a net's or a blank river's few strokes do not).
-    const double ink = water_ink_area(w);
-    const bool lines = ink > 0 && area >= o.min_cover * ink;
+    const bool lines = cover_of(area, w) >= o.min_cover;
     if (lines && area >= o.min_gain_below * out.stroke_area[0] && area > out.area) {
       out.scale = s;
       out.area = area;

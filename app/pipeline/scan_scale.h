@@ -23,11 +23,13 @@ struct ScanScaleOptions {
   double min_gain = 1.25;
   /// ... and only when at scale 1 the water strokes already cover at least
   /// this fraction of the water's segmented ink: water drawn in lines (Lan
-  /// Ying's lake: 0.52-0.86 at 0.75-2 times its size). Water painted as a
-  /// net, whose few strokes come and go with the scale (Wang Ximeng's lake:
-  /// 0.07-0.33 turned, mirrored or rescaled), or left blank keeps scale 1,
-  /// unless its strokes cover this much at a scale below 1 (a line drawing
-  /// scanned coarse: Lan Ying's lake at 0.6 times, below).
+  /// Ying's lake: 0.52-0.86 at 0.75-2 times its size), or else when at each
+  /// of two or more steps they cover a larger share of it, at least this
+  /// (Lan Ying's lake at 3 times: 0.38 at 1, then 0.62, 0.77, 0.92). Water
+  /// painted as a net, whose few strokes come and go with the scale (Wang
+  /// Ximeng's lake: 0.07-0.33 turned, mirrored or rescaled), or left blank
+  /// keeps scale 1, unless its strokes cover this much at a scale below 1 (a
+  /// line drawing scanned coarse: Lan Ying's lake at 0.6 times, below).
   double min_cover = 0.4;
   /// Scales below 1 tried when no larger one is taken (a scan coarser than
   /// the development scans: a museum's web image), each of them: the water
@@ -66,18 +68,19 @@ struct ScanScaleChoice {
 /// Chooses extraction.scale (ExtractOptions::scale) for a scan whose
 /// resolution is not known: extracts the strokes and tells the water at each
 /// candidate scale (strokes_and_water, the project's regions, direction and
-/// water polygons; base's other options), climbing from scale 1 to the next
-/// candidate while the water strokes cover more area, and keeps the scale it
-/// stops at when its area is at least min_gain times scale 1's and scale 1's
-/// strokes already cover min_cover of the water's ink (else scale 1). The
-/// climb stops at the first step down: a scan's area against scale is one
-/// hill (Lan Ying's lake at 2x: 44875, 114448, 141375, 101744 px^2 at 1, 1.5,
-/// 2, 3), while a net's few strokes come and go (Wang Ximeng's at 1.5x:
-/// 6333, 1212, 0, 22430). When no larger scale is taken, each of below is
-/// tried (when scale 1 tells any water stroke) and the one whose water
-/// strokes cover the most is kept when that is at least min_gain_below times
-/// scale 1's and min_cover of the water's ink there (a coarser scan drawn in
-/// lines); else scale 1.
+/// water polygons; base's other options). Where scale 1 tells no water
+/// stroke it keeps 1. Else it climbs from scale 1 to the next candidate while
+/// the water strokes cover more area, and keeps the scale it stops at when
+/// its area is at least min_gain times scale 1's: a scan's area against scale
+/// is one hill (Lan Ying's lake at 2x: 41201, 107348, 156863, 110530 px^2 at
+/// 1, 1.5, 2, 3). That is the climb where scale 1's strokes cover min_cover
+/// of the water's segmented ink (lines). Where they do not (a net, or a scan
+/// so fine that its wide bands become masses at scale 1), each step must also
+/// cover a larger share of the ink, at least min_cover, and only a climb of
+/// two steps or more is kept. When no larger scale is kept, each of below is
+/// tried and the one whose water strokes cover the most is kept when that is
+/// at least min_gain_below times scale 1's and min_cover of the water's ink
+/// there (a coarser scan drawn in lines); else scale 1.
 /// Lengths (the widest stroke, the wash, the family and side distances) suit
 /// a scan of about 2400 px across a scroll section; on a finer scan the wide
 /// wash bands become ink masses and the water's strokes stay still, and at

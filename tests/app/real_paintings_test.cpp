@@ -376,14 +376,17 @@ TEST(RealPaintingsScale, AScanAtOneAndAHalfTimesWithScaleOneAndAHalf) {
 // 0.084), under the 60 % goal; 0.631 (off 0.080) before the water
 // identification segmented the ink with the extraction's scaled options. At
 // its own size it keeps scale 1, and so does Wang Ximeng's net at 1 and 2
-// times (its few strokes say nothing of the scale).
+// times (its few strokes say nothing of the scale). At 3 times its water
+// strokes cover only 0.38 of the water's ink at scale 1, so init took no
+// larger scale and chose 0.9 (0.25 of the painted water moved); the climb's
+// top is now judged by its own strokes (0.92 at 3: 0.66 moves).
 TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
   struct Case {
     const char* name;
     double scan, scale;
   };
-  for (const Case c :
-       {Case{"lanying_lake", 1, 1}, Case{"lanying_lake", 2, 2}, Case{"wangximeng_lake", 2, 1}}) {
+  for (const Case c : {Case{"lanying_lake", 1, 1}, Case{"lanying_lake", 2, 2},
+                       Case{"lanying_lake", 3, 3}, Case{"wangximeng_lake", 2, 1}}) {
     test::RealPainting r = test::load_real_painting(c.name);
     if (c.scan != 1) test::rescale(r, c.scan);
     const std::string file = test::write_real_project(r, "real_init_scale");
