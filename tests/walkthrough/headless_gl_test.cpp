@@ -11,18 +11,24 @@
 namespace inkflow {
 namespace {
 
+/// Clears the bound framebuffer to background, then the GL rectangle (x, y,
+/// w, h; GL's y is up) to box (RGB in [0, 1]) with a scissored clear.
+void clear_with_box(cv::Vec3f background, cv::Rect gl_box, cv::Vec3f box) {
+  glClearColor(background[0], background[1], background[2], 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(gl_box.x, gl_box.y, gl_box.width, gl_box.height);
+  glClearColor(box[0], box[1], box[2], 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+}
+
 TEST(HeadlessGl, ClearsAndReadsBackTopRowFirst) {
   HeadlessGlContext ctx(64, 48);
   std::printf("renderer: %s\n", ctx.renderer().c_str());
   ctx.bind();
-  glClearColor(0.2f, 0.4f, 0.8f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  // Paint the top quarter red with a scissored clear: GL's y is up.
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(0, 36, 64, 12);
-  glClearColor(1, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glDisable(GL_SCISSOR_TEST);
+  // The top quarter red: GL's y is up.
+  clear_with_box({0.2f, 0.4f, 0.8f}, {0, 36, 64, 12}, {1, 0, 0});
   const cv::Mat img = ctx.read_pixels();
   ASSERT_EQ(img.cols, 64);
   ASSERT_EQ(img.rows, 48);
@@ -38,14 +44,8 @@ TEST(HeadlessGl, ClearsAndReadsBackTopRowFirst) {
 TEST(HeadlessGl, ReadsABoxBackTopRowFirst) {
   HeadlessGlContext ctx(64, 48);
   ctx.bind();
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
   // Green at rows 3..12, columns 5..24 (GL's y is up: rows 35..44 from the bottom).
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(5, 35, 20, 10);
-  glClearColor(0, 1, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glDisable(GL_SCISSOR_TEST);
+  clear_with_box({0, 0, 0}, {5, 35, 20, 10}, {0, 1, 0});
   const cv::Mat img = ctx.read_pixels();
   const cv::Rect part(2, 1, 30, 20);  // off the centre, so a flipped read differs
   const cv::Mat read = ctx.read_pixels(part);
