@@ -3,11 +3,12 @@
 // background) and one frame of the moving painting, per painting.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/frame_renderer.h"
+#include "app/pipeline/output_size.h"
 #include "core/image_io.h"
 #include "core/project.h"
 #include "tests/real/real_set.h"
@@ -63,9 +64,10 @@ void BM_SampleFrame(benchmark::State& state) {
   const Project p = pipeline::read_project_file(file);
   NullProgress np;
   const auto scene = pipeline::prepare_animation(p, file, std::nullopt, 1u, np);
-  const int height =
-      static_cast<int>(std::lround(1920.0 * scene->painting.rows / scene->painting.cols)) & ~1;
-  pipeline::FrameRenderer renderer(*scene, 1920, height);
+  const cv::Size size =
+      pipeline::output_frame(scene->painting.size(), std::nullopt, pipeline::FitMode::kFit, true)
+          .frame;
+  pipeline::FrameRenderer renderer(*scene, size.width, size.height);
   double frame = 0;
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(frame += 1));
 }

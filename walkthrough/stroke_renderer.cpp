@@ -52,7 +52,7 @@ struct StrokeRenderer::Impl {
   void refresh_background();
   void refresh_blit();
   /// The background resized to width x height as a copy source (scaled_fbo).
-  void rebuild_scaled(int width, int height);
+  void rebuild_scaled(int w, int h);
 };
 
 namespace {
@@ -110,40 +110,37 @@ std::vector<float> run_quads(const cv::Mat& mask, std::vector<StrokeKeepOutPart>
 }  // namespace
 
 void StrokeRenderer::Impl::refresh_background() {
-  Impl& m = *this;
-  const cv::Rect b = m.stale_background;
+  const cv::Rect b = stale_background;
   if (b.empty()) return;
-  cv::cvtColor(m.background_bgr(b), m.upload_rgba, cv::COLOR_BGR2RGBA);
+  cv::cvtColor(background_bgr(b), upload_rgba, cv::COLOR_BGR2RGBA);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glBindTexture(GL_TEXTURE_2D, m.background);
+  glBindTexture(GL_TEXTURE_2D, background);
   glTexSubImage2D(GL_TEXTURE_2D, 0, b.x, b.y, b.width, b.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                  m.upload_rgba.data);
-  m.stale_background = {};
+                  upload_rgba.data);
+  stale_background = {};
 }
 
 void StrokeRenderer::Impl::refresh_blit() {
-  Impl& m = *this;
-  const cv::Rect b = m.stale_blit;
+  const cv::Rect b = stale_blit;
   if (b.empty()) return;
   // The copy source is stored bottom row first.
-  cv::cvtColor(m.background_bgr(b), m.upload_rgba, cv::COLOR_BGR2RGBA);
-  cv::flip(m.upload_rgba, m.upload_flipped, 0);
+  cv::cvtColor(background_bgr(b), upload_rgba, cv::COLOR_BGR2RGBA);
+  cv::flip(upload_rgba, upload_flipped, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glBindTexture(GL_TEXTURE_2D, m.blit_texture);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, b.x, m.height - b.y - b.height, b.width, b.height, GL_RGBA,
-                  GL_UNSIGNED_BYTE, m.upload_flipped.data);
-  m.stale_blit = {};
+  glBindTexture(GL_TEXTURE_2D, blit_texture);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, b.x, height - b.y - b.height, b.width, b.height, GL_RGBA,
+                  GL_UNSIGNED_BYTE, upload_flipped.data);
+  stale_blit = {};
 }
 
-void StrokeRenderer::Impl::rebuild_scaled(int width, int height) {
-  Impl& m = *this;
-  if (m.scaled_fbo) glDeleteFramebuffers(1, &m.scaled_fbo);
-  if (m.scaled_texture) glDeleteTextures(1, &m.scaled_texture);
+void StrokeRenderer::Impl::rebuild_scaled(int w, int h) {
+  if (scaled_fbo) glDeleteFramebuffers(1, &scaled_fbo);
+  if (scaled_texture) glDeleteTextures(1, &scaled_texture);
   cv::Mat small;
-  cv::resize(m.background_bgr, small, cv::Size(width, height), 0, 0, cv::INTER_AREA);
-  copy_source(small, m.scaled_texture, m.scaled_fbo);
-  m.scaled_w = width, m.scaled_h = height;
-  m.stale_scaled = false;
+  cv::resize(background_bgr, small, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+  copy_source(small, scaled_texture, scaled_fbo);
+  scaled_w = w, scaled_h = h;
+  stale_scaled = false;
 }
 
 StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& background,

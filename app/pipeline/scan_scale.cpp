@@ -46,8 +46,9 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
   // Water where scale 1 tells no water stroke, blank or a net moved as a
   // texture, has nothing to grow: it keeps scale 1 without more extractions.
   if (out.area <= 0) return out;
-  // Lines at a scale: its water strokes cover min_cover of the water's ink
-  // there (a net's or a blank river's few strokes do not).
+  // The share of the water's segmented ink a scale's water strokes cover;
+  // at min_cover or more they are lines (a net's or a blank river's few
+  // strokes are not).
   const auto cover_of = [&](double area, const StrokeWater& w) {
     const double ink = water_ink_area(w);
     return ink > 0 ? area / ink : 0.0;
