@@ -661,10 +661,13 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     if (o.net_local_sigma > 0 && !net.structure.empty()) {
       const cv::Mat local = local_net_structure(net, o.net_local_sigma);
       double sum = 0;
-      int count = 0;
-      for (std::size_t k = 0; k < n; ++k)
-        if (out.features[k].reason.empty())
-          for (const Vec2& p : samples[k].points) sum += at_clamped<float>(local, p), ++count;
+      std::size_t count = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        double own = 0;
+        for (const Vec2& p : samples[k].points) own += at_clamped<float>(local, p);
+        if (!samples[k].points.empty()) out.features[k].net_local = own / samples[k].points.size();
+        if (out.features[k].reason.empty()) sum += own, count += samples[k].points.size();
+      }
       if (count > 0) out.net_near_strokes = sum / count;
     }
     out.painted =

@@ -281,6 +281,8 @@ struct WaterStrokeFeatures {
   /// fraction of looks to its poorer side that find water (its better side: a broad band)
   double sides = 0;
   double side_contrast = 0;  ///< delta E between the paper on its two sides
+  /// the water's net measure (net_local_sigma) along its skeleton; 0 where not measured
+  double net_local = 0;
   bool water = false;
   std::string reason;  ///< why it is not water ("" when it is)
 };

@@ -387,6 +387,15 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     cv::Mat near_strokes;
     cv::dilate(covered, near_strokes, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     cv::Mat domain = sc->water & sc->region & ~sc->keep_out & ~near_strokes;
+    // Not within still_margin of a still stroke on the water: the ink round
+    // its flesh (a boat's mast, a line's soft edge) is its own.
+    if (to.still_margin > 0) {
+      const int m = static_cast<int>(std::lround(to.still_margin));
+      cv::Mat near_still;
+      cv::dilate(still_marks & sc->water, near_still,
+                 cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
+      domain &= ~near_still;
+    }
     // Not within shore_margin of the land (the shore's own fringe ink
     // stays), but at most shore_share of the water's local half-width.
     if (to.shore_margin > 0) domain &= off_the_shore(sc->water | ~sc->region, to);

@@ -57,6 +57,17 @@ struct TextureFlowOptions {
   double shore_margin = 24;
   double shore_share = 0.7;
   double island_margin = 12;
+  /// The texture stays still within this of a still stroke lying in the
+  /// water, pixels: the ink round its skeletal flesh belongs to it (a boat's
+  /// mast and the fringe of its hull, a refused line's soft edge), and the
+  /// texture drifted it off the stroke. On the labelled real set (4 px
+  /// against none) Wang Ximeng's moving ink off the water went from 3.5 % to
+  /// 2.8 % (its boats' ink moving 53 -> 26 units) for 0.7 points of its
+  /// painted water's ink moving; over the sweep of rectangles, levels,
+  /// scales and mirroring 0.6-1.5 points less off the water in each of 11
+  /// variations for 0.5-1.1 points of painted water; Lan Ying's figures
+  /// within 0.2 points. 0 = off.
+  double still_margin = 4;
   /// The texture stays still within this of the flow region's edge, pixels:
   /// a user's rectangle is no shore, but it often runs through sky or mist
   /// left as bare paper beside the water. 0 = off.
@@ -139,6 +150,9 @@ struct TextureFlowOptions {
       {"px", Range::between(0, 200),
        "a piece of land standing in the water, smaller than a disc of shore_margin, keeps a "
        "still ring this wide"});
+    v("still_margin", still_margin,
+      {"px", Range::between(0, 200),
+       "the texture stays still within this of a still stroke lying in the water"});
     v("support_reach", support_reach,
       {"px", Range::at_least(0),
        "the texture moves only in water within this of a moving water stroke (0 = off)"});

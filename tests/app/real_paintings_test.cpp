@@ -140,10 +140,11 @@ TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
   // moving; these bounds hold today's figures (README) so they cannot
   // regress: off the water 0.073 (Lan Ying: wash bands running past the
   // drawn water; 0.081 until water.mask.clutter_threshold 0.03, 0.078 until
-  // extraction.density.local_paper_radius) and 0.035
+  // extraction.density.local_paper_radius) and 0.028
   // (Wang Ximeng: a spit's strata; 0.048 until its boat's hull stayed,
-  // extraction.water.boat_max_family); painted water moving 0.688 and 0.698.
-  EXPECT_LE(s.off_water_fraction, r.name == "wangximeng_lake" ? 0.045 : 0.08) << r.name;
+  // extraction.water.boat_max_family, 0.035 until animation.texture.still_margin);
+  // painted water moving 0.686 and 0.692.
+  EXPECT_LE(s.off_water_fraction, r.name == "wangximeng_lake" ? 0.035 : 0.08) << r.name;
   if (!r.water_strokes.empty()) {
     const double by_strokes = test::traced_strokes_moving(r, scene->ink_share > 0);
     const double all = test::traced_strokes_moving(r, moving);
@@ -590,6 +591,66 @@ TEST(RealPaintingsNet, OnlyThePaintedLakesAreToldPainted) {
                 by_net && !w.painted ? " (strata: most of its lines are refused)" : "");
     EXPECT_EQ(painted, !r.blank) << name;
   }
+}
+
+// The texture leaves the ink round a still stroke on the water still
+// (animation.texture.still_margin, 4 px): Wang Ximeng's boats are still
+// strokes ("a boat's lines") on the lake's moving net, and with no margin
+// their masts and the fringes of their hulls drifted with it.
+TEST(RealPaintingsBoats, TheTextureLeavesTheInkRoundStillStrokesStill) {
+  const test::RealPainting r = test::load_real_painting("wangximeng_lake");
+  const nlohmann::json label = read_json_file(test::real_set_dir() + "/wangximeng_lake.json");
+  cv::Mat boats = cv::Mat::zeros(r.painting.size(), CV_8U);
+  for (const auto& poly : label.at("objects")) {
+    std::vector<cv::Point> pts;
+    for (const auto& q : poly) pts.emplace_back(q.at(0).get<int>(), q.at(1).get<int>());
+    cv::fillPoly(boats, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(255));
+  }
+  const cv::Mat boat_ink = boats & (r.ink > 0);
+  ASSERT_GT(cv::countNonZero(boat_ink), 500);
+  const double margin = TextureFlowOptions().still_margin;
+  ASSERT_EQ(margin, 4);
+  int boat_changed[2] = {0, 0}, ring_changed[2] = {0, 0};
+  for (const int off : {0, 1}) {
+    const std::string file = test::write_real_project(r, "real_boats");
+    nlohmann::json j = read_json_file(file);
+    j["animation"]["texture"]["still_margin"] = off ? 0.0 : margin;
+    write_json_file(file, j);
+    NullProgress np;
+    const auto scene =
+        pipeline::prepare_animation(pipeline::read_project_file(file), file, std::nullopt, 1u, np);
+    ASSERT_TRUE(scene->texture) << "the lake's net moves as a texture";
+    pipeline::FrameRenderer renderer(*scene, r.painting.cols, r.painting.rows);
+    const cv::Mat f0 = renderer.render(0);
+    cv::Mat changed = cv::Mat::zeros(f0.size(), CV_8U);
+    for (int f = 10; f <= 90; f += 10) {
+      cv::Mat d;
+      cv::absdiff(renderer.render(f), f0, d);
+      std::vector<cv::Mat> ch;
+      cv::split(d, ch);
+      changed |= cv::max(cv::max(ch[0], ch[1]), ch[2]) > 3;
+    }
+    // The still strokes on the water, and a ring a pixel inside the margin
+    // round them, less what moving strokes cover.
+    std::vector<SkeletalStroke> still = scene->still;
+    for (std::size_t k = 0; k < scene->strokes.strokes.size(); ++k)
+      if (!scene->timeline->animated(static_cast<int>(k)))
+        still.push_back(scene->strokes.strokes[k]);
+    cv::Mat ring;
+    cv::dilate(stroke_mask(still, r.painting.size(), 0) & scene->water, ring,
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+    ring &= ~(scene->ink_share > 0);
+    boat_changed[off] = cv::countNonZero(changed & boat_ink);
+    ring_changed[off] = cv::countNonZero(changed & ring);
+    std::printf(
+        "still_margin %.0f: of the boats' %d ink pixels %d change; %d of the %d pixels "
+        "within 3 px of a still stroke on the water\n",
+        off ? 0.0 : margin, cv::countNonZero(boat_ink), boat_changed[off], ring_changed[off],
+        cv::countNonZero(ring));
+  }
+  EXPECT_EQ(ring_changed[0], 0);
+  EXPECT_GT(ring_changed[1], 500);  // the measure sees the drift
+  EXPECT_LE(boat_changed[0], 0.6 * boat_changed[1]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Set, RealPaintings, testing::ValuesIn(test::real_set_names()),

@@ -76,10 +76,10 @@ int main(int argc, char** argv) {
         const bool lw = p.water.at<uchar>(cvRound(c.y), cvRound(c.x)) != 0;
         std::printf(
             "  %3zu at %4.0f,%4.0f lab %s len %5.1f w %4.1f asp %5.1f str %.2f inw %.2f al %.2f "
-            "fam %.2f clut %.3f sid %.2f sc %.1f dens %.2f -> %s\n",
+            "fam %.2f clut %.3f sid %.2f sc %.1f dens %.2f net %.2f -> %s\n",
             k, c.x, c.y, lw ? "W" : "-", f.length, set.strokes[k].mean_width, f.aspect,
             f.straightness, f.in_water, f.alignment, f.family, f.clutter, f.sides, f.side_contrast,
-            set.strokes[k].ink_density, f.water ? "WATER" : f.reason.c_str());
+            set.strokes[k].ink_density, f.net_local, f.water ? "WATER" : f.reason.c_str());
       }
     }
     cv::Mat ov = p.painting.clone();
