@@ -113,6 +113,35 @@ void print_off_water_by_stroke(const test::RealPainting& r, const pipeline::Anim
   }
 }
 
+/// The scene of r's project (written under tag, as init writes it) with
+/// animation.texture's key set to value.
+std::unique_ptr<pipeline::AnimationScene> prepare_with_texture_option(const test::RealPainting& r,
+                                                                      const std::string& tag,
+                                                                      const char* key,
+                                                                      double value) {
+  const std::string file = test::write_real_project(r, tag);
+  nlohmann::json j = read_json_file(file);
+  j["animation"]["texture"][key] = value;
+  write_json_file(file, j);
+  NullProgress np;
+  return pipeline::prepare_animation(pipeline::read_project_file(file), file, std::nullopt, 1u, np);
+}
+
+/// CV_8UC1: the pixels that differ from frame 0 by more than 3 grey in any
+/// channel in one of frames 10, 20, ..., 90 (3 s at 30 fps).
+cv::Mat changed_within_3s(pipeline::FrameRenderer& renderer) {
+  const cv::Mat f0 = renderer.render(0);
+  cv::Mat changed = cv::Mat::zeros(f0.size(), CV_8U);
+  for (int f = 10; f <= 90; f += 10) {
+    cv::Mat d;
+    cv::absdiff(renderer.render(f), f0, d);
+    std::vector<cv::Mat> ch;
+    cv::split(d, ch);
+    changed |= cv::max(cv::max(ch[0], ch[1]), ch[2]) > 3;
+  }
+  return changed;
+}
+
 class RealPaintings : public testing::TestWithParam<std::string> {};
 
 TEST_P(RealPaintings, OnlyTheWaterMovesAndFrameZeroIsThePainting) {
@@ -497,23 +526,9 @@ TEST(RealPaintingsSky, TheSkyJoinedToTheLakeStaysStill) {
   // The lake's far shore lies at y 200-240, its water below.
   const test::RealPainting r = lake_under_the_sky("lanying_sky", {0, 100, 900, 400});
   for (const double sigma : {TextureFlowOptions().net_local_sigma, 0.0}) {
-    const std::string file = test::write_real_project(r, "real_sky");
-    nlohmann::json j = read_json_file(file);
-    j["animation"]["texture"]["net_local_sigma"] = sigma;
-    write_json_file(file, j);
-    NullProgress np;
-    const auto scene =
-        pipeline::prepare_animation(pipeline::read_project_file(file), file, std::nullopt, 1u, np);
+    const auto scene = prepare_with_texture_option(r, "real_sky", "net_local_sigma", sigma);
     pipeline::FrameRenderer renderer(*scene, r.painting.cols, r.painting.rows);
-    const cv::Mat f0 = renderer.render(0);
-    cv::Mat changed = cv::Mat::zeros(f0.size(), CV_8U);
-    for (int f = 10; f <= 90; f += 10) {
-      cv::Mat d;
-      cv::absdiff(renderer.render(f), f0, d);
-      std::vector<cv::Mat> ch;
-      cv::split(d, ch);
-      changed |= cv::max(cv::max(ch[0], ch[1]), ch[2]) > 3;
-    }
+    const cv::Mat changed = changed_within_3s(renderer);
     const cv::Rect sky(0, 100, 900, 100), lake(250, 240, 350, 150);
     const double in_sky = cv::countNonZero(changed(sky)) / static_cast<double>(sky.area());
     const double in_lake = cv::countNonZero(changed(lake)) / static_cast<double>(lake.area());
@@ -612,24 +627,11 @@ TEST(RealPaintingsBoats, TheTextureLeavesTheInkRoundStillStrokesStill) {
   ASSERT_EQ(margin, 4);
   int boat_changed[2] = {0, 0}, ring_changed[2] = {0, 0};
   for (const int off : {0, 1}) {
-    const std::string file = test::write_real_project(r, "real_boats");
-    nlohmann::json j = read_json_file(file);
-    j["animation"]["texture"]["still_margin"] = off ? 0.0 : margin;
-    write_json_file(file, j);
-    NullProgress np;
     const auto scene =
-        pipeline::prepare_animation(pipeline::read_project_file(file), file, std::nullopt, 1u, np);
+        prepare_with_texture_option(r, "real_boats", "still_margin", off ? 0.0 : margin);
     ASSERT_TRUE(scene->texture) << "the lake's net moves as a texture";
     pipeline::FrameRenderer renderer(*scene, r.painting.cols, r.painting.rows);
-    const cv::Mat f0 = renderer.render(0);
-    cv::Mat changed = cv::Mat::zeros(f0.size(), CV_8U);
-    for (int f = 10; f <= 90; f += 10) {
-      cv::Mat d;
-      cv::absdiff(renderer.render(f), f0, d);
-      std::vector<cv::Mat> ch;
-      cv::split(d, ch);
-      changed |= cv::max(cv::max(ch[0], ch[1]), ch[2]) > 3;
-    }
+    const cv::Mat changed = changed_within_3s(renderer);
     // The still strokes on the water, and a ring a pixel inside the margin
     // round them, less what moving strokes cover.
     std::vector<SkeletalStroke> still = scene->still;
