@@ -64,8 +64,8 @@ struct TextureFlowOptions {
   /// against none) Wang Ximeng's moving ink off the water went from 3.5 % to
   /// 2.8 % (its boats' ink moving 53 -> 26 units) for 0.7 points of its
   /// painted water's ink moving; over the sweep of rectangles, levels,
-  /// scales and mirroring 0.6-1.5 points less off the water in each of 11
-  /// variations for 0.5-1.1 points of painted water; Lan Ying's figures
+  /// scales and mirroring 0.6-1.6 points less off the water in each of 11
+  /// variations for 0.6-1.1 points of painted water; Lan Ying's figures
   /// within 0.2 points. 0 = off.
   double still_margin = 4;
   /// The texture stays still within this of the flow region's edge, pixels:
