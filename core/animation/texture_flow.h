@@ -66,7 +66,7 @@ struct TextureFlowOptions {
   /// painted water's ink moving; over the sweep of rectangles, levels,
   /// scales and mirroring 0.6-1.6 points less off the water in each of 11
   /// variations for 0.6-1.1 points of painted water; Lan Ying's figures
-  /// within 0.2 points. 0 = off.
+  /// within 0.22 points. 0 = off.
   double still_margin = 4;
   /// The texture stays still within this of the flow region's edge, pixels:
   /// a user's rectangle is no shore, but it often runs through sky or mist
