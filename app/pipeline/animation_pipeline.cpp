@@ -387,25 +387,20 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     cv::Mat near_strokes;
     cv::dilate(covered, near_strokes, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     cv::Mat domain = sc->water & sc->region & ~sc->keep_out & ~near_strokes;
+    // The pixels within r (px, rounded) of mask's.
+    const auto within = [](const cv::Mat& mask, double r) {
+      const int m = static_cast<int>(std::lround(r));
+      cv::Mat out;
+      cv::dilate(mask, out, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
+      return out;
+    };
     // Not within still_margin of a still stroke on the water: the ink round
     // its flesh (a boat's mast, a line's soft edge) is its own.
-    if (to.still_margin > 0) {
-      const int m = static_cast<int>(std::lround(to.still_margin));
-      cv::Mat near_still;
-      cv::dilate(still_marks & sc->water, near_still,
-                 cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
-      domain &= ~near_still;
-    }
+    if (to.still_margin > 0) domain &= ~within(still_marks & sc->water, to.still_margin);
     // Not within shore_margin of the land (the shore's own fringe ink
     // stays), but at most shore_share of the water's local half-width.
     if (to.shore_margin > 0) domain &= off_the_shore(sc->water | ~sc->region, to);
-    if (to.region_margin > 0) {
-      const int m = static_cast<int>(std::lround(to.region_margin));
-      cv::Mat near_edge;
-      cv::dilate(~sc->region, near_edge,
-                 cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
-      domain &= ~near_edge;
-    }
+    if (to.region_margin > 0) domain &= ~within(~sc->region, to.region_margin);
     // Only where the painting's structure runs along the flow: not bare sky or mist.
     if (to.min_structure > -1)
       domain &= along_flow_structure(painting, p.field.direction, across, to.structure_sigma) >
@@ -420,10 +415,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     // Only pieces of water within support_reach of a moving water stroke,
     // or whose own bare paper shows a ripple net.
     if (to.support_reach > 0) {
-      const int reach = static_cast<int>(std::lround(to.support_reach));
-      cv::Mat near_moving;
-      cv::dilate(covered, near_moving,
-                 cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * reach + 1, 2 * reach + 1}));
+      const cv::Mat near_moving = within(covered, to.support_reach);
       const bool have_net = !net.structure.empty();
       cv::Mat labels;
       const int n = cv::connectedComponents(domain, labels, 8, CV_32S);
