@@ -672,6 +672,13 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     }
     out.painted =
         inked && !strata && (net.mean >= o.net_structure || out.net_near_strokes >= o.net_near_min);
+    // On a net too faint to split, the few lines told water among many
+    // refused are a bank's strata and reed lines, not its ripples.
+    if (out.painted && o.net_line_cover > 0 && out.ink_fraction <= o.strata_ink &&
+        out.stroke_cover < o.net_line_cover)
+      for (std::size_t k = 0; k < n; ++k)
+        if (water_now(static_cast<int>(k)) && !rings.ring[k])
+          out.features[k].reason = "a bank's strata on a faint net (the net moves as a texture)";
     if (!out.painted && std::max(o.blank_min_family, o.blank_min_rings) > 1) {
       Families fam(n);
       for (const auto& [a, b] : backing)

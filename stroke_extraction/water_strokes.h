@@ -117,6 +117,18 @@ struct WaterStrokeOptions {
   /// water. 0 = off.
   double strata_ink = 0.1;
   double strata_cover = 0.3;
+  /// Lines on a net too faint to split are a bank's strata: where the water
+  /// is painted, its segmented ink covers at most strata_ink of it (the net
+  /// lies under the segmentation) and the strokes told water so far carry
+  /// under net_line_cover of the lines' ink (as strata_cover), those strokes
+  /// stay still and the net moves as a texture (animation.texture). Wang
+  /// Ximeng's lake seen further right (wangximeng_marsh): 7 % ink, 0.33 of
+  /// the lines carried by the dark strata under its reed islets and flats,
+  /// all 8 of its water strokes on land (0.06-0.41 over the real set's
+  /// variations; 0.63 at 0.75 times); the fish-scale lake with 40-60 px more
+  /// of its spits: 0.29-0.36. Lan Ying's lake, drawn in lines, has 34 % ink.
+  /// 0 = off.
+  double net_line_cover = 0.45;
   /// The net test reads the paper round the strokes too: a misty sky the
   /// estimate joins to the lake dilutes the whole water's mean (Lan Ying's
   /// lake cut from the sample scan with 100-140 px of sky in the rectangle:
@@ -263,6 +275,11 @@ struct WaterStrokeOptions {
     v("net_near_min", net_near_min, {"", Range::between(-1, 1), "see net_local_sigma"});
     v("strata_cover", strata_cover,
       {"", Range::between(0, 1), "see strata_ink: the water strokes' share of the lines' ink"});
+    v("net_line_cover", net_line_cover,
+      {"", Range::between(0, 1),
+       "on painted water with at most strata_ink ink (a faint net), the water strokes stay still "
+       "when they carry under this share of the lines' ink: a bank's strata; the net moves as a "
+       "texture (0 = off)"});
     v("net_structure", net_structure,
       {"", Range::between(0, 1),
        "water whose bare paper's structure along the flow averages below this shows no ripple "

@@ -448,6 +448,9 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
           if (d[x] && !keep[l[x]]) d[x] = 0;
       }
     }
+    // One water, one tone: a piece tinted unlike the largest lies under
+    // another wash (max_piece_tint).
+    if (to.max_piece_tint > 0) domain = pieces_of_one_tint(painting, domain, to.max_piece_tint);
     sc->texture =
         std::make_unique<TextureFlow>(painting, domain, f, sc->options.timeline.loop_frames, to);
     sc->moving |= sc->texture->moving_mask(painting.size());

@@ -34,6 +34,38 @@ cv::Mat along_flow_structure(const cv::Mat& painting, const Vec2& direction, boo
   return r;
 }
 
+cv::Mat pieces_of_one_tint(const cv::Mat& painting, const cv::Mat& domain, double max_tint) {
+  INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
+  INKFLOW_CHECK(domain.type() == CV_8UC1 && domain.size() == painting.size());
+  cv::Mat labels;
+  const int n = cv::connectedComponents(domain, labels, 8, CV_32S);
+  if (n <= 2) return domain.clone();
+  cv::Mat lab;
+  cv::cvtColor(painting, lab, cv::COLOR_BGR2Lab);  // 8-bit: a, b offset by 128
+  std::vector<double> area(n, 0), sa(n, 0), sb(n, 0);
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    const cv::Vec3b* c = lab.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < labels.cols; ++x)
+      if (l[x] > 0) area[l[x]] += 1, sa[l[x]] += c[x][1], sb[l[x]] += c[x][2];
+  }
+  const int largest =
+      static_cast<int>(std::max_element(area.begin() + 1, area.end()) - area.begin());
+  std::vector<uchar> keep(n, 0);
+  for (int k = 1; k < n; ++k) {
+    const double da = sa[k] / area[k] - sa[largest] / area[largest];
+    const double db = sb[k] / area[k] - sb[largest] / area[largest];
+    keep[k] = std::hypot(da, db) <= max_tint;
+  }
+  cv::Mat out(domain.size(), CV_8U, cv::Scalar(0));
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    uchar* po = out.ptr<uchar>(y);
+    for (int x = 0; x < labels.cols; ++x) po[x] = keep[l[x]] ? 255 : 0;
+  }
+  return out;
+}
+
 cv::Mat off_the_shore(const cv::Mat& water, const TextureFlowOptions& options) {
   INKFLOW_CHECK_EQ(water.type(), CV_8UC1);
   const double m = options.shore_margin;

@@ -114,6 +114,17 @@ struct TextureFlowOptions {
   /// 0 = off.
   double net_local_sigma = 60;
   double net_local_min = 0.25;
+  /// The water of one painting is one silk under one tone: a piece of the
+  /// texture's domain (a connected part) whose mean colour lies farther than
+  /// this from the largest piece's, in CIELAB a*b* (delta E, the lightness
+  /// left out: ripples darken the water), lies under a wash of another colour
+  /// (the ochre of a flat, a hill's tint) and stays still. Wang Ximeng's lake
+  /// seen further right (wangximeng_marsh): a flat beyond its blue rocks, 6.0
+  /// from the lake, moved 742 units of ink off the water; the pieces of the
+  /// lakes of the other labels lie within 3.2 of their largest but for two on
+  /// Lan Ying's lake, 4.8 (9 units off the water, 13 on) and 5.7 (34 off,
+  /// none on). 0 = off.
+  double max_piece_tint = 5.0;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -173,6 +184,10 @@ struct TextureFlowOptions {
        "the texture moves only where the paper's net structure, averaged with a Gaussian of "
        "this, is at least net_local_min (0 = off)"});
     v("net_local_min", net_local_min, {"", Range::between(-1, 1), "see net_local_sigma"});
+    v("max_piece_tint", max_piece_tint,
+      {"", Range::between(0, 200),
+       "a piece of the texture's domain whose mean colour lies farther than this (CIELAB a*b* "
+       "delta E) from the largest piece's stays still: another wash (0 = off)"});
     v("net_piece", net_piece,
       {"", Range::between(0, 1),
        "a piece of water of at least this fraction of the texture's domain whose paper shows "
@@ -222,6 +237,14 @@ cv::Mat local_net_structure(const NetStructure& net, double sigma);
 /// is not: the water runs on past it). Returns CV_8UC1 of its size, 255 = off the shore (all 255
 /// when the margin is 0).
 cv::Mat off_the_shore(const cv::Mat& water, const TextureFlowOptions& options);
+
+/// The pieces of domain (8-connected parts) whose mean colour lies within
+/// max_tint of the largest piece's, in CIELAB a*b* (CIE76 delta E with the
+/// lightness left out; OpenCV's 8-bit Lab rescaled to a*, b* units): the
+/// water's one tone (TextureFlowOptions::max_piece_tint). painting: CV_8UC3
+/// BGR; domain: CV_8UC1 of its size, 255 = in. Returns CV_8UC1 of its size,
+/// 255 = kept (domain itself when it has one piece or none).
+cv::Mat pieces_of_one_tint(const cv::Mat& painting, const cv::Mat& domain, double max_tint);
 
 class TextureFlow {
  public:

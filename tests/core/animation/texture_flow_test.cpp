@@ -197,6 +197,37 @@ TEST(OffTheShore, AShoreAnIslandAndANarrowRiver) {
   EXPECT_EQ(cv::countNonZero(off_the_shore(water, none)), kW * kH);
 }
 
+TEST(PiecesOfOneTint, APieceUnderAnotherWashStaysStill) {
+  // Silk (BGR 110,135,130) with grain; four pieces of the domain: the lake
+  // (largest), a darker piece of the same silk (ripples darken it: a*b* 3.2
+  // off), and two under an ochre wash, a*b* 4.1 and 7.1 from the lake's.
+  cv::Mat painting(kH, kW, CV_8UC3, cv::Scalar(110, 135, 130));
+  cv::Mat domain = cv::Mat::zeros(kH, kW, CV_8U);
+  const cv::Rect lake(20, 20, 300, 300), dark(350, 20, 100, 100), pale_ochre(350, 200, 100, 80),
+      ochre(480, 200, 100, 150);
+  painting(dark).setTo(cv::Scalar(77, 95, 91));
+  painting(pale_ochre).setTo(cv::Scalar(104, 135, 135));
+  painting(ochre).setTo(cv::Scalar(98, 134, 138));
+  cv::Mat grain(painting.size(), CV_8UC3);
+  cv::randn(grain, cv::Scalar::all(0), cv::Scalar::all(4));
+  painting += grain;
+  for (const cv::Rect& r : {lake, dark, pale_ochre, ochre}) domain(r).setTo(255);
+  const cv::Mat kept = pieces_of_one_tint(painting, domain, 5.0);
+  EXPECT_EQ(cv::countNonZero(kept(lake)), lake.area());
+  EXPECT_EQ(cv::countNonZero(kept(dark)), dark.area());
+  EXPECT_EQ(cv::countNonZero(kept(pale_ochre)), pale_ochre.area());
+  EXPECT_EQ(cv::countNonZero(kept(ochre)), 0);
+  EXPECT_EQ(cv::countNonZero(kept), lake.area() + dark.area() + pale_ochre.area());
+  // Tighter, the paler wash goes too; the largest piece always stays.
+  const cv::Mat tight = pieces_of_one_tint(painting, domain, 3.8);
+  EXPECT_EQ(cv::countNonZero(tight(pale_ochre)), 0);
+  EXPECT_EQ(cv::countNonZero(tight(dark)), dark.area());
+  // One piece is kept whatever its colour.
+  cv::Mat one = cv::Mat::zeros(kH, kW, CV_8U);
+  one(ochre).setTo(255);
+  EXPECT_EQ(cv::countNonZero(pieces_of_one_tint(painting, one, 0.5)), ochre.area());
+}
+
 /// Grained paper (200 grey, grain sigma grey, seeded) with horizontal
 /// strokes width px wide, soft-edged, every spacing px, darkening the paper
 /// by the fraction dark: the painting (CV_8UC3), the strokes' weight (CV_32F
