@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/field/build_field.h"
 #include "core/synth/synthetic_painting.h"
@@ -45,6 +46,28 @@ void BM_ScanDarkestInk(benchmark::State& state) {
   state.counters["darkest"] = d;
 }
 BENCHMARK(BM_ScanDarkestInk)->Args({1600, 1000})->Args({2400, 1500})->Unit(benchmark::kMillisecond);
+
+/// Extraction of a crisp fish-scale net (staggered rows of dark arcs 18 px
+/// wide, rows 8 px apart, over 860 x 400 px): its touching arcs trace as long
+/// zigzags, each fitted with hundreds of B-spline controls (a dense QR took
+/// 36 s for the whole set, the banded sparse solve about 2 s).
+void BM_ExtractCrispNet(benchmark::State& state) {
+  cv::setNumThreads(1);
+  cv::Mat img(560, 900, CV_8UC3, cv::Scalar(170, 200, 215));
+  for (int row = 0, y = 90; y < 480; ++row, y += 8)
+    for (int x = 20 - (row % 2 ? 9 : 0); x < 880; x += 18)
+      cv::ellipse(img, {x, y}, {9, 6}, 0, 200, 340, cv::Scalar(70, 80, 90), 2, cv::LINE_AA);
+  inkflow::FlowRegions regions;
+  regions.rects.push_back({20, 80, 860, 400});
+  std::size_t strokes = 0;
+  for (auto _ : state) {
+    const auto set = inkflow::extract_strokes(img, regions, {});
+    strokes = set.strokes.size();
+    benchmark::DoNotOptimize(strokes);
+  }
+  state.counters["strokes"] = static_cast<double>(strokes);
+}
+BENCHMARK(BM_ExtractCrispNet)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 /// The whole field builder (inkflow field) on a 640x480 synthetic painting's
 /// extracted strokes, 256x256 grid.

@@ -1,12 +1,20 @@
 #include "core/bspline.h"
 
 #include <Eigen/Dense>
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseQR>
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
 
 namespace inkflow {
+namespace {
+/// Fits with up to this many control points use the dense column-pivoting QR
+/// (every stroke of an ordinary painting); longer ones a sparse QR.
+constexpr int kDenseFitMaxControls = 64;
+}  // namespace
 
 std::vector<double> bspline_basis(const std::vector<double>& knots, int p, int n, double t) {
   INKFLOW_CHECK_EQ(static_cast<int>(knots.size()), n + p + 1);
@@ -64,6 +72,47 @@ BSpline fit_bspline(const Polyline& points, const std::vector<double>& params, i
   for (int i = 0; i <= degree; ++i) s.knots.push_back(b);
   const int n = static_cast<int>(interior_knots.size()) + degree + 1;
   const int m = static_cast<int>(points.size());
+  // Weak smoothness on control polygon second differences (keeps empty spans defined).
+  const double lambda = 1e-3;
+  if (n > kDenseFitMaxControls) {
+    // Each row holds degree + 1 basis values (the regulariser's three), so
+    // the normal equations are banded: a sparse LDLT of them solves the same
+    // least squares in O(m + n) where the dense QR takes O(m n^2) (a
+    // 19000-px zigzag through a crisp net: 30 s); a sparse QR where they are
+    // not positive definite.
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(static_cast<std::size_t>(m) * (degree + 1) + 3 * std::max(0, n - 2));
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m + std::max(0, n - 2), 2);
+    for (int r = 0; r < m; ++r) {
+      const auto N = bspline_basis(s.knots, degree, n, params[r]);
+      for (int c = 0; c < n; ++c)
+        if (N[c] != 0.0) entries.emplace_back(r, c, N[c]);
+      rhs(r, 0) = points[r].x;
+      rhs(r, 1) = points[r].y;
+    }
+    for (int c = 1; c + 1 < n; ++c) {
+      entries.emplace_back(m + c - 1, c - 1, lambda);
+      entries.emplace_back(m + c - 1, c, -2.0 * lambda);
+      entries.emplace_back(m + c - 1, c + 1, lambda);
+    }
+    Eigen::SparseMatrix<double> A(m + std::max(0, n - 2), n);
+    A.setFromTriplets(entries.begin(), entries.end());
+    A.makeCompressed();
+    const Eigen::SparseMatrix<double> At = A.transpose();
+    const Eigen::SparseMatrix<double> AtA = At * A;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(AtA);
+    Eigen::MatrixXd X;
+    if (ldlt.info() == Eigen::Success) {
+      X = ldlt.solve(At * rhs);
+    } else {
+      Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr(A);
+      INKFLOW_CHECK(qr.info() == Eigen::Success);
+      X = qr.solve(rhs);
+    }
+    s.control_points.resize(n);
+    for (int c = 0; c < n; ++c) s.control_points[c] = {X(c, 0), X(c, 1)};
+    return s;
+  }
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m + std::max(0, n - 2), n);
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(A.rows(), 2);
   for (int r = 0; r < m; ++r) {
@@ -72,8 +121,6 @@ BSpline fit_bspline(const Polyline& points, const std::vector<double>& params, i
     rhs(r, 0) = points[r].x;
     rhs(r, 1) = points[r].y;
   }
-  // Weak smoothness on control polygon second differences (keeps empty spans defined).
-  const double lambda = 1e-3;
   for (int c = 1; c + 1 < n; ++c) {
     A(m + c - 1, c - 1) = lambda;
     A(m + c - 1, c) = -2.0 * lambda;

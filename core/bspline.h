@@ -34,7 +34,9 @@ std::vector<double> bspline_basis(const std::vector<double>& knots, int degree, 
 /// interior_knots: strictly inside (params.front(), params.back()), increasing;
 /// the number of control points is interior_knots.size() + degree + 1. A small
 /// second-difference regulariser keeps the system well posed when spans hold
-/// few points. Requires points.size() >= 2.
+/// few points. Requires points.size() >= 2. Up to 64 control points a dense
+/// QR solves it, beyond a sparse one (the same least squares in O(points x
+/// controls)).
 BSpline fit_bspline(const Polyline& points, const std::vector<double>& params, int degree,
                     const std::vector<double>& interior_knots);
 

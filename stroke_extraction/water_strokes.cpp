@@ -394,6 +394,14 @@ Families traces_of(const std::vector<SkeletalStroke>& strokes) {
 
 }  // namespace
 
+bool is_shape_mark(const SkeletalStroke& s, const WaterStrokeOptions& o) {
+  const double aspect = s.mean_width > 0 ? s.length / s.mean_width : 0;
+  const double straightness = s.length > 0 && !s.skeleton.empty()
+                                  ? distance(s.skeleton.front(), s.skeleton.back()) / s.length
+                                  : 0;
+  return s.length < o.min_length || aspect < o.min_aspect || straightness < o.min_straightness;
+}
+
 WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Mat& region,
                                            StrokeSet& set, const Vec2& given, bool perpendicular,
                                            const WaterStrokeOptions& o,

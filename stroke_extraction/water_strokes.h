@@ -332,6 +332,15 @@ struct WaterIdentification {
   double stroke_cover = 1;
 };
 
+/// Whether a stroke is a mark by its shape alone, the identification's first
+/// three tests: shorter than min_length, less elongated (length / mean width)
+/// than min_aspect, or less straight (chord / arc length) than
+/// min_straightness ("short", "not elongated", "curled"). On water painted as
+/// a net such marks are the net's arcs and dashes, which the texture moves
+/// (animation.texture.take_marks). Lengths in painting pixels, as options'
+/// (scaled by the extraction's scale when taken from ExtractOptions::effective).
+bool is_shape_mark(const SkeletalStroke& stroke, const WaterStrokeOptions& options);
+
 /// Identifies the water strokes of a set extracted from painting (CV_8UC3
 /// BGR) inside region (CV_8UC1 painting-sized, 255 = flow region).
 /// direction: global flow direction (x right, y down), corrected to the

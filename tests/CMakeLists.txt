@@ -11,7 +11,7 @@ inkflow_add_test(core_tests
           core/animation/stroke_timeline_test.cpp core/animation/boat_wake_test.cpp
           core/animation/texture_flow_test.cpp core/transfer/poisson_blend_test.cpp core/transfer/stroke_transform_test.cpp core/transfer/group_fill_test.cpp core/transfer/group_transfer_test.cpp
           core/field/painterly_fields_test.cpp core/field/horn_schunck_test.cpp core/painterly/brush_strokes_test.cpp core/painterly/paint_regions_test.cpp core/painterly/density_control_test.cpp core/painterly/stroke_animation_test.cpp
-  DEPS inkflow::core opencv_imgproc opencv_imgcodecs opencv_photo opencv_video OpenImageIO::OpenImageIO
+  DEPS inkflow::core opencv_imgproc opencv_imgcodecs opencv_photo opencv_video OpenImageIO::OpenImageIO Eigen3::Eigen
   SHARDS 4 COST 30)
 
 # The hand-labelled real set (tests/data/real): a development tool that scores

@@ -374,7 +374,56 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   // mark there included (a short ripple on a wash band moves with the band);
   // off the water a still stroke under it (a tree's foot) stays.
   const cv::Mat carried = covered & sc->water;
-  const cv::Mat still_marks = still_strokes & ~carried;
+  cv::Mat still_marks = still_strokes & ~carried;
+  // A net's marks lying in the water are the texture's (take_marks): only
+  // the other still strokes' marks stay.
+  if (texture && to.take_marks) {
+    const WaterStrokeOptions wo = extract_options.effective().water;
+    const auto at = [](const cv::Mat& m, const Vec2& v) {
+      return std::pair{std::clamp(cvRound(v.y), 0, m.rows - 1),
+                       std::clamp(cvRound(v.x), 0, m.cols - 1)};
+    };
+    // The shape marks lying mostly in the water ...
+    std::vector<char> mark(sc->still.size(), 0);
+    std::vector<SkeletalStroke> marks;
+    for (std::size_t k = 0; k < sc->still.size(); ++k) {
+      const SkeletalStroke& s = sc->still[k];
+      int in = 0;
+      for (const Vec2& v : s.skeleton) {
+        const auto [y, x] = at(sc->water, v);
+        in += sc->water.at<uchar>(y, x) != 0;
+      }
+      mark[k] =
+          !s.skeleton.empty() && in >= wo.min_in_water * s.skeleton.size() && is_shape_mark(s, wo);
+      if (mark[k]) marks.push_back(s);
+    }
+    // ... are a net's where the marks cover mark_density of the water round
+    // them (a boat's few marks do not).
+    cv::Mat density;
+    if (!marks.empty()) {
+      const int r = std::max(1, static_cast<int>(std::lround(to.mark_reach)));
+      cv::boxFilter(stroke_mask(marks, painting.size(), 0), density, CV_32F, {2 * r + 1, 2 * r + 1},
+                    {-1, -1}, true, cv::BORDER_REFLECT);
+      density /= 255.0;
+    }
+    std::vector<SkeletalStroke> kept;  // the identification's still strokes but the net's ...
+    for (std::size_t k = 0; k < sc->still.size(); ++k) {
+      const SkeletalStroke& s = sc->still[k];
+      bool net_mark = false;
+      if (mark[k]) {
+        double sum = 0;
+        for (const Vec2& v : s.skeleton) {
+          const auto [y, x] = at(density, v);
+          sum += density.at<float>(y, x);
+        }
+        net_mark = sum >= to.mark_density * s.skeleton.size();
+      }
+      if (!net_mark) kept.push_back(s);
+    }
+    for (std::size_t k = 0; k < strokes.size(); ++k)  // ... and the water strokes left still
+      if (!sc->timeline->animated(static_cast<int>(k))) kept.push_back(strokes[k]);
+    still_marks = stroke_mask(kept, painting.size(), 0) & ~carried;
+  }
   cv::Mat still_ink = (sc->ink & ~covered) | still_marks;
   if (texture) still_ink = (sc->ink & ~covered & ~sc->water) | still_marks;
   still_ink &= sc->region;

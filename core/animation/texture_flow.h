@@ -125,6 +125,20 @@ struct TextureFlowOptions {
   /// Lan Ying's lake, 4.8 (9 units off the water, 13 on) and 5.7 (34 off,
   /// none on). 0 = off.
   double max_piece_tint = 5.0;
+  /// On water the texture moves, the still strokes refused by their shape
+  /// alone (is_shape_mark: short, not elongated, curled) whose skeletons lie
+  /// mostly in the water (extraction.water.min_in_water) are a net's arcs and
+  /// dashes, the texture's own ink, not still marks (no still_margin round
+  /// them either), where such marks cover at least mark_density of the square
+  /// of half-side mark_reach round them (the mean along the skeleton): a net
+  /// is many marks, a boat a few. A crisp fish-scale net's arcs touch and
+  /// trace as long curled zigzags (0.61-0.79 of the square round them); on
+  /// Wang Ximeng's lake the marks near its boats and spits cover 0.01-0.11.
+  /// Without it 10 % of a synthetic crisp net's ink changed by over 10 grey in
+  /// 1 s, with it 93 % (CrispNet.AFishScaleNetMovesAsATexture).
+  bool take_marks = true;
+  double mark_reach = 40;  ///< pixels
+  double mark_density = 0.25;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -184,6 +198,17 @@ struct TextureFlowOptions {
        "the texture moves only where the paper's net structure, averaged with a Gaussian of "
        "this, is at least net_local_min (0 = off)"});
     v("net_local_min", net_local_min, {"", Range::between(-1, 1), "see net_local_sigma"});
+    v("take_marks", take_marks,
+      {"",
+       {},
+       "the texture moves the still strokes refused by shape alone (short, not elongated, "
+       "curled: a net's marks) lying mostly in the water"});
+    v("mark_reach", mark_reach,
+      {"px", Range::between(1, 500),
+       "take_marks: the marks' cover is taken over a square of this half-side round them"});
+    v("mark_density", mark_density,
+      {"", Range::between(0, 1),
+       "take_marks: only marks that marks cover this much of the square round them (a net)"});
     v("max_piece_tint", max_piece_tint,
       {"", Range::between(0, 200),
        "a piece of the texture's domain whose mean colour lies farther than this (CIELAB a*b* "

@@ -118,7 +118,7 @@ void print_off_water_by_stroke(const test::RealPainting& r, const pipeline::Anim
 std::unique_ptr<pipeline::AnimationScene> prepare_with_texture_option(const test::RealPainting& r,
                                                                       const std::string& tag,
                                                                       const char* key,
-                                                                      double value) {
+                                                                      const nlohmann::json& value) {
   const std::string file = test::write_real_project(r, tag);
   nlohmann::json j = read_json_file(file);
   j["animation"]["texture"][key] = value;
@@ -660,6 +660,70 @@ TEST(RealPaintingsBoats, TheTextureLeavesTheInkRoundStillStrokesStill) {
   EXPECT_EQ(ring_changed[0], 0);
   EXPECT_GT(ring_changed[1], 500);  // the measure sees the drift
   EXPECT_LE(boat_changed[0], 0.6 * boat_changed[1]);
+}
+
+// A crisp fish-scale net (issue 11 item 2: "fish-scale and net waves"), drawn
+// as staggered rows of dark arcs on grained silk below a bank: its arcs touch
+// and trace as long zigzag strokes, all "curled", so no stroke is water and
+// the net moves as the texture, which takes those marks as its own
+// (animation.texture.take_marks; a boat's few marks on Wang Ximeng's lake do
+// not cover mark_density of the water round them: RealPaintingsBoats).
+// Found, not solved: the same net cut to 600 x 400 is not told painted (its
+// zigzags' axis turns the direction 28 degrees and the net is "not along the
+// direction given"), so this size is the one that is.
+TEST(CrispNet, AFishScaleNetMovesAsATexture) {
+  test::RealPainting r;
+  r.name = "crisp_net";
+  cv::Mat silk(560, 900, CV_32FC3, cv::Scalar(170, 200, 215));
+  cv::Mat grain(silk.size(), CV_32FC3);
+  cv::RNG rng(5);
+  rng.fill(grain, cv::RNG::NORMAL, 0, 3);
+  silk += grain;
+  silk.convertTo(r.painting, CV_8UC3);
+  cv::rectangle(r.painting, {0, 0}, {899, 75}, cv::Scalar(120, 140, 150), cv::FILLED);  // a bank
+  for (int k = 0; k < 60; ++k) {  // its rough marks
+    const cv::Point a(rng.uniform(0, 900), rng.uniform(5, 70));
+    cv::line(r.painting, a, a + cv::Point(rng.uniform(-15, 15), rng.uniform(5, 15)),
+             cv::Scalar(40, 50, 60), 2);
+  }
+  cv::Mat net = cv::Mat::zeros(r.painting.size(), CV_8U);
+  for (int row = 0, y = 90; y < 480; ++row, y += 8)
+    for (int x = 20 - (row % 2 ? 9 : 0); x < 880; x += 18) {
+      cv::ellipse(r.painting, {x, y}, {9, 6}, 0, 200, 340, cv::Scalar(70, 80, 90), 2, cv::LINE_AA);
+      cv::ellipse(net, {x, y}, {9, 6}, 0, 200, 340, cv::Scalar(255), 2, cv::LINE_8);
+    }
+  r.rect = {20, 80, 860, 400};
+  r.direction = {1, 0};
+  const cv::Rect rect(20, 80, 860, 400);
+  cv::Mat outside(net.size(), CV_8U, cv::Scalar(255));
+  outside(rect).setTo(0);
+  net.setTo(0, outside);
+  int changed_px[2] = {0, 0};
+  for (const bool take : {true, false}) {
+    const auto scene = prepare_with_texture_option(r, "crisp_net", "take_marks", take);
+    ASSERT_TRUE(scene->texture) << "the net's water is told painted";
+    pipeline::FrameRenderer renderer(*scene, r.painting.cols, r.painting.rows);
+    const cv::Mat f0 = renderer.render(0);
+    cv::Mat d;
+    cv::absdiff(f0, r.painting, d);
+    EXPECT_LE(cv::norm(d, cv::NORM_INF), 1) << "frame 0 is the painting";
+    cv::Mat changed = cv::Mat::zeros(f0.size(), CV_8U);
+    for (int f = 5; f < 30; f += 5) {  // over 1 s at 30 fps
+      cv::absdiff(renderer.render(f), f0, d);
+      std::vector<cv::Mat> ch;
+      cv::split(d, ch);
+      changed |= cv::max(cv::max(ch[0], ch[1]), ch[2]) > 10;
+    }
+    EXPECT_EQ(cv::countNonZero(changed & outside), 0);
+    changed_px[take ? 0 : 1] = cv::countNonZero(changed & net);
+  }
+  const double all = cv::countNonZero(net);
+  std::printf(
+      "crisp net: of its %.0f ink pixels %d change by over 10 grey in 1 s (%d with "
+      "take_marks off)\n",
+      all, changed_px[0], changed_px[1]);
+  EXPECT_GE(changed_px[0], 0.6 * all);
+  EXPECT_LE(changed_px[1], 0.3 * all);  // the measure sees the marks held still
 }
 
 INSTANTIATE_TEST_SUITE_P(Set, RealPaintings, testing::ValuesIn(test::real_set_names()),

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace inkflow {
@@ -36,6 +38,49 @@ TEST(BSplineFit, ReproducesACubicExactly) {
     EXPECT_NEAR(p.x, pts[i].x, 1e-3);
     EXPECT_NEAR(p.y, pts[i].y, 1e-3);
   }
+}
+
+// A long wavy path (like one traced through a crisp fish-scale net) with 200
+// controls: past 64 the fit solves the banded normal equations sparsely; its
+// controls are the dense least squares' own (Eigen's QR on the same system).
+TEST(BSplineFit, ALongFitWithManyControlsIsTheLeastSquaresOne) {
+  Polyline pts;
+  std::vector<double> params;
+  for (int i = 0; i <= 4000; ++i) {
+    const double t = i * 0.5;
+    pts.push_back({t, 9 * std::sin(t / 6) + 2 * std::sin(t / 23)});
+    params.push_back(t);
+  }
+  std::vector<double> interior;
+  const int n_interior = 196;
+  for (int i = 1; i <= n_interior; ++i) interior.push_back(2000.0 * i / (n_interior + 1));
+  const BSpline s = fit_bspline(pts, params, 3, interior);
+  ASSERT_EQ(s.control_points.size(), 200u);
+  // The dense reference: data rows and the second-difference rows (1e-3).
+  const int n = 200, m = static_cast<int>(pts.size());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m + n - 2, n),
+                  rhs = Eigen::MatrixXd::Zero(m + n - 2, 2);
+  for (int r = 0; r < m; ++r) {
+    const auto N = bspline_basis(s.knots, 3, n, params[r]);
+    for (int c = 0; c < n; ++c) A(r, c) = N[c];
+    rhs(r, 0) = pts[r].x;
+    rhs(r, 1) = pts[r].y;
+  }
+  for (int c = 1; c + 1 < n; ++c) {
+    A(m + c - 1, c - 1) = 1e-3;
+    A(m + c - 1, c) = -2e-3;
+    A(m + c - 1, c + 1) = 1e-3;
+  }
+  const Eigen::MatrixXd X = A.colPivHouseholderQr().solve(rhs);
+  double worst = 0;
+  for (int c = 0; c < n; ++c)
+    worst = std::max({worst, std::abs(X(c, 0) - s.control_points[c].x),
+                      std::abs(X(c, 1) - s.control_points[c].y)});
+  EXPECT_LT(worst, 1e-6);
+  // And it follows the path: within 0.5 px of every point.
+  double off = 0;
+  for (int r = 0; r < m; r += 7) off = std::max(off, distance(s.evaluate(params[r]), pts[r]));
+  EXPECT_LT(off, 0.5);
 }
 
 TEST(BSplineFit, UniformFiveControlPointsFollowsASineArc) {
