@@ -148,6 +148,28 @@ TEST(WaterStrokes, RipplesMoveWhileFoliageReedsAndALoneSandbarStay) {
   EXPECT_LE(w.other(), 0.05);
 }
 
+// is_shape_mark (what the texture takes as a net's marks) is the
+// identification's first three tests: every stroke they refuse is a shape
+// mark, and no stroke that passed them (water, or refused later) is one.
+TEST(WaterStrokes, ShapeMarksAreWhatTheFirstThreeTestsRefuse) {
+  const HandMade h = hand_made();
+  const cv::Mat region(h.image.size(), CV_8U, cv::Scalar(255));
+  StrokeSet set = extract_strokes(h.image, {}, {});
+  const WaterStrokeOptions o;
+  const WaterIdentification id = identify_water_strokes(h.image, region, set, {1, 0}, false, o);
+  int marks = 0, others = 0;
+  for (std::size_t k = 0; k < set.strokes.size(); ++k) {
+    const std::string& why = id.features[k].reason;
+    if (why.rfind("out of the water", 0) == 0 || why.find("whirl") != std::string::npos) continue;
+    const bool shape = why == "short" || why == "not elongated" || why == "curled";
+    EXPECT_EQ(is_shape_mark(set.strokes[k], o), shape) << k << " " << why;
+    (shape ? marks : others) += 1;
+  }
+  std::printf("%d shape marks, %d others\n", marks, others);
+  EXPECT_GT(marks, 10);  // the foliage's dots
+  EXPECT_GT(others, 10);
+}
+
 // A user types the flow's direction roughly. Within aligned_deg of it the
 // painted lines give its orientation (issue 11: on Lan Ying's lake a
 // direction 17 degrees off lost half the water's ink: the water mask's and
