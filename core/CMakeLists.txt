@@ -1,7 +1,7 @@
 inkflow_add_library(core
   SOURCES
     atomic_file.cpp bspline.cpp geometry.cpp image_io.cpp json_io.cpp json_lines.cpp
-    project.cpp skeletal_deform.cpp stroke_io.cpp options_schema.cpp random_stream.cpp polygon_mask.cpp brush_mask.cpp project_history.cpp edit_gestures.cpp edit_session.cpp regions.cpp scissors_outline.cpp idw_heights.cpp
+    project.cpp skeletal_deform.cpp stroke_io.cpp options_schema.cpp random_stream.cpp polygon_mask.cpp brush_mask.cpp project_history.cpp edit_gestures.cpp edit_session.cpp regions.cpp kept_components.cpp scissors_outline.cpp idw_heights.cpp
     video_writer.cpp video_reader.cpp icc_profile.cpp stage_cache.cpp
     painterly/cleaned_sobel.cpp painterly/paint_regions.cpp painterly/brush_strokes.cpp painterly/bristle_brush.cpp painterly/paint_config.cpp painterly/density_control.cpp painterly/stroke_animation.cpp
     transfer/poisson_blend.cpp transfer/stroke_transform.cpp transfer/group_transfer.cpp transfer/group_fill.cpp

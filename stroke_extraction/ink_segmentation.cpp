@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/kept_components.h"
 
 namespace inkflow {
 
@@ -25,7 +26,7 @@ InkSegmentation segment_ink(const cv::Mat& density, double noise, const InkSegme
   const cv::Mat strong = d > out.high;
   cv::Mat labels;
   const int n = cv::connectedComponents(weak, labels, 8, CV_32S);
-  std::vector<char> keep(n, 0);
+  std::vector<uchar> keep(n, 0);
   std::vector<int> area(n, 0);
   for (int y = 0; y < labels.rows; ++y) {
     const int* l = labels.ptr<int>(y);
@@ -38,12 +39,7 @@ InkSegmentation segment_ink(const cv::Mat& density, double noise, const InkSegme
   keep[0] = 0;
   for (int i = 1; i < n; ++i)
     if (area[i] < o.min_area) keep[i] = 0;
-  out.mask = cv::Mat::zeros(density.size(), CV_8U);
-  for (int y = 0; y < labels.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uchar* m = out.mask.ptr<uchar>(y);
-    for (int x = 0; x < labels.cols; ++x) m[x] = keep[l[x]] ? 255 : 0;
-  }
+  out.mask = kept_components(labels, keep);
   // Fill small enclosed holes: paper components that do not touch the border and are tiny.
   cv::Mat paper = out.mask == 0, plabels, stats, cents;
   const int np = cv::connectedComponentsWithStats(paper, plabels, stats, cents, 4, CV_32S);

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/kept_components.h"
 
 namespace inkflow {
 
@@ -112,13 +113,7 @@ cv::Mat estimate_water_mask(const cv::Mat& painting, const cv::Mat& density, con
   const int n = cv::connectedComponentsWithStats(water, labels, stats, centroids, 4, CV_32S);
   std::vector<uchar> keep(n, 0);
   for (int c = 1; c < n; ++c) keep[c] = stats.at<int>(c, cv::CC_STAT_AREA) >= min_area;
-  cv::Mat out(water.size(), CV_8U, cv::Scalar(0));
-  for (int y = 0; y < out.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uchar* po = out.ptr<uchar>(y);
-    for (int x = 0; x < out.cols; ++x) po[x] = keep[l[x]] ? 255 : 0;
-  }
-  return out;
+  return kept_components(labels, keep);
 }
 
 }  // namespace inkflow

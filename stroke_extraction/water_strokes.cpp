@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/field/arc_strokes.h"
 #include "core/json_io.h"
+#include "core/kept_components.h"
 #include "core/polygon_mask.h"
 #include "stroke_extraction/ink_density.h"
 #include "stroke_extraction/ink_segmentation.h"
@@ -49,15 +50,6 @@ std::vector<Vec2> component_extents(const cv::Mat& labels, int n, const Vec2& t)
   std::vector<Vec2> extent(n);
   for (int l = 1; l < n; ++l) extent[l] = {hi_t[l] - lo_t[l] + 1, hi_n[l] - lo_n[l] + 1};
   return extent;
-}
-
-/// 255 where the component's label is kept (keep indexed by label).
-cv::Mat kept_components(const cv::Mat& labels, const std::vector<uchar>& keep) {
-  cv::Mat out(labels.size(), CV_8U, cv::Scalar(0));
-  for (int y = 0; y < labels.rows; ++y)
-    for (int x = 0; x < labels.cols; ++x)
-      if (keep[labels.at<int>(y, x)]) out.at<uchar>(y, x) = 255;
-  return out;
 }
 
 /// Islands in the water for the boat rule (WaterStrokeOptions::boat_max_family):

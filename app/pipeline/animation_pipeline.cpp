@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/kept_components.h"
 #include "core/polygon_mask.h"
 #include "core/scissors_outline.h"
 #include "core/stage_cache.h"
@@ -236,6 +237,52 @@ std::size_t AnimationScene::animated_count() const {
   return n;
 }
 
+namespace {
+
+/// The mean of m at the skeleton's points (nearest pixel, clamped to m):
+/// the share of them on m's non-zero pixels (CV_8UC1) or m's mean value
+/// there (CV_32F); 0 for an empty skeleton.
+double mean_along(const cv::Mat& m, const Polyline& skeleton) {
+  if (skeleton.empty()) return 0;
+  double sum = 0;
+  for (const Vec2& v : skeleton) {
+    const int y = std::clamp(cvRound(v.y), 0, m.rows - 1);
+    const int x = std::clamp(cvRound(v.x), 0, m.cols - 1);
+    sum += m.type() == CV_32F ? m.at<float>(y, x) : (m.at<uchar>(y, x) != 0 ? 1.0 : 0.0);
+  }
+  return sum / skeleton.size();
+}
+
+/// still less a net's marks (TextureFlowOptions::take_marks): strokes that
+/// is_shape_mark tells marks, lying mostly in water (CV_8UC1,
+/// min_in_water of their skeleton) where such marks cover mark_density of
+/// the square of half-side mark_reach round them (the mean along the skeleton).
+std::vector<SkeletalStroke> without_net_marks(const std::vector<SkeletalStroke>& still,
+                                              const cv::Mat& water, const WaterStrokeOptions& wo,
+                                              const TextureFlowOptions& to) {
+  std::vector<char> mark(still.size(), 0);
+  std::vector<SkeletalStroke> marks;
+  for (std::size_t k = 0; k < still.size(); ++k) {
+    mark[k] = !still[k].skeleton.empty() &&
+              mean_along(water, still[k].skeleton) >= wo.min_in_water &&
+              is_shape_mark(still[k], wo);
+    if (mark[k]) marks.push_back(still[k]);
+  }
+  if (marks.empty()) return still;
+  const int r = std::max(1, static_cast<int>(std::lround(to.mark_reach)));
+  cv::Mat density;
+  cv::boxFilter(stroke_mask(marks, water.size(), 0), density, CV_32F, {2 * r + 1, 2 * r + 1},
+                {-1, -1}, true, cv::BORDER_REFLECT);
+  density /= 255.0;
+  std::vector<SkeletalStroke> kept;
+  for (std::size_t k = 0; k < still.size(); ++k)
+    if (!mark[k] || mean_along(density, still[k].skeleton) < to.mark_density)
+      kept.push_back(still[k]);
+  return kept;
+}
+
+}  // namespace
+
 std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::string& path,
                                                   std::optional<int> loop_frames,
                                                   std::optional<std::uint64_t> seed,
@@ -378,49 +425,9 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   // A net's marks lying in the water are the texture's (take_marks): only
   // the other still strokes' marks stay.
   if (texture && to.take_marks) {
-    const WaterStrokeOptions wo = extract_options.effective().water;
-    const auto at = [](const cv::Mat& m, const Vec2& v) {
-      return std::pair{std::clamp(cvRound(v.y), 0, m.rows - 1),
-                       std::clamp(cvRound(v.x), 0, m.cols - 1)};
-    };
-    // The shape marks lying mostly in the water ...
-    std::vector<char> mark(sc->still.size(), 0);
-    std::vector<SkeletalStroke> marks;
-    for (std::size_t k = 0; k < sc->still.size(); ++k) {
-      const SkeletalStroke& s = sc->still[k];
-      int in = 0;
-      for (const Vec2& v : s.skeleton) {
-        const auto [y, x] = at(sc->water, v);
-        in += sc->water.at<uchar>(y, x) != 0;
-      }
-      mark[k] =
-          !s.skeleton.empty() && in >= wo.min_in_water * s.skeleton.size() && is_shape_mark(s, wo);
-      if (mark[k]) marks.push_back(s);
-    }
-    // ... are a net's where the marks cover mark_density of the water round
-    // them (a boat's few marks do not).
-    cv::Mat density;
-    if (!marks.empty()) {
-      const int r = std::max(1, static_cast<int>(std::lround(to.mark_reach)));
-      cv::boxFilter(stroke_mask(marks, painting.size(), 0), density, CV_32F, {2 * r + 1, 2 * r + 1},
-                    {-1, -1}, true, cv::BORDER_REFLECT);
-      density /= 255.0;
-    }
-    std::vector<SkeletalStroke> kept;  // the identification's still strokes but the net's ...
-    for (std::size_t k = 0; k < sc->still.size(); ++k) {
-      const SkeletalStroke& s = sc->still[k];
-      bool net_mark = false;
-      if (mark[k]) {
-        double sum = 0;
-        for (const Vec2& v : s.skeleton) {
-          const auto [y, x] = at(density, v);
-          sum += density.at<float>(y, x);
-        }
-        net_mark = sum >= to.mark_density * s.skeleton.size();
-      }
-      if (!net_mark) kept.push_back(s);
-    }
-    for (std::size_t k = 0; k < strokes.size(); ++k)  // ... and the water strokes left still
+    std::vector<SkeletalStroke> kept =
+        without_net_marks(sc->still, sc->water, extract_options.effective().water, to);
+    for (std::size_t k = 0; k < strokes.size(); ++k)  // and the water strokes left still
       if (!sc->timeline->animated(static_cast<int>(k))) kept.push_back(strokes[k]);
     still_marks = stroke_mask(kept, painting.size(), 0) & ~carried;
   }
@@ -490,12 +497,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
               structure[k] >= to.net_structure * paper[k])
             keep[k] = 1;
       }
-      for (int y = 0; y < labels.rows; ++y) {
-        const int* l = labels.ptr<int>(y);
-        uchar* d = domain.ptr<uchar>(y);
-        for (int x = 0; x < labels.cols; ++x)
-          if (d[x] && !keep[l[x]]) d[x] = 0;
-      }
+      domain = kept_components(labels, keep);
     }
     // One water, one tone: a piece tinted unlike the largest lies under
     // another wash (max_piece_tint).

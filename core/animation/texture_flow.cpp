@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/json_io.h"
+#include "core/kept_components.h"
 
 namespace inkflow {
 
@@ -57,13 +58,7 @@ cv::Mat pieces_of_one_tint(const cv::Mat& painting, const cv::Mat& domain, doubl
     const double db = sb[k] / area[k] - sb[largest] / area[largest];
     keep[k] = std::hypot(da, db) <= max_tint;
   }
-  cv::Mat out(domain.size(), CV_8U, cv::Scalar(0));
-  for (int y = 0; y < labels.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uchar* po = out.ptr<uchar>(y);
-    for (int x = 0; x < labels.cols; ++x) po[x] = keep[l[x]] ? 255 : 0;
-  }
-  return out;
+  return kept_components(labels, keep);
 }
 
 cv::Mat off_the_shore(const cv::Mat& water, const TextureFlowOptions& options) {
@@ -81,12 +76,7 @@ cv::Mat off_the_shore(const cv::Mat& water, const TextureFlowOptions& options) {
     shore[c] = stats.at<int>(c, cv::CC_STAT_AREA) >= M_PI * m * m || x == 0 || y == 0 ||
                x + w == water.cols || y + h == water.rows;
   }
-  cv::Mat shore_land(water.size(), CV_8U, cv::Scalar(0));
-  for (int y = 0; y < water.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uchar* ps = shore_land.ptr<uchar>(y);
-    for (int x = 0; x < water.cols; ++x) ps[x] = shore[l[x]] ? 255 : 0;
-  }
+  const cv::Mat shore_land = kept_components(labels, shore);
   // Distance to the shores; the frame's edge is not land (the water runs on
   // past it), so the border repeats what is there.
   const int b = static_cast<int>(std::ceil(2 * m)) + 1;
