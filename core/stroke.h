@@ -62,6 +62,10 @@ struct SkeletalStroke {
   /// other ink in the region (foliage, rock texture, outlines, figures) stays
   /// still. Strokes read without the flag are water.
   bool water = true;
+  /// True when the stroke was traced inside a mesh of touching arcs (a
+  /// fish-scale or net wave, StrokeTracingOptions::mesh_min_cycles): one arc
+  /// of the net between two contacts, not a stroke that runs through them.
+  bool net_arc = false;
 };
 
 /// A large ink mass (rock, bank, seal) found inside a flow region: not a

@@ -109,6 +109,7 @@ nlohmann::json strokes_to_json(const StrokeSet& set) {
                         {"magnitude", round3(s.oscillation.magnitude)},
                         {"waves", round3(s.oscillation.waves)}};
     j["water"] = s.water;
+    if (s.net_arc) j["net_arc"] = true;
     doc["strokes"].push_back(j);
   }
   doc["obstacles"] = nlohmann::json::array();
@@ -214,6 +215,10 @@ StrokeSet strokes_from_json(const nlohmann::json& doc, const std::string& source
     if (j.contains("water")) {
       if (!j["water"].is_boolean()) throw InputError(src + ": water", "must be true or false");
       s.water = j["water"].get<bool>();
+    }
+    if (j.contains("net_arc")) {
+      if (!j["net_arc"].is_boolean()) throw InputError(src + ": net_arc", "must be true or false");
+      s.net_arc = j["net_arc"].get<bool>();
     }
     for (const auto& p : s.skeleton) {
       if (p.x < -0.5 || p.y < -0.5 || p.x > set.image_width - 0.5 || p.y > set.image_height - 0.5)

@@ -119,7 +119,7 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
   for (std::size_t c = 0; c < chains.size(); ++c) {
     if ((c & 63) == 0)
       prog.report("extract", 0.65 + 0.35 * c / std::max<std::size_t>(1, chains.size()));
-    const auto& chain = chains[c];
+    const Polyline& chain = chains[c].line;
     if (polyline_length(chain) < 0.5 * o.min_stroke_length) continue;
     const StrokeProfile whole = refine_stroke_profile(chain, ink.density, dist, o.profile);
     if (whole.centre.size() < 2) continue;
@@ -134,6 +134,7 @@ StrokeSet extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
       SkeletalStroke s =
           fit_skeletal_stroke(prof.centre, prof.width, prof.ink, prof.dry_brush_ratio, W, H, o.fit);
       s.id = id++;
+      s.net_arc = chains[c].net_arc;
       set.strokes.push_back(std::move(s));
     }
   }

@@ -158,17 +158,82 @@ SkeletonGraph build_skeleton_graph(const cv::Mat& mask, const cv::Mat& dist,
   }
   // Isolated junction regions adjacent directly to each other are handled by the
   // merge step; merge junctions linked by a short branch (crossings at shallow angles).
+  // Shortest links first, and a cluster never spans more than
+  // merge_span_factor * width + merge_span_min: in a net of touching arcs every
+  // contact is a fork a short branch from the next, and unbounded merging
+  // chained the whole net into one junction. Links the bound refused merge
+  // after all where neither cluster lies in a mesh (below).
   UnionFind uf(std::max(nj, 1));
+  std::vector<cv::Rect> span(std::max(nj, 1));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if (const int l = jlabels.at<int>(y, x); l > 0)
+        span[l] = span[l].area() ? (span[l] | cv::Rect(x, y, 1, 1)) : cv::Rect(x, y, 1, 1);
   std::vector<char> dead(raw.size(), 0);
+  struct Link {
+    double length, width;
+    std::size_t branch;
+  };
+  std::vector<Link> links;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const auto& b = raw[i];
     if (b.j[0] > 0 && b.j[1] > 0) {
       const double w = 2.0 * std::max(dist_at(b.px.front()), dist_at(b.px.back()));
-      if (branch_length(b.px) < o.merge_factor * w + 1.0) {
-        uf.unite(b.j[0], b.j[1]);
-        dead[i] = 1;
-      }
+      const double len = branch_length(b.px);
+      if (len < o.merge_factor * w + 1.0) links.push_back({len, w, i});
     }
+  }
+  std::stable_sort(links.begin(), links.end(),
+                   [](const Link& a, const Link& b) { return a.length < b.length; });
+  std::vector<std::size_t> refused;
+  for (const Link& k : links) {
+    const auto& b = raw[k.branch];
+    const int ra = uf.find(b.j[0]), rb = uf.find(b.j[1]);
+    if (ra == rb) {
+      dead[k.branch] = 1;
+      continue;
+    }
+    const cv::Rect both = span[ra] | span[rb];
+    if (std::max(both.width, both.height) > o.merge_span_factor * k.width + o.merge_span_min) {
+      refused.push_back(k.branch);
+      continue;
+    }
+    uf.unite(ra, rb);
+    span[uf.find(ra)] = both;
+    dead[k.branch] = 1;
+  }
+  // Meshes: per component of the graph of clusters joined by branches, the
+  // independent cycles (branches - clusters + 1) and the skeleton length of
+  // every branch touching it.
+  std::vector<char> mesh(std::max(nj, 1), 0);
+  {
+    UnionFind comp(std::max(nj, 1));
+    for (std::size_t i = 0; i < raw.size(); ++i)
+      if (!dead[i] && raw[i].j[0] > 0 && raw[i].j[1] > 0)
+        comp.unite(uf.find(raw[i].j[0]), uf.find(raw[i].j[1]));
+    std::vector<int> clusters(std::max(nj, 1), 0), edges(std::max(nj, 1), 0);
+    std::vector<double> length(std::max(nj, 1), 0);
+    for (int l = 1; l < nj; ++l)
+      if (uf.find(l) == l) ++clusters[comp.find(l)];
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      if (dead[i]) continue;
+      const int j = raw[i].j[0] > 0 ? raw[i].j[0] : raw[i].j[1];
+      if (j <= 0) continue;
+      const int c = comp.find(uf.find(j));
+      length[c] += static_cast<double>(raw[i].px.size());
+      edges[c] += raw[i].j[0] > 0 && raw[i].j[1] > 0;
+    }
+    for (int l = 1; l < nj; ++l) {
+      const int c = comp.find(uf.find(l));
+      const int cycles = edges[c] - clusters[c] + 1;
+      mesh[l] = cycles >= o.mesh_min_cycles && length[c] <= o.mesh_cycle_length * cycles;
+    }
+  }
+  for (const std::size_t i : refused) {
+    const auto& b = raw[i];
+    if (mesh[b.j[0]] || mesh[b.j[1]]) continue;
+    uf.unite(b.j[0], b.j[1]);
+    dead[i] = 1;
   }
   // Spur pruning: short branches from a junction to a free end.
   for (std::size_t i = 0; i < raw.size(); ++i) {
@@ -210,6 +275,7 @@ SkeletonGraph build_skeleton_graph(const cv::Mat& mask, const cv::Mat& dist,
   for (int l = 1; l < nj; ++l) {
     jc[jid[l]] += jsum[l];
     jn[jid[l]] += jcount[l];
+    if (mesh[l]) g.junctions[jid[l]].in_mesh = true;
   }
   for (std::size_t k = 0; k < g.junctions.size(); ++k) {
     g.junctions[k].centre = jn[k] > 0 ? jc[k] / jn[k] : Vec2{0, 0};

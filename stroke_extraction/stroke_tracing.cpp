@@ -60,8 +60,8 @@ double angle_between(const Vec2& a, const Vec2& b) {
 
 }  // namespace
 
-std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& density,
-                                    const cv::Mat& dist, const StrokeTracingOptions& o) {
+std::vector<TracedStroke> trace_strokes(const SkeletonGraph& g, const cv::Mat& density,
+                                        const cv::Mat& dist, const StrokeTracingOptions& o) {
   const int nb = static_cast<int>(g.branches.size());
   // link[b][side] = (other branch, other side), or -1; bridge[b][side] = point to insert between.
   std::vector<std::array<int, 2>> link_b(nb, {-1, -1}), link_s(nb, {-1, -1});
@@ -104,6 +104,7 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& densi
   std::vector<Pair> pairs;
   const double max_turn = o.max_turn_deg * kPi / 180.0;
   for (int j = 0; j < static_cast<int>(arms.size()); ++j) {
+    if (g.junctions[j].in_mesh) continue;  // a net's arcs end at its contacts
     for (std::size_t x = 0; x < arms[j].size(); ++x)
       for (std::size_t y = x + 1; y < arms[j].size(); ++y) {
         const End& a = ends[arms[j][x]];
@@ -151,7 +152,12 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& densi
 
   // 3. Assemble chains.
   std::vector<char> used(nb, 0);
-  std::vector<Polyline> out;
+  std::vector<TracedStroke> out;
+  const auto touches_mesh = [&](int b) {
+    const SkeletonBranch& br = g.branches[b];
+    return (br.junction[0] >= 0 && g.junctions[br.junction[0]].in_mesh) ||
+           (br.junction[1] >= 0 && g.junctions[br.junction[1]].in_mesh);
+  };
   auto append_branch = [&](Polyline& line, int b, int entry_side) {
     const auto& px = g.branches[b].pixels;
     if (entry_side == 0) {
@@ -162,12 +168,14 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& densi
   };
   auto walk = [&](int start, int start_side) {
     Polyline line;
+    bool net_arc = false;
     // An unpaired arm at a junction reaches into the junction centre.
     const int j0 = g.branches[start].junction[start_side];
     if (j0 >= 0 && link_b[start][start_side] < 0) line.push_back(g.junctions[j0].centre);
     int b = start, entry = start_side;
     for (;;) {
       used[b] = 1;
+      net_arc = net_arc || touches_mesh(b);
       append_branch(line, b, entry);
       const int exit = 1 - entry;
       const int nb2 = link_b[b][exit];
@@ -186,7 +194,7 @@ std::vector<Polyline> trace_strokes(const SkeletonGraph& g, const cv::Mat& densi
       entry = link_s[b][exit];
       b = nb2;
     }
-    out.push_back(std::move(line));
+    out.push_back({std::move(line), net_arc});
   };
   for (int b = 0; b < nb; ++b) {
     if (used[b] || g.branches[b].pixels.empty()) continue;

@@ -45,11 +45,20 @@ struct StrokeTracingOptions {
   }
 };
 
-/// Pixel-centre polylines (painting pixels), one per stroke, each ordered from
-/// one end to the other.
+/// One traced stroke: its pixel-centre polyline (painting pixels), ordered
+/// from one end to the other, and whether it is an arc of a mesh
+/// (SkeletonJunction::in_mesh: traced no further than the net's contacts).
+struct TracedStroke {
+  Polyline line;
+  bool net_arc = false;
+};
+
+/// The strokes of graph, one per chain of branches paired through junctions
+/// (smallest deflection first) or bridged across gaps.
 /// density: the CV_32F ink density (same frame), so arms of different ink are
 /// not joined; dist: the ink mask's distance transform.
-std::vector<Polyline> trace_strokes(const SkeletonGraph& graph, const cv::Mat& density,
-                                    const cv::Mat& dist, const StrokeTracingOptions& options = {});
+std::vector<TracedStroke> trace_strokes(const SkeletonGraph& graph, const cv::Mat& density,
+                                        const cv::Mat& dist,
+                                        const StrokeTracingOptions& options = {});
 
 }  // namespace inkflow

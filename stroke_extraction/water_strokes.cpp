@@ -231,7 +231,7 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
 /// Whether s is a line an orientation can be read from: long, thin and
 /// straight enough (the shape tests of the water strokes).
 bool is_line(const SkeletalStroke& s, const WaterStrokeOptions& o) {
-  if (s.skeleton.size() < 2 || s.length < o.min_length) return false;
+  if (s.net_arc || s.skeleton.size() < 2 || s.length < o.min_length) return false;
   if (s.mean_width <= 0 || s.length / s.mean_width < o.min_aspect) return false;
   return distance(s.skeleton.front(), s.skeleton.back()) >= o.min_straightness * s.length;
 }
@@ -391,7 +391,8 @@ bool is_shape_mark(const SkeletalStroke& s, const WaterStrokeOptions& o) {
   const double straightness = s.length > 0 && !s.skeleton.empty()
                                   ? distance(s.skeleton.front(), s.skeleton.back()) / s.length
                                   : 0;
-  return s.length < o.min_length || aspect < o.min_aspect || straightness < o.min_straightness;
+  return s.net_arc || s.length < o.min_length || aspect < o.min_aspect ||
+         straightness < o.min_straightness;
 }
 
 WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Mat& region,
@@ -441,10 +442,21 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
     const cv::Mat blobs = seg.mask & est & ~rings.ink;
     const int nb = cv::connectedComponentsWithStats(blobs, labels, stats, centroids, 8, CV_32S);
     const std::vector<Vec2> extent = component_extents(labels, nb, t);
+    // (A net of touching arcs is one blob as tall as the water: it is the
+    // water's texture, not an object, when most of the skeleton traced in it
+    // is the net's arcs.)
+    std::vector<int> net_px(nb, 0), line_px(nb, 0);
+    for (const SkeletalStroke& s : set.strokes)
+      for (const Vec2& p : s.skeleton) {
+        const cv::Point q(cvRound(p.x) - work.x, cvRound(p.y) - work.y);
+        if (q.x < 0 || q.y < 0 || q.x >= labels.cols || q.y >= labels.rows) continue;
+        const int l = labels.at<int>(q);
+        if (l > 0) ++(s.net_arc ? net_px : line_px)[l];
+      }
     std::vector<uchar> object(nb, 0);
     for (int l = 1; l < nb; ++l)
       object[l] = stats.at<int>(l, cv::CC_STAT_AREA) >= o.object_min_area &&
-                  extent[l].y >= o.object_across * extent[l].x;
+                  extent[l].y >= o.object_across * extent[l].x && net_px[l] <= line_px[l];
     cv::Mat objects = kept_components(labels, object);
     const int m = static_cast<int>(std::lround(o.object_margin));
     cv::dilate(objects, objects,
@@ -523,7 +535,9 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       // A whirl's ring: its family is the other rings round the centre; it
       // curls and runs across the flow by nature.
       if (f.in_water < o.min_in_water) f.reason = "off the water";
-    } else if (f.length < o.min_length)
+    } else if (s.net_arc)
+      f.reason = "an arc of a net (the net moves as a texture)";
+    else if (f.length < o.min_length)
       f.reason = "short";
     else if (f.aspect < o.min_aspect)
       f.reason = "not elongated";
@@ -647,7 +661,7 @@ WaterIdentification identify_water_strokes(const cv::Mat& painting, const cv::Ma
       const double ink = set.strokes[k].length * set.strokes[k].mean_width * f.in_water;
       if (f.reason.empty())
         carried += ink;
-      else if (f.length >= o.min_length && f.aspect >= o.min_aspect &&
+      else if (!set.strokes[k].net_arc && f.length >= o.min_length && f.aspect >= o.min_aspect &&
                f.straightness >= o.min_straightness)
         refused += ink;
     }

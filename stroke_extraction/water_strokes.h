@@ -335,7 +335,8 @@ struct WaterIdentification {
 /// Whether a stroke is a mark by its shape alone, the identification's first
 /// three tests: shorter than min_length, less elongated (length / mean width)
 /// than min_aspect, or less straight (chord / arc length) than
-/// min_straightness ("short", "not elongated", "curled"). On water painted as
+/// min_straightness ("short", "not elongated", "curled"), or an arc traced in
+/// a mesh of touching arcs (SkeletalStroke::net_arc). On water painted as
 /// a net such marks are the net's arcs and dashes, which the texture moves
 /// (animation.texture.take_marks). Lengths in painting pixels, as options'
 /// (scaled by the extraction's scale when taken from ExtractOptions::effective).

@@ -424,11 +424,19 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   cv::Mat still_marks = still_strokes & ~carried;
   // A net's marks lying in the water are the texture's (take_marks): only
   // the other still strokes' marks stay.
-  if (texture && to.take_marks) {
+  if (texture && (to.take_marks || to.take_held)) {
     std::vector<SkeletalStroke> kept =
-        without_net_marks(sc->still, sc->water, extract_options.effective().water, to);
-    for (std::size_t k = 0; k < strokes.size(); ++k)  // and the water strokes left still
-      if (!sc->timeline->animated(static_cast<int>(k))) kept.push_back(strokes[k]);
+        to.take_marks
+            ? without_net_marks(sc->still, sc->water, extract_options.effective().water, to)
+            : sc->still;
+    // The water strokes left still (no room to stream) are the texture's too
+    // where they lie in the water (take_held).
+    const double in_water = extract_options.effective().water.min_in_water;
+    for (std::size_t k = 0; k < strokes.size(); ++k)
+      if (!sc->timeline->animated(static_cast<int>(k)) &&
+          !(to.take_held && !strokes[k].skeleton.empty() &&
+            mean_along(sc->water, strokes[k].skeleton) >= in_water))
+        kept.push_back(strokes[k]);
     still_marks = stroke_mask(kept, painting.size(), 0) & ~carried;
   }
   cv::Mat still_ink = (sc->ink & ~covered) | still_marks;

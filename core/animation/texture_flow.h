@@ -126,19 +126,24 @@ struct TextureFlowOptions {
   /// none on). 0 = off.
   double max_piece_tint = 5.0;
   /// On water the texture moves, the still strokes refused by their shape
-  /// alone (is_shape_mark: short, not elongated, curled) whose skeletons lie
+  /// alone (is_shape_mark: a net's arc, short, not elongated, curled) whose skeletons lie
   /// mostly in the water (extraction.water.min_in_water) are a net's arcs and
   /// dashes, the texture's own ink, not still marks (no still_margin round
   /// them either), where such marks cover at least mark_density of the square
   /// of half-side mark_reach round them (the mean along the skeleton): a net
   /// is many marks, a boat a few. A crisp fish-scale net's arcs touch and
-  /// trace as long curled zigzags (0.61-0.79 of the square round them); on
-  /// Wang Ximeng's lake the marks near its boats and spits cover 0.01-0.11.
-  /// Without it 10 % of a synthetic crisp net's ink changed by over 10 grey in
-  /// 1 s, with it 93 % (CrispNet.AFishScaleNetMovesAsATexture).
+  /// trace arc by arc (SkeletalStroke::net_arc); on Wang Ximeng's lake the
+  /// marks near its boats and spits cover 0.01-0.11. Without it none of a
+  /// synthetic crisp net's ink changes by over 10 grey in 1 s, with it 93 %
+  /// (CrispNet.AFishScaleNetMovesAsATexture).
   bool take_marks = true;
   double mark_reach = 40;  ///< pixels
   double mark_density = 0.25;
+  /// On water the texture moves, the water strokes the timeline leaves still
+  /// (no room to stream along their track: a ripple line as long as the
+  /// rectangle) whose skeletons lie mostly in the water move with the
+  /// texture; off, they and a still_margin round them stay as painted.
+  bool take_held = true;
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
   template <class V>
@@ -203,6 +208,11 @@ struct TextureFlowOptions {
        {},
        "the texture moves the still strokes refused by shape alone (short, not elongated, "
        "curled: a net's marks) lying mostly in the water"});
+    v("take_held", take_held,
+      {"",
+       {},
+       "the texture moves the water strokes left still (no room to stream) lying mostly in the "
+       "water"});
     v("mark_reach", mark_reach,
       {"px", Range::between(1, 500),
        "take_marks: the marks' cover is taken over a square of this half-side round them"});

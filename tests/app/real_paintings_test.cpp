@@ -662,51 +662,81 @@ TEST(RealPaintingsBoats, TheTextureLeavesTheInkRoundStillStrokesStill) {
   EXPECT_LE(boat_changed[0], 0.6 * boat_changed[1]);
 }
 
-// A crisp fish-scale net (issue 11 item 2: "fish-scale and net waves"), drawn
-// as staggered rows of dark arcs on grained silk below a bank: its arcs touch
-// and trace as long zigzag strokes, all "curled", so no stroke is water and
-// the net moves as the texture, which takes those marks as its own
-// (animation.texture.take_marks; a boat's few marks on Wang Ximeng's lake do
-// not cover mark_density of the water round them: RealPaintingsBoats).
-// Found, not solved: the same net cut to 600 x 400 is not told painted (its
-// zigzags' axis turns the direction 28 degrees and the net is "not along the
-// direction given"), so this size is the one that is.
-TEST(CrispNet, AFishScaleNetMovesAsATexture) {
+/// A crisp fish-scale net (issue 11 item 2: "fish-scale and net waves"):
+/// staggered rows of dark arcs, row_step px apart, below a bank with rough
+/// marks, on silk of the given size, with Gaussian grain of sigma grain grey
+/// (0 = clean paper). net (out): the arcs' pixels inside the rectangle.
+test::RealPainting crisp_net(int width, int height, double grain, int row_step, cv::Mat* net) {
   test::RealPainting r;
   r.name = "crisp_net";
-  cv::Mat silk(560, 900, CV_32FC3, cv::Scalar(170, 200, 215));
-  cv::Mat grain(silk.size(), CV_32FC3);
+  cv::Mat silk(height, width, CV_32FC3, cv::Scalar(170, 200, 215));
   cv::RNG rng(5);
-  rng.fill(grain, cv::RNG::NORMAL, 0, 3);
-  silk += grain;
+  if (grain > 0) {
+    cv::Mat noise(silk.size(), CV_32FC3);
+    rng.fill(noise, cv::RNG::NORMAL, 0, grain);
+    silk += noise;
+  }
   silk.convertTo(r.painting, CV_8UC3);
-  cv::rectangle(r.painting, {0, 0}, {899, 75}, cv::Scalar(120, 140, 150), cv::FILLED);  // a bank
-  for (int k = 0; k < 60; ++k) {  // its rough marks
-    const cv::Point a(rng.uniform(0, 900), rng.uniform(5, 70));
+  cv::rectangle(r.painting, {0, 0}, {width - 1, 75}, cv::Scalar(120, 140, 150), cv::FILLED);
+  for (int k = 0; k < 60; ++k) {  // the bank's rough marks
+    const cv::Point a(rng.uniform(0, width), rng.uniform(5, 70));
     cv::line(r.painting, a, a + cv::Point(rng.uniform(-15, 15), rng.uniform(5, 15)),
              cv::Scalar(40, 50, 60), 2);
   }
-  cv::Mat net = cv::Mat::zeros(r.painting.size(), CV_8U);
-  for (int row = 0, y = 90; y < 480; ++row, y += 8)
-    for (int x = 20 - (row % 2 ? 9 : 0); x < 880; x += 18) {
+  *net = cv::Mat::zeros(r.painting.size(), CV_8U);
+  for (int row = 0, y = 90; y < height - 80; ++row, y += row_step)
+    for (int x = 20 - (row % 2 ? 9 : 0); x < width - 20; x += 18) {
       cv::ellipse(r.painting, {x, y}, {9, 6}, 0, 200, 340, cv::Scalar(70, 80, 90), 2, cv::LINE_AA);
-      cv::ellipse(net, {x, y}, {9, 6}, 0, 200, 340, cv::Scalar(255), 2, cv::LINE_8);
+      cv::ellipse(*net, {x, y}, {9, 6}, 0, 200, 340, cv::Scalar(255), 2, cv::LINE_8);
     }
-  r.rect = {20, 80, 860, 400};
+  r.rect = {20, 80, width - 40, height - 160};
   r.direction = {1, 0};
-  const cv::Rect rect(20, 80, 860, 400);
-  cv::Mat outside(net.size(), CV_8U, cv::Scalar(255));
-  outside(rect).setTo(0);
-  net.setTo(0, outside);
-  int changed_px[2] = {0, 0};
-  for (const bool take : {true, false}) {
-    const auto scene = prepare_with_texture_option(r, "crisp_net", "take_marks", take);
-    ASSERT_TRUE(scene->texture) << "the net's water is told painted";
+  cv::Mat outside(net->size(), CV_8U, cv::Scalar(255));
+  outside(cv::Rect(20, 80, width - 40, height - 160)).setTo(0);
+  net->setTo(0, outside);
+  return r;
+}
+
+// The net's arcs touch: every contact is a fork a few pixels from the next.
+// They trace arc by arc (extraction.graph.merge_span_factor keeps the forks
+// apart, extraction.graph.mesh_min_cycles stops strokes running on through
+// them), each "an arc of a net", so no stroke is water and the net moves as
+// the texture, which takes those marks as its own (animation.texture.
+// take_marks; a boat's few marks on Wang Ximeng's lake do not cover
+// mark_density of the water round them: RealPaintingsBoats). Until the net
+// traced arc by arc, its arcs chained into zigzags across it: on clean paper
+// or cut to 600 x 400 the zigzags' axis turned the direction 28 degrees (or
+// their blob stood across the flow as an object) and nothing moved.
+// Rows 12 px apart touch end to end only: each row traces as one wavy water
+// stroke as long as the rectangle, which has no room to stream and moves with
+// the texture (animation.texture.take_held).
+TEST(CrispNet, AFishScaleNetMovesAsATexture) {
+  struct Case {
+    const char* what;
+    int width, height;
+    double grain;
+    int row_step;
+    const char* key;  // an animation.texture option, set to on
+    bool on;
+  };
+  for (const Case& c :
+       {Case{"grained silk", 900, 560, 3, 8, "take_marks", true},
+        Case{"clean paper", 900, 560, 0, 8, "take_marks", true},
+        Case{"a 600 x 400 cut", 600, 400, 3, 8, "take_marks", true},
+        Case{"a 600 x 400 cut, take_marks off", 600, 400, 3, 8, "take_marks", false},
+        Case{"rows 12 px apart", 900, 560, 3, 12, "take_held", true},
+        Case{"rows 12 px apart, take_held off", 900, 560, 3, 12, "take_held", false}}) {
+    cv::Mat net;
+    test::RealPainting r = crisp_net(c.width, c.height, c.grain, c.row_step, &net);
+    cv::Mat outside(net.size(), CV_8U, cv::Scalar(255));
+    outside(cv::Rect(r.rect.x, r.rect.y, r.rect.width, r.rect.height)).setTo(0);
+    const auto scene = prepare_with_texture_option(r, "crisp_net", c.key, c.on);
+    ASSERT_TRUE(scene->texture) << c.what << ": the net's water is told painted";
     pipeline::FrameRenderer renderer(*scene, r.painting.cols, r.painting.rows);
     const cv::Mat f0 = renderer.render(0);
     cv::Mat d;
     cv::absdiff(f0, r.painting, d);
-    EXPECT_LE(cv::norm(d, cv::NORM_INF), 1) << "frame 0 is the painting";
+    EXPECT_LE(cv::norm(d, cv::NORM_INF), 1) << c.what << ": frame 0 is the painting";
     cv::Mat changed = cv::Mat::zeros(f0.size(), CV_8U);
     for (int f = 5; f < 30; f += 5) {  // over 1 s at 30 fps
       cv::absdiff(renderer.render(f), f0, d);
@@ -714,16 +744,18 @@ TEST(CrispNet, AFishScaleNetMovesAsATexture) {
       cv::split(d, ch);
       changed |= cv::max(cv::max(ch[0], ch[1]), ch[2]) > 10;
     }
-    EXPECT_EQ(cv::countNonZero(changed & outside), 0);
-    changed_px[take ? 0 : 1] = cv::countNonZero(changed & net);
+    EXPECT_EQ(cv::countNonZero(changed & outside), 0) << c.what;
+    const double all = cv::countNonZero(net);
+    const int moved = cv::countNonZero(changed & net);
+    std::printf(
+        "crisp net on %s: %zu strokes move; of its %.0f ink pixels %d change by over 10 "
+        "grey in 1 s\n",
+        c.what, scene->animated_count(), all, moved);
+    if (c.on)
+      EXPECT_GE(moved, 0.8 * all) << c.what;
+    else
+      EXPECT_LE(moved, 0.3 * all) << c.what;  // the measure sees the marks held still
   }
-  const double all = cv::countNonZero(net);
-  std::printf(
-      "crisp net: of its %.0f ink pixels %d change by over 10 grey in 1 s (%d with "
-      "take_marks off)\n",
-      all, changed_px[0], changed_px[1]);
-  EXPECT_GE(changed_px[0], 0.6 * all);
-  EXPECT_LE(changed_px[1], 0.3 * all);  // the measure sees the marks held still
 }
 
 INSTANTIATE_TEST_SUITE_P(Set, RealPaintings, testing::ValuesIn(test::real_set_names()),
