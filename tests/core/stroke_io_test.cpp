@@ -44,6 +44,24 @@ TEST(StrokeIo, RoundTrip) {
   EXPECT_EQ(back.regions[0], (Rect{0, 0, 100, 80}));
 }
 
+TEST(StrokeIo, ANetArcFlagRoundTripsAndIsWrittenOnlyWhenSet) {
+  StrokeSet set = sample_set();
+  nlohmann::json doc = strokes_to_json(set);
+  EXPECT_FALSE(doc["strokes"][0].contains("net_arc"));
+  EXPECT_FALSE(strokes_from_json(doc, "test").strokes[0].net_arc);
+  set.strokes[0].net_arc = true;
+  doc = strokes_to_json(set);
+  EXPECT_TRUE(strokes_from_json(doc, "test").strokes[0].net_arc);
+  doc["strokes"][0]["net_arc"] = 1;
+  try {
+    strokes_from_json(doc, "s.json");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.json: strokes[0]: net_arc"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(StrokeIo, WidthCountMismatchNamesTheKey) {
   auto doc = strokes_to_json(sample_set());
   doc["strokes"][0]["width"] = {1.0, 2.0};
