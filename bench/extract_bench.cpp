@@ -9,6 +9,7 @@
 #include "core/synth/synthetic_painting.h"
 #include "stroke_extraction/extract_strokes.h"
 #include "stroke_extraction/ink_density.h"
+#include "stroke_extraction/water_strokes.h"
 
 namespace {
 
@@ -47,27 +48,40 @@ void BM_ScanDarkestInk(benchmark::State& state) {
 }
 BENCHMARK(BM_ScanDarkestInk)->Args({1600, 1000})->Args({2400, 1500})->Unit(benchmark::kMillisecond);
 
-/// Extraction of a crisp fish-scale net (staggered rows of dark arcs 18 px
-/// wide, rows 8 px apart, over 860 x 400 px): its touching arcs trace as long
-/// zigzags, each fitted with hundreds of B-spline controls (a dense QR took
-/// 36 s for the whole set, the banded sparse solve about 2 s).
+/// Extraction and water identification of a crisp fish-scale net (staggered
+/// rows of dark arcs 18 px wide, rows 8 px apart) on a painting of
+/// range(0) x range(1) px, its rectangle 20 px in from the sides and 80 px
+/// from the top and bottom. Its arcs touch and trace arc by arc (a mesh):
+/// 2528 strokes at 900 x 560, about 12800 at 1920 x 1200. When its arcs
+/// still traced as zigzags of hundreds of B-spline controls a dense QR took
+/// 36 s at 900 x 560; the whirl test's arc clustering, cubic in the arcs,
+/// took 70 s at 1920 x 1200 until it stopped at the first vote too small.
 void BM_ExtractCrispNet(benchmark::State& state) {
   cv::setNumThreads(1);
-  cv::Mat img(560, 900, CV_8UC3, cv::Scalar(170, 200, 215));
-  for (int row = 0, y = 90; y < 480; ++row, y += 8)
-    for (int x = 20 - (row % 2 ? 9 : 0); x < 880; x += 18)
+  const int W = static_cast<int>(state.range(0)), H = static_cast<int>(state.range(1));
+  cv::Mat img(H, W, CV_8UC3, cv::Scalar(170, 200, 215));
+  for (int row = 0, y = 90; y < H - 80; ++row, y += 8)
+    for (int x = 20 - (row % 2 ? 9 : 0); x < W - 20; x += 18)
       cv::ellipse(img, {x, y}, {9, 6}, 0, 200, 340, cv::Scalar(70, 80, 90), 2, cv::LINE_AA);
   inkflow::FlowRegions regions;
-  regions.rects.push_back({20, 80, 860, 400});
+  const inkflow::Rect rect{20, 80, W - 40, H - 160};
+  regions.rects.push_back(rect);
+  cv::Mat region = cv::Mat::zeros(H, W, CV_8U);
+  region(cv::Rect(rect.x, rect.y, rect.width, rect.height)).setTo(255);
   std::size_t strokes = 0;
   for (auto _ : state) {
-    const auto set = inkflow::extract_strokes(img, regions, {});
+    auto set = inkflow::extract_strokes(img, regions, {});
+    const auto id = inkflow::identify_water_strokes(img, region, set, {1, 0}, false, {}, cv::Mat());
     strokes = set.strokes.size();
-    benchmark::DoNotOptimize(strokes);
+    benchmark::DoNotOptimize(id.painted);
   }
   state.counters["strokes"] = static_cast<double>(strokes);
 }
-BENCHMARK(BM_ExtractCrispNet)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ExtractCrispNet)
+    ->Args({900, 560})
+    ->Args({1920, 1200})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 /// The whole field builder (inkflow field) on a 640x480 synthetic painting's
 /// extracted strokes, 256x256 grid.

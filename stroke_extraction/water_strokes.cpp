@@ -184,7 +184,11 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
   out.ring.assign(set.strokes.size(), 0);
   out.whirl.assign(set.strokes.size(), -1);
   const Rect area{work.x, work.y, work.width, work.height};
-  const std::vector<ArcStroke> arcs = find_arc_strokes(set.strokes, area);
+  // (A net's arcs are its texture, not a whirl's rings.)
+  std::vector<SkeletalStroke> lines;
+  for (const SkeletalStroke& s : set.strokes)
+    if (!s.net_arc) lines.push_back(s);
+  const std::vector<ArcStroke> arcs = find_arc_strokes(lines, area);
   if (arcs.empty()) return out;
   std::unordered_map<int, std::size_t> index_of;
   for (std::size_t k = 0; k < set.strokes.size(); ++k) index_of[set.strokes[k].id] = k;

@@ -79,7 +79,10 @@ std::vector<CirculatingRegion> regions_from_arcs(const std::vector<ArcStroke>& a
         if (group[b] < 0 && near(a, b)) vote += arcs[b].span_deg;
       if (vote > best_vote) best_vote = vote, best = a;
     }
-    if (best == arcs.size()) break;
+    // A cluster spans at most its seed's vote, and the votes only fall as
+    // arcs are taken: once the best is under the 180 degrees a whirl needs
+    // (below), no cluster left is one (a net's thousands of arcs).
+    if (best == arcs.size() || best_vote < 180.0) break;
     for (std::size_t b = 0; b < arcs.size(); ++b)
       if (group[b] < 0 && near(best, b)) group[b] = groups;
     group[best] = groups;
