@@ -665,8 +665,10 @@ TEST(RealPaintingsBoats, TheTextureLeavesTheInkRoundStillStrokesStill) {
 /// A crisp fish-scale net (issue 11 item 2: "fish-scale and net waves"):
 /// staggered rows of dark arcs, row_step px apart, below a bank with rough
 /// marks, on silk of the given size, with Gaussian grain of sigma grain grey
-/// (0 = clean paper). net (out): the arcs' pixels inside the rectangle.
-test::RealPainting crisp_net(int width, int height, double grain, int row_step, cv::Mat* net) {
+/// (0 = clean paper), no arc centred in clearing. net (out): the arcs'
+/// pixels inside the rectangle.
+test::RealPainting crisp_net(int width, int height, double grain, int row_step, cv::Mat* net,
+                             const cv::Rect& clearing = {}) {
   test::RealPainting r;
   r.name = "crisp_net";
   cv::Mat silk(height, width, CV_32FC3, cv::Scalar(170, 200, 215));
@@ -686,6 +688,7 @@ test::RealPainting crisp_net(int width, int height, double grain, int row_step, 
   *net = cv::Mat::zeros(r.painting.size(), CV_8U);
   for (int row = 0, y = 90; y < height - 80; ++row, y += row_step)
     for (int x = 20 - (row % 2 ? 9 : 0); x < width - 20; x += 18) {
+      if (clearing.contains({x, y})) continue;
       cv::ellipse(r.painting, {x, y}, {9, 6}, 0, 200, 340, cv::Scalar(70, 80, 90), 2, cv::LINE_AA);
       cv::ellipse(*net, {x, y}, {9, 6}, 0, 200, 340, cv::Scalar(255), 2, cv::LINE_8);
     }
@@ -756,6 +759,39 @@ TEST(CrispNet, AFishScaleNetMovesAsATexture) {
     else
       EXPECT_LE(moved, 0.3 * all) << c.what;  // the measure sees the marks held still
   }
+}
+
+// A tree standing in open water amid the net, its crown a lattice of needles
+// that meshes as the net does (its pieces are net arcs, which the texture
+// takes as its own on the water): the crown is an ink mass and the tree an
+// object standing in the water, so none of its ink changes.
+TEST(CrispNet, ATreeWhoseNeedlesMeshStaysStill) {
+  cv::Mat net;
+  test::RealPainting r =
+      crisp_net(900, 560, 3, 8, &net, cv::Rect(380, 120, 140, 320));  // open water round the tree
+  cv::Mat tree = cv::Mat::zeros(r.painting.size(), CV_8U);
+  for (int k = -160; k < 160; k += 7) {  // the crown's needles, crossing
+    cv::line(tree, {450 + k, 150}, {450 + k + 150, 300}, cv::Scalar(255), 2);
+    cv::line(tree, {450 + k, 150}, {450 + k - 150, 300}, cv::Scalar(255), 2);
+  }
+  cv::Mat crown = cv::Mat::zeros(tree.size(), CV_8U);
+  cv::ellipse(crown, {450, 225}, {35, 75}, 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  tree &= crown;
+  cv::line(tree, {450, 290}, {450, 420}, cv::Scalar(255), 5);  // the trunk
+  r.painting.setTo(cv::Scalar(40, 50, 60), tree);
+  const auto scene = prepare_with_texture_option(r, "crisp_tree", "take_marks", true);
+  ASSERT_TRUE(scene->texture) << "the net's water is told painted";
+  pipeline::FrameRenderer renderer(*scene, r.painting.cols, r.painting.rows);
+  const cv::Mat changed = changed_within_3s(renderer);
+  const int tree_px = cv::countNonZero(tree);
+  const int tree_changed = cv::countNonZero(changed & tree);
+  const double net_moved =
+      cv::countNonZero(changed & net) / std::max(1.0, 1.0 * cv::countNonZero(net));
+  std::printf(
+      "a meshed tree of %d ink px beside the net: %d change in 3 s; the net %.3f of its ink\n",
+      tree_px, tree_changed, net_moved);
+  EXPECT_EQ(tree_changed, 0);
+  EXPECT_GE(net_moved, 0.7);  // (the ink round the clearing keeps its margins)
 }
 
 INSTANTIATE_TEST_SUITE_P(Set, RealPaintings, testing::ValuesIn(test::real_set_names()),
