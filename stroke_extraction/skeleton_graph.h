@@ -41,9 +41,10 @@ struct SkeletonGraphOptions {
   double spur_min = 3.0;
   /// Junction clusters closer than merge_factor * local width (along a branch) merge.
   double merge_factor = 1.2;
-  /// A merged cluster's junction pixels span at most merge_span_factor * local
-  /// width + merge_span_min pixels (longer side of their bounding box), so a
-  /// net of touching arcs keeps one junction per contact.
+  /// Clusters merge shortest link first, first only while the merged
+  /// cluster's junction pixels span at most merge_span_factor * local width +
+  /// merge_span_min pixels (longer side of their bounding box), so a net of
+  /// touching arcs keeps one junction per contact and shows as a mesh (below).
   double merge_span_factor = 3.0;
   double merge_span_min = 4.0;
   /// A mesh (a net of touching arcs, such as fish-scale waves, not strokes

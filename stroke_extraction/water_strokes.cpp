@@ -240,11 +240,26 @@ bool is_line(const SkeletalStroke& s, const WaterStrokeOptions& o) {
   return distance(s.skeleton.front(), s.skeleton.back()) >= o.min_straightness * s.length;
 }
 
+/// Whether the set's net arcs (SkeletalStroke::net_arc) are longer in all
+/// than its lines (is_line): a net painted with a few incidental lines (a
+/// trunk, a post, a mast), whose orientation is not the water's.
+bool net_outweighs_lines(const StrokeSet& set, const WaterStrokeOptions& o) {
+  double net = 0, lines = 0;
+  for (const SkeletalStroke& s : set.strokes) {
+    if (s.net_arc)
+      net += s.length;
+    else if (is_line(s, o))
+      lines += s.length;
+  }
+  return net > lines;
+}
+
 /// The orientation holding the most line length (unit axis, x >= 0; zero
-/// when there are no lines): the peak of a length-weighted histogram of the
+/// when there are no lines or a net outweighs them): the peak of a length-weighted histogram of the
 /// lines' principal axes in 5-degree bins, each bin summing the lines within
 /// aligned_deg of its centre, refined by the doubled-angle mean of those.
 Vec2 dominant_lines(const StrokeSet& set, const WaterStrokeOptions& o) {
+  if (net_outweighs_lines(set, o)) return {0, 0};
   std::vector<std::pair<double, double>> lines;  // (angle in [0, pi), length)
   for (const SkeletalStroke& s : set.strokes) {
     if (!is_line(s, o)) continue;
@@ -278,12 +293,12 @@ Vec2 dominant_lines(const StrokeSet& set, const WaterStrokeOptions& o) {
 }
 
 /// The flow direction given, or the painted lines' orientation when it
-/// differs by more than min_direction_correction (see WaterStrokeOptions);
-/// unit, with the given sense.
+/// differs by more than min_direction_correction (see WaterStrokeOptions)
+/// and no net outweighs them; unit, with the given sense.
 Vec2 painted_direction(const StrokeSet& set, const Vec2& given, bool perpendicular,
                        const WaterStrokeOptions& o) {
   const Vec2 flow = normalized(given);
-  if (o.min_direction_correction >= 90) return flow;
+  if (o.min_direction_correction >= 90 || net_outweighs_lines(set, o)) return flow;
   const Vec2 typed = perpendicular ? perp(flow) : flow;  // the lines' orientation typed
   const double cos_aligned = std::cos(o.aligned_deg * M_PI / 180.0);
   // The lines within aligned_deg of the estimate; their mean axis is the

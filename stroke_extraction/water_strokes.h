@@ -313,7 +313,9 @@ struct WaterIdentification {
   /// lines' when they differ by more than min_direction_correction).
   Vec2 direction;
   /// The orientation most of the painted lines in the set run along (unit
-  /// axis, x >= 0), whatever the direction given; zero when there are none.
+  /// axis, x >= 0), whatever the direction given; zero when there are none,
+  /// or when net arcs (SkeletalStroke::net_arc) are longer in all than the
+  /// lines: a net's trunk or post is no hint for the direction.
   /// Lines more than aligned_deg from the direction given are not told water,
   /// so where no water stroke is found the commands name it.
   Vec2 lines;

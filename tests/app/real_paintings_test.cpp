@@ -417,13 +417,13 @@ TEST(RealPaintingsScale, AScanAtOneAndAHalfTimesWithScaleOneAndAHalf) {
 // strokes cover only 0.38 of the water's ink at scale 1, so init took no
 // larger scale and chose 0.9 (0.25 of the painted water moved); the climb's
 // top is now judged by its own strokes (0.92 at 3: 0.66 moves).
-TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
-  struct Case {
-    const char* name;
-    double scan, scale;
-  };
-  for (const Case c : {Case{"lanying_lake", 1, 1}, Case{"lanying_lake", 2, 2},
-                       Case{"lanying_lake", 3, 3}, Case{"wangximeng_lake", 2, 1}}) {
+struct ScanCase {
+  const char* name;
+  double scan, scale;
+};
+
+void expect_init_chooses(const std::vector<ScanCase>& cases) {
+  for (const ScanCase& c : cases) {
     test::RealPainting r = test::load_real_painting(c.name);
     if (c.scan != 1) test::rescale(r, c.scan);
     const std::string file = test::write_real_project(r, "real_init_scale");
@@ -434,6 +434,16 @@ TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
     EXPECT_EQ(k.scale, c.scale) << c.name << " " << c.scan;
     if (c.scan == 2 && c.scale == 2) expect_the_water_moves(r, file);
   }
+}
+
+TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
+  expect_init_chooses({{"lanying_lake", 1, 1}, {"lanying_lake", 2, 2}, {"wangximeng_lake", 2, 1}});
+}
+
+// (A test of its own: the longest extraction of the set, so ctest can run it
+// beside the others.)
+TEST(RealPaintingsScale, InitChoosesTheScaleOfAThreeTimesFinerScan) {
+  expect_init_chooses({{"lanying_lake", 3, 3}});
 }
 
 // A coarser scan than the development scans (a museum's web image): the
@@ -764,7 +774,8 @@ TEST(CrispNet, AFishScaleNetMovesAsATexture) {
 // A tree standing in open water amid the net, its crown a lattice of needles
 // that meshes as the net does (its pieces are net arcs, which the texture
 // takes as its own on the water): the crown is an ink mass and the tree an
-// object standing in the water, so none of its ink changes.
+// object standing in the water, so none of its ink changes; its trunk, the
+// region's one line, names no direction.
 TEST(CrispNet, ATreeWhoseNeedlesMeshStaysStill) {
   cv::Mat net;
   test::RealPainting r =
@@ -792,6 +803,15 @@ TEST(CrispNet, ATreeWhoseNeedlesMeshStaysStill) {
       tree_px, tree_changed, net_moved);
   EXPECT_EQ(tree_changed, 0);
   EXPECT_GE(net_moved, 0.7);  // (the ink round the clearing keeps its margins)
+  // The trunk is the region's one line: no hint for the direction (the
+  // net's arcs outweigh it), nor a correction of the direction typed.
+  const std::string file = test::write_real_project(r, "crisp_tree_lines");
+  const Project q = pipeline::read_project_file(file);
+  NullProgress np;
+  const pipeline::StrokeWater w = pipeline::strokes_and_water(
+      q, file, r.painting, FlowRegions{q.regions, {}}, ExtractOptions(), np);
+  EXPECT_EQ(norm(w.lines), 0.0);
+  EXPECT_NEAR(w.water_direction.x, 1.0, 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Set, RealPaintings, testing::ValuesIn(test::real_set_names()),
