@@ -422,11 +422,12 @@ struct ScanCase {
   double scan, scale;
 };
 
-void expect_init_chooses(const std::vector<ScanCase>& cases) {
+/// tag: the projects' folder (the two tests below run side by side).
+void expect_init_chooses(const std::vector<ScanCase>& cases, const std::string& tag) {
   for (const ScanCase& c : cases) {
     test::RealPainting r = test::load_real_painting(c.name);
     if (c.scan != 1) test::rescale(r, c.scan);
-    const std::string file = test::write_real_project(r, "real_init_scale");
+    const std::string file = test::write_real_project(r, tag);
     const pipeline::ScanScaleChoice k = choose_scale_as_init(file);
     std::printf("%s at %gx: scale %g chosen; water strokes cover", c.name, c.scan, k.scale);
     print_areas(k);
@@ -437,13 +438,14 @@ void expect_init_chooses(const std::vector<ScanCase>& cases) {
 }
 
 TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
-  expect_init_chooses({{"lanying_lake", 1, 1}, {"lanying_lake", 2, 2}, {"wangximeng_lake", 2, 1}});
+  expect_init_chooses({{"lanying_lake", 1, 1}, {"lanying_lake", 2, 2}, {"wangximeng_lake", 2, 1}},
+                      "real_init_scale");
 }
 
 // (A test of its own: the longest extraction of the set, so ctest can run it
 // beside the others.)
 TEST(RealPaintingsScale, InitChoosesTheScaleOfAThreeTimesFinerScan) {
-  expect_init_chooses({{"lanying_lake", 3, 3}});
+  expect_init_chooses({{"lanying_lake", 3, 3}}, "real_init_scale3");
 }
 
 // A coarser scan than the development scans (a museum's web image): the
