@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/animation/texture_flow.h"
 #include "core/bspline.h"
@@ -184,11 +185,12 @@ WhirlRings whirl_rings(const StrokeSet& set, const cv::Rect& work, const cv::Mat
   out.ring.assign(set.strokes.size(), 0);
   out.whirl.assign(set.strokes.size(), -1);
   const Rect area{work.x, work.y, work.width, work.height};
+  std::vector<ArcStroke> arcs = find_arc_strokes(set.strokes, area);
   // (A net's arcs are its texture, not a whirl's rings.)
-  std::vector<SkeletalStroke> lines;
+  std::unordered_set<int> net_ids;
   for (const SkeletalStroke& s : set.strokes)
-    if (!s.net_arc) lines.push_back(s);
-  const std::vector<ArcStroke> arcs = find_arc_strokes(lines, area);
+    if (s.net_arc) net_ids.insert(s.id);
+  std::erase_if(arcs, [&](const ArcStroke& a) { return net_ids.count(a.stroke) > 0; });
   if (arcs.empty()) return out;
   std::unordered_map<int, std::size_t> index_of;
   for (std::size_t k = 0; k < set.strokes.size(); ++k) index_of[set.strokes[k].id] = k;
