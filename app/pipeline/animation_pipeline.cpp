@@ -143,6 +143,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   out.painted_near_strokes = id.painted && id.net < water_options.net_structure &&
                              id.net_near_strokes >= water_options.net_near_min;
   out.lines = id.lines;
+  out.ink_fraction = id.ink_fraction;
   for (const auto& s : out.strokes.strokes) out.water_strokes += s.water;
   if (!cached) out.still_reasons = still_reasons(id);
   return out;

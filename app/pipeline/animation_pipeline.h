@@ -80,6 +80,8 @@ struct StrokeWater {
   /// water's mean being under net_structure (a wide sky joined to the lake:
   /// extraction.water.net_near_min).
   bool painted_near_strokes = false;
+  /// The water's segmented ink over its pixels (WaterIdentification::ink_fraction).
+  double ink_fraction = 0;
   /// Why the strokes that are not water stay still
   /// (WaterStrokeFeatures::reason) and how many give each reason, most first;
   /// empty when the strokes come from a cached file (its flags stand).

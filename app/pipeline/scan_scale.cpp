@@ -41,11 +41,15 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     out.stroke_area.push_back(out.area);
     out.ink_area = water_ink_area(w);
     out.cover = out.ink_area > 0 ? out.area / out.ink_area : 0;
+    out.ink_fraction = w.ink_fraction;
     out.result = std::move(w);
   }
   // Water where scale 1 tells no water stroke, blank or a net moved as a
   // texture, has nothing to grow: it keeps scale 1 without more extractions.
   if (out.area <= 0) return out;
+  // Nor has a net too faint to split: the lines on it are strata.
+  const double faint_net_ink = o.faint_net_ink < 0 ? base.water.strata_ink : o.faint_net_ink;
+  if (faint_net_ink > 0 && out.ink_fraction <= faint_net_ink) return out;
   // The share of the water's segmented ink a scale's water strokes cover;
   // at min_cover or more they are lines (a net's or a blank river's few
   // strokes are not).

@@ -45,6 +45,19 @@ struct ScanScaleOptions {
   /// 1.14 at 0.9 times (0.9): below 1.2 the measure does not tell a coarser
   /// scan from a larger rectangle, so 0.9 times keeps scale 1.
   double min_gain_below = 1.2;
+  /// Water painted as a net too faint to split keeps scale 1 with no more
+  /// extractions: where at scale 1 the water's segmented ink covers at most
+  /// this share of it (the identification's ink_fraction), the lines on it
+  /// are a bank's strata and reed lines, not ripples, and more of them found
+  /// at another scale says nothing of the scan's. Wang Ximeng's lake seen
+  /// further right (wangximeng_marsh) at 0.75 times: ink 0.096, its flats'
+  /// strata covered 0.75 of the water's ink, so it climbed to scale 3 and
+  /// 0.93 of the moving ink lay off the water (0.66 at scale 1), 0.18 of its
+  /// painted water moving (0.65). Lan Ying's lake, drawn in lines, has 0.34
+  /// at its own size, 0.18 and 0.16 scanned at 2 and 3 times (its wide bands
+  /// are masses at scale 1, outside the water): the margin for a finer scan
+  /// of lines is that. Negative = extraction.water.strata_ink (0.1); 0 = off.
+  double faint_net_ink = -1;
 };
 
 /// What was tried and what was chosen.
@@ -63,28 +76,27 @@ struct ScanScaleChoice {
   /// At scale 1: the water's segmented ink, px^2, and the share of it the
   /// water strokes cover (stroke_area[0] / ink_area).
   double ink_area = 0, cover = 0;
+  /// At scale 1: the water's segmented ink over its pixels (StrokeWater::ink_fraction).
+  double ink_fraction = 0;
 };
 
 /// Chooses extraction.scale (ExtractOptions::scale) for a scan whose
 /// resolution is not known: extracts the strokes and tells the water at each
 /// candidate scale (strokes_and_water, the project's regions, direction and
 /// water polygons; base's other options). Where scale 1 tells no water
-/// stroke it keeps 1. Else it climbs from scale 1 to the next candidate while
-/// the water strokes cover more area, and keeps the scale it stops at when
-/// its area is at least min_gain times scale 1's: a scan's area against scale
-/// is one hill (Lan Ying's lake at 2x: 41201, 107348, 156863, 110530 px^2 at
-/// 1, 1.5, 2, 3). That is the climb where scale 1's strokes cover min_cover
-/// of the water's segmented ink (lines). Where they do not (a net, or a scan
-/// so fine that its wide bands become masses at scale 1), each step must also
-/// cover a larger share of the ink, at least min_cover, and only a climb of
-/// two steps or more is kept. When no larger scale is kept, each of below is
-/// tried and the one whose water strokes cover the most is kept when that is
-/// at least min_gain_below times scale 1's and min_cover of the water's ink
-/// there (a coarser scan drawn in lines); else scale 1.
-/// Lengths (the widest stroke, the wash, the family and side distances) suit
-/// a scan of about 2400 px across a scroll section; on a finer scan the wide
-/// wash bands become ink masses and the water's strokes stay still, and at
-/// the right scale they are found again. project: as init writes it, with no
+/// stroke, or the water is a net too faint to split (faint_net_ink), it keeps 1. Else it climbs
+/// from scale 1 to the next candidate while the water strokes cover more area, and keeps the scale
+/// it stops at when its area is at least min_gain times scale 1's: a scan's area against scale is
+/// one hill (Lan Ying's lake at 2x: 41201, 107348, 156863, 110530 px^2 at 1, 1.5, 2, 3). That is
+/// the climb where scale 1's strokes cover min_cover of the water's segmented ink (lines). Where
+/// they do not (a net, or a scan so fine that its wide bands become masses at scale 1), each step
+/// must also cover a larger share of the ink, at least min_cover, and only a climb of two steps or
+/// more is kept. When no larger scale is kept, each of below is tried and the one whose water
+/// strokes cover the most is kept when that is at least min_gain_below times scale 1's and
+/// min_cover of the water's ink there (a coarser scan drawn in lines); else scale 1. Lengths (the
+/// widest stroke, the wash, the family and side distances) suit a scan of about 2400 px across a
+/// scroll section; on a finer scan the wide wash bands become ink masses and the water's strokes
+/// stay still, and at the right scale they are found again. project: as init writes it, with no
 /// cached strokes; painting: CV_8UC3 BGR; regions: in painting pixels.
 /// Runs the extraction once per candidate (its progress on progress).
 ScanScaleChoice choose_scan_scale(const Project& project, const std::string& project_path,

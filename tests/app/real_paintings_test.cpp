@@ -431,7 +431,8 @@ void expect_init_chooses(const std::vector<ScanCase>& cases, const std::string& 
     const pipeline::ScanScaleChoice k = choose_scale_as_init(file);
     std::printf("%s at %gx: scale %g chosen; water strokes cover", c.name, c.scan, k.scale);
     print_areas(k);
-    std::printf("; %.3f of the water's ink at scale 1\n", k.cover);
+    std::printf("; %.3f of the water's ink at scale 1 (its ink %.3f of it)\n", k.cover,
+                k.ink_fraction);
     EXPECT_EQ(k.scale, c.scale) << c.name << " " << c.scan;
     if (c.scan == 2 && c.scale == 2) expect_the_water_moves(r, file);
   }
@@ -446,6 +447,15 @@ TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
 // beside the others.)
 TEST(RealPaintingsScale, InitChoosesTheScaleOfAThreeTimesFinerScan) {
   expect_init_chooses({{"lanying_lake", 3, 3}}, "real_init_scale3");
+}
+
+// Water painted as a net too faint to split keeps scale 1 (ScanScaleOptions::
+// faint_net_ink): Wang Ximeng's lake below its marsh at 0.75 times holds 9.6 %
+// ink, and the strata of its flats, told water at scale 1, covered 0.75 of
+// it and grew with the scale, so init climbed to 3: 0.93 of the moving ink
+// lay off the water and 0.18 of the painted water moved (0.66 and 0.65 at 1).
+TEST(RealPaintingsScale, AFaintNetKeepsScaleOne) {
+  expect_init_chooses({{"wangximeng_marsh", 0.75, 1}}, "real_init_net");
 }
 
 // A coarser scan than the development scans (a museum's web image): the
