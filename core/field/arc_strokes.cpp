@@ -49,10 +49,30 @@ std::vector<ArcStroke> find_arc_strokes(const std::vector<SkeletalStroke>& strok
     }
     span = (hi - lo) * 180.0 / std::numbers::pi;
     if (span < o.min_span_deg) continue;
-    out.push_back({st.id, c, r, span});
+    out.push_back({st.id, c, r, span, st.mean_width});
   }
   return out;
 }
+
+namespace {
+
+/// The rings group gi's arcs lie on: from the innermost out, an arc is a
+/// ring of its own when its radius exceeds the last ring's by at least half
+/// their widths' sum (ArcOptions::min_arcs).
+int rings_of(const std::vector<ArcStroke>& arcs, const std::vector<int>& group, int gi) {
+  std::vector<const ArcStroke*> members;
+  for (std::size_t a = 0; a < arcs.size(); ++a)
+    if (group[a] == gi) members.push_back(&arcs[a]);
+  std::sort(members.begin(), members.end(),
+            [](const ArcStroke* a, const ArcStroke* b) { return a->radius < b->radius; });
+  int rings = 0;
+  const ArcStroke* last = nullptr;
+  for (const ArcStroke* a : members)
+    if (!last || a->radius - last->radius >= 0.5 * (a->width + last->width)) ++rings, last = a;
+  return rings;
+}
+
+}  // namespace
 
 std::vector<CirculatingRegion> regions_from_arcs(const std::vector<ArcStroke>& arcs,
                                                  std::vector<CirculatingRegion> existing,
@@ -111,6 +131,7 @@ std::vector<CirculatingRegion> regions_from_arcs(const std::vector<ArcStroke>& a
     }
     if (static_cast<int>(ids.size()) < o.min_arcs) continue;
     if (span_total < 180.0) continue;
+    if (rings_of(arcs, group, gi) < o.min_arcs) continue;
     CirculatingRegion reg;
     reg.centre = c / wsum;
     if (!solid.empty() && stream.region.contains(reg.centre)) {

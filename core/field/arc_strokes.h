@@ -18,6 +18,7 @@ struct ArcStroke {
   Vec2 centre;          ///< fitted circle centre, painting pixels
   double radius = 0;    ///< pixels
   double span_deg = 0;  ///< angle the stroke covers round the centre
+  double width = 0;     ///< the stroke's mean width, pixels
 };
 
 struct ArcOptions {
@@ -33,7 +34,13 @@ struct ArcOptions {
   /// whirl share its eye (0.6 and 0.4 let a marsh's curved bank lines, centres
   /// up to 0.33 r apart, make one).
   double cluster = 0.3;
-  int min_arcs = 2;  ///< arcs a whirl needs (a lone curl is no whirl, however far it turns)
+  /// Rings a whirl needs (a lone curl is no whirl, however far it turns).
+  /// Its arcs are rings of their own when their radii differ by at least
+  /// half their widths' sum (two rings side by side at one radius would be
+  /// one band of ink): the two halves of one cap drawn in two strokes (a
+  /// distant peak's or a bird's caret, radii 12.6 and 11.5 px, 6.0 and
+  /// 2.7 px wide) are one ring.
+  int min_arcs = 2;
   double region_scale = 2.0;  ///< region radius = this * the largest arc radius
 
   /// The schema (core/options_schema.h): JSON keys, units, ranges, docs.
@@ -52,7 +59,9 @@ struct ArcOptions {
       {"", Range::at_least(0), "... or tighter than this many of their own mean widths"});
     v("cluster", cluster,
       {"", Range::at_least(0), "arcs whose centres lie within cluster * radius join"});
-    v("min_arcs", min_arcs, {"", Range::at_least(1), "arcs a whirl needs"});
+    v("min_arcs", min_arcs,
+      {"", Range::at_least(1),
+       "rings a whirl needs (arcs whose radii differ by at least half their widths' sum)"});
     v("region_scale", region_scale,
       {"", Range::above(0), "whirl region radius = this * the largest arc radius"});
   }
@@ -66,8 +75,9 @@ std::vector<ArcStroke> find_arc_strokes(const std::vector<SkeletalStroke>& strok
 /// painter's Chiu-je strokes round a whirl, Sec. 4.4), merged with the regions
 /// already found (a region whose centre lies in another is dropped). Spin as
 /// for find_circulating_regions.
-/// A cluster whose centre lies on an obstacle (strokes bending round a rock)
-/// or whose arcs cover less than a half turn in total is not a whirl.
+/// A cluster whose centre lies on an obstacle (strokes bending round a rock),
+/// whose arcs cover less than a half turn in total or lie on fewer than
+/// min_arcs rings (ArcOptions::min_arcs) is not a whirl.
 /// solid: the stream grid's obstacle cells (may be empty).
 std::vector<CirculatingRegion> regions_from_arcs(const std::vector<ArcStroke>& arcs,
                                                  std::vector<CirculatingRegion> existing,

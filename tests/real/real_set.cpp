@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -178,6 +179,11 @@ void apply_variations(RealPainting& p) {
   if (const char* g = std::getenv("REAL_GROW")) use_rectangle(p, grown_rectangle(p, std::atoi(g)));
   if (const char* f = std::getenv("REAL_FLIP"); f && std::atoi(f)) mirror(p);
   if (const char* q = std::getenv("REAL_ROTATE")) rotate_quarter(p, std::atoi(q) / 90);
+  if (const char* q = std::getenv("REAL_JPEG")) {
+    std::vector<uchar> bytes;
+    cv::imencode(".jpg", p.painting, bytes, {cv::IMWRITE_JPEG_QUALITY, std::atoi(q)});
+    p.painting = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  }
 }
 
 double traced_strokes_moving(const RealPainting& p, const cv::Mat& moving, double reach) {

@@ -71,7 +71,8 @@ void relevel(RealPainting& p, double offset, double gain, double gamma);
 /// The variations a developer asks for in the environment, applied in this
 /// order: REAL_LEVELS=offset,gain[,gamma] (relevel), REAL_SCALE=s (rescale), REAL_DIRECTION=x,y
 /// (the flow direction), REAL_GROW=k (the rectangle grown by k px), REAL_FLIP=1 (mirror),
-/// REAL_ROTATE=90|180|270 (rotate_quarter). How much the figures depend on
+/// REAL_ROTATE=90|180|270 (rotate_quarter), REAL_JPEG=q (the scan re-encoded as
+/// JPEG at quality q, after the others: a web image's 8x8 blocks). How much the figures depend on
 /// what a user types, on the scan's size and on its orientation (README,
 /// Known limits).
 void apply_variations(RealPainting& p);

@@ -369,7 +369,11 @@ TEST(WaterStrokes, TwoRingsOnBlankWaterAreNoWhirl) {
 TEST(WaterStrokes, ARocksCurledEndIsNoWhirlOnABlankRiver) {
   // Lan Ying's river left as bare silk (the labelled set): the curled
   // outlines of two rocks' ends, with the rocks' texture inside them, were
-  // taken for whirls' rings and moved.
+  // taken for whirls' rings and moved. The eye and blank checks kept them
+  // still; since a whirl's rings must lie at radii apart by half their
+  // widths' sum (ArcOptions::min_arcs) the curl is one ring (its two arcs:
+  // radii 20.4 and 16.9 px, 7.1 and 7.5 px wide) and no whirl even with
+  // those checks off (the eye check: AWhirlWithInkInItsEyeStaysStill).
   const test::RealPainting r = test::load_real_painting("lanying_river");
   const Rect rect{0, 60, 1300, 420};  // the rectangle first tried by hand
   const auto [water, all] = water_and_all(r.painting, WaterStrokeOptions{}.max_eye_ink, rect);
@@ -378,7 +382,25 @@ TEST(WaterStrokes, ARocksCurledEndIsNoWhirlOnABlankRiver) {
               all, water_off);
   EXPECT_GT(all, 1000);
   EXPECT_EQ(water, 0);
-  EXPECT_GT(water_off, 100);  // the checks are what keep them still
+  EXPECT_EQ(water_off, 0);
+}
+
+// A whirl's rings round an eye holding ink (a rock's texture strokes inside
+// its curled outline) stay still (WaterStrokeOptions::max_eye_ink); with the
+// check off the same rings are water.
+TEST(WaterStrokes, AWhirlWithInkInItsEyeStaysStill) {
+  const cv::Point c{220, 220};
+  cv::Mat image = painted_whirl(c);
+  for (int k = -1; k <= 1; ++k)  // three short texture strokes, 2 px wide, in a 15-px eye
+    cv::line(image, c + cv::Point(-7, 5 * k - 3), c + cv::Point(7, 5 * k + 2),
+             cv::Scalar(80, 90, 100), 2, cv::LINE_AA);
+  const auto [water, all] = water_and_all(image, WaterStrokeOptions{}.max_eye_ink);
+  const auto [water_off, all_off] = water_and_all(image, 1.0);
+  std::printf("whirl with ink in its eye: %.0f of %.0f px water (%.0f without the eye check)\n",
+              water, all, water_off);
+  EXPECT_GT(all, 500);
+  EXPECT_LT(water, 0.1 * all);
+  EXPECT_GE(water_off, 0.7 * all_off);
 }
 
 // Only the water moves: ripple lines that run on out of the water (here the

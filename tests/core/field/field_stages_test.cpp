@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 
 #include "core/error.h"
 #include "core/field/arc_strokes.h"
@@ -349,6 +350,28 @@ TEST(ArcStrokes, ALoneCurlOrArcsRoundDifferentCentresAreNoWhirl) {
       regions({arc_stroke(0, {200, 150}, 30, 0.0, 2.6), arc_stroke(1, {202, 150}, 40, 3.0, 2.6)})
           .size(),
       1u);
+}
+
+TEST(ArcStrokes, TwoHalvesOfOneRingAreNoWhirl) {
+  // A cap drawn in two strokes (a distant peak's caret on Lan Ying's sky,
+  // scanned as a JPEG at quality 70): two arcs round one centre, radii 12.6
+  // and 11.5 px, 6.0 and 2.7 px wide, 83 and 109 deg on either side of its
+  // top. They made a whirl of two "rings" that streamed the caret as water.
+  // One ring drawn in two pieces is one ring; a second ring outside the first
+  // (radius 20) makes the whirl.
+  FlowGrid stream = uniform(100, 75, {1, 0});
+  const double top = -std::numbers::pi / 2;
+  auto cap = [&](double r_right) {
+    std::vector<SkeletalStroke> strokes{arc_stroke(0, {200, 150}, 12.6, top - 1.45, 1.45),
+                                        arc_stroke(1, {200, 150}, r_right, top + 0.05, 1.9)};
+    strokes[0].mean_width = 6.0;
+    strokes[1].mean_width = 2.7;
+    const auto arcs = find_arc_strokes(strokes, {0, 0, 400, 300});
+    EXPECT_EQ(arcs.size(), 2u) << r_right;
+    return regions_from_arcs(arcs, {}, stream, {}, {}, {1, 0});
+  };
+  EXPECT_TRUE(cap(11.5).empty());
+  EXPECT_EQ(cap(20).size(), 1u);
 }
 
 TEST(ArcStrokes, AWiderBendRoundAWhirlDoesNotWidenIt) {
