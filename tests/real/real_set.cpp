@@ -179,7 +179,7 @@ void apply_variations(RealPainting& p) {
   if (const char* g = std::getenv("REAL_GROW")) use_rectangle(p, grown_rectangle(p, std::atoi(g)));
   if (const char* f = std::getenv("REAL_FLIP"); f && std::atoi(f)) mirror(p);
   if (const char* q = std::getenv("REAL_ROTATE")) rotate_quarter(p, std::atoi(q) / 90);
-  if (const char* q = std::getenv("REAL_JPEG")) {
+  if (const char* q = std::getenv("REAL_JPEG"); q && std::atoi(q) > 0) {
     std::vector<uchar> bytes;
     cv::imencode(".jpg", p.painting, bytes, {cv::IMWRITE_JPEG_QUALITY, std::atoi(q)});
     p.painting = cv::imdecode(bytes, cv::IMREAD_COLOR);
