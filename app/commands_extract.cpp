@@ -6,6 +6,7 @@
 #include "app/cli_parsing.h"
 #include "app/commands.h"
 #include "app/pipeline/animation_pipeline.h"
+#include "app/pipeline/extraction_cache.h"
 #include "app/pipeline/input_checks.h"
 #include "app/stderr_progress.h"
 #include "core/atomic_file.h"
@@ -107,7 +108,7 @@ Command add_extract_command(CLI::App& app) {
       validate_regions(w, painting.cols, painting.rows, a->water_polygon, a->water_polygon);
       drawn = region_mask(w, painting.cols, painting.rows);
     }
-    StrokeSet set = extract_strokes(painting, regions, a->o, &progress);
+    StrokeSet set = cached_extract_strokes(painting, regions, a->o, &progress);
     set.painting = a->painting;
     const WaterIdentification id =
         identify_water_strokes(painting, region_mask(regions, painting.cols, painting.rows), set,

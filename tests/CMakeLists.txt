@@ -74,7 +74,7 @@ target_link_libraries(video_score PRIVATE inkflow::core opencv_imgproc)
 # The whole pipeline as the app runs it (extraction + field + animation + GL renderer).
 inkflow_add_test(app_tests
   SOURCES app/animate_test.cpp app/shot_test.cpp app/boat_test.cpp app/real_paintings_test.cpp
-          app/cli_parsing_test.cpp app/options_doc_test.cpp app/video_test.cpp app/tour_test.cpp app/transfer_test.cpp app/paint_test.cpp app/paint_animation_test.cpp app/edit_test.cpp app/paint_edit_test.cpp
+          app/extraction_cache_test.cpp app/cli_parsing_test.cpp app/options_doc_test.cpp app/video_test.cpp app/tour_test.cpp app/transfer_test.cpp app/paint_test.cpp app/paint_animation_test.cpp app/edit_test.cpp app/paint_edit_test.cpp
           stroke_extraction/extraction_scoring.cpp
   DEPS inkflow::pipeline inkflow::cli inkflow_test_projects inkflow_real_set opencv_imgproc opencv_video opencv_imgcodecs opencv_photo
   COST 20)

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
+#include "app/pipeline/extraction_cache.h"
 #include "app/pipeline/input_checks.h"
 #include "core/animation/background.h"
 #include "core/animation/texture_fill.h"
@@ -118,7 +119,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
     check_strokes_fit(out.strokes, painting, p.resolve(p.strokes));
   } else {
     check_extraction_size(painting.size(), regions, options, p.resolve(p.painting));
-    out.strokes = extract_strokes(painting, regions, options, &progress);
+    out.strokes = cached_extract_strokes(painting, regions, options, &progress);
   }
   // The water corrected by hand: brush strokes over the drawn or estimated water.
   if (!p.water_brush.empty()) {
