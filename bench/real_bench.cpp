@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 
 #include "app/pipeline/animation_pipeline.h"
@@ -11,6 +12,7 @@
 #include "app/pipeline/output_size.h"
 #include "core/image_io.h"
 #include "core/project.h"
+#include "stroke_extraction/extract_strokes.h"
 #include "tests/real/real_set.h"
 
 namespace inkflow {
@@ -72,6 +74,29 @@ void BM_SampleFrame(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(frame += 1));
 }
 BENCHMARK(BM_SampleFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Extraction of a fine scan: the sample's whole scan at twice its size
+/// (4800 x 3032), the rectangle round its lake and river (3740 x 2000 px),
+/// at scale 1 and 2 (what init looks at). Hundreds of ink masses and
+/// thousands of blobs, which swept the whole image each until 2026-12-18
+/// (`inkflow extract` of it at scale 1: 24.8 s, then 12.9 s; here 8.1 s
+/// and 5.2 s at scale 1 and 2 after).
+void BM_ExtractFineScan(benchmark::State& state) {
+  const cv::Mat scan =
+      read_image_bgr(std::string(INKFLOW_SOURCE_DIR) + "/samples/lanying_lake/lanying_lake_01.jpg");
+  cv::Mat fine;
+  cv::resize(scan, fine, {}, 2, 2, cv::INTER_CUBIC);
+  const FlowRegions regions{{Rect{1040, 1000, 3740, 2000}}, {}};
+  ExtractOptions o;
+  o.scale = static_cast<double>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(extract_strokes(fine, regions, o));
+}
+BENCHMARK(BM_ExtractFineScan)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace inkflow

@@ -259,6 +259,23 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
   cv::Mat removed = cv::Mat::zeros(ink_mask.size(), CV_8U);  // untrimmed masses
   const std::vector<int> wash = wash_groups(labels, stats, n, ink_mask, to_edge, density, o);
   std::vector<bool> band_made(n, false);
+  // Each band's box in band_boxes, grown by the margin below. Every mask of
+  // a blob is made within its box and enough room for the dilations that
+  // follow (a big scan has hundreds of blobs: one sweep of the image each
+  // was most of the extraction's time).
+  std::vector<cv::Rect> band_boxes;
+  const cv::Rect image(0, 0, ink_mask.cols, ink_mask.rows);
+  const int grow = static_cast<int>(r) + 1;
+  auto padded = [&](const cv::Rect& b, int pad) {
+    return cv::Rect(b.x - pad, b.y - pad, b.width + 2 * pad, b.height + 2 * pad) & image;
+  };
+  /// A full-size band from its mask over box, and its box.
+  auto add_band = [&](const cv::Mat& band, const cv::Rect& box) {
+    cv::Mat full = cv::Mat::zeros(ink_mask.size(), CV_8U);
+    band.copyTo(full(box));
+    out.wash_bands.push_back(full);
+    band_boxes.push_back(box);
+  };
   int next_id = 0;
   for (int i = 1; i < n; ++i) {
     if (stats.at<int>(i, cv::CC_STAT_AREA) < o.min_mass_area) continue;
@@ -267,22 +284,36 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
       band_made[wash[i]] = true;
       // The band (all its blobs) with its tapering ends: ink within r of the
       // thick core.
-      cv::Mat band = cv::Mat::zeros(labels.size(), CV_8U);
+      cv::Rect box = blob_box(stats, i, 0, labels.size());
+      for (int j = i + 1; j < n; ++j)
+        if (wash[j] == wash[i]) box |= blob_box(stats, j, 0, labels.size());
+      box = padded(box, grow);
+      cv::Mat band = cv::Mat::zeros(box.size(), CV_8U);
       for (int j = i; j < n; ++j)
-        if (wash[j] == wash[i]) band.setTo(255, labels == j);
-      out.wash_bands.push_back(grown_by(band, r) & ink_mask);
+        if (wash[j] == wash[i]) band.setTo(255, labels(box) == j);
+      add_band(grown_by(band, r) & ink_mask(box), box);
       continue;
     }
-    cv::Mat comp = labels == i;
+    // The blob over box (its own box and room for the peeled bands' growth
+    // and the outline's trim).
+    const cv::Rect box = blob_box(stats, i, std::max(6, grow), labels.size());
+    cv::Mat comp = labels(box) == i;
     // Wash bands laid against the mass leave it.
     if (o.peel_streak > 0 && !density.empty()) {
       const cv::Rect roi = blob_box(stats, i, 6, labels.size());
-      const std::vector<cv::Mat> bands = peel_bands(comp(roi), roi, density, ink_mask, to_edge, o);
-      for (const cv::Mat& b : bands) comp(roi).setTo(0, b);  // all bands leave it first
+      const cv::Rect in_box = roi - box.tl();
+      const std::vector<cv::Mat> bands =
+          peel_bands(comp(in_box), roi, density, ink_mask, to_edge, o);
+      for (const cv::Mat& b : bands) comp(in_box).setTo(0, b);  // all bands leave it first
       for (const cv::Mat& b : bands) {
-        cv::Mat band = cv::Mat::zeros(labels.size(), CV_8U);
-        b.copyTo(band(roi), b);
-        out.wash_bands.push_back(grown_by(band, r) & ink_mask & ~comp);
+        const cv::Rect bb = padded(roi, grow);
+        cv::Mat band = cv::Mat::zeros(bb.size(), CV_8U);
+        b.copyTo(band(roi - bb.tl()), b);
+        // (comp is zero outside box.)
+        cv::Mat off_comp(bb.size(), CV_8U, cv::Scalar(255));
+        const cv::Rect common = bb & box;
+        cv::Mat(~comp(common - box.tl())).copyTo(off_comp(common - bb.tl()));
+        add_band(grown_by(band, r) & ink_mask(bb) & off_comp, bb);
       }
       if (!bands.empty()) {
         // What is left of the mass: its largest piece, when big enough.
@@ -294,14 +325,14 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
             best = q;
         comp = best > 0 && ps.at<int>(best, cv::CC_STAT_AREA) >= o.min_mass_area
                    ? cv::Mat(pl == best)
-                   : cv::Mat::zeros(labels.size(), CV_8U);
+                   : cv::Mat::zeros(box.size(), CV_8U);
         if (cv::countNonZero(comp) == 0) continue;  // smaller pieces stay stroke ink
       }
     }
     std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(comp, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    cv::findContours(comp.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, box.tl());
     if (contours.empty()) continue;
-    removed |= comp;
+    removed(box) |= comp;
     cv::Rect bounds(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
                     stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
     int area = stats.at<int>(i, cv::CC_STAT_AREA);
@@ -311,10 +342,8 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
     if (!density.empty() && o.edge_fraction > 0) {
       // (Within the mass's box and a 3-px margin, so that a big scan with many
       // masses is not swept once per mass.)
-      const cv::Rect roi =
-          cv::Rect(bounds.x - 3, bounds.y - 3, bounds.width + 6, bounds.height + 6) &
-          cv::Rect(0, 0, comp.cols, comp.rows);
-      const cv::Mat c = comp(roi), dn = density(roi);
+      const cv::Rect roi = padded(bounds, 3);
+      const cv::Mat c = comp(roi - box.tl()), dn = density(roi);
       std::vector<float> ds;
       for (int y = 0; y < c.rows; ++y)
         for (int x = 0; x < c.cols; ++x)
@@ -328,14 +357,14 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
       cv::findContours(trimmed.clone(), tc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, roi.tl());
       if (!tc.empty()) {
         comp.setTo(0);
-        trimmed.copyTo(comp(roi));
+        trimmed.copyTo(comp(roi - box.tl()));
         contours = std::move(tc);
         const cv::Rect tb = cv::boundingRect(trimmed);
         bounds = {tb.x + roi.x, tb.y + roi.y, tb.width, tb.height};
         area = cv::countNonZero(trimmed);
       }
     }
-    out.mass_mask |= comp;
+    out.mass_mask(box) |= comp;
     std::size_t best = 0;
     for (std::size_t k = 1; k < contours.size(); ++k)
       if (contours[k].size() > contours[best].size()) best = k;
@@ -347,7 +376,7 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
       m.outline.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
     m.area = area;
     double maxd = 0;
-    cv::minMaxLoc(dist, nullptr, &maxd, nullptr, nullptr, comp);
+    cv::minMaxLoc(dist(box), nullptr, &maxd, nullptr, nullptr, comp);
     m.max_width = 2.0 * maxd;
     m.bounds = {bounds.x, bounds.y, bounds.width, bounds.height};
     out.masses.push_back(std::move(m));
@@ -355,9 +384,14 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
   out.stroke_mask = ink_mask & ~(o.margin > 0 ? grown_by(removed, o.margin) : removed);
   // The bands take the margin too, into their own masks (fit_wash_stroke
   // fits them so; this used to happen by a dilation in place).
-  for (cv::Mat& band : out.wash_bands) {
-    if (o.margin > 0) band = grown_by(band, o.margin);
-    out.stroke_mask &= ~band;
+  for (std::size_t b = 0; b < out.wash_bands.size(); ++b) {
+    cv::Mat& band = out.wash_bands[b];
+    const cv::Rect box = o.margin > 0 ? padded(band_boxes[b], o.margin + 1) : band_boxes[b];
+    if (o.margin > 0) {
+      cv::Mat grown = grown_by(band(box), o.margin);
+      grown.copyTo(band(box));
+    }
+    out.stroke_mask(box) &= ~band(box);
   }
   return out;
 }

@@ -86,6 +86,30 @@ std::vector<cv::Point> order_branch(const std::vector<cv::Point>& comp, const cv
   return path;
 }
 
+/// Guo-Hall thinning of a 0/255 mask (zero on its 1-px border), one 8-connected
+/// component at a time within its box: a pixel's thinning sees only its 3 x 3
+/// neighbours, all of its own component, so this is cv::ximgproc::thinning of
+/// the whole mask, without sweeping the whole image once per iteration until
+/// its thickest blob is thin (most of a big scan's extraction).
+cv::Mat thinned(const cv::Mat& mask) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  cv::Mat skel = cv::Mat::zeros(mask.size(), CV_8U);
+  const cv::Rect image(0, 0, mask.cols, mask.rows);
+  for (int i = 1; i < n; ++i) {
+    const cv::Rect box =
+        cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - 1, stats.at<int>(i, cv::CC_STAT_TOP) - 1,
+                 stats.at<int>(i, cv::CC_STAT_WIDTH) + 2,
+                 stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2) &
+        image;
+    const cv::Mat comp = labels(box) == i;
+    cv::Mat thin;
+    cv::ximgproc::thinning(comp, thin, cv::ximgproc::THINNING_GUOHALL);
+    skel(box) |= thin;
+  }
+  return skel;
+}
+
 }  // namespace
 
 SkeletonGraph build_skeleton_graph(const cv::Mat& mask, const cv::Mat& dist,
@@ -94,8 +118,7 @@ SkeletonGraph build_skeleton_graph(const cv::Mat& mask, const cv::Mat& dist,
   SkeletonGraph g;
   cv::Mat padded_mask;
   cv::copyMakeBorder(mask, padded_mask, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::Mat skel;
-  cv::ximgproc::thinning(padded_mask, skel, cv::ximgproc::THINNING_GUOHALL);
+  const cv::Mat skel = thinned(padded_mask);
   const int W = skel.cols, H = skel.rows;
   auto dist_at = [&](const cv::Point& p) {  // p in padded frame
     const int x = std::clamp(p.x - 1, 0, dist.cols - 1), y = std::clamp(p.y - 1, 0, dist.rows - 1);
