@@ -1,5 +1,7 @@
 #include "app/pipeline/scan_scale.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <opencv2/core.hpp>
 
 #include "app/pipeline/animation_pipeline.h"
@@ -45,11 +47,48 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     out.result = std::move(w);
   }
   // Water where scale 1 tells no water stroke, blank or a net moved as a
-  // texture, has nothing to grow: it keeps scale 1 without more extractions.
-  if (out.area <= 0) return out;
-  // Nor has a net too faint to split: the lines on it are strata.
+  // texture, has nothing to grow: it keeps scale 1 without more extractions,
+  // unless it is told blank but holds some ink (blank_probe_ink, not more
+  // than blank_probe_max_ink: much ink told blank is a marsh's strata). Then a scan so
+  // fine that the lake's bands are ink masses at scale 1 is looked at once
+  // more at blank_probe_scale: where the water is told painted there and its
+  // strokes cover min_cover of its ink (lines) the climb goes on from there.
+  if (out.area <= 0) {
+    std::size_t probe = 0;
+    for (std::size_t i = 1; i < o.candidates.size(); ++i)
+      if (o.candidates[i] == o.blank_probe_scale) probe = i;
+    const double max_ink =
+        o.blank_probe_max_ink < 0 ? base.water.strata_ink : o.blank_probe_max_ink;
+    if (probe == 0 || o.blank_probe_ink <= 0 || out.result.painted ||
+        out.ink_fraction <= o.blank_probe_ink || out.ink_fraction > max_ink)
+      return out;
+    StrokeWater w = at_scale(o.candidates[probe]);
+    const double area = water_stroke_area(w.strokes);
+    const double ink = water_ink_area(w);
+    out.probe_area = area;
+    out.probe_cover = ink > 0 ? area / ink : 0;
+    if (!w.painted || area <= 0 || out.probe_cover < o.min_cover) return out;
+    out.scale = o.candidates[probe];
+    out.area = area;
+    out.result = std::move(w);
+    for (std::size_t i = probe + 1; i < o.candidates.size(); ++i) {
+      StrokeWater up = at_scale(o.candidates[i]);
+      const double a = water_stroke_area(up.strokes);
+      const double c = water_ink_area(up) > 0 ? a / water_ink_area(up) : 0;
+      if (a <= out.area || c < o.min_cover) break;
+      out.scale = o.candidates[i];
+      out.area = a;
+      out.result = std::move(up);
+    }
+    return out;
+  }
+  // Nor has a net too faint to split: the lines on it are strata. (Water
+  // told painted only by the net round its strokes is lines on paper, not a
+  // net: a wide rectangle's bare river dilutes its ink.)
   const double faint_net_ink = o.faint_net_ink < 0 ? base.water.strata_ink : o.faint_net_ink;
-  if (faint_net_ink > 0 && out.ink_fraction <= faint_net_ink) return out;
+  out.painted_near_strokes = out.result.painted_near_strokes;
+  if (faint_net_ink > 0 && out.ink_fraction <= faint_net_ink && !out.painted_near_strokes)
+    return out;
   // The share of the water's segmented ink a scale's water strokes cover;
   // at min_cover or more they are lines (a net's or a blank river's few
   // strokes are not).

@@ -56,8 +56,33 @@ struct ScanScaleOptions {
   /// painted water moving (0.65). Lan Ying's lake, drawn in lines, has 0.34
   /// at its own size, 0.18 and 0.16 scanned at 2 and 3 times (its wide bands
   /// are masses at scale 1, outside the water): the margin for a finer scan
-  /// of lines is that. Negative = extraction.water.strata_ink (0.1); 0 = off.
+  /// of lines is that. Water told painted by the net round its strokes alone
+  /// (StrokeWater::painted_near_strokes: lines on paper, the whole water's
+  /// net under extraction.water.net_structure) is no net and climbs: Lan
+  /// Ying's whole scan at 2 times with the rectangle round its lake and bare
+  /// river reads ink 0.050 there, its lines covering 0.48 of it.
+  /// Negative = extraction.water.strata_ink (0.1); 0 = off.
   double faint_net_ink = -1;
+  /// Where scale 1 tells no water stroke and the water blank (not a net moved
+  /// as a texture: Wang Ximeng's lake and marsh at scale 2 read lines, 0.71
+  /// and 0.63 of their ink, that are the net's meshes grown into blobs) but
+  /// its segmented ink covers more than blank_probe_ink of it (it is not bare
+  /// paper), the scan may be
+  /// so fine that its wide bands are ink masses at scale 1 and the water is
+  /// told blank (Lan Ying's whole scan at twice its size, the rectangle round
+  /// its lake and river: ink 0.050, no water stroke at 1, its 24 at 2). It is
+  /// extracted once more at blank_probe_scale (one of candidates), and when
+  /// the water is told painted there and its water strokes cover min_cover
+  /// of its ink, that scale is taken and the climb goes on from it while the
+  /// area grows and the cover stays min_cover. 0 = off. (0.02 is the
+  /// identification's own "inked": less is paper.)
+  double blank_probe_ink = 0.02;
+  /// ... and at most this share (water told blank with more ink is a
+  /// marsh's strata: Zhao Mengfu's flats, 0.23-0.26 of their water, re-levelled
+  /// read lines at scale 2 and 0.91-0.94 of the moving ink lay off the
+  /// water). Negative = extraction.water.strata_ink (0.1).
+  double blank_probe_max_ink = -1;
+  double blank_probe_scale = 2.0;  ///< the scale looked at
 };
 
 /// What was tried and what was chosen.
@@ -78,13 +103,22 @@ struct ScanScaleChoice {
   double ink_area = 0, cover = 0;
   /// At scale 1: the water's segmented ink over its pixels (StrokeWater::ink_fraction).
   double ink_fraction = 0;
+  /// At scale 1: the water told painted by the net round its strokes alone
+  /// (StrokeWater::painted_near_strokes).
+  bool painted_near_strokes = false;
+  /// When scale 1 told no water stroke and blank_probe_scale was looked at:
+  /// its water strokes' area (px^2) and the share of the water's ink they
+  /// cover; else -1.
+  double probe_area = -1, probe_cover = -1;
 };
 
 /// Chooses extraction.scale (ExtractOptions::scale) for a scan whose
 /// resolution is not known: extracts the strokes and tells the water at each
 /// candidate scale (strokes_and_water, the project's regions, direction and
 /// water polygons; base's other options). Where scale 1 tells no water
-/// stroke, or the water is a net too faint to split (faint_net_ink), it keeps 1. Else it climbs
+/// stroke it keeps 1, unless the water holds ink and at blank_probe_scale its
+/// strokes are lines (then it climbs from there); where the water is a net too
+/// faint to split (faint_net_ink), it keeps 1. Else it climbs
 /// from scale 1 to the next candidate while the water strokes cover more area, and keeps the scale
 /// it stops at when its area is at least min_gain times scale 1's: a scan's area against scale is
 /// one hill (Lan Ying's lake at 2x: 41201, 107348, 156863, 110530 px^2 at 1, 1.5, 2, 3). That is

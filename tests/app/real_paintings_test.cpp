@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "app/pipeline/animation_pipeline.h"
 #include "app/pipeline/frame_renderer.h"
@@ -69,8 +71,12 @@ double init_scale(const std::string& file) {
   if (q.extraction.contains("scale")) return q.extraction["scale"].get<double>();
   const pipeline::ScanScaleChoice c = choose_scale_as_init(file);
   if (std::getenv("REAL_SCALE_DEBUG")) {
-    std::printf("scale choice: ink %.0f cover %.3f areas", c.ink_area, c.cover);
+    std::printf("scale choice: ink %.0f (%.4f of the water) cover %.3f areas", c.ink_area,
+                c.ink_fraction, c.cover);
     print_areas(c);
+    if (c.probe_area >= 0)
+      std::printf(" (blank at 1: at %g %.0f px^2, cover %.3f)",
+                  pipeline::ScanScaleOptions().blank_probe_scale, c.probe_area, c.probe_cover);
     std::printf(" -> %g\n", c.scale);
   }
   return c.scale;
@@ -447,6 +453,80 @@ TEST(RealPaintingsScale, InitChoosesTheScaleOfAFinerScan) {
 // beside the others.)
 TEST(RealPaintingsScale, InitChoosesTheScaleOfAThreeTimesFinerScan) {
   expect_init_chooses({{"lanying_lake", 3, 3}}, "real_init_scale3");
+}
+
+// Lan Ying's lake and the bare river below it, the rectangle round both, in
+// a scan twice as fine as the sample's (the sample's scan from x 480, y 440,
+// 1920 x 1076 px, at twice its size), as a PNG and re-encoded as JPEG at
+// quality 92. Init kept scale 1 on both: on the PNG the water's ink covers
+// 0.050 of it (the bare river dilutes it), so it was taken for a net too
+// faint to split (faint_net_ink), though it is told painted by the net round
+// its lines alone; on the JPEG the water was told blank at scale 1 (no water
+// stroke) and nothing moved. Now the first climbs and the second is looked
+// at again at scale 2 (blank_probe_ink). The water strokes are scored by the
+// labelled lake (lanying_lake, cut from the scan at 500, 440): their length
+// on its water, against the same at the scan's own size. (Scales 1 and 2
+// only, for the test's time: init goes on to 3 while the area grows.)
+TEST(RealPaintingsScale, AFineScanOfLakeAndRiverClimbs) {
+  const cv::Mat scan =
+      read_image_bgr(std::string(INKFLOW_SOURCE_DIR) + "/samples/lanying_lake/lanying_lake_01.jpg");
+  const cv::Rect cut(480, 440, 1920, 1076);
+  const test::RealPainting lake = test::load_real_painting("lanying_lake");
+  pipeline::ScanScaleOptions o;
+  o.candidates = {1.0, 2.0};
+  // Scale chosen, water strokes, their length and its share on the lake.
+  const auto run = [&](const cv::Mat& painting, double times, const char* what) {
+    test::RealPainting r;
+    r.name = "lanying_lake_river";
+    r.painting = painting;
+    r.rect = {static_cast<int>(40 * times), static_cast<int>(60 * times),
+              static_cast<int>(1870 * times), static_cast<int>(1000 * times)};
+    r.direction = {1, 0};
+    const std::string file = test::write_real_project(r, "real_init_fine");
+    const Project q = pipeline::read_project_file(file);
+    NullProgress np;
+    const pipeline::ScanScaleChoice k = pipeline::choose_scan_scale(
+        q, file, r.painting, {q.regions, q.polygons}, ExtractOptions(), np, o);
+    cv::Mat lake_water = cv::Mat::zeros(r.painting.size(), CV_8U), label;
+    cv::resize(lake.water, label, {}, times, times, cv::INTER_NEAREST);
+    label.copyTo(lake_water(cv::Rect(static_cast<int>(20 * times), 0, label.cols, label.rows)));
+    int strokes = 0;
+    double length = 0, on_lake = 0;
+    for (const SkeletalStroke& s : k.result.strokes.strokes) {
+      if (!s.water) continue;
+      ++strokes;
+      for (std::size_t i = 1; i < s.skeleton.size(); ++i) {
+        const double d = distance(s.skeleton[i - 1], s.skeleton[i]);
+        length += d;
+        on_lake += d * (lake_water.at<uchar>(static_cast<int>(std::lround(s.skeleton[i].y)),
+                                             static_cast<int>(std::lround(s.skeleton[i].x))) != 0);
+      }
+    }
+    std::printf("%s: scale %g chosen; water strokes cover", what, k.scale);
+    print_areas(k);
+    std::printf(" (at 1: %.3f of the water's ink, its ink %.3f of it%s", k.cover, k.ink_fraction,
+                k.painted_near_strokes ? ", painted by the net round its strokes" : "");
+    if (k.probe_area >= 0)
+      std::printf("; blank, at 2: %.0f px^2, %.3f of its ink", k.probe_area, k.probe_cover);
+    std::printf(")\n  %d water strokes, %.0f px long (%.0f at the scan's size), %.3f on the lake\n",
+                strokes, length, length / times, length > 0 ? on_lake / length : 0.0);
+    return std::tuple{k.scale, on_lake / times, length / times};
+  };
+  const auto [own_scale, own_on_lake, own_length] = run(scan(cut).clone(), 1, "its own size");
+  EXPECT_EQ(own_scale, 1);
+  cv::Mat fine;
+  cv::resize(scan(cut), fine, {}, 2, 2, cv::INTER_CUBIC);
+  std::vector<uchar> bytes;
+  cv::imencode(".jpg", fine, bytes, {cv::IMWRITE_JPEG_QUALITY, 92});
+  for (const auto& [painting, what] :
+       {std::pair{fine, "twice as fine"},
+        std::pair{cv::imdecode(bytes, cv::IMREAD_COLOR), "twice as fine, JPEG 92"}}) {
+    const auto [scale, on_lake, length] = run(painting, 2, what);
+    EXPECT_EQ(scale, 2) << what;
+    // The lake's lines move as at the scan's own size, and little else.
+    EXPECT_GE(on_lake, 0.8 * own_on_lake) << what;
+    EXPECT_GE(on_lake, 0.7 * length) << what;
+  }
 }
 
 // Water painted as a net too faint to split keeps scale 1 (ScanScaleOptions::
