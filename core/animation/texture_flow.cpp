@@ -134,14 +134,40 @@ NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const 
   return out;
 }
 
+namespace {
+/// A Gaussian of sigma px over a CV_32F image, for a sigma so wide that the
+/// result is smooth at a tenth of it: the image area-averaged by an integer
+/// factor f (sigma / 8, the image first extended by reflection to a multiple
+/// of f), blurred there with sigma / f and resized back (bilinear). Within
+/// 0.4 % of the blur's range of cv::GaussianBlur, 50 to 100 times faster: at
+/// 60 px (the net's local measure, 120 px at extraction.scale 2) over a fine
+/// scan's 3740 x 2000 rectangle the direct kernel of 8 sigma + 1 taps per
+/// axis took 0.7-1.6 s a blur. Narrower sigmas (f < 2) are cv::GaussianBlur.
+cv::Mat wide_gaussian_blur(const cv::Mat& src, double sigma) {
+  INKFLOW_CHECK_EQ(src.type(), CV_32F);
+  const int f = static_cast<int>(sigma / 8.0);
+  cv::Mat out;
+  if (f < 2 || src.cols < 2 * f || src.rows < 2 * f) {
+    cv::GaussianBlur(src, out, {0, 0}, sigma);
+    return out;
+  }
+  const int w = (src.cols + f - 1) / f, h = (src.rows + f - 1) / f;
+  cv::Mat padded, small;
+  cv::copyMakeBorder(src, padded, 0, h * f - src.rows, 0, w * f - src.cols, cv::BORDER_REFLECT_101);
+  cv::resize(padded, small, {w, h}, 0, 0, cv::INTER_AREA);
+  cv::GaussianBlur(small, small, {0, 0}, sigma / f);
+  cv::resize(small, out, padded.size(), 0, 0, cv::INTER_LINEAR);
+  return out(cv::Rect(0, 0, src.cols, src.rows)).clone();
+}
+}  // namespace
+
 cv::Mat local_net_structure(const NetStructure& net, double sigma) {
   INKFLOW_CHECK(net.structure.type() == CV_32F && net.paper.size() == net.structure.size());
   INKFLOW_CHECK_GT(sigma, 0);
   cv::Mat paper;
   net.paper.convertTo(paper, CV_32F, 1.0 / 255);
-  cv::Mat num = net.structure.mul(paper), den;
-  cv::GaussianBlur(num, num, {0, 0}, sigma);
-  cv::GaussianBlur(paper, den, {0, 0}, sigma);
+  const cv::Mat num = wide_gaussian_blur(net.structure.mul(paper), sigma);
+  const cv::Mat den = wide_gaussian_blur(paper, sigma);
   cv::Mat out;
   cv::divide(num, cv::max(den, 1e-3), out);
   out.setTo(0, den < 1e-3);
