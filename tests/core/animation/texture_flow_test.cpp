@@ -152,6 +152,41 @@ TEST(NetStructure, AFaintNetAlongTheFlowIsToldFromIsotropicGrain) {
   EXPECT_EQ(n.paper.at<uchar>(200, 300), 255);
 }
 
+// The net's local measure (a wide Gaussian over the paper, taken on a
+// coarser grid) against the direct blur it stands for: within 0.01 wherever
+// a tenth of the kernel's weight or more is paper.
+TEST(NetStructure, TheLocalMeasureIsTheWideBlursRatio) {
+  NetStructure n;
+  n.structure.create(kH, kW, CV_32F);
+  cv::randu(n.structure, -1.0, 1.0);
+  cv::GaussianBlur(n.structure, n.structure, {0, 0}, 3);
+  n.structure *= 4;  // grain, and a net along the flow on the left, across it on the right
+  n.structure(cv::Rect(0, 0, 300, kH)) += 0.7;
+  n.structure(cv::Rect(300, 0, kW - 300, kH)) -= 0.4;
+  n.paper = cv::Mat::zeros(kH, kW, CV_8U);
+  cv::circle(n.paper, {200, 200}, 150, cv::Scalar(255), cv::FILLED);
+  n.paper(cv::Rect(380, 40, 200, 300)).setTo(255);
+  n.paper(cv::Rect(120, 180, 60, 40)).setTo(0);  // a rock in it
+  for (const double sigma : {20.0, 60.0}) {
+    const cv::Mat local = local_net_structure(n, sigma);
+    cv::Mat paper, num, den, direct;
+    n.paper.convertTo(paper, CV_32F, 1.0 / 255);
+    cv::GaussianBlur(n.structure.mul(paper), num, {0, 0}, sigma);
+    cv::GaussianBlur(paper, den, {0, 0}, sigma);
+    cv::divide(num, cv::max(den, 1e-3), direct);
+    double worst = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x)
+        if (den.at<float>(y, x) >= 0.1)
+          worst = std::max(worst, std::abs(double(local.at<float>(y, x) - direct.at<float>(y, x))));
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(direct, &lo, &hi, nullptr, nullptr, den >= 0.1);
+    std::printf("sigma %g: largest difference %.4f (the direct measure spans %.3f to %.3f)\n",
+                sigma, worst, lo, hi);
+    EXPECT_LE(worst, 0.01) << sigma;
+  }
+}
+
 }  // namespace
 }  // namespace inkflow
 
