@@ -1,7 +1,5 @@
 #include "app/pipeline/scan_scale.h"
 
-#include <cstdio>
-#include <cstdlib>
 #include <opencv2/core.hpp>
 
 #include "app/pipeline/animation_pipeline.h"
@@ -44,6 +42,7 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     out.ink_area = water_ink_area(w);
     out.cover = out.ink_area > 0 ? out.area / out.ink_area : 0;
     out.ink_fraction = w.ink_fraction;
+    out.painted_near_strokes = w.painted_near_strokes;
     out.result = std::move(w);
   }
   // Water where scale 1 tells no water stroke, blank or a net moved as a
@@ -86,7 +85,6 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
   // told painted only by the net round its strokes is lines on paper, not a
   // net: a wide rectangle's bare river dilutes its ink.)
   const double faint_net_ink = o.faint_net_ink < 0 ? base.water.strata_ink : o.faint_net_ink;
-  out.painted_near_strokes = out.result.painted_near_strokes;
   if (faint_net_ink > 0 && out.ink_fraction <= faint_net_ink && !out.painted_near_strokes)
     return out;
   // The share of the water's segmented ink a scale's water strokes cover;
