@@ -15,31 +15,36 @@ namespace inkflow::pipeline {
 namespace {
 
 // The entry: a stroke set's every field in native binary (doubles to the
-// bit; strokes.json rounds), packed into one CV_8U row for StageCache.
+// bit; strokes.json rounds), in rows of kRow bytes after the count (StageCache
+// keeps matrices of up to 2^20 rows and columns). One field list, fields(),
+// serves both directions: Packer writes what Unpacker reads back.
+constexpr int kRow = 4096;
+
 class Packer {
  public:
   template <class T>
-  void pod(const T& v) {
+  void io(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     const auto* p = reinterpret_cast<const unsigned char*>(&v);
     bytes_.insert(bytes_.end(), p, p + sizeof(T));
   }
+  void io(const bool& b) { io(static_cast<unsigned char>(b)); }
   template <class T>
-  void pods(const std::vector<T>& v) {
-    pod(static_cast<std::uint64_t>(v.size()));
-    for (const T& x : v) pod(x);
+  void io(const std::vector<T>& v) {
+    io(static_cast<std::uint64_t>(v.size()));
+    for (const T& x : v) io(x);
   }
-  void text(const std::string& s) {
-    pod(static_cast<std::uint64_t>(s.size()));
+  void io(const std::string& s) {
+    io(static_cast<std::uint64_t>(s.size()));
     bytes_.insert(bytes_.end(), s.begin(), s.end());
   }
-  void spline(const BSpline& s) {
-    pod(s.degree);
-    pods(s.knots);
-    pods(s.control_points);
+  void io(const nlohmann::json& j) { io(j.dump()); }
+  /// A list of structures, each through f.
+  template <class T, class F>
+  void items(const std::vector<T>& v, F&& f) {
+    io(static_cast<std::uint64_t>(v.size()));
+    for (const T& x : v) f(x);
   }
-  /// The bytes in rows of kRow (StageCache keeps matrices of up to 2^20
-  /// rows and columns), after their count; the last row padded with zeros.
   cv::Mat mat() const {
     const std::uint64_t n = bytes_.size();
     const std::size_t total = sizeof(n) + bytes_.size();
@@ -48,7 +53,6 @@ class Packer {
     if (n > 0) std::memcpy(m.data + sizeof(n), bytes_.data(), bytes_.size());
     return m;
   }
-  static constexpr int kRow = 4096;
 
  private:
   std::vector<unsigned char> bytes_;
@@ -56,43 +60,47 @@ class Packer {
 
 class Unpacker {
  public:
-  /// m: Packer::mat's matrix.
+  /// m: Packer::mat's matrix; throws on a short or malformed one.
   explicit Unpacker(const cv::Mat& m) : p_(m.ptr()), end_(m.ptr() + m.total() * m.elemSize()) {
+    if (m.type() != CV_8UC1 || !m.isContinuous()) throw std::runtime_error("not an entry");
     const std::size_t n = count(1);  // the packed bytes, then the padding
     end_ = p_ + n;
   }
   template <class T>
-  T pod() {
-    T v;
+  void io(T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
     take(&v, sizeof(T));
-    return v;
+  }
+  void io(bool& b) {
+    unsigned char c = 0;
+    io(c);
+    b = c != 0;
   }
   template <class T>
-  std::vector<T> pods() {
-    const auto n = count(sizeof(T));
-    std::vector<T> v(n);
-    if (n > 0) take(v.data(), n * sizeof(T));
-    return v;
+  void io(std::vector<T>& v) {
+    v.resize(count(sizeof(T)));
+    for (T& x : v) io(x);
   }
-  std::string text() {
-    std::string s(count(1), '\0');
+  void io(std::string& s) {
+    s.assign(count(1), '\0');
     if (!s.empty()) take(s.data(), s.size());
-    return s;
   }
-  BSpline spline() {
-    BSpline s;
-    s.degree = pod<int>();
-    s.knots = pods<double>();
-    s.control_points = pods<Vec2>();
-    return s;
+  void io(nlohmann::json& j) {
+    std::string text;
+    io(text);
+    j = nlohmann::json::parse(text);  // throws on a bad entry
   }
-  /// A count of items, each at least one byte: never more than the bytes left.
-  std::size_t items() { return count(1); }
+  template <class T, class F>
+  void items(std::vector<T>& v, F&& f) {
+    v.resize(count(1));  // each at least one byte: never more than the bytes left
+    for (T& x : v) f(x);
+  }
   bool done() const { return p_ == end_; }
 
  private:
   std::size_t count(std::size_t item) {
-    const auto n = pod<std::uint64_t>();
+    std::uint64_t n = 0;
+    take(&n, sizeof(n));
     if (n > static_cast<std::uint64_t>(end_ - p_) / item) throw std::runtime_error("short entry");
     return static_cast<std::size_t>(n);
   }
@@ -105,84 +113,57 @@ class Unpacker {
   const unsigned char* end_;  // of the packed bytes
 };
 
+/// Every field of a stroke set, in one order, through io (a Packer with a
+/// const set, an Unpacker with one to fill).
+template <class IO, class Set>
+void fields(IO& io, Set& set) {
+  io.io(set.image_width);
+  io.io(set.image_height);
+  io.io(set.painting);
+  io.io(set.regions);
+  io.items(set.polygons, [&](auto& p) { io.io(p); });
+  io.items(set.strokes, [&](auto& s) {
+    io.io(s.id);
+    io.io(s.skeleton);
+    io.io(s.width);
+    io.io(s.ink);
+    io.io(s.connection_points);
+    for (auto* b : {&s.skeleton_path, &s.flow_path}) {
+      io.io(b->degree);
+      io.io(b->knots);
+      io.io(b->control_points);
+    }
+    io.io(s.flesh.vertices);
+    io.io(s.flesh.uv);
+    io.io(s.flesh.skeletal);
+    io.io(s.flesh.triangles);
+    for (auto* v : {&s.length, &s.mean_width, &s.ink_density, &s.dry_brush_ratio,
+                    &s.oscillation.frequency, &s.oscillation.magnitude, &s.oscillation.waves})
+      io.io(*v);
+    io.io(s.water);
+    io.io(s.net_arc);
+  });
+  io.items(set.obstacles, [&](auto& o) {
+    io.io(o.id);
+    io.io(o.outline);
+    io.io(o.area);
+    io.io(o.max_width);
+    io.io(o.bounds);
+  });
+  io.io(set.params);
+}
+
 cv::Mat pack(const StrokeSet& set) {
   Packer w;
-  w.pod(set.image_width);
-  w.pod(set.image_height);
-  w.text(set.painting);
-  w.pods(set.regions);
-  w.pod(static_cast<std::uint64_t>(set.polygons.size()));
-  for (const Polyline& p : set.polygons) w.pods(p);
-  w.pod(static_cast<std::uint64_t>(set.strokes.size()));
-  for (const SkeletalStroke& s : set.strokes) {
-    w.pod(s.id);
-    w.pods(s.skeleton);
-    w.pods(s.width);
-    w.pods(s.ink);
-    w.pods(s.connection_points);
-    w.spline(s.skeleton_path);
-    w.spline(s.flow_path);
-    w.pods(s.flesh.vertices);
-    w.pods(s.flesh.uv);
-    w.pods(s.flesh.skeletal);
-    w.pods(s.flesh.triangles);
-    for (double v : {s.length, s.mean_width, s.ink_density, s.dry_brush_ratio,
-                     s.oscillation.frequency, s.oscillation.magnitude, s.oscillation.waves})
-      w.pod(v);
-    w.pod(static_cast<unsigned char>(s.water));
-    w.pod(static_cast<unsigned char>(s.net_arc));
-  }
-  w.pod(static_cast<std::uint64_t>(set.obstacles.size()));
-  for (const InkMass& o : set.obstacles) {
-    w.pod(o.id);
-    w.pods(o.outline);
-    w.pod(o.area);
-    w.pod(o.max_width);
-    w.pod(o.bounds);
-  }
-  w.text(set.params.dump());
+  fields(w, set);
   return w.mat();
 }
 
 /// The stroke set of an entry; throws on a short or malformed one.
 StrokeSet unpack(const cv::Mat& m) {
-  if (m.type() != CV_8UC1 || !m.isContinuous()) throw std::runtime_error("not an entry");
   Unpacker r(m);
   StrokeSet set;
-  set.image_width = r.pod<int>();
-  set.image_height = r.pod<int>();
-  set.painting = r.text();
-  set.regions = r.pods<Rect>();
-  set.polygons.resize(r.items());
-  for (Polyline& p : set.polygons) p = r.pods<Vec2>();
-  set.strokes.resize(r.items());
-  for (SkeletalStroke& s : set.strokes) {
-    s.id = r.pod<int>();
-    s.skeleton = r.pods<Vec2>();
-    s.width = r.pods<double>();
-    s.ink = r.pods<double>();
-    s.connection_points = r.pods<int>();
-    s.skeleton_path = r.spline();
-    s.flow_path = r.spline();
-    s.flesh.vertices = r.pods<Vec2>();
-    s.flesh.uv = r.pods<Vec2>();
-    s.flesh.skeletal = r.pods<Vec2>();
-    s.flesh.triangles = r.pods<std::array<int, 3>>();
-    for (double* v : {&s.length, &s.mean_width, &s.ink_density, &s.dry_brush_ratio,
-                      &s.oscillation.frequency, &s.oscillation.magnitude, &s.oscillation.waves})
-      *v = r.pod<double>();
-    s.water = r.pod<unsigned char>() != 0;
-    s.net_arc = r.pod<unsigned char>() != 0;
-  }
-  set.obstacles.resize(r.items());
-  for (InkMass& o : set.obstacles) {
-    o.id = r.pod<int>();
-    o.outline = r.pods<Vec2>();
-    o.area = r.pod<double>();
-    o.max_width = r.pod<double>();
-    o.bounds = r.pod<Rect>();
-  }
-  set.params = nlohmann::json::parse(r.text());  // throws on a bad entry
+  fields(r, set);
   if (!r.done()) throw std::runtime_error("long entry");
   return set;
 }

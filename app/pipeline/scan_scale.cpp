@@ -73,7 +73,8 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     for (std::size_t i = probe + 1; i < o.candidates.size(); ++i) {
       StrokeWater up = at_scale(o.candidates[i]);
       const double a = water_stroke_area(up.strokes);
-      const double c = water_ink_area(up) > 0 ? a / water_ink_area(up) : 0;
+      const double up_ink = water_ink_area(up);
+      const double c = up_ink > 0 ? a / up_ink : 0;
       if (a <= out.area || c < o.min_cover) break;
       out.scale = o.candidates[i];
       out.area = a;
