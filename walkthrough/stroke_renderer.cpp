@@ -19,27 +19,15 @@ constexpr float kInvisible = 0.5f / 255.f;
 
 }  // namespace
 
-/// A connected part of the keep-out mask: its box (painting pixels) and its
-/// run quads' vertex range. (Not in an anonymous namespace: Impl, which has
-/// external linkage, holds them.)
-struct StrokeKeepOutPart {
-  cv::Rect box;
-  GLint first = 0;
-  GLsizei count = 0;
-};
-
 struct StrokeRenderer::Impl {
-  GLuint program = 0, vao = 0, vbo = 0, background = 0, ratio = 0, keep_out = 0;
+  GLuint program = 0, vao = 0, vbo = 0, background = 0, ratio = 0;
+  GLuint keep_out = 0;  ///< the keep-out mask (GL_R8UI, painting pixels), 0 = none
   GLuint blit_texture = 0, blit_fbo = 0;      ///< the background bottom row first, for 1:1 copies
   GLuint scaled_texture = 0, scaled_fbo = 0;  ///< the same resized to scaled_w x scaled_h
   int scaled_w = 0, scaled_h = 0;
   cv::Mat background_bgr;
-  GLsizei keep_out_vertices = 0;
-  /// The keep-out's connected parts; only parts that some drawn stroke's box
-  /// touches are drawn.
-  std::vector<StrokeKeepOutPart> parts;
   int width = 0, height = 0;
-  GLint u_view = -1, u_mode = -1, u_image = -1;
+  GLint u_view = -1, u_mode = -1, u_image = -1, u_keep_out = -1, u_has_keep_out = -1;
   /// What update_background changed and a texture does not hold yet (painting
   /// pixels): each texture is brought up to date when a draw uses it, so a
   /// frame uploads only the copy it draws from (animate draws the painting
@@ -70,41 +58,6 @@ void copy_source(const cv::Mat& bgr, GLuint& texture, GLuint& fbo) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
-}
-
-/// The keep-out mask as quads, one per run of non-zero pixels in a row
-/// (6 vertices of 5 floats each: painting pixels, texture coordinates, 1),
-/// grouped by connected part (8-connected), each part's range in parts.
-std::vector<float> run_quads(const cv::Mat& mask, std::vector<StrokeKeepOutPart>& parts) {
-  const float W = static_cast<float>(mask.cols), H = static_cast<float>(mask.rows);
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask != 0, labels, stats, centroids, 8, CV_32S);
-  std::vector<float> q;
-  for (int c = 1; c < n; ++c) {
-    const cv::Rect box(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),
-                       stats.at<int>(c, cv::CC_STAT_WIDTH), stats.at<int>(c, cv::CC_STAT_HEIGHT));
-    StrokeKeepOutPart part;
-    part.box = box;
-    part.first = static_cast<GLint>(q.size() / 5);
-    for (int y = box.y; y < box.y + box.height; ++y) {
-      const int* row = labels.ptr<int>(y);
-      for (int x = box.x; x < box.x + box.width;) {
-        if (row[x] != c) {
-          ++x;
-          continue;
-        }
-        const int x0 = x;
-        while (x < box.x + box.width && row[x] == c) ++x;
-        const float a = static_cast<float>(x0), b = static_cast<float>(x);
-        const float t = static_cast<float>(y), u = static_cast<float>(y + 1);
-        const float v[6][2] = {{a, t}, {b, t}, {b, u}, {a, t}, {b, u}, {a, u}};
-        for (const auto& p : v) q.insert(q.end(), {p[0], p[1], p[0] / W, p[1] / H, 1.f});
-      }
-    }
-    part.count = static_cast<GLsizei>(q.size() / 5) - part.first;
-    parts.push_back(part);
-  }
-  return q;
 }
 
 }  // namespace
@@ -158,6 +111,8 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   m.u_view = glGetUniformLocation(m.program, "view");
   m.u_mode = glGetUniformLocation(m.program, "mode");
   m.u_image = glGetUniformLocation(m.program, "image");
+  m.u_keep_out = glGetUniformLocation(m.program, "keep_out");
+  m.u_has_keep_out = glGetUniformLocation(m.program, "has_keep_out");
   // The ink's darkening: painting / background, per channel, at most 1.
   cv::Mat p, b, r;
   painting.convertTo(p, CV_32FC3);
@@ -193,20 +148,28 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   glEnableVertexAttribArray(0);
   glEnableVertexAttribArray(1);
   glEnableVertexAttribArray(2);
-  if (!keep_out.empty()) {
-    const std::vector<float> q = run_quads(keep_out, m.parts);
-    m.keep_out_vertices = static_cast<GLsizei>(q.size() / 5);
-    glGenBuffers(1, &m.keep_out);
-    glBindBuffer(GL_ARRAY_BUFFER, m.keep_out);
-    glBufferData(GL_ARRAY_BUFFER, q.size() * sizeof(float), q.data(), GL_STATIC_DRAW);
-  }
   glBindVertexArray(0);
+  // The keep-out mask, one byte a texel, read by the ink pass at the
+  // fragment's painting pixel (texelFetch: no filtering).
+  if (!keep_out.empty() && cv::countNonZero(keep_out) > 0) {
+    const cv::Mat mask = keep_out.isContinuous() ? keep_out : keep_out.clone();
+    glGenTextures(1, &m.keep_out);
+    glBindTexture(GL_TEXTURE_2D, m.keep_out);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8UI, mask.cols, mask.rows, 0, GL_RED_INTEGER,
+                 GL_UNSIGNED_BYTE, mask.data);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
 }
 
 StrokeRenderer::~StrokeRenderer() {
   Impl& m = *impl_;
   glDeleteBuffers(1, &m.vbo);
-  if (m.keep_out) glDeleteBuffers(1, &m.keep_out);
+  if (m.keep_out) glDeleteTextures(1, &m.keep_out);
   glDeleteFramebuffers(1, &m.blit_fbo);
   if (m.scaled_fbo) glDeleteFramebuffers(1, &m.scaled_fbo);
   if (m.scaled_texture) glDeleteTextures(1, &m.scaled_texture);
@@ -243,6 +206,10 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   glUniform4f(m.u_view, static_cast<float>(view.x), static_cast<float>(view.y),
               static_cast<float>(view.width), static_cast<float>(view.height));
   glUniform1i(m.u_image, 0);
+  glUniform1i(m.u_keep_out, 1);
+  glUniform1i(m.u_has_keep_out, m.keep_out != 0);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, m.keep_out);
   GLint vp[4] = {0, 0, 1, 1};
   glGetIntegerv(GL_VIEWPORT, vp);
   glActiveTexture(GL_TEXTURE0);
@@ -300,16 +267,12 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   std::size_t tris = 0;
   for (const auto& s : strokes) tris += s.triangles.size();
   data.reserve(tris * 15);
-  std::vector<cv::Rect> boxes;  // of the strokes drawn, painting pixels
   for (const auto& s : strokes) {
-    double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
     for (const auto& t : s.triangles) {
       // Ink below half a grey level everywhere on the triangle: nothing to draw.
       if (s.alpha[t[0]] < kInvisible && s.alpha[t[1]] < kInvisible && s.alpha[t[2]] < kInvisible)
         continue;
       for (int k : t) {
-        x0 = std::min(x0, s.vertices[k].x), x1 = std::max(x1, s.vertices[k].x);
-        y0 = std::min(y0, s.vertices[k].y), y1 = std::max(y1, s.vertices[k].y);
         data.push_back(static_cast<float>(s.vertices[k].x));
         data.push_back(static_cast<float>(s.vertices[k].y));
         data.push_back(static_cast<float>(s.uv[k].x));
@@ -317,10 +280,6 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
         data.push_back(s.alpha[k]);
       }
     }
-    if (x1 >= x0)
-      boxes.emplace_back(static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
-                         static_cast<int>(std::ceil(x1 - x0)) + 3,
-                         static_cast<int>(std::ceil(y1 - y0)) + 3);
   }
   if (!data.empty()) {
     glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STREAM_DRAW);
@@ -331,34 +290,6 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(data.size() / 5));
     glBlendFunc(GL_ONE, GL_ZERO);
     glDisable(GL_BLEND);
-  }
-  // Keep-out: the obstacles' pixels are drawn again from the background over
-  // whatever ink reached them.
-  if (m.keep_out_vertices > 0 && !data.empty()) {
-    m.refresh_background();
-    glUniform1i(m.u_mode, 0);
-    glBindTexture(GL_TEXTURE_2D, m.background);
-    glBindBuffer(GL_ARRAY_BUFFER, m.keep_out);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
-    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
-                          reinterpret_cast<void*>(2 * sizeof(float)));
-    // Only the parts some stroke's box touches can have ink on them.
-    std::vector<GLint> first;
-    std::vector<GLsizei> count;
-    for (const auto& part : m.parts)
-      for (const cv::Rect& b : boxes)
-        if ((part.box & b).area() > 0) {
-          first.push_back(part.first);
-          count.push_back(part.count);
-          break;
-        }
-    if (!first.empty())
-      glMultiDrawArrays(GL_TRIANGLES, first.data(), count.data(),
-                        static_cast<GLsizei>(first.size()));
-    glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
-    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
-                          reinterpret_cast<void*>(2 * sizeof(float)));
   }
   if (!clip.empty()) glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);
