@@ -453,12 +453,13 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     cv::Mat near_strokes;
     cv::dilate(covered, near_strokes, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
     cv::Mat domain = sc->water & sc->region & ~sc->keep_out & ~near_strokes;
-    // The pixels within r (px, rounded) of mask's.
+    // The pixels within r px (Euclidean) of mask's non-zero ones: a distance
+    // transform, linear in the pixels whatever r (a dilation by a disc of
+    // support_reach took 5 s on a 4800 x 3032 scan).
     const auto within = [](const cv::Mat& mask, double r) {
-      const int m = static_cast<int>(std::lround(r));
-      cv::Mat out;
-      cv::dilate(mask, out, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
-      return out;
+      cv::Mat d;
+      cv::distanceTransform(mask == 0, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+      return cv::Mat(d <= r);
     };
     // Not within still_margin of a still stroke on the water: the ink round
     // its flesh (a boat's mast, a line's soft edge) is its own.
@@ -521,7 +522,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
   TextureFillOptions fill;
   fill.seed = sc->options.timeline.seed;
   // The fill is the slowest stage of a short job: cached by its inputs.
-  CacheKey key("background-v6");  // bump the version when texture_fill changes
+  CacheKey key("background-v7");  // bump the version when texture_fill changes
   key.add(painting).add(hole).add(sc->ink);
   for (double v :
        {static_cast<double>(fill.tone_ring), fill.grain_sigma, static_cast<double>(fill.tile),

@@ -69,16 +69,10 @@ cv::Mat weighted_blur(const cv::Mat& image, const cv::Mat& weight, double sigma)
   cv::GaussianBlur(w3, den, {0, 0}, sigma);
   return num / cv::max(den, 1e-3);
 }
-}  // namespace
-
-cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat& ink,
-                     const TextureFillOptions& o) {
-  INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
-  INKFLOW_CHECK(hole.type() == CV_8UC1 && hole.size() == painting.size());
-  INKFLOW_CHECK(ink.empty() || (ink.type() == CV_8UC1 && ink.size() == painting.size()));
-  INKFLOW_CHECK(o.tile > 0 && o.max_offset >= o.min_offset && o.min_offset > 0);
+/// texture_fill over the whole of painting (its arguments, checked there).
+cv::Mat fill_whole(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat& ink,
+                   const TextureFillOptions& o) {
   const cv::Mat h = hole != 0;
-  if (cv::countNonZero(h) == 0) return painting.clone();
   // The tone across the hole: the ring round it (its boundary's tone, wash
   // or paper, as Telea takes it), carried in by push-pull.
   cv::Mat tone_f, paint_f, low;
@@ -203,6 +197,36 @@ cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat
       }
     }
   }
+  return out;
+}
+
+}  // namespace
+
+cv::Mat texture_fill(const cv::Mat& painting, const cv::Mat& hole, const cv::Mat& ink,
+                     const TextureFillOptions& o) {
+  INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
+  INKFLOW_CHECK(hole.type() == CV_8UC1 && hole.size() == painting.size());
+  INKFLOW_CHECK(ink.empty() || (ink.type() == CV_8UC1 && ink.size() == painting.size()));
+  INKFLOW_CHECK(o.tile > 0 && o.max_offset >= o.min_offset && o.min_offset > 0);
+  const cv::Rect hole_box = cv::boundingRect(hole);
+  if (hole_box.empty()) return painting.clone();
+  // Everything a hole pixel reads lies within the search's reach of it: the
+  // grain's low-pass (4 sigma) at max_offset, the tone's ring and blur, the
+  // gain's rings (8 px and their 2.5 px energy blur); the push-pull's pyramid
+  // reaches farther but weighs the ring round the hole most. So the fill
+  // works on the holes' box and a margin (its corner on the tiles' and the
+  // pyramid's 64-px grid), not on a whole scan most of which no stroke left.
+  const int margin =
+      static_cast<int>(std::ceil(o.max_offset + 8 * o.grain_sigma)) + 2 * o.tone_ring + 64;
+  const int x0 = std::max(0, (hole_box.x - margin) / 64 * 64);
+  const int y0 = std::max(0, (hole_box.y - margin) / 64 * 64);
+  const cv::Rect box =
+      cv::Rect(x0, y0, hole_box.br().x + margin - x0, hole_box.br().y + margin - y0) &
+      cv::Rect(0, 0, painting.cols, painting.rows);
+  if (static_cast<std::size_t>(box.area()) >= painting.total())
+    return fill_whole(painting, hole, ink, o);
+  cv::Mat out = painting.clone();
+  fill_whole(painting(box), hole(box), ink.empty() ? ink : ink(box), o).copyTo(out(box));
   return out;
 }
 
