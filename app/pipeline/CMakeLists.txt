@@ -6,6 +6,9 @@
 file(GLOB_RECURSE inkflow_extraction_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h
      ${PROJECT_SOURCE_DIR}/stroke_extraction/*.cpp ${PROJECT_SOURCE_DIR}/stroke_extraction/*.h)
+# (and the pipeline's own stages kept in the cache: strokes_and_water)
+list(APPEND inkflow_extraction_sources ${CMAKE_CURRENT_SOURCE_DIR}/animation_pipeline.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/extraction_cache.cpp)
 list(SORT inkflow_extraction_sources)
 set(inkflow_source_list ${CMAKE_CURRENT_BINARY_DIR}/extraction_sources.txt)
 file(CONFIGURE OUTPUT ${inkflow_source_list} CONTENT "${inkflow_extraction_sources}")

@@ -114,6 +114,37 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   const bool across = p.field.relation == StrokeRelation::kPerpendicular;
   const WaterStrokeOptions water_options = options.effective().water;  // lengths scaled
   const bool cached = !p.strokes.empty();
+  // Extracted strokes told apart, kept in the stage cache like the
+  // extraction (init tells them apart and animate, shot, scene and the rest
+  // again); a strokes file or a brushed water is read and told apart anew.
+  const bool keep = !cached && p.water_brush.empty() && stage_cache().enabled();
+  CacheKey key = extraction_key("water-v1", painting, regions, options);
+  if (keep) {
+    key.add(p.field.direction.x).add(p.field.direction.y).add(across ? 1.0 : 0.0);
+    if (!drawn.empty()) key.add(drawn);
+    if (const auto entry = stage_cache().get(key)) {
+      try {
+        PackedWater w = unpack_water(*entry);
+        const nlohmann::json& f = w.facts;
+        out.strokes = std::move(w.strokes);
+        out.water = w.water.empty() ? cv::Mat::zeros(painting.size(), CV_8U) : w.water;
+        out.ink = w.ink.empty() ? cv::Mat::zeros(painting.size(), CV_8U) : w.ink;
+        if (out.water.size() != painting.size() || out.ink.size() != painting.size())
+          throw std::runtime_error("mask size");
+        out.water_direction = {f.at("direction").at(0), f.at("direction").at(1)};
+        out.lines = {f.at("lines").at(0), f.at("lines").at(1)};
+        out.painted = f.at("painted");
+        out.painted_near_strokes = f.at("painted_near_strokes");
+        out.ink_fraction = f.at("ink_fraction");
+        out.water_strokes = f.at("water_strokes");
+        out.still_reasons = f.at("still_reasons").get<std::vector<std::pair<std::string, int>>>();
+        progress.report("water from the cache", 1.0);
+        return out;
+      } catch (const std::exception&) {
+        out = StrokeWater();  // a malformed entry is a miss: told apart again
+      }
+    }
+  }
   if (cached) {
     out.strokes = read_strokes_file(p.resolve(p.strokes));
     check_strokes_fit(out.strokes, painting, p.resolve(p.strokes));
@@ -133,6 +164,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
     drawn &= region;
   }
   // A cached file's water flags stand: it is identified on a copy for the water only.
+  progress.report("water", 0.0);
   StrokeSet copy;
   StrokeSet& identified = cached ? (copy = out.strokes) : out.strokes;
   const WaterIdentification id = identify_water_strokes(
@@ -147,6 +179,20 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   out.ink_fraction = id.ink_fraction;
   for (const auto& s : out.strokes.strokes) out.water_strokes += s.water;
   if (!cached) out.still_reasons = still_reasons(id);
+  progress.report("water", 1.0);
+  if (keep) {
+    const PackedWater w{out.strokes,
+                        out.water,
+                        out.ink,
+                        {{"direction", {out.water_direction.x, out.water_direction.y}},
+                         {"lines", {out.lines.x, out.lines.y}},
+                         {"painted", out.painted},
+                         {"painted_near_strokes", out.painted_near_strokes},
+                         {"ink_fraction", out.ink_fraction},
+                         {"water_strokes", out.water_strokes},
+                         {"still_reasons", out.still_reasons}}};
+    stage_cache().put(key, pack_water(w));
+  }
   return out;
 }
 

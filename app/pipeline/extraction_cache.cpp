@@ -8,6 +8,9 @@
 #include <type_traits>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
 #include "core/stage_cache.h"
 
 namespace inkflow::pipeline {
@@ -39,6 +42,15 @@ class Packer {
     bytes_.insert(bytes_.end(), s.begin(), s.end());
   }
   void io(const nlohmann::json& j) { io(j.dump()); }
+  /// A CV_8UC1 mask (or none): its size and the bytes of the box round its
+  /// non-zero pixels (a water mask is a small part of a large scan).
+  void io(const cv::Mat& m) {
+    INKFLOW_CHECK(m.empty() || m.type() == CV_8UC1);
+    const cv::Rect b = m.empty() ? cv::Rect() : cv::boundingRect(m);
+    for (int v : {m.rows, m.cols, b.x, b.y, b.width, b.height}) io(static_cast<std::int32_t>(v));
+    for (int y = b.y; y < b.y + b.height; ++y)
+      bytes_.insert(bytes_.end(), m.ptr<uchar>(y) + b.x, m.ptr<uchar>(y) + b.x + b.width);
+  }
   /// A list of structures, each through f.
   template <class T, class F>
   void items(const std::vector<T>& v, F&& f) {
@@ -89,6 +101,21 @@ class Unpacker {
     std::string text;
     io(text);
     j = nlohmann::json::parse(text);  // throws on a bad entry
+  }
+  void io(cv::Mat& m) {
+    std::int32_t v[6];
+    for (std::int32_t& x : v) io(x);
+    const auto [rows, cols, x0, y0, w, h] = v;
+    constexpr std::int32_t kMax = 1 << 20;
+    if (rows < 0 || cols < 0 || rows > kMax || cols > kMax || x0 < 0 || y0 < 0 || w < 0 || h < 0 ||
+        x0 + w > cols || y0 + h > rows)
+      throw std::runtime_error("bad mask");
+    if (rows == 0 || cols == 0) {
+      m = cv::Mat();
+      return;
+    }
+    m = cv::Mat::zeros(rows, cols, CV_8UC1);
+    for (int y = y0; y < y0 + h; ++y) take(m.ptr<uchar>(y) + x0, static_cast<std::size_t>(w));
   }
   template <class T, class F>
   void items(std::vector<T>& v, F&& f) {
@@ -153,6 +180,15 @@ void fields(IO& io, Set& set) {
   io.io(set.params);
 }
 
+/// A water entry's fields, in one order.
+template <class IO, class Water>
+void water_fields(IO& io, Water& w) {
+  fields(io, w.strokes);
+  io.io(w.water);
+  io.io(w.ink);
+  io.io(w.facts);
+}
+
 cv::Mat pack(const StrokeSet& set) {
   Packer w;
   fields(w, set);
@@ -170,16 +206,36 @@ StrokeSet unpack(const cv::Mat& m) {
 
 }  // namespace
 
-StrokeSet cached_extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
-                                 const ExtractOptions& options, ProgressSink* progress) {
-  if (!stage_cache().enabled()) return extract_strokes(painting, regions, options, progress);
-  CacheKey key("strokes-v1");
+CacheKey extraction_key(const std::string& stage, const cv::Mat& painting,
+                        const FlowRegions& regions, const ExtractOptions& options) {
+  CacheKey key(stage);
   key.add(std::string(extraction_source_hash())).add(painting);
   key.add(std::string("rects"));
   for (const Rect& r : regions.rects) key.add(&r, sizeof(r));
   key.add(std::string("polygons"));
   for (const Polyline& p : regions.polygons) key.add(p.data(), p.size() * sizeof(Vec2));
   key.add(options.to_json().dump());
+  return key;
+}
+
+cv::Mat pack_water(const PackedWater& w) {
+  Packer p;
+  water_fields(p, w);
+  return p.mat();
+}
+
+PackedWater unpack_water(const cv::Mat& m) {
+  Unpacker r(m);
+  PackedWater w;
+  water_fields(r, w);
+  if (!r.done()) throw std::runtime_error("long entry");
+  return w;
+}
+
+StrokeSet cached_extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
+                                 const ExtractOptions& options, ProgressSink* progress) {
+  if (!stage_cache().enabled()) return extract_strokes(painting, regions, options, progress);
+  const CacheKey key = extraction_key("strokes-v1", painting, regions, options);
   if (const auto entry = stage_cache().get(key)) {
     try {
       StrokeSet set = unpack(*entry);

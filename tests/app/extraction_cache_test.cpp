@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "app/pipeline/animation_pipeline.h"
 #include "core/image_io.h"
 #include "core/stage_cache.h"
 
@@ -110,6 +111,57 @@ TEST(ExtractionCache, AHitIsTheExtractionToTheBit) {
   for (const auto& e : fs::directory_iterator(folder.dir)) fs::resize_file(e.path(), 1000);
   expect_same(direct, cached_extract_strokes(painting, regions, options, nullptr));
   EXPECT_EQ(stage_cache().stores(), stores + 5);
+}
+
+/// Whether two masks hold the same pixels.
+bool same_mask(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
+}
+
+TEST(ExtractionCache, AWaterHitIsTheIdentificationToTheBit) {
+  const cv::Mat painting = read_image_bgr("tests/data/real/lanying_lake.jpg");
+  Project p;
+  p.regions = {Rect{50, 60, 860, 260}};
+  p.field.direction = {1, 0};
+  const FlowRegions regions{p.regions, {}};
+  const ExtractOptions options;
+  NullProgress quiet;
+  const StrokeWater direct =
+      strokes_and_water(p, "project.json", painting, regions, options, quiet);
+  ASSERT_GT(direct.water_strokes, 5);
+  ASSERT_GT(cv::countNonZero(direct.water), 10000);
+  CacheFolder folder;
+  const int stores = stage_cache().stores(), hits = stage_cache().hits();
+  const StrokeWater first = strokes_and_water(p, "project.json", painting, regions, options, quiet);
+  EXPECT_EQ(stage_cache().stores(), stores + 2);  // the strokes and the water
+  const StrokeWater second =
+      strokes_and_water(p, "project.json", painting, regions, options, quiet);
+  EXPECT_EQ(stage_cache().hits(), hits + 1);  // the water's entry alone
+  for (const StrokeWater* w : {&first, &second}) {
+    expect_same(direct.strokes, w->strokes);
+    EXPECT_TRUE(same_mask(direct.water, w->water));
+    EXPECT_TRUE(same_mask(direct.ink, w->ink));
+    EXPECT_EQ(direct.water_strokes, w->water_strokes);
+    EXPECT_EQ(direct.water_direction.x, w->water_direction.x);
+    EXPECT_EQ(direct.water_direction.y, w->water_direction.y);
+    EXPECT_EQ(direct.lines.x, w->lines.x);
+    EXPECT_EQ(direct.lines.y, w->lines.y);
+    EXPECT_EQ(direct.painted, w->painted);
+    EXPECT_EQ(direct.painted_near_strokes, w->painted_near_strokes);
+    EXPECT_EQ(direct.ink_fraction, w->ink_fraction);
+    EXPECT_EQ(direct.still_reasons, w->still_reasons);
+  }
+  // Another direction is another entry (the strokes' entry serves it).
+  Project across = p;
+  across.field.direction = {0, 1};
+  strokes_and_water(across, "project.json", painting, regions, options, quiet);
+  EXPECT_EQ(stage_cache().stores(), stores + 3);
+  // A cut-short entry is a miss: told apart again, the same water.
+  for (const auto& e : fs::directory_iterator(folder.dir))
+    if (e.path().filename().string().rfind("water-", 0) == 0) fs::resize_file(e.path(), 1000);
+  const StrokeWater again = strokes_and_water(p, "project.json", painting, regions, options, quiet);
+  expect_same(direct.strokes, again.strokes);
+  EXPECT_TRUE(same_mask(direct.water, again.water));
 }
 
 }  // namespace
