@@ -80,8 +80,11 @@ struct ScanScaleOptions {
   /// ... and at most this share (water told blank with more ink is a
   /// marsh's strata: Zhao Mengfu's flats, 0.23-0.26 of their water, re-levelled
   /// read lines at scale 2 and 0.91-0.94 of the moving ink lay off the
-  /// water). Negative = extraction.water.strata_ink (0.1).
-  double blank_probe_max_ink = -1;
+  /// water). 0.15 lies between them and the fine scans' lakes told blank
+  /// (Lan Ying's lake and river twice as fine, cut 1920 x 800 as JPEG 92:
+  /// 0.101, over the 0.1 this bound first borrowed from strata_ink).
+  /// Negative = extraction.water.strata_ink (0.1).
+  double blank_probe_max_ink = 0.15;
   double blank_probe_scale = 2.0;  ///< the scale looked at
 };
 

@@ -472,12 +472,20 @@ struct FineScanResult {
   double length = 0, on_lake = 0;  ///< the water strokes' length and that on the lake, px
 };
 
-FineScanResult fine_scan_of_lake_and_river(int cut_height) {
+FineScanResult fine_scan_of_lake_and_river(int cut_height, int jpeg_quality = 0,
+                                           int cut_width = 1400) {
   const cv::Mat scan =
       read_image_bgr(std::string(INKFLOW_SOURCE_DIR) + "/samples/lanying_lake/lanying_lake_01.jpg");
   test::RealPainting r;
   r.name = "lanying_lake_river_" + std::to_string(cut_height);
-  cv::resize(scan(cv::Rect(480, 440, 1400, cut_height)), r.painting, {}, 2, 2, cv::INTER_CUBIC);
+  cv::resize(scan(cv::Rect(480, 440, cut_width, cut_height)), r.painting, {}, 2, 2,
+             cv::INTER_CUBIC);
+  if (jpeg_quality > 0) {  // re-encoded as a JPEG of that quality
+    std::vector<uchar> bytes;
+    cv::imencode(".jpg", r.painting, bytes, {cv::IMWRITE_JPEG_QUALITY, jpeg_quality});
+    r.painting = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    r.name += "_q" + std::to_string(jpeg_quality);
+  }
   r.rect = {80, 120, r.painting.cols - 160, r.painting.rows - 200};
   r.direction = {1, 0};
   const std::string file = test::write_real_project(r, "real_init_fine");
@@ -504,7 +512,9 @@ FineScanResult fine_scan_of_lake_and_river(int cut_height) {
                                     static_cast<int>(std::lround(s.skeleton[i].x))) != 0);
     }
   }
-  std::printf("cut 1400 x %d at 2x: scale %g chosen; water strokes cover", cut_height, k.scale);
+  std::printf("cut %d x %d at 2x%s: scale %g chosen; water strokes cover", cut_width, cut_height,
+              jpeg_quality > 0 ? (" as JPEG " + std::to_string(jpeg_quality)).c_str() : "",
+              k.scale);
   print_areas(k);
   std::printf(" (at 1: %.3f of the water's ink, its ink %.3f of it%s", k.cover, k.ink_fraction,
               k.painted_near_strokes ? ", painted by the net round its strokes" : "");
@@ -518,6 +528,20 @@ FineScanResult fine_scan_of_lake_and_river(int cut_height) {
 TEST(RealPaintingsScale, AFineScanOfLakeAndRiverToldBlankAtOneIsLookedAtAgain) {
   const FineScanResult f = fine_scan_of_lake_and_river(1076);
   EXPECT_EQ(f.choice.stroke_area.front(), 0);  // what kept it at 1 before
+  EXPECT_EQ(f.choice.scale, 2);
+  EXPECT_GE(f.strokes, 15);
+  EXPECT_GE(f.on_lake, 0.7 * f.length);
+}
+
+// The same lake and river cut wider and lower (1920 x 800 from the sample's
+// scan, twice as fine, re-encoded as JPEG 92): at scale 1 no water stroke and
+// the water's ink 0.101 of it, over the probe's first bound (0.1, borrowed
+// from strata_ink), so it kept scale 1 and nothing moved (the same cut as PNG
+// climbed: its water told painted by the net round its strokes).
+TEST(RealPaintingsScale, AFineJpegCutWithMoreInkIsLookedAtAgain) {
+  const FineScanResult f = fine_scan_of_lake_and_river(800, 92, 1920);
+  EXPECT_EQ(f.choice.stroke_area.front(), 0);
+  EXPECT_GT(f.choice.ink_fraction, 0.1);  // what kept it at 1 before
   EXPECT_EQ(f.choice.scale, 2);
   EXPECT_GE(f.strokes, 15);
   EXPECT_GE(f.on_lake, 0.7 * f.length);
