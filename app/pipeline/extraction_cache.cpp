@@ -189,20 +189,27 @@ void water_fields(IO& io, Water& w) {
   io.io(w.facts);
 }
 
-cv::Mat pack(const StrokeSet& set) {
+/// v's entry through its field list (fields or water_fields).
+template <class T, class Fields>
+cv::Mat pack_by(const T& v, Fields&& each) {
   Packer w;
-  fields(w, set);
+  each(w, v);
   return w.mat();
 }
 
-/// The stroke set of an entry; throws on a short or malformed one.
-StrokeSet unpack(const cv::Mat& m) {
+/// The value of an entry, through the same field list; throws on a short or
+/// malformed one.
+template <class T, class Fields>
+T unpack_by(const cv::Mat& m, Fields&& each) {
   Unpacker r(m);
-  StrokeSet set;
-  fields(r, set);
+  T v;
+  each(r, v);
   if (!r.done()) throw std::runtime_error("long entry");
-  return set;
+  return v;
 }
+
+constexpr auto kStrokeFields = [](auto& io, auto& set) { fields(io, set); };
+constexpr auto kWaterFields = [](auto& io, auto& w) { water_fields(io, w); };
 
 }  // namespace
 
@@ -219,17 +226,11 @@ CacheKey extraction_key(const std::string& stage, const cv::Mat& painting,
 }
 
 cv::Mat pack_water(const PackedWater& w) {
-  Packer p;
-  water_fields(p, w);
-  return p.mat();
+  return pack_by(w, kWaterFields);
 }
 
 PackedWater unpack_water(const cv::Mat& m) {
-  Unpacker r(m);
-  PackedWater w;
-  water_fields(r, w);
-  if (!r.done()) throw std::runtime_error("long entry");
-  return w;
+  return unpack_by<PackedWater>(m, kWaterFields);
 }
 
 StrokeSet cached_extract_strokes(const cv::Mat& painting, const FlowRegions& regions,
@@ -238,7 +239,7 @@ StrokeSet cached_extract_strokes(const cv::Mat& painting, const FlowRegions& reg
   const CacheKey key = extraction_key("strokes-v1", painting, regions, options);
   if (const auto entry = stage_cache().get(key)) {
     try {
-      StrokeSet set = unpack(*entry);
+      StrokeSet set = unpack_by<StrokeSet>(*entry, kStrokeFields);
       if (progress) progress->report("strokes from the cache", 1.0);
       return set;
     } catch (const std::exception&) {
@@ -246,7 +247,7 @@ StrokeSet cached_extract_strokes(const cv::Mat& painting, const FlowRegions& reg
     }
   }
   StrokeSet set = extract_strokes(painting, regions, options, progress);
-  stage_cache().put(key, pack(set));
+  stage_cache().put(key, pack_by(set, kStrokeFields));
   return set;
 }
 
