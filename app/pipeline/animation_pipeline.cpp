@@ -118,11 +118,12 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
   // extraction (init tells them apart and animate, shot, scene and the rest
   // again); a strokes file or a brushed water is read and told apart anew.
   const bool keep = !cached && p.water_brush.empty() && stage_cache().enabled();
-  CacheKey key = extraction_key("water-v1", painting, regions, options);
+  std::optional<CacheKey> key;  // (hashing a scan's pixels takes a while: only when kept)
   if (keep) {
-    key.add(p.field.direction.x).add(p.field.direction.y).add(across ? 1.0 : 0.0);
-    if (!drawn.empty()) key.add(drawn);
-    if (const auto entry = stage_cache().get(key)) {
+    key = extraction_key("water-v1", painting, regions, options);
+    key->add(p.field.direction.x).add(p.field.direction.y).add(across ? 1.0 : 0.0);
+    if (!drawn.empty()) key->add(drawn);
+    if (const auto entry = stage_cache().get(*key)) {
       try {
         PackedWater w = unpack_water(*entry);
         const nlohmann::json& f = w.facts;
@@ -191,7 +192,7 @@ StrokeWater strokes_and_water(const Project& p, const std::string& path, const c
                          {"ink_fraction", out.ink_fraction},
                          {"water_strokes", out.water_strokes},
                          {"still_reasons", out.still_reasons}}};
-    stage_cache().put(key, pack_water(w));
+    stage_cache().put(*key, pack_water(w));
   }
   return out;
 }
