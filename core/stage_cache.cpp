@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <thread>
 #include <vector>
 
 namespace inkflow {
@@ -89,7 +91,9 @@ namespace {
 /// Writes bytes via a temporary file and a rename; false on any failure.
 template <class F>
 bool store(const fs::path& p, F&& write) {
-  const fs::path tmp = p.string() + ".tmp" + std::to_string(getpid());
+  // (Unique to the process and the thread: stages may store from two threads.)
+  const fs::path tmp = p.string() + ".tmp" + std::to_string(getpid()) + "-" +
+                       std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
   {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) return false;
