@@ -7,8 +7,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <thread>
 #include <vector>
 
 namespace inkflow {
@@ -91,9 +89,7 @@ namespace {
 /// Writes bytes via a temporary file and a rename; false on any failure.
 template <class F>
 bool store(const fs::path& p, F&& write) {
-  // (Unique to the process and the thread: stages may store from two threads.)
-  const fs::path tmp = p.string() + ".tmp" + std::to_string(getpid()) + "-" +
-                       std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  const fs::path tmp = p.string() + ".tmp" + std::to_string(getpid());
   {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) return false;

@@ -9,7 +9,6 @@
 // the stage's algorithm changes, or old entries would be read back.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -62,7 +61,7 @@ class StageCache {
   void trim() const;
   std::string folder_;
   std::uintmax_t max_bytes_ = 0;
-  mutable std::atomic<int> hits_{0}, stores_{0};  ///< (stages may run on two threads)
+  mutable int hits_ = 0, stores_ = 0;
 };
 
 /// The one cache of this process.

@@ -1,7 +1,5 @@
 #include "app/pipeline/scan_scale.h"
 
-#include <future>
-#include <map>
 #include <opencv2/core.hpp>
 
 #include "app/pipeline/animation_pipeline.h"
@@ -31,35 +29,13 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
                                   const ScanScaleOptions& o) {
   INKFLOW_CHECK(!o.candidates.empty() && o.candidates.front() == 1.0);
   INKFLOW_CHECK(project.strokes.empty());
-  const auto compute = [&project, &project_path, &painting, &regions, &base](double scale,
-                                                                             ProgressSink& sink) {
+  const auto at_scale = [&](double scale) {
     ExtractOptions eo = base;
     eo.scale = scale;
-    return strokes_and_water(project, project_path, painting, regions, eo, sink);
-  };
-  // The scale a step may look at next is extracted ahead on a second thread
-  // (extraction is one thread's work): the same result, in less time when
-  // it is looked at, and thrown away when it is not (o.threads).
-  std::map<double, std::future<StrokeWater>> ahead;
-  const auto prefetch = [&](double scale) {
-    if (o.threads < 2 || ahead.count(scale)) return;
-    ahead.emplace(scale, std::async(std::launch::async, [compute, scale] {
-                    NullProgress quiet;  // the foreground's progress is the one shown
-                    return compute(scale, quiet);
-                  }));
-  };
-  const auto at_scale = [&](double scale) {
-    if (auto it = ahead.find(scale); it != ahead.end()) {
-      StrokeWater w = it->second.get();  // (rethrows what the extraction threw)
-      ahead.erase(it);
-      return w;
-    }
-    return compute(scale, progress);
+    return strokes_and_water(project, project_path, painting, regions, eo, progress);
   };
   ScanScaleChoice out;
   {
-    // Next: the climb's first step (most scans) or, water told blank, the probe's.
-    if (o.candidates.size() > 1) prefetch(o.candidates[1]);
     StrokeWater w = at_scale(1.0);
     out.area = water_stroke_area(w.strokes);
     out.stroke_area.push_back(out.area);
@@ -85,7 +61,6 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     if (probe == 0 || o.blank_probe_ink <= 0 || out.result.painted ||
         out.ink_fraction <= o.blank_probe_ink || out.ink_fraction > max_ink)
       return out;
-    if (probe + 1 < o.candidates.size()) prefetch(o.candidates[probe + 1]);
     StrokeWater w = at_scale(o.candidates[probe]);
     const double area = water_stroke_area(w.strokes);
     const double ink = water_ink_area(w);
@@ -96,7 +71,6 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     out.area = area;
     out.result = std::move(w);
     for (std::size_t i = probe + 1; i < o.candidates.size(); ++i) {
-      if (i + 1 < o.candidates.size()) prefetch(o.candidates[i + 1]);
       StrokeWater up = at_scale(o.candidates[i]);
       const double a = water_stroke_area(up.strokes);
       const double up_ink = water_ink_area(up);
@@ -138,7 +112,6 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
   std::size_t best = 0;
   double cover = out.cover;
   for (std::size_t i = 1; i < o.candidates.size(); ++i) {
-    if (i + 1 < o.candidates.size()) prefetch(o.candidates[i + 1]);
     StrokeWater w = at_scale(o.candidates[i]);
     const double area = water_stroke_area(w.strokes);
     out.stroke_area.push_back(area);
@@ -157,8 +130,7 @@ ScanScaleChoice choose_scan_scale(const Project& project, const std::string& pro
     out.result = std::move(top);
     return out;
   }
-  // A coarser scan: the lengths a little too long for it (each is looked at).
-  for (double s : o.below) prefetch(s);
+  // A coarser scan: the lengths a little too long for it.
   for (double s : o.below) {
     INKFLOW_CHECK(s > 0 && s < 1);
     StrokeWater w = at_scale(s);

@@ -86,11 +86,6 @@ struct ScanScaleOptions {
   /// Negative = extraction.water.strata_ink (0.1).
   double blank_probe_max_ink = 0.15;
   double blank_probe_scale = 2.0;  ///< the scale looked at
-  /// Threads: with 2 or more, the scale a step may look at next is extracted
-  /// and identified ahead on a second thread while this one works (the
-  /// choice and its result are the same; a step not taken costs no more
-  /// time than the one it ran beside). 1 = one scale after the other.
-  int threads = 2;
 };
 
 /// What was tried and what was chosen.

@@ -547,45 +547,6 @@ TEST(RealPaintingsScale, AFineJpegCutWithMoreInkIsLookedAtAgain) {
   EXPECT_GE(f.on_lake, 0.7 * f.length);
 }
 
-// The scale a step may look at next is extracted ahead on a second thread
-// (ScanScaleOptions::threads): the choice, every area it measured and the
-// strokes and water it returns are those of one scale after the other. Lan
-// Ying's lake at its own size climbs to 1.5 and looks below 1 (both branches
-// that look ahead), the river's blank water at 1 and the probe's 2.
-TEST(RealPaintingsScale, LookingAheadOnASecondThreadMakesTheSameChoice) {
-  for (const char* name : {"lanying_lake", "xieshichen_lake"}) {
-    const test::RealPainting r = test::load_real_painting(name);
-    const std::string file = test::write_real_project(r, "real_init_ahead");
-    const Project q = pipeline::read_project_file(file);
-    NullProgress np;
-    pipeline::ScanScaleOptions one, two;
-    one.threads = 1;
-    two.threads = 2;
-    const auto choose = [&](const pipeline::ScanScaleOptions& o) {
-      return pipeline::choose_scan_scale(q, file, r.painting, {q.regions, q.polygons},
-                                         ExtractOptions(), np, o);
-    };
-    const pipeline::ScanScaleChoice a = choose(one), b = choose(two);
-    SCOPED_TRACE(name);
-    EXPECT_EQ(a.scale, b.scale);
-    EXPECT_EQ(a.stroke_area, b.stroke_area);
-    EXPECT_EQ(a.below_area, b.below_area);
-    EXPECT_EQ(a.probe_area, b.probe_area);
-    EXPECT_GE(a.stroke_area.size() + a.below_area.size() + (a.probe_area >= 0), 2u);
-    ASSERT_EQ(a.result.strokes.strokes.size(), b.result.strokes.strokes.size());
-    for (std::size_t k = 0; k < a.result.strokes.strokes.size(); ++k) {
-      const SkeletalStroke &s = a.result.strokes.strokes[k], &t = b.result.strokes.strokes[k];
-      EXPECT_EQ(s.water, t.water);
-      ASSERT_EQ(s.skeleton.size(), t.skeleton.size());
-      for (std::size_t i = 0; i < s.skeleton.size(); ++i) {
-        EXPECT_EQ(s.skeleton[i].x, t.skeleton[i].x);
-        EXPECT_EQ(s.skeleton[i].y, t.skeleton[i].y);
-      }
-    }
-    EXPECT_EQ(cv::countNonZero(a.result.water != b.result.water), 0);
-  }
-}
-
 // Water painted as a net too faint to split keeps scale 1 (ScanScaleOptions::
 // faint_net_ink): Wang Ximeng's lake below its marsh at 0.75 times holds 9.6 %
 // ink, and the strata of its flats, told water at scale 1, covered 0.75 of
