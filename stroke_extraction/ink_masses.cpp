@@ -199,38 +199,45 @@ std::vector<cv::Mat> peel_bands(const cv::Mat& comp, const cv::Rect& roi, const 
   if (rest < o.min_mass_area || rest < 0.25 * area) return out;
   cv::Mat labels, stats, cents;
   const int n = cv::connectedComponentsWithStats(streaky, labels, stats, cents, 8, CV_32S);
+  // Each piece is looked at within its box and the ring's room round it (a
+  // big rock holds hundreds of pieces: a sweep of the blob's box each was
+  // most of a fine scan's extraction).
+  const int g = static_cast<int>(std::ceil(o.max_stroke_width / 2.0)) + 2;
+  const cv::Mat edge = to_edge(roi);
   for (int i = 1; i < n; ++i) {
     const int a = stats.at<int>(i, cv::CC_STAT_AREA);
     if (a < o.min_mass_area) continue;
-    cv::Mat band = labels == i;
+    const cv::Rect pb = blob_box(stats, i, g + 1, labels.size());
+    const cv::Mat band = labels(pb) == i;
     double nearest_edge = 0;
-    cv::minMaxLoc(to_edge(roi), &nearest_edge, nullptr, nullptr, nullptr, band);
+    cv::minMaxLoc(edge(pb), &nearest_edge, nullptr, nullptr, nullptr, band);
     if (nearest_edge <= 2.0) continue;  // a bank's own edge
     // Laid along the mass, not through it: open paper lies along the piece
     // (beyond its soft fringe), not ink all round (a rock's own stratum).
     {
-      const int g = static_cast<int>(std::ceil(o.max_stroke_width / 2.0)) + 2;
-      const cv::Mat ring = grown_by(band, g) & ~band & (to_edge(roi) > 0);
+      const cv::Mat ring = grown_by(band, g) & ~band & (edge(pb) > 0);
       const int around = cv::countNonZero(ring);
-      const int paper = cv::countNonZero(ring & (ink_mask(roi) == 0));
+      const int paper = cv::countNonZero(ring & (ink_mask(roi)(pb) == 0));
       if (around == 0 || paper < o.peel_paper * around) continue;
     }
     // One direction over the whole piece: its summed tensor is coherent too.
     cv::Mat w;
     band.convertTo(w, CV_32F, 1.0 / 255);
-    const double sxx = cv::sum(jxx.mul(w))[0], sxy = cv::sum(jxy.mul(w))[0],
-                 syy = cv::sum(jyy.mul(w))[0];
+    const double sxx = cv::sum(jxx(pb).mul(w))[0], sxy = cv::sum(jxy(pb).mul(w))[0],
+                 syy = cv::sum(jyy(pb).mul(w))[0];
     const double c = std::sqrt((sxx - syy) * (sxx - syy) + 4 * sxy * sxy) / (sxx + syy + 1e-9);
     const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);  // across the lines
     const double tx = -std::sin(theta), ty = std::cos(theta);   // along them
-    const std::vector<cv::Point> pts = outline_points(band);
+    const std::vector<cv::Point> pts = outline_points(band, pb.tl());
     if (pts.empty()) continue;
     const Axis axis = long_axis(pts);
     const double thickness = a / std::max(axis.length, 1.0);
     if (c < o.peel_streak) continue;
     if (std::abs(axis.tx * tx + axis.ty * ty) < std::cos(CV_PI / 9)) continue;  // 20 deg
     if (axis.length < o.streak_elongation * thickness || thickness > o.max_wash_width) continue;
-    out.push_back(band);
+    cv::Mat whole = cv::Mat::zeros(labels.size(), CV_8U);
+    band.copyTo(whole(pb));
+    out.push_back(whole);
   }
   return out;
 }

@@ -62,8 +62,12 @@ std::vector<cv::Point> order_branch(const std::vector<cv::Point>& comp, const cv
   }
   *closed = best_deg >= 2;
   std::vector<cv::Point> path{start};
-  cv::Mat visited = cv::Mat::zeros(label_img.size(), CV_8U);
-  visited.at<uchar>(start) = 1;
+  // Visited marks within the branch's box (a big scan has thousands of
+  // branches: a full-size mask each was a sweep of the image per branch).
+  const cv::Rect box = cv::boundingRect(comp);
+  cv::Mat visited = cv::Mat::zeros(box.size(), CV_8U);
+  const auto seen = [&](const cv::Point& p) -> uchar& { return visited.at<uchar>(p - box.tl()); };
+  seen(start) = 1;
   cv::Point cur = start;
   for (;;) {
     bool moved = false;
@@ -72,8 +76,8 @@ std::vector<cv::Point> order_branch(const std::vector<cv::Point>& comp, const cv
         const bool four = kDx[k] == 0 || kDy[k] == 0;
         if ((pass == 0) != four) continue;
         const cv::Point q(cur.x + kDx[k], cur.y + kDy[k]);
-        if (is_member(q.x, q.y) && !visited.at<uchar>(q)) {
-          visited.at<uchar>(q) = 1;
+        if (is_member(q.x, q.y) && !seen(q)) {
+          seen(q) = 1;
           path.push_back(q);
           cur = q;
           moved = true;
