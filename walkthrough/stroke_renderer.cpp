@@ -113,14 +113,31 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   m.u_image = glGetUniformLocation(m.program, "image");
   m.u_keep_out = glGetUniformLocation(m.program, "keep_out");
   m.u_has_keep_out = glGetUniformLocation(m.program, "has_keep_out");
-  // The ink's darkening: painting / background, per channel, at most 1.
-  cv::Mat p, b, r;
-  painting.convertTo(p, CV_32FC3);
-  background.convertTo(b, CV_32FC3);
-  cv::divide(p, cv::max(b, 1.0), r);
-  r = cv::min(r, 1.0);
-  cv::Mat r8;
-  r.convertTo(r8, CV_8UC3, 255.0);
+  // The ink's darkening: painting / background, per channel, at most 1, as
+  // a byte. It depends on the two bytes only: a table of all 65536 pairs,
+  // made by the same float steps (a fine scan's three float copies were a
+  // second of the renderer's set-up).
+  cv::Mat r8(painting.size(), CV_8UC3);
+  {
+    cv::Mat p(1, 256 * 256, CV_32F), b(1, 256 * 256, CV_32F), r;
+    for (int i = 0; i < 256 * 256; ++i) {
+      p.at<float>(i) = static_cast<float>(i >> 8);
+      b.at<float>(i) = static_cast<float>(i & 255);
+    }
+    cv::divide(p, cv::max(b, 1.0), r);
+    r = cv::min(r, 1.0);
+    cv::Mat table;
+    r.convertTo(table, CV_8U, 255.0);
+    const uchar* t = table.ptr<uchar>();
+    cv::parallel_for_(cv::Range(0, painting.rows), [&](const cv::Range& rows) {
+      for (int y = rows.start; y < rows.end; ++y) {
+        const uchar* pp = painting.ptr<uchar>(y);
+        const uchar* pb = background.ptr<uchar>(y);
+        uchar* pr = r8.ptr<uchar>(y);
+        for (int x = 0; x < 3 * painting.cols; ++x) pr[x] = t[(pp[x] << 8) | pb[x]];
+      }
+    });
+  }
   // Linear filtering for the ink, which moves by fractions of a pixel; the
   // background is drawn 1:1 (nearest) unless the view is scaled.
   cv::Mat r8a;
@@ -132,9 +149,7 @@ StrokeRenderer::StrokeRenderer(const cv::Mat& painting, const cv::Mat& backgroun
   m.ratio = upload_gl_texture(r8a, true);
   m.background = upload_gl_texture(background, false);
   m.background_bgr = background.clone();
-  // The same, bottom row first and RGBA like the framebuffer, so a 1:1 view
-  // is a plain copy (glBlitFramebuffer) instead of a textured quad.
-  copy_source(background, m.blit_texture, m.blit_fbo);
+  // (The same bottom row first, for 1:1 views, is made when one is drawn.)
   glGenVertexArrays(1, &m.vao);
   glGenBuffers(1, &m.vbo);
   glBindVertexArray(m.vao);
@@ -225,9 +240,14 @@ void StrokeRenderer::draw(const std::vector<StrokeMesh>& strokes, const Rect& vi
   // The clip in GL's frame (rows from the bottom of the viewport, which here
   // starts at the framebuffer's origin whenever the background is copied).
   const int gx0 = clip.x, gy0 = vp[1] + vp[3] - clip.y - clip.height;
-  if (full)
+  if (full && !m.blit_fbo) {
+    // The background bottom row first and RGBA like the framebuffer, so a
+    // 1:1 view is a plain copy (glBlitFramebuffer) instead of a textured quad.
+    copy_source(m.background_bgr, m.blit_texture, m.blit_fbo);
+    m.stale_blit = {};
+  } else if (full) {
     m.refresh_blit();
-  else if (scaled && m.stale_scaled)
+  } else if (scaled && m.stale_scaled)
     m.rebuild_scaled(m.scaled_w, m.scaled_h);
   if (full || scaled) {
     GLint target = 0;
