@@ -65,6 +65,22 @@ cv::Mat off_the_shore(const cv::Mat& water, const TextureFlowOptions& options) {
   INKFLOW_CHECK_EQ(water.type(), CV_8UC1);
   const double m = options.shore_margin;
   if (m <= 0) return cv::Mat(water.size(), CV_8U, cv::Scalar(255));
+  // The land's box and room round it: beyond 2 x margin of the land every
+  // pixel is off the shore, and within that room the half-width's square
+  // lies in the box wherever it decides (a fine scan's lake is a part of it).
+  {
+    const cv::Rect lb = cv::boundingRect(water == 0);
+    if (lb.empty()) return cv::Mat(water.size(), CV_8U, cv::Scalar(255));
+    const int room = 2 * static_cast<int>(std::ceil(2 * m)) + 4;
+    const cv::Rect image(0, 0, water.cols, water.rows);
+    const cv::Rect box =
+        cv::Rect(lb.x - room, lb.y - room, lb.width + 2 * room, lb.height + 2 * room) & image;
+    if (box != image) {
+      cv::Mat out(water.size(), CV_8U, cv::Scalar(255));
+      off_the_shore(water(box).clone(), options).copyTo(out(box));
+      return out;
+    }
+  }
   // The land's pieces: shores (at least a disc of the margin's radius, or
   // running on past the frame) and small islands standing in the water.
   cv::Mat labels, stats, centroids;
@@ -123,14 +139,25 @@ NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const 
                            const Vec2& direction, bool perpendicular, double sigma, double margin) {
   INKFLOW_CHECK(water.size() == painting.size() && ink.size() == painting.size());
   NetStructure out;
-  out.structure = along_flow_structure(painting, direction, perpendicular, sigma);
   cv::Mat near_ink, near_land;
   cv::dilate(ink, near_ink, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
   const int m = std::max(0, static_cast<int>(std::lround(margin)));
   cv::dilate(~water, near_land,
              cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
   out.paper = water & ~near_ink & ~near_land;
-  if (cv::countNonZero(out.paper) > 0) out.mean = cv::mean(out.structure, out.paper)[0];
+  // The structure within its blurs' reach of the paper (the radii of
+  // OpenCV's float Gaussian kernels, 4 sigma, and the Sobel's pixel), where
+  // it is the whole painting's to the bit: a fine scan's water is a part of it.
+  const int reach = 4 + 1 + 16 + static_cast<int>(std::ceil(4 * sigma)) + 2;
+  const cv::Rect image(0, 0, painting.cols, painting.rows);
+  const cv::Rect pb = cv::boundingRect(out.paper);
+  const cv::Rect box = pb.empty() ? image
+                                  : cv::Rect(pb.x - reach, pb.y - reach, pb.width + 2 * reach,
+                                             pb.height + 2 * reach) &
+                                        image;
+  out.structure = cv::Mat::zeros(painting.size(), CV_32F);
+  along_flow_structure(painting(box), direction, perpendicular, sigma).copyTo(out.structure(box));
+  if (!pb.empty()) out.mean = cv::mean(out.structure(box), out.paper(box))[0];
   return out;
 }
 
@@ -164,13 +191,25 @@ cv::Mat wide_gaussian_blur(const cv::Mat& src, double sigma) {
 cv::Mat local_net_structure(const NetStructure& net, double sigma) {
   INKFLOW_CHECK(net.structure.type() == CV_32F && net.paper.size() == net.structure.size());
   INKFLOW_CHECK_GT(sigma, 0);
+  // Within the blur's reach of the paper (4 sigma, the area-averaging
+  // factor's blocks and the upsampling's) with the box's corner on that
+  // factor's grid: beyond it no paper is within reach and the measure is 0.
+  const int f = std::max(1, static_cast<int>(sigma / 8.0));
+  const int reach = static_cast<int>(std::ceil(4 * sigma)) + 3 * f + 8;
+  const cv::Rect image(0, 0, net.paper.cols, net.paper.rows);
+  const cv::Rect pb = cv::boundingRect(net.paper);
+  cv::Mat out = cv::Mat::zeros(net.paper.size(), CV_32F);
+  if (pb.empty()) return out;
+  const int x0 = std::max(0, (pb.x - reach) / f * f), y0 = std::max(0, (pb.y - reach) / f * f);
+  const cv::Rect box = cv::Rect(x0, y0, pb.br().x + reach - x0, pb.br().y + reach - y0) & image;
   cv::Mat paper;
-  net.paper.convertTo(paper, CV_32F, 1.0 / 255);
-  const cv::Mat num = wide_gaussian_blur(net.structure.mul(paper), sigma);
+  net.paper(box).convertTo(paper, CV_32F, 1.0 / 255);
+  const cv::Mat num = wide_gaussian_blur(net.structure(box).mul(paper), sigma);
   const cv::Mat den = wide_gaussian_blur(paper, sigma);
-  cv::Mat out;
-  cv::divide(num, cv::max(den, 1e-3), out);
-  out.setTo(0, den < 1e-3);
+  cv::Mat local;
+  cv::divide(num, cv::max(den, 1e-3), local);
+  local.setTo(0, den < 1e-3);
+  local.copyTo(out(box));
   return out;
 }
 
