@@ -187,11 +187,82 @@ TEST(NetStructure, TheLocalMeasureIsTheWideBlursRatio) {
   }
 }
 
+// A fine scan's water is a part of it: the along-flow structure is measured
+// within its blurs' reach of the water's paper only. On that paper it is the
+// whole painting's to the bit, and so is its mean; the local measure is the
+// direct wide blur's ratio there and 0 far from the paper.
+TEST(NetStructure, SmallWaterInABigScanIsMeasuredAsInTheWholeScan) {
+  const int W = 1500, H = 1100;
+  cv::Mat noise(H, W, CV_32F);
+  RandomStream rng(stream_key(5, 7));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) noise.at<float>(y, x) = static_cast<float>(rng.normal(0, 10));
+  cv::GaussianBlur(noise, noise, {3, 1}, 0);  // grain streaked along x
+  cv::Mat g8, painting;
+  cv::Mat(noise + 170).convertTo(g8, CV_8U);
+  cv::cvtColor(g8, painting, cv::COLOR_GRAY2BGR);
+  cv::Mat water = cv::Mat::zeros(H, W, CV_8U), ink = cv::Mat::zeros(H, W, CV_8U);
+  water(cv::Rect(610, 470, 300, 160)).setTo(255);
+  const TextureFlowOptions o;
+  const NetStructure n = net_structure(painting, water, ink, {1, 0}, false, o.net_sigma, 12);
+  const cv::Mat whole = along_flow_structure(painting, {1, 0}, false, o.net_sigma);
+  ASSERT_GT(cv::countNonZero(n.paper), 10000);
+  cv::Mat diff;
+  cv::absdiff(n.structure, whole, diff);
+  double worst = 0;
+  cv::minMaxLoc(diff, nullptr, &worst, nullptr, nullptr, n.paper);
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_NEAR(n.mean, cv::mean(whole, n.paper)[0], 1e-9);
+  EXPECT_GT(n.mean, 0.1);  // the streaked grain reads along the flow
+  for (const double sigma : {20.0, 60.0}) {
+    const cv::Mat local = local_net_structure(n, sigma);
+    cv::Mat paper, num, den, direct;
+    n.paper.convertTo(paper, CV_32F, 1.0 / 255);
+    cv::GaussianBlur(n.structure.mul(paper), num, {0, 0}, sigma);
+    cv::GaussianBlur(paper, den, {0, 0}, sigma);
+    cv::divide(num, cv::max(den, 1e-3), direct);
+    double off = 0;
+    cv::Mat d;
+    cv::absdiff(local, direct, d);
+    cv::minMaxLoc(d, nullptr, &off, nullptr, nullptr, den >= 0.1);
+    EXPECT_LE(off, 0.01) << sigma;
+    // Beyond 5 sigma of the paper no paper is within reach: 0.
+    EXPECT_EQ(local.at<float>(470 - static_cast<int>(5 * sigma) - 2, 700), 0.f) << sigma;
+    EXPECT_EQ(local.at<float>(H - 1, W - 1), 0.f) << sigma;
+  }
+}
+
 }  // namespace
 }  // namespace inkflow
 
 namespace inkflow {
 namespace {
+
+// Land that is a small part of a big scan is looked at within twice the
+// margin round it: the same as a tight image round it (away from that
+// image's edges), all off the shore farther out, and a small piece
+// touching the scan's edge is a shore (24 px), not an island (12 px).
+TEST(OffTheShore, SmallLandInABigScanIsTheSameAsInATightImage) {
+  const int W = 1600, H = 1200;
+  cv::Mat water(H, W, CV_8U, cv::Scalar(255));
+  water(cv::Rect(700, 500, 160, 40)).setTo(0);  // a spit
+  cv::circle(water, {800, 600}, 30, cv::Scalar(0), cv::FILLED);
+  water(cv::Rect(300, 0, 10, 10)).setTo(0);  // a small piece at the top edge
+  const TextureFlowOptions o;
+  const cv::Mat off = off_the_shore(water, o);
+  // A tight image round the spit (room 2 x 48 + 4 would reach past its edges: the whole image).
+  const cv::Rect tight(600, 400, 360, 330);
+  const cv::Mat ref = off_the_shore(water(tight).clone(), o);
+  const int r = static_cast<int>(std::ceil(2 * o.shore_margin));
+  const cv::Rect inner(r, r, tight.width - 2 * r, tight.height - 2 * r);
+  EXPECT_EQ(cv::countNonZero(off(tight)(inner) != ref(inner)), 0);
+  EXPECT_EQ(off.at<uchar>(100, 1400), 255);
+  EXPECT_EQ(off.at<uchar>(500 - 23, 780), 0);
+  EXPECT_EQ(off.at<uchar>(500 - 26, 780), 255);
+  // The edge piece (100 px^2, under pi x 24^2) runs on past the frame: a shore.
+  EXPECT_EQ(off.at<uchar>(10 + 18, 305), 0);
+  EXPECT_EQ(off.at<uchar>(10 + 27, 305), 255);
+}
 
 // The texture keeps off the shore (shore_margin 24 px), less in a narrow
 // river (at most shore_share of its half-width) and round an island (a boat,
