@@ -20,6 +20,10 @@ constexpr std::uint32_t kMagic = 0x31464B49;  // "IKF1"
 
 CacheKey::CacheKey(const std::string& stage) : stage_(stage) {
   add(stage);
+  // The OpenCV the stages run on (the library loaded, not the headers
+  // built against): its filters and morphology make the results, so another
+  // build of it, a distribution's update for one, makes new keys.
+  add(std::string(cv::getVersionString()));
 }
 
 CacheKey& CacheKey::add(const void* data, std::size_t size) {

@@ -6,7 +6,8 @@
 // them and any change of the painting or the project makes new keys.
 // Off unless a command turns it on (tests and the library run without it).
 // A key names its stage with a version ("background-v1"): bump it whenever
-// the stage's algorithm changes, or old entries would be read back.
+// the stage's algorithm changes, or old entries would be read back. Every key
+// holds the loaded OpenCV's version string too (cv::getVersionString()).
 #pragma once
 
 #include <cstdint>
