@@ -207,6 +207,17 @@ void StrokeRenderer::update_background(const cv::Mat& background, const cv::Rect
   if (m.scaled_fbo) m.stale_scaled = true;
 }
 
+cv::Mat& StrokeRenderer::edit_background(const cv::Rect& box) {
+  Impl& m = *impl_;
+  const cv::Rect b = box & cv::Rect(0, 0, m.width, m.height);
+  if (!b.empty()) {
+    m.stale_background |= b;
+    m.stale_blit |= b;
+    if (m.scaled_fbo) m.stale_scaled = true;
+  }
+  return m.background_bgr;
+}
+
 void StrokeRenderer::set_copy_size(int width, int height) {
   INKFLOW_CHECK(width > 0 && height > 0);
   impl_->rebuild_scaled(width, height);

@@ -47,6 +47,12 @@ class StrokeRenderer {
   /// texture at this frame. The ink's ratio texture stays as built.
   void update_background(const cv::Mat& background, const cv::Rect& box);
 
+  /// The background itself (CV_8UC3 of the painting's size, BGR) for the
+  /// caller to change inside box (painting pixels) before the next draw, in
+  /// place of update_background's copy: a fine scan's texture box is
+  /// millions of pixels a frame. The reference holds until the next call.
+  cv::Mat& edit_background(const cv::Rect& box);
+
   /// Keeps the background also resized (area averaging) to width x height,
   /// so drawing the whole painting into a viewport of that size starts with
   /// a plain copy instead of a textured quad (as a 1:1 view does).

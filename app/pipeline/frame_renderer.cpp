@@ -9,7 +9,6 @@ FrameRenderer::FrameRenderer(const AnimationScene& scene, int width, int height)
   gl_.bind();
   renderer_ = std::make_unique<StrokeRenderer>(scene.painting, scene.background, scene.keep_out,
                                                scene.ink_share);
-  if (scene.texture) base_ = scene.background.clone();
   cv::resize(scene.painting, outside_, cv::Size(width, height), 0, 0, cv::INTER_AREA);
   cv::resize(scene.region, inside_, cv::Size(width, height), 0, 0, cv::INTER_NEAREST);
   const cv::Rect frame(0, 0, width, height);
@@ -20,8 +19,9 @@ FrameRenderer::FrameRenderer(const AnimationScene& scene, int width, int height)
 cv::Mat FrameRenderer::render(double frame) {
   gl_.bind();
   if (scene_.texture) {
-    scene_.texture->apply(frame, base_);
-    renderer_->update_background(base_, scene_.texture->box());
+    // (Written into the renderer's own copy of the background: the texture
+    // writes its water's pixels only, the rest stays the background.)
+    scene_.texture->apply(frame, renderer_->edit_background(scene_.texture->box()));
   }
   // Only the regions' box is drawn and read: outside the regions the frame
   // is the painting, so the pixels there need no GL (on Lan Ying's sample a

@@ -28,7 +28,6 @@ class FrameRenderer {
   /// The regions' bounding box in frame pixels (2 px wider, in the frame):
   /// GL draws and is read only there; the rest is outside_.
   cv::Rect box_;
-  cv::Mat base_;  ///< the background with the water's texture at the frame
 };
 
 }  // namespace inkflow::pipeline
