@@ -50,7 +50,7 @@ class StrokeRenderer {
   /// The background itself (CV_8UC3 of the painting's size, BGR) for the
   /// caller to change inside box (painting pixels) before the next draw, in
   /// place of update_background's copy: a fine scan's texture box is
-  /// millions of pixels a frame. The reference holds until the next call.
+  /// millions of pixels a frame. The reference lives as long as the renderer.
   cv::Mat& edit_background(const cv::Rect& box);
 
   /// Keeps the background also resized (area averaging) to width x height,

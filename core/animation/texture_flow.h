@@ -243,9 +243,11 @@ cv::Mat along_flow_structure(const cv::Mat& painting, const Vec2& direction, boo
 /// 2; TextureFlowOptions::net_structure): along_flow_structure over the
 /// water's bare paper.
 struct NetStructure {
-  cv::Mat structure;  ///< CV_32F, the painting's size: along_flow_structure at sigma
-  cv::Mat paper;      ///< CV_8UC1: the water less ink (grown 2 px) and less margin round the land
-  double mean = 0;    ///< structure's mean over paper (0 when paper is empty)
+  /// CV_32F, the painting's size: along_flow_structure at sigma within its
+  /// blurs' reach of the paper (there the whole painting's to the bit), 0 farther out.
+  cv::Mat structure;
+  cv::Mat paper;    ///< CV_8UC1: the water less ink (grown 2 px) and less margin round the land
+  double mean = 0;  ///< structure's mean over paper (0 when paper is empty)
 };
 
 /// painting: CV_8UC3 BGR; water, ink: CV_8UC1 of its size, 255 = water / ink;
