@@ -502,11 +502,23 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     cv::Mat domain = sc->water & sc->region & ~sc->keep_out & ~near_strokes;
     // The pixels within r px (Euclidean) of mask's non-zero ones: a distance
     // transform, linear in the pixels whatever r (a dilation by a disc of
-    // support_reach took 5 s on a 4800 x 3032 scan).
-    const auto within = [](const cv::Mat& mask, double r) {
-      cv::Mat d;
-      cv::distanceTransform(mask == 0, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-      return cv::Mat(d <= r);
+    // support_reach took 5 s on a 4800 x 3032 scan). Only the region's
+    // pixels are read (the domain lies in it): the transform runs on the
+    // region's box and the largest r round it, where every mask pixel within
+    // r of the region lies, and is 0 farther out.
+    const cv::Rect rbox = cv::boundingRect(sc->region);
+    const int reach = static_cast<int>(std::ceil(
+                          std::max({to.still_margin, to.region_margin, to.support_reach, 0.0}))) +
+                      2;
+    const cv::Rect near =
+        cv::Rect(rbox.x - reach, rbox.y - reach, rbox.width + 2 * reach, rbox.height + 2 * reach) &
+        cv::Rect(0, 0, painting.cols, painting.rows);
+    const auto within = [&near, reach](const cv::Mat& mask, double r) {
+      INKFLOW_CHECK_LE(r, reach - 2);
+      cv::Mat d, out = cv::Mat::zeros(mask.size(), CV_8U);
+      cv::distanceTransform(mask(near) == 0, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+      cv::Mat(d <= r).copyTo(out(near));
+      return out;
     };
     // Not within still_margin of a still stroke on the water: the ink round
     // its flesh (a boat's mast, a line's soft edge) is its own.

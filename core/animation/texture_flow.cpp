@@ -38,6 +38,18 @@ cv::Mat along_flow_structure(const cv::Mat& painting, const Vec2& direction, boo
 cv::Mat pieces_of_one_tint(const cv::Mat& painting, const cv::Mat& domain, double max_tint) {
   INKFLOW_CHECK_EQ(painting.type(), CV_8UC3);
   INKFLOW_CHECK(domain.type() == CV_8UC1 && domain.size() == painting.size());
+  // Within the domain's box (a fine scan's water is a part of it): its
+  // pieces, their order and their tints are the same there.
+  {
+    const cv::Rect image(0, 0, painting.cols, painting.rows);
+    const cv::Rect db = cv::boundingRect(domain);
+    if (db.empty()) return domain.clone();
+    if (db != image) {
+      cv::Mat out = cv::Mat::zeros(domain.size(), CV_8U);
+      pieces_of_one_tint(painting(db).clone(), domain(db).clone(), max_tint).copyTo(out(db));
+      return out;
+    }
+  }
   cv::Mat labels;
   const int n = cv::connectedComponents(domain, labels, 8, CV_32S);
   if (n <= 2) return domain.clone();
@@ -139,17 +151,27 @@ NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const 
                            const Vec2& direction, bool perpendicular, double sigma, double margin) {
   INKFLOW_CHECK(water.size() == painting.size() && ink.size() == painting.size());
   NetStructure out;
-  cv::Mat near_ink, near_land;
-  cv::dilate(ink, near_ink, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  const cv::Rect image(0, 0, painting.cols, painting.rows);
+  // The paper lies in the water: its masks within the water's box and the
+  // margins' room round it are the whole painting's (a fine scan's water is
+  // a part of it).
   const int m = std::max(0, static_cast<int>(std::lround(margin)));
-  cv::dilate(~water, near_land,
+  const cv::Rect wb = cv::boundingRect(water);
+  const int room = std::max(m, 2) + 1;
+  const cv::Rect wbox =
+      wb.empty()
+          ? image
+          : cv::Rect(wb.x - room, wb.y - room, wb.width + 2 * room, wb.height + 2 * room) & image;
+  cv::Mat near_ink, near_land;
+  cv::dilate(ink(wbox), near_ink, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  cv::dilate(~water(wbox), near_land,
              cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * m + 1, 2 * m + 1}));
-  out.paper = water & ~near_ink & ~near_land;
+  out.paper = cv::Mat::zeros(painting.size(), CV_8U);
+  cv::Mat(water(wbox) & ~near_ink & ~near_land).copyTo(out.paper(wbox));
   // The structure within its blurs' reach of the paper (the radii of
   // OpenCV's float Gaussian kernels, 4 sigma, and the Sobel's pixel), where
-  // it is the whole painting's to the bit: a fine scan's water is a part of it.
+  // it is the whole painting's to the bit.
   const int reach = 4 + 1 + 16 + static_cast<int>(std::ceil(4 * sigma)) + 2;
-  const cv::Rect image(0, 0, painting.cols, painting.rows);
   const cv::Rect pb = cv::boundingRect(out.paper);
   const cv::Rect box = pb.empty() ? image
                                   : cv::Rect(pb.x - reach, pb.y - reach, pb.width + 2 * reach,

@@ -207,6 +207,11 @@ TEST(NetStructure, SmallWaterInABigScanIsMeasuredAsInTheWholeScan) {
   const NetStructure n = net_structure(painting, water, ink, {1, 0}, false, o.net_sigma, 12);
   const cv::Mat whole = along_flow_structure(painting, {1, 0}, false, o.net_sigma);
   ASSERT_GT(cv::countNonZero(n.paper), 10000);
+  {  // the paper as the whole painting's masks make it
+    cv::Mat near_land;
+    cv::dilate(~water, near_land, cv::getStructuringElement(cv::MORPH_ELLIPSE, {25, 25}));
+    EXPECT_EQ(cv::countNonZero(n.paper != (water & ~near_land)), 0);
+  }
   cv::Mat diff;
   cv::absdiff(n.structure, whole, diff);
   double worst = 0;
