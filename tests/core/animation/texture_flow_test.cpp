@@ -152,6 +152,17 @@ TEST(NetStructure, AFaintNetAlongTheFlowIsToldFromIsotropicGrain) {
   EXPECT_EQ(n.paper.at<uchar>(200, 300), 255);
 }
 
+/// The net's local measure by the direct Gaussian of sigma px (what
+/// local_net_structure stands for); den: the paper's blur, out.
+cv::Mat direct_local_measure(const NetStructure& n, double sigma, cv::Mat& den) {
+  cv::Mat paper, num, direct;
+  n.paper.convertTo(paper, CV_32F, 1.0 / 255);
+  cv::GaussianBlur(n.structure.mul(paper), num, {0, 0}, sigma);
+  cv::GaussianBlur(paper, den, {0, 0}, sigma);
+  cv::divide(num, cv::max(den, 1e-3), direct);
+  return direct;
+}
+
 // The net's local measure (a wide Gaussian over the paper, taken on a
 // coarser grid) against the direct blur it stands for: within 0.01 wherever
 // a tenth of the kernel's weight or more is paper.
@@ -169,11 +180,8 @@ TEST(NetStructure, TheLocalMeasureIsTheWideBlursRatio) {
   n.paper(cv::Rect(120, 180, 60, 40)).setTo(0);  // a rock in it
   for (const double sigma : {20.0, 60.0}) {
     const cv::Mat local = local_net_structure(n, sigma);
-    cv::Mat paper, num, den, direct;
-    n.paper.convertTo(paper, CV_32F, 1.0 / 255);
-    cv::GaussianBlur(n.structure.mul(paper), num, {0, 0}, sigma);
-    cv::GaussianBlur(paper, den, {0, 0}, sigma);
-    cv::divide(num, cv::max(den, 1e-3), direct);
+    cv::Mat den;
+    const cv::Mat direct = direct_local_measure(n, sigma, den);
     double worst = 0;
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x)
@@ -221,11 +229,8 @@ TEST(NetStructure, SmallWaterInABigScanIsMeasuredAsInTheWholeScan) {
   EXPECT_GT(n.mean, 0.1);  // the streaked grain reads along the flow
   for (const double sigma : {20.0, 60.0}) {
     const cv::Mat local = local_net_structure(n, sigma);
-    cv::Mat paper, num, den, direct;
-    n.paper.convertTo(paper, CV_32F, 1.0 / 255);
-    cv::GaussianBlur(n.structure.mul(paper), num, {0, 0}, sigma);
-    cv::GaussianBlur(paper, den, {0, 0}, sigma);
-    cv::divide(num, cv::max(den, 1e-3), direct);
+    cv::Mat den;
+    const cv::Mat direct = direct_local_measure(n, sigma, den);
     double off = 0;
     cv::Mat d;
     cv::absdiff(local, direct, d);
