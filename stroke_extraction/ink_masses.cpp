@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/padded_box.h"
 
 namespace inkflow {
 
@@ -273,9 +274,7 @@ InkMasses find_ink_masses(const cv::Mat& ink_mask, const InkMassOptions& o, cons
   std::vector<cv::Rect> band_boxes;
   const cv::Rect image(0, 0, ink_mask.cols, ink_mask.rows);
   const int grow = static_cast<int>(r) + 1;
-  auto padded = [&](const cv::Rect& b, int pad) {
-    return cv::Rect(b.x - pad, b.y - pad, b.width + 2 * pad, b.height + 2 * pad) & image;
-  };
+  auto padded = [&](const cv::Rect& b, int pad) { return padded_box(b, pad, image.size()); };
   /// A full-size band from its mask over box, and its box.
   auto add_band = [&](const cv::Mat& band, const cv::Rect& box) {
     cv::Mat full = cv::Mat::zeros(ink_mask.size(), CV_8U);

@@ -201,10 +201,7 @@ void StrokeRenderer::update_background(const cv::Mat& background, const cv::Rect
                 background.rows == m.height);
   const cv::Rect b = box & cv::Rect(0, 0, m.width, m.height);
   if (b.empty()) return;
-  background(b).copyTo(m.background_bgr(b));
-  m.stale_background |= b;
-  m.stale_blit |= b;
-  if (m.scaled_fbo) m.stale_scaled = true;
+  background(b).copyTo(edit_background(b)(b));
 }
 
 cv::Mat& StrokeRenderer::edit_background(const cv::Rect& box) {

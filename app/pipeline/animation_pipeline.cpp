@@ -15,6 +15,7 @@
 #include "core/image_io.h"
 #include "core/json_io.h"
 #include "core/kept_components.h"
+#include "core/padded_box.h"
 #include "core/polygon_mask.h"
 #include "core/scissors_outline.h"
 #include "core/stage_cache.h"
@@ -510,9 +511,7 @@ std::unique_ptr<AnimationScene> prepare_animation(const Project& p, const std::s
     const int reach = static_cast<int>(std::ceil(
                           std::max({to.still_margin, to.region_margin, to.support_reach, 0.0}))) +
                       2;
-    const cv::Rect near =
-        cv::Rect(rbox.x - reach, rbox.y - reach, rbox.width + 2 * reach, rbox.height + 2 * reach) &
-        cv::Rect(0, 0, painting.cols, painting.rows);
+    const cv::Rect near = padded_box(rbox, reach, painting.size());
     const auto within = [&near, reach](const cv::Mat& mask, double r) {
       INKFLOW_CHECK_LE(r, reach - 2);
       cv::Mat d, out = cv::Mat::zeros(mask.size(), CV_8U);

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/kept_components.h"
+#include "core/padded_box.h"
 
 namespace inkflow {
 
@@ -41,12 +42,11 @@ cv::Mat pieces_of_one_tint(const cv::Mat& painting, const cv::Mat& domain, doubl
   // Within the domain's box (a fine scan's water is a part of it): its
   // pieces, their order and their tints are the same there.
   {
-    const cv::Rect image(0, 0, painting.cols, painting.rows);
     const cv::Rect db = cv::boundingRect(domain);
     if (db.empty()) return domain.clone();
-    if (db != image) {
+    if (db.size() != domain.size()) {
       cv::Mat out = cv::Mat::zeros(domain.size(), CV_8U);
-      pieces_of_one_tint(painting(db).clone(), domain(db).clone(), max_tint).copyTo(out(db));
+      pieces_of_one_tint(painting(db), domain(db), max_tint).copyTo(out(db));
       return out;
     }
   }
@@ -84,12 +84,10 @@ cv::Mat off_the_shore(const cv::Mat& water, const TextureFlowOptions& options) {
     const cv::Rect lb = cv::boundingRect(water == 0);
     if (lb.empty()) return cv::Mat(water.size(), CV_8U, cv::Scalar(255));
     const int room = 2 * static_cast<int>(std::ceil(2 * m)) + 4;
-    const cv::Rect image(0, 0, water.cols, water.rows);
-    const cv::Rect box =
-        cv::Rect(lb.x - room, lb.y - room, lb.width + 2 * room, lb.height + 2 * room) & image;
-    if (box != image) {
+    const cv::Rect box = padded_box(lb, room, water.size());
+    if (box.size() != water.size()) {
       cv::Mat out(water.size(), CV_8U, cv::Scalar(255));
-      off_the_shore(water(box).clone(), options).copyTo(out(box));
+      off_the_shore(water(box), options).copyTo(out(box));
       return out;
     }
   }
@@ -158,10 +156,7 @@ NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const 
   const int m = std::max(0, static_cast<int>(std::lround(margin)));
   const cv::Rect wb = cv::boundingRect(water);
   const int room = std::max(m, 2) + 1;
-  const cv::Rect wbox =
-      wb.empty()
-          ? image
-          : cv::Rect(wb.x - room, wb.y - room, wb.width + 2 * room, wb.height + 2 * room) & image;
+  const cv::Rect wbox = wb.empty() ? image : padded_box(wb, room, painting.size());
   cv::Mat near_ink, near_land;
   cv::dilate(ink(wbox), near_ink, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
   cv::dilate(~water(wbox), near_land,
@@ -173,10 +168,7 @@ NetStructure net_structure(const cv::Mat& painting, const cv::Mat& water, const 
   // it is the whole painting's to the bit.
   const int reach = 4 + 1 + 16 + static_cast<int>(std::ceil(4 * sigma)) + 2;
   const cv::Rect pb = cv::boundingRect(out.paper);
-  const cv::Rect box = pb.empty() ? image
-                                  : cv::Rect(pb.x - reach, pb.y - reach, pb.width + 2 * reach,
-                                             pb.height + 2 * reach) &
-                                        image;
+  const cv::Rect box = pb.empty() ? image : padded_box(pb, reach, painting.size());
   out.structure = cv::Mat::zeros(painting.size(), CV_32F);
   along_flow_structure(painting(box), direction, perpendicular, sigma).copyTo(out.structure(box));
   if (!pb.empty()) out.mean = cv::mean(out.structure(box), out.paper(box))[0];
